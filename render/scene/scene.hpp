@@ -1,0 +1,129 @@
+#pragma once
+// The scene as the renderer consumes it: plain data, already flattened (node hierarchy
+// baked into instance matrices), one shared vertex/index pool, decoded textures.
+// Loaders (gltf_loader, scene_file, default_scene) produce it; the renderer uploads it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+namespace parallax {
+
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 1.0f, 0.0f};
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz tangent, w = bitangent sign
+    glm::vec2 uv{0.0f};
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+enum class WrapMode { Repeat, ClampToEdge, MirroredRepeat };
+enum class FilterMode { Linear, Nearest };
+
+// Decoded 8-bit RGBA pixels, rows top to bottom. `srgb` says how the shader reads it
+// (base colour and emissive are sRGB; metallic-roughness, normal, occlusion are linear).
+struct TextureImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint8_t> rgba8;
+};
+
+struct Texture {
+    int image = -1;  // index into Scene::images
+    bool srgb = false;
+    WrapMode wrap_s = WrapMode::Repeat;
+    WrapMode wrap_t = WrapMode::Repeat;
+    FilterMode mag_filter = FilterMode::Linear;
+    FilterMode min_filter = FilterMode::Linear;
+};
+
+// glTF metallic-roughness. Texture fields index Scene::textures, -1 = none.
+struct Material {
+    std::string name;
+    glm::vec4 base_color_factor{1.0f};
+    float metallic_factor = 1.0f;
+    float roughness_factor = 1.0f;
+    glm::vec3 emissive_factor{0.0f};
+    float normal_scale = 1.0f;
+    float occlusion_strength = 1.0f;
+    float alpha_cutoff = 0.5f;
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    bool double_sided = false;
+    int base_color_texture = -1;
+    int metallic_roughness_texture = -1;
+    int normal_texture = -1;
+    int occlusion_texture = -1;
+    int emissive_texture = -1;
+};
+
+// A contiguous run of triangles in the shared index pool with one material.
+// Indices are relative to vertex_offset. Bounds are in the primitive's local space.
+struct Primitive {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    int32_t vertex_offset = 0;
+    int material = -1;  // -1 = the glTF default material
+    glm::vec3 bounds_min{0.0f};
+    glm::vec3 bounds_max{0.0f};
+};
+
+struct Instance {
+    int primitive = 0;
+    glm::mat4 world{1.0f};
+};
+
+struct LightShadow {
+    bool enabled = false;
+    int cascades = 1;
+    int resolution = 2048;
+};
+
+struct Light {
+    enum class Type { Directional, Point, Spot };
+    Type type = Type::Directional;
+    glm::vec3 position{0.0f};                 // world, point/spot
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};   // world, unit, the way the light travels
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;  // lux (directional), candela (point/spot), as KHR_lights_punctual
+    float range = 0.0f;      // 0 = infinite
+    float inner_cone = 0.0f;
+    float outer_cone = 0.785398f;
+    LightShadow shadow;
+};
+
+// Linear float RGBA, rows top to bottom, equirectangular when used as an environment:
+// column 0 at azimuth -pi (toward -X... see docs/formats.md), row 0 at +Y (zenith).
+struct HdrImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<float> rgba;  // width*height*4, finite, >= 0 after sanitising
+};
+
+struct Environment {
+    enum class Kind { None, Constant, Map, AnalyticSky };
+    Kind kind = Kind::None;
+    glm::vec3 constant{0.0f};
+    float intensity = 1.0f;
+    HdrImage map;                                       // Kind::Map
+    std::string map_path;                               // for reports / cache keys
+    glm::vec3 sun_direction{0.3f, 0.8f, 0.2f};          // Kind::AnalyticSky, toward the sun
+};
+
+struct Scene {
+    std::string name;  // file name or "default"
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;
+    std::vector<Primitive> primitives;
+    std::vector<Instance> instances;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<TextureImage> images;
+    std::vector<Light> lights;
+    Environment environment;
+    glm::vec3 background{0.0f};
+    nlohmann::json effects = nlohmann::json::object();  // later issues read their knobs here
+};
+
+}  // namespace parallax

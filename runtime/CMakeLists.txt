@@ -1,0 +1,7 @@
+# Command implementations: one file per subcommand (runtime/commands/*.cpp).
+file(GLOB PARALLAX_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_library(parallax_commands STATIC ${PARALLAX_COMMAND_SOURCES})
+target_link_libraries(parallax_commands PUBLIC parallax_render parallax_tracking CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(parallax main.cpp)
+target_link_libraries(parallax PRIVATE parallax_commands)

@@ -1,0 +1,20 @@
+#pragma once
+// Each `parallax` subcommand lives in its own file under runtime/commands/ and exposes one
+// register function. The callback runs the command and stores its exit code; errors are
+// thrown (InputError -> exit 2, anything else -> exit 1) and reported by main().
+#include <CLI/CLI.hpp>
+
+namespace parallax {
+
+struct CommandResult {
+    int exit_code = 0;
+};
+
+void register_render_command(CLI::App& app, CommandResult& result);
+void register_bench_command(CLI::App& app, CommandResult& result);
+void register_hmd_command(CLI::App& app, CommandResult& result);
+void register_scene_command(CLI::App& app, CommandResult& result);
+void register_predict_command(CLI::App& app, CommandResult& result);
+void register_trace_command(CLI::App& app, CommandResult& result);
+
+}  // namespace parallax

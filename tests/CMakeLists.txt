@@ -1,0 +1,20 @@
+include(GoogleTest)
+# Tests that need ../shared/data find it here; when it is absent they skip through
+# GTEST_SKIP, which CTest reports as skipped (SKIP_REGULAR_EXPRESSION), never as passed.
+set(PARALLAX_SHARED_DATA ${CMAKE_SOURCE_DIR}/../shared/data)
+add_compile_definitions(PARALLAX_SHARED_DATA="${PARALLAX_SHARED_DATA}"
+                        PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                        PARALLAX_BINARY="$<TARGET_FILE:parallax>")
+
+function(parallax_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endfunction()
+
+foreach(dir tracking assets render runtime)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
