@@ -1,0 +1,6 @@
+# CPU-only asset tests: headset profiles, images, glTF, scene files, the default scene.
+parallax_add_test(test_hmd_profile test_hmd_profile.cpp)
+target_link_libraries(test_hmd_profile PRIVATE parallax_hmd)
+
+parallax_add_test(test_image_io test_image_io.cpp)
+target_link_libraries(test_image_io PRIVATE parallax_image)
