@@ -1,0 +1,92 @@
+#include "render/frame_resources.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parallax {
+
+glm::vec3 mean_radiance(const HdrImage& map) {
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    for (uint32_t y = 0; y < map.height; ++y) {
+        double latitude = M_PI * (0.5 - (y + 0.5) / map.height);
+        double w = std::cos(latitude);
+        for (uint32_t x = 0; x < map.width; ++x) {
+            const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
+            sum += w * glm::dvec3(p[0], p[1], p[2]);
+            weight += w;
+        }
+    }
+    return weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
+}
+
+FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene) {
+    uniforms_ = vk::Buffer(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostVisible);
+    VkDevice device = ctx.device();
+    linear_clamp_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+    environment_sampler_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR,
+                                            VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+    const Environment& env = scene.environment;
+    if (env.kind == Environment::Kind::Map && env.map.width > 0) {
+        environment_ = vk::upload_image(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, env.map.width, env.map.height,
+                                        env.map.rgba.data(), env.map.rgba.size() * sizeof(float));
+    } else {
+        const float black[4] = {0, 0, 0, 1};
+        environment_ = vk::upload_image(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, 1, 1, black, sizeof(black));
+    }
+    set_environment(scene);
+    set_lights(scene);
+}
+
+void FrameResources::set_environment(const Scene& scene) {
+    const Environment& env = scene.environment;
+    // The ambient term is the order-0 (constant) part of image-based lighting: for a
+    // constant environment it is exact for the diffuse lobe. Full IBL replaces it.
+    glm::vec3 ambient(0.0f);
+    switch (env.kind) {
+        case Environment::Kind::Constant: ambient = env.constant * env.intensity; break;
+        case Environment::Kind::Map: ambient = mean_radiance(env.map) * env.intensity; break;
+        case Environment::Kind::AnalyticSky: ambient = glm::vec3(0.33f, 0.40f, 0.52f) * env.intensity; break;
+        case Environment::Kind::None: break;
+    }
+    data_.ambient = glm::vec4(ambient, 0.0f);
+    data_.background = glm::vec4(scene.background, static_cast<float>(env.kind));
+    data_.environment = glm::vec4(env.intensity, 0.0f, 0.0f, 0.0f);
+    data_.sun_direction = glm::vec4(glm::normalize(env.sun_direction), 0.0f);
+}
+
+void FrameResources::set_lights(const Scene& scene) {
+    uint32_t count = 0;
+    for (const Light& light : scene.lights) {
+        if (count == kMaxLights) break;
+        GpuLight& g = data_.lights[count++];
+        g.position_type = glm::vec4(light.position, static_cast<float>(light.type));
+        g.direction_range = glm::vec4(glm::normalize(light.direction), light.range);
+        g.color_intensity = glm::vec4(light.color, light.intensity);
+        float cos_outer = std::cos(light.outer_cone), cos_inner = std::cos(light.inner_cone);
+        g.cone = glm::vec4(cos_outer, 1.0f / std::max(cos_inner - cos_outer, 1e-4f), 0.0f, 0.0f);
+    }
+    data_.counts = glm::uvec4(count, 0, 0, 0);
+}
+
+void FrameResources::update(const std::array<EyeView, 2>& eyes, const HmdProfile& hmd, bool distortion,
+                            float uv_scale_x, float uv_scale_y) {
+    for (int i = 0; i < 2; ++i) {
+        GpuEye& g = data_.eyes[i];
+        g.view = eyes[i].view;
+        g.projection = eyes[i].projection;
+        g.view_projection = eyes[i].projection * eyes[i].view;
+        g.inverse_view_projection = glm::inverse(g.view_projection);
+        g.position = glm::vec4(eyes[i].position, 1.0f);
+        const EyeFov& f = eyes[i].fov;
+        g.tan_fov = glm::vec4(std::tan(f.angle_left), std::tan(f.angle_right), std::tan(f.angle_up),
+                              std::tan(f.angle_down));
+    }
+    data_.render_scale = glm::vec4(uv_scale_x, uv_scale_y, 0.0f, 0.0f);
+    data_.distortion = glm::vec4(hmd.distortion.k1, hmd.distortion.k2, distortion ? 1.0f : 0.0f, 0.0f);
+    data_.chroma = glm::vec4(hmd.distortion.chroma[0], hmd.distortion.chroma[1], hmd.distortion.chroma[2], 0.0f);
+    uniforms_.write(&data_, sizeof(data_));
+}
+
+}  // namespace parallax

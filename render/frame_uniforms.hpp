@@ -1,0 +1,40 @@
+#pragma once
+// The per-frame uniform block shared by every pass (std140; mirrored in shaders/frame.glsl).
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace parallax {
+
+constexpr uint32_t kMaxLights = 8;
+
+struct alignas(16) GpuEye {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::mat4 view_projection;
+    glm::mat4 inverse_view_projection;
+    glm::vec4 position;  // world, w unused
+    glm::vec4 tan_fov;   // tan(angle_left), tan(angle_right), tan(angle_up), tan(angle_down)
+};
+
+struct alignas(16) GpuLight {
+    glm::vec4 position_type;     // xyz world position, w: 0 directional, 1 point, 2 spot
+    glm::vec4 direction_range;   // xyz direction the light travels, w range (0 = infinite)
+    glm::vec4 color_intensity;   // rgb colour, w intensity (lux or candela)
+    glm::vec4 cone;              // x cos(outer), y 1/max(cos(inner)-cos(outer), 1e-4)
+};
+
+struct alignas(16) FrameUniforms {
+    GpuEye eyes[2];
+    glm::vec4 ambient;         // rgb: environment ambient radiance (order-0 IBL; see docs/rendering.md)
+    glm::vec4 background;      // rgb background, w: environment kind (0 none, 1 constant, 2 map, 3 sky)
+    glm::vec4 environment;     // x intensity
+    glm::vec4 sun_direction;   // xyz toward the sun (analytic sky)
+    glm::vec4 render_scale;    // xy: rendered sub-rectangle / full render image (uv scale)
+    glm::vec4 distortion;      // x k1, y k2, z 1 = distort
+    glm::vec4 chroma;          // rgb per-channel radial scale
+    glm::uvec4 counts;         // x light count
+    GpuLight lights[kMaxLights];
+};
+
+}  // namespace parallax

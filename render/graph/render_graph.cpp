@@ -1,0 +1,210 @@
+#include "render/graph/render_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace parallax {
+
+const char* to_string(StereoMode mode) { return mode == StereoMode::Multiview ? "multiview" : "two_pass"; }
+
+VkExtent2D FrameExtents::render() const {
+    auto scaled = [this](uint32_t full) {
+        return std::max(1u, static_cast<uint32_t>(std::lround(full * resolution_scale)));
+    };
+    return {scaled(render_full.width), scaled(render_full.height)};
+}
+
+RenderGraph::RenderGraph(vk::VulkanContext& ctx) : ctx_(ctx) {}
+
+void RenderGraph::add_pass(RenderPass* pass) { passes_.push_back(pass); }
+
+void RenderGraph::add_output(const std::string& image) { outputs_.push_back(image); }
+
+std::vector<RenderGraph::Node> RenderGraph::sort_and_cull() const {
+    std::vector<Node> nodes;
+    for (RenderPass* pass : passes_) nodes.push_back({pass, pass->declare()});
+
+    // Walk back from the outputs: a pass lives if it writes an image someone needs.
+    // Passes were added in submission order; the last writer before a reader feeds it.
+    std::vector<bool> live(nodes.size(), false);
+    std::set<std::string> needed(outputs_.begin(), outputs_.end());
+    for (size_t i = nodes.size(); i-- > 0;) {
+        const PassIO& io = nodes[i].io;
+        bool writes_needed = false;
+        for (const auto& c : io.color) writes_needed |= needed.count(c.image) > 0;
+        if (io.depth) writes_needed |= needed.count(io.depth->image) > 0;
+        if (!writes_needed) continue;
+        live[i] = true;
+        for (const auto& s : io.sampled) needed.insert(s);
+        // A pass that loads (does not clear) an attachment depends on its earlier writer.
+        for (const auto& c : io.color)
+            if (!c.clear) needed.insert(c.image);
+        if (io.depth && !io.depth->clear) needed.insert(io.depth->image);
+    }
+    std::vector<Node> schedule;
+    std::set<std::string> written;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        if (!live[i]) continue;
+        for (const auto& s : nodes[i].io.sampled)
+            if (!written.count(s))
+                throw std::logic_error("render graph: pass '" + nodes[i].pass->name() + "' reads '" + s +
+                                       "' before any pass writes it");
+        for (const auto& c : nodes[i].io.color) written.insert(c.image);
+        if (nodes[i].io.depth) written.insert(nodes[i].io.depth->image);
+        schedule.push_back(nodes[i]);
+    }
+    for (const auto& out : outputs_)
+        if (!written.count(out)) throw std::logic_error("render graph: no pass writes output '" + out + "'");
+    return schedule;
+}
+
+VkExtent2D RenderGraph::extent_of(SizeClass size) const {
+    return size == SizeClass::Panel ? extents_.panel : extents_.render_full;
+}
+
+void RenderGraph::create_images() {
+    descs_.clear();
+    usage_.clear();
+    auto declare = [this](const std::string& name, const GraphImageDesc& desc, VkImageUsageFlags usage) {
+        auto [it, inserted] = descs_.emplace(name, desc);
+        if (!inserted && (it->second.format != desc.format || it->second.layers != desc.layers ||
+                          it->second.size != desc.size))
+            throw std::logic_error("render graph: image '" + name + "' declared twice differently");
+        usage_[name] |= usage;
+    };
+    for (const Node& node : schedule_) {
+        for (const auto& c : node.io.color) declare(c.image, c.desc, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
+        if (node.io.depth) declare(node.io.depth->image, node.io.depth->desc, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    }
+    for (const Node& node : schedule_)
+        for (const auto& s : node.io.sampled) usage_[s] |= VK_IMAGE_USAGE_SAMPLED_BIT;
+    for (const auto& out : outputs_) usage_[out] |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+    images_.clear();
+    states_.clear();
+    for (const auto& [name, desc] : descs_) {
+        images_.emplace(name, vk::Image(ctx_, vk::ImageInfo{desc.format, extent_of(desc.size), desc.layers, 1,
+                                                            usage_[name]}));
+        states_[name] = {};
+    }
+}
+
+void RenderGraph::compile(const FrameExtents& extents, StereoMode mode) {
+    extents_ = extents;
+    mode_ = mode;
+    schedule_ = sort_and_cull();
+    create_images();
+    for (const Node& node : schedule_) {
+        PassSetup setup;
+        setup.view_mask = mode == StereoMode::Multiview ? 0b11u : 0u;
+        for (const auto& c : node.io.color) setup.color_formats.push_back(c.desc.format);
+        if (node.io.depth) setup.depth_format = node.io.depth->desc.format;
+        for (const auto& s : node.io.sampled) setup.sampled[s] = images_.at(s).view();
+        node.pass->prepare(setup);
+    }
+}
+
+const vk::Image& RenderGraph::image(const std::string& name) const {
+    auto it = images_.find(name);
+    if (it == images_.end()) throw std::logic_error("render graph: no image '" + name + "'");
+    return it->second;
+}
+
+std::vector<std::string> RenderGraph::pass_names() const {
+    std::vector<std::string> names;
+    for (const Node& node : schedule_) names.push_back(node.pass->name());
+    return names;
+}
+
+void RenderGraph::barrier(VkCommandBuffer cmd, const std::string& name, VkImageLayout layout,
+                          VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool discard) {
+    ImageState& state = states_.at(name);
+    vk::transition(cmd, images_.at(name),
+                   {discard ? VK_IMAGE_LAYOUT_UNDEFINED : state.layout, layout, state.stage, state.access, stage, access});
+    state = {layout, stage, access};
+}
+
+void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer) {
+    // Every frame rewrites its images; nothing carries over, so the first use discards.
+    for (auto& [name, state] : states_) state = {};
+    for (const Node& node : schedule_) {
+        for (const auto& s : node.io.sampled)
+            barrier(cmd, s, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false);
+        for (const auto& c : node.io.color)
+            barrier(cmd, c.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+                    c.clear.has_value());
+        if (node.io.depth)
+            barrier(cmd, node.io.depth->image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                    node.io.depth->clear.has_value());
+        timer.begin(cmd, node.pass->name());
+        record_node(cmd, node);
+        timer.end(cmd);
+    }
+    for (const auto& out : outputs_)
+        barrier(cmd, out, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_TRANSFER_READ_BIT, false);
+}
+
+void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
+    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel : extents_.render();
+    VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, extent};
+    auto run = [&](std::optional<uint32_t> layer) {
+        begin_rendering(cmd, node, layer);
+        vkCmdSetViewport(cmd, 0, 1, &viewport);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        node.pass->record({cmd, extent, layer.value_or(0)});
+        vkCmdEndRendering(cmd);
+    };
+    if (mode_ == StereoMode::Multiview) {
+        run(std::nullopt);
+    } else {
+        for (uint32_t eye = 0; eye < 2; ++eye) run(eye);
+    }
+}
+
+void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, std::optional<uint32_t> layer) {
+    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel : extents_.render();
+    auto view_of = [&](const std::string& name) {
+        const vk::Image& image = images_.at(name);
+        return layer ? image.layer_view(*layer) : image.view();
+    };
+    std::vector<VkRenderingAttachmentInfo> colors;
+    for (const auto& c : node.io.color) {
+        VkRenderingAttachmentInfo info{};
+        info.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+        info.imageView = view_of(c.image);
+        info.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        info.loadOp = c.clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+        info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        if (c.clear) std::copy(c.clear->begin(), c.clear->end(), info.clearValue.color.float32);
+        colors.push_back(info);
+    }
+    VkRenderingAttachmentInfo depth{};
+    depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    if (node.io.depth) {
+        depth.imageView = view_of(node.io.depth->image);
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = node.io.depth->clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {node.io.depth->clear.value_or(0.0f), 0};
+    }
+    VkRenderingInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+    info.renderArea = {{0, 0}, extent};
+    info.layerCount = 1;
+    info.viewMask = layer ? 0u : 0b11u;
+    info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+    info.pColorAttachments = colors.data();
+    info.pDepthAttachment = node.io.depth ? &depth : nullptr;
+    vkCmdBeginRendering(cmd, &info);
+}
+
+}  // namespace parallax

@@ -1,0 +1,128 @@
+#include "render/passes/forward_pass.hpp"
+
+#include <cstddef>
+
+#include "shaders/forward.frag.spv.h"
+#include "shaders/forward.vert.spv.h"
+#include "shaders/forward_sky.frag.spv.h"
+#include "shaders/fullscreen.vert.spv.h"
+
+namespace parallax {
+namespace {
+
+// Mirrors `Draw` in shaders/draw.glsl.
+struct ForwardPushConstants {
+    glm::mat4 model;
+    glm::vec4 normal_matrix[3];
+    uint32_t material;
+    uint32_t eye_base;
+    uint32_t pad[2];
+};
+static_assert(sizeof(ForwardPushConstants) == 128);
+
+}  // namespace
+
+ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame)
+    : ctx_(ctx), scene_(scene), gpu_(gpu), frame_(frame) {
+    VkDevice device = ctx.device();
+    const vk::DescriptorBinding bindings[] = {
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+    };
+    frame_layout_ = vk::make_set_layout(device, bindings);
+    pool_ = vk::make_descriptor_pool(device, bindings, 1);
+    frame_set_ = vk::allocate_set(device, pool_, frame_layout_);
+    vk::write_buffer_descriptor(device, frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.uniforms(),
+                                sizeof(FrameUniforms));
+    vk::write_image_descriptor(device, frame_set_, 1, 0, frame.environment_view(), frame.environment_sampler());
+    const VkDescriptorSetLayout sets[] = {frame_layout_, gpu.set_layout()};
+    layout_ = vk::make_pipeline_layout(device, sets, sizeof(ForwardPushConstants));
+}
+
+PassIO ForwardPass::declare() const {
+    PassIO io;
+    io.color.push_back({"hdr_color", {kHdrColorFormat, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
+    io.depth = DepthWrite{"depth", {kDepthFormat, SizeClass::Render, 2}, 0.0f};  // reverse-Z: far = 0
+    return io;
+}
+
+void ForwardPass::prepare(const PassSetup& setup) {
+    if (setup.view_mask == view_mask_) return;
+    view_mask_ = setup.view_mask;
+    vk::GraphicsPipelineDesc desc;
+    desc.vertex_spirv = forward_vert_spv;
+    desc.fragment_spirv = forward_frag_spv;
+    desc.layout = layout_;
+    desc.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertex_attributes = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+        {3, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+    };
+    desc.color_formats = setup.color_formats;
+    desc.depth_format = setup.depth_format;
+    desc.depth_test = true;
+    desc.depth_write = true;
+    desc.depth_compare = VK_COMPARE_OP_GREATER;
+    desc.view_mask = setup.view_mask;
+    desc.specialization = {gpu_.texture_slots()};
+    VkDevice device = ctx_.device();
+    opaque_ = vk::make_graphics_pipeline(device, desc);
+
+    desc.depth_write = false;
+    desc.alpha_blend = true;
+    blended_ = vk::make_graphics_pipeline(device, desc);
+
+    desc.vertex_spirv = fullscreen_vert_spv;
+    desc.fragment_spirv = forward_sky_frag_spv;
+    desc.vertex_bindings.clear();
+    desc.vertex_attributes.clear();
+    desc.alpha_blend = false;
+    desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // only where depth is still the cleared far value
+    desc.specialization.clear();
+    sky_ = vk::make_graphics_pipeline(device, desc);
+}
+
+void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>& items) {
+    for (const DrawItem& item : items) {
+        const Instance& inst = scene_.instances[item.instance];
+        const Primitive& prim = scene_.primitives[inst.primitive];
+        ForwardPushConstants pc{};
+        pc.model = inst.world;
+        glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(inst.world)));
+        for (int r = 0; r < 3; ++r) pc.normal_matrix[r] = glm::vec4(normal[0][r], normal[1][r], normal[2][r], 0.0f);
+        pc.material = gpu_.material_index(prim.material);
+        pc.eye_base = ctx.eye_base;
+        vkCmdSetCullMode(ctx.cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(pc), &pc);
+        vkCmdDrawIndexed(ctx.cmd, prim.index_count, 1, prim.first_index, prim.vertex_offset, 0);
+    }
+}
+
+void ForwardPass::record(const PassContext& ctx) {
+    const VkDescriptorSet sets[] = {frame_set_, gpu_.descriptor_set()};
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 2, sets, 0, nullptr);
+    if (!draws_.opaque.empty() || !draws_.blended.empty()) {
+        VkDeviceSize offset = 0;
+        VkBuffer vertices = gpu_.vertices();
+        vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &vertices, &offset);
+        vkCmdBindIndexBuffer(ctx.cmd, gpu_.indices(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_);
+        draw_items(ctx, draws_.opaque);
+    }
+    // Background before blended geometry, so transparent surfaces blend over the sky.
+    ForwardPushConstants pc{};
+    pc.eye_base = ctx.eye_base;
+    vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
+    vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);
+    vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
+    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    if (!draws_.blended.empty()) {
+        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended_);
+        draw_items(ctx, draws_.blended);
+    }
+}
+
+}  // namespace parallax

@@ -1,0 +1,43 @@
+#pragma once
+// Forward shading of the scene into the HDR eye images (both eyes in one multiview
+// scope), then the background where nothing was drawn. Reverse-Z float depth.
+#include "render/draw_list.hpp"
+#include "render/frame_resources.hpp"
+#include "render/graph/render_graph.hpp"
+#include "render/scene_gpu.hpp"
+
+namespace parallax {
+
+constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+class ForwardPass final : public RenderPass {
+public:
+    ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame);
+
+    std::string name() const override { return "forward"; }
+    PassIO declare() const override;
+    void prepare(const PassSetup& setup) override;
+    void record(const PassContext& ctx) override;
+
+    void set_draws(DrawList draws) { draws_ = std::move(draws); }
+
+private:
+    void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items);
+
+    vk::VulkanContext& ctx_;
+    const Scene& scene_;
+    const SceneGpu& gpu_;
+    const FrameResources& frame_;
+    DrawList draws_;
+    vk::Handle<VkDescriptorSetLayout> frame_layout_;
+    vk::Handle<VkDescriptorPool> pool_;
+    VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
+    vk::Handle<VkPipelineLayout> layout_;
+    uint32_t view_mask_ = ~0u;
+    vk::Handle<VkPipeline> opaque_;
+    vk::Handle<VkPipeline> blended_;
+    vk::Handle<VkPipeline> sky_;
+};
+
+}  // namespace parallax

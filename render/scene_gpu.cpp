@@ -1,0 +1,84 @@
+#include "render/scene_gpu.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace parallax {
+namespace {
+
+VkSamplerAddressMode address_mode(WrapMode mode) {
+    switch (mode) {
+        case WrapMode::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        case WrapMode::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+        case WrapMode::Repeat: break;
+    }
+    return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+VkFilter filter(FilterMode mode) { return mode == FilterMode::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+GpuMaterial to_gpu(const Material& m) {
+    GpuMaterial g{};
+    g.base_color = m.base_color_factor;
+    g.emissive_alpha_cutoff = glm::vec4(m.emissive_factor, m.alpha_cutoff);
+    g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
+    g.textures0 = glm::ivec4(m.base_color_texture, m.metallic_roughness_texture, m.normal_texture, m.occlusion_texture);
+    g.textures1 = glm::ivec4(m.emissive_texture, static_cast<int>(m.alpha_mode), 0, 0);
+    return g;
+}
+
+}  // namespace
+
+SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scene.materials) {
+    materials_.push_back(Material{});  // glTF default: white, metallic 1, roughness 1
+    materials_.back().name = "default";
+    std::vector<GpuMaterial> gpu_materials;
+    for (const Material& m : materials_) gpu_materials.push_back(to_gpu(m));
+
+    vertices_ = vk::upload_buffer(ctx, scene.vertices.data(), scene.vertices.size() * sizeof(Vertex),
+                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    indices_ = vk::upload_buffer(ctx, scene.indices.data(), scene.indices.size() * sizeof(uint32_t),
+                                 VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    material_buffer_ = vk::upload_buffer(ctx, gpu_materials.data(), gpu_materials.size() * sizeof(GpuMaterial),
+                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+
+    // Texture i of the scene is sampler slot i; its image is decoded sRGB or linear by format.
+    VkDevice device = ctx.device();
+    const uint8_t white[4] = {255, 255, 255, 255};
+    fallback_image_ = vk::upload_image(ctx, VK_FORMAT_R8G8B8A8_UNORM, 1, 1, white, 4);
+    fallback_sampler_ = vk::make_sampler(device, VK_FILTER_NEAREST, VK_FILTER_NEAREST,
+                                         VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+    for (const Texture& t : scene.textures) {
+        if (t.image < 0 || t.image >= static_cast<int>(scene.images.size()))
+            throw std::logic_error("scene texture refers to a missing image");
+        const TextureImage& img = scene.images[t.image];
+        images_.push_back(vk::upload_image(ctx, t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
+                                           img.width, img.height, img.rgba8.data(), img.rgba8.size()));
+        samplers_.push_back(vk::make_sampler(device, filter(t.mag_filter), filter(t.min_filter),
+                                             address_mode(t.wrap_s), address_mode(t.wrap_t)));
+    }
+    texture_slots_ = std::max<uint32_t>(1, static_cast<uint32_t>(scene.textures.size()));
+
+    const vk::DescriptorBinding bindings[] = {
+        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
+        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_slots_},
+    };
+    set_layout_ = vk::make_set_layout(device, bindings);
+    pool_ = vk::make_descriptor_pool(device, bindings, 1);
+    set_ = vk::allocate_set(device, pool_, set_layout_);
+    vk::write_buffer_descriptor(device, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, material_buffer_.get(),
+                                VK_WHOLE_SIZE);
+    for (uint32_t i = 0; i < texture_slots_; ++i) {
+        bool real = i < images_.size();
+        vk::write_image_descriptor(device, set_, 1, i, real ? images_[i].view() : fallback_image_.view(),
+                                   real ? samplers_[i].get() : fallback_sampler_.get());
+    }
+}
+
+uint32_t SceneGpu::material_index(int material) const {
+    if (material < 0 || material >= static_cast<int>(materials_.size()) - 1)
+        return static_cast<uint32_t>(materials_.size() - 1);
+    return static_cast<uint32_t>(material);
+}
+
+}  // namespace parallax

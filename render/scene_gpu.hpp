@@ -1,0 +1,50 @@
+#pragma once
+// A scene uploaded to the device: one vertex and one index pool, the material table
+// (a storage buffer indexed per draw), and the textures bound as one sampler array.
+#include <vector>
+
+#include "render/scene/scene.hpp"
+#include "render/vk/buffer.hpp"
+#include "render/vk/image.hpp"
+#include "render/vk/pipeline.hpp"
+
+namespace parallax {
+
+// std430 mirror of `Material` in shaders/forward.frag.
+struct GpuMaterial {
+    glm::vec4 base_color;
+    glm::vec4 emissive_alpha_cutoff;
+    glm::vec4 params;     // metallic, roughness, normal scale, occlusion strength
+    glm::ivec4 textures0;  // base colour, metallic-roughness, normal, occlusion
+    glm::ivec4 textures1;  // emissive, alpha mode
+};
+
+class SceneGpu {
+public:
+    SceneGpu(vk::VulkanContext& ctx, const Scene& scene);
+
+    VkBuffer vertices() const { return vertices_.get(); }
+    VkBuffer indices() const { return indices_.get(); }
+    VkDescriptorSetLayout set_layout() const { return set_layout_; }
+    VkDescriptorSet descriptor_set() const { return set_; }
+    uint32_t texture_slots() const { return texture_slots_; }
+    // Material index the shader uses for a primitive (-1 maps to the glTF default material).
+    uint32_t material_index(int material) const;
+    const std::vector<Material>& materials() const { return materials_; }
+
+private:
+    std::vector<Material> materials_;  // scene materials + the default one, last
+    vk::Buffer vertices_;
+    vk::Buffer indices_;
+    vk::Buffer material_buffer_;
+    std::vector<vk::Image> images_;
+    std::vector<vk::Handle<VkSampler>> samplers_;
+    vk::Image fallback_image_;
+    vk::Handle<VkSampler> fallback_sampler_;
+    uint32_t texture_slots_ = 1;
+    vk::Handle<VkDescriptorSetLayout> set_layout_;
+    vk::Handle<VkDescriptorPool> pool_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace parallax

@@ -1,0 +1,156 @@
+#include "render/stereo_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include <glm/gtc/packing.hpp>
+
+#include "render/draw_list.hpp"
+#include "render/frame_resources.hpp"
+#include "render/passes/distortion_pass.hpp"
+#include "render/passes/forward_pass.hpp"
+#include "render/scene_gpu.hpp"
+#include "render/stereo_views.hpp"
+#include "render/vk/buffer.hpp"
+#include "render/vk/check.hpp"
+#include "render/vk/vulkan_context.hpp"
+
+namespace parallax {
+namespace {
+
+constexpr uint32_t kMaxTimedPasses = 32;
+
+std::vector<uint8_t> read_layer(vk::VulkanContext& ctx, const vk::Image& image, uint32_t layer, VkExtent2D extent,
+                                size_t bytes_per_pixel) {
+    const size_t bytes = size_t(extent.width) * extent.height * bytes_per_pixel;
+    vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostVisible);
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
+        copy.imageExtent = {extent.width, extent.height, 1};
+        vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1, &copy);
+    });
+    std::vector<uint8_t> out(bytes);
+    std::memcpy(out.data(), staging.mapped(), bytes);
+    return out;
+}
+
+std::vector<float> halves_to_floats(const std::vector<uint8_t>& bytes) {
+    std::vector<float> out(bytes.size() / 2);
+    for (size_t i = 0; i < out.size(); ++i) {
+        uint16_t h;
+        std::memcpy(&h, &bytes[2 * i], 2);
+        out[i] = glm::unpackHalf1x16(h);
+    }
+    return out;
+}
+
+}  // namespace
+
+StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                               const RendererOptions& options)
+    : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), graph_(ctx), timer_(ctx, kMaxTimedPasses) {
+    scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
+    frame_ = std::make_unique<FrameResources>(ctx, scene);
+    forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
+    distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
+    graph_.add_pass(forward_.get());
+    graph_.add_pass(distortion_.get());
+    graph_.add_output("panel");
+    if (options.hdr_output) graph_.add_output("hdr_color");
+
+    VkCommandBufferAllocateInfo alloc{};
+
+    alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+    alloc.commandPool = ctx.command_pool();
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    PX_VK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
+    VkFenceCreateInfo fence_info{};
+    fence_info.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+    PX_VK(vkCreateFence(ctx.device(), &fence_info, nullptr, &fence_));
+    compile();
+}
+
+StereoRenderer::~StereoRenderer() {
+    vkDeviceWaitIdle(ctx_.device());
+    vkDestroyFence(ctx_.device(), fence_, nullptr);
+    vkFreeCommandBuffers(ctx_.device(), ctx_.command_pool(), 1, &cmd_);
+}
+
+void StereoRenderer::compile() {
+    FrameExtents extents;
+    extents.render_full = {hmd_.eye_resolution[0], hmd_.eye_resolution[1]};
+    extents.panel = extents.render_full;
+    extents.resolution_scale = options_.resolution_scale;
+    vkDeviceWaitIdle(ctx_.device());
+    graph_.compile(extents, options_.stereo);
+}
+
+void StereoRenderer::set_resolution_scale(float scale) {
+    options_.resolution_scale = std::clamp(scale, 0.05f, 1.0f);
+    graph_.set_resolution_scale(options_.resolution_scale);
+}
+
+void StereoRenderer::set_stereo_mode(StereoMode mode) {
+    if (mode == options_.stereo) return;
+    options_.stereo = mode;
+    compile();
+}
+
+FrameStats StereoRenderer::render(const Pose& head) {
+    const auto cpu_start = std::chrono::steady_clock::now();
+    FrameStats stats;
+    const auto eyes = eye_views(hmd_, head);
+    DrawList draws = build_draw_list(scene_, stereo_cull_frustum(eyes, head), glm::vec3(head.position));
+    stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
+    stats.culled = draws.culled;
+    forward_->set_draws(std::move(draws));
+
+    const FrameExtents& ext = graph_.extents();
+    const VkExtent2D render = ext.render();
+    frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
+                   float(render.height) / ext.render_full.height);
+
+    PX_VK(vkResetCommandBuffer(cmd_, 0));
+    VkCommandBufferBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    PX_VK(vkBeginCommandBuffer(cmd_, &begin));
+    timer_.reset(cmd_);
+    graph_.record(cmd_, timer_);
+    PX_VK(vkEndCommandBuffer(cmd_));
+    stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
+
+    VkSubmitInfo submit{};
+
+    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd_;
+    PX_VK(vkResetFences(ctx_.device(), 1, &fence_));
+    PX_VK(vkQueueSubmit(ctx_.queue(), 1, &submit, fence_));
+    PX_VK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+
+    stats.passes = timer_.read();
+    for (const PassTime& p : stats.passes) stats.gpu_ms += p.gpu_ms;
+    return stats;
+}
+
+StereoImages StereoRenderer::read_back() {
+    StereoImages images;
+    const FrameExtents& ext = graph_.extents();
+    images.panel_width = ext.panel.width;
+    images.panel_height = ext.panel.height;
+    for (uint32_t eye = 0; eye < 2; ++eye) images.panel[eye] = read_layer(ctx_, graph_.image("panel"), eye, ext.panel, 4);
+    if (options_.hdr_output) {
+        const VkExtent2D render = ext.render();
+        images.hdr_width = render.width;
+        images.hdr_height = render.height;
+        for (uint32_t eye = 0; eye < 2; ++eye)
+            images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image("hdr_color"), eye, render, 8));
+    }
+    return images;
+}
+
+}  // namespace parallax

@@ -1,0 +1,81 @@
+#pragma once
+// The public face of the renderer: give it a device, a headset and a scene; each call to
+// render() draws both eyes for one head pose through the render graph and reports the
+// GPU time of every pass. read_back() returns the panel images (and HDR eye images).
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/graph/gpu_timer.hpp"
+#include "render/graph/render_graph.hpp"
+#include "render/hmd/hmd_profile.hpp"
+#include "render/scene/scene.hpp"
+#include "tracking/pose.hpp"
+
+namespace parallax {
+
+namespace vk {
+class VulkanContext;
+}
+class SceneGpu;
+class FrameResources;
+class ForwardPass;
+class DistortionPass;
+
+struct RendererOptions {
+    StereoMode stereo = StereoMode::Multiview;
+    bool distortion = true;
+    bool hdr_output = false;        // keep the HDR eye images for read_back()
+    float resolution_scale = 1.0f;  // of the eye resolution; the governor's first knob
+};
+
+struct FrameStats {
+    std::vector<PassTime> passes;  // in execution order
+    double gpu_ms = 0.0;           // sum over passes
+    double cpu_record_ms = 0.0;    // culling, uniforms, command recording
+    uint32_t draws = 0;
+    uint32_t culled = 0;
+};
+
+struct StereoImages {
+    uint32_t panel_width = 0, panel_height = 0;
+    std::array<std::vector<uint8_t>, 2> panel;  // RGBA8, sRGB-encoded, rows top to bottom
+    uint32_t hdr_width = 0, hdr_height = 0;
+    std::array<std::vector<float>, 2> hdr;      // linear RGBA, render resolution (if hdr_output)
+};
+
+class StereoRenderer {
+public:
+    StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const RendererOptions& options);
+    ~StereoRenderer();
+    StereoRenderer(const StereoRenderer&) = delete;
+    StereoRenderer& operator=(const StereoRenderer&) = delete;
+
+    FrameStats render(const Pose& head);
+    StereoImages read_back();
+
+    void set_resolution_scale(float scale);
+    void set_stereo_mode(StereoMode mode);
+    std::vector<std::string> pass_names() const { return graph_.pass_names(); }
+    const HmdProfile& hmd() const { return hmd_; }
+    const RendererOptions& options() const { return options_; }
+
+private:
+    void compile();
+
+    vk::VulkanContext& ctx_;
+    HmdProfile hmd_;
+    const Scene& scene_;
+    RendererOptions options_;
+    std::unique_ptr<SceneGpu> scene_gpu_;
+    std::unique_ptr<FrameResources> frame_;
+    std::unique_ptr<ForwardPass> forward_;
+    std::unique_ptr<DistortionPass> distortion_;
+    RenderGraph graph_;
+    GpuTimer timer_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace parallax

@@ -1,0 +1,109 @@
+#include "render/vk/image.hpp"
+
+#include "render/vk/buffer.hpp"
+#include "render/vk/check.hpp"
+
+namespace parallax::vk {
+namespace {
+
+Handle<VkImageView> make_view(VkDevice device, VkImage image, const ImageInfo& info,
+                              VkImageAspectFlags aspect, uint32_t first_layer, uint32_t layers) {
+    VkImageViewCreateInfo view{};
+    view.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+    view.image = image;
+    view.viewType = layers > 1 || info.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    view.format = info.format;
+    view.subresourceRange = {aspect, 0, info.mip_levels, first_layer, layers};
+    VkImageView handle;
+    PX_VK(vkCreateImageView(device, &view, nullptr, &handle));
+    return Handle<VkImageView>(handle, [device](VkImageView v) { vkDestroyImageView(device, v, nullptr); });
+}
+
+}  // namespace
+
+bool is_depth_format(VkFormat format) {
+    return format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D16_UNORM ||
+           format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D32_SFLOAT_S8_UINT;
+}
+
+Image::Image(VulkanContext& ctx, const ImageInfo& info) : info_(info) {
+    VkDevice device = ctx.device();
+    VkImageCreateInfo create{};
+    create.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
+    create.imageType = VK_IMAGE_TYPE_2D;
+    create.format = info.format;
+    create.extent = {info.extent.width, info.extent.height, 1};
+    create.mipLevels = info.mip_levels;
+    create.arrayLayers = info.layers;
+    create.samples = VK_SAMPLE_COUNT_1_BIT;
+    create.tiling = VK_IMAGE_TILING_OPTIMAL;
+    create.usage = info.usage;
+    create.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage image;
+    PX_VK(vkCreateImage(device, &create, nullptr, &image));
+    image_ = Handle<VkImage>(image, [device](VkImage i) { vkDestroyImage(device, i, nullptr); });
+
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device, image, &req);
+    VkMemoryAllocateInfo alloc{};
+    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    VkDeviceMemory memory;
+    PX_VK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+    memory_ = Handle<VkDeviceMemory>(memory, [device](VkDeviceMemory m) { vkFreeMemory(device, m, nullptr); });
+    PX_VK(vkBindImageMemory(device, image, memory, 0));
+
+    view_ = make_view(device, image, info, aspect(), 0, info.layers);
+    for (uint32_t layer = 0; layer < info.layers && info.layers > 1; ++layer)
+        layer_views_.push_back(make_view(device, image, ImageInfo{info.format, info.extent, 1, info.mip_levels, 0},
+                                         aspect(), layer, 1));
+    if (info.layers == 1) layer_views_.push_back(make_view(device, image, info, aspect(), 0, 1));
+}
+
+VkImageAspectFlags Image::aspect() const {
+    return is_depth_format(info_.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+}
+
+void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& b) {
+    VkImageMemoryBarrier2 barrier{};
+    barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+    barrier.srcStageMask = b.src_stage;
+    barrier.srcAccessMask = b.src_access;
+    barrier.dstStageMask = b.dst_stage;
+    barrier.dstAccessMask = b.dst_access;
+    barrier.oldLayout = b.old_layout;
+    barrier.newLayout = b.new_layout;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image.get();
+    barrier.subresourceRange = {image.aspect(), 0, image.info().mip_levels, 0, image.info().layers};
+    VkDependencyInfo dep{};
+    dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
+                   const void* pixels, size_t bytes) {
+    Image image(ctx, ImageInfo{format, {width, height}, 1, 1,
+                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    staging.write(pixels, bytes);
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        transition(cmd, image, {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                VK_ACCESS_2_TRANSFER_WRITE_BIT});
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        copy.imageExtent = {width, height, 1};
+        vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+        transition(cmd, image, {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    });
+    return image;
+}
+
+}  // namespace parallax::vk

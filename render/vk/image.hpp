@@ -1,0 +1,55 @@
+#pragma once
+// A 2D (array) image with its memory, a view of all layers and a view per layer
+// (multiview renders to the array view; the two-pass fallback to one layer at a time).
+#include <vector>
+
+#include "render/vk/handle.hpp"
+#include "render/vk/vulkan_context.hpp"
+
+namespace parallax::vk {
+
+struct ImageInfo {
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+    VkExtent2D extent{1, 1};
+    uint32_t layers = 1;
+    uint32_t mip_levels = 1;
+    VkImageUsageFlags usage = 0;
+};
+
+class Image {
+public:
+    Image() = default;
+    Image(VulkanContext& ctx, const ImageInfo& info);
+
+    VkImage get() const { return image_; }
+    VkImageView view() const { return view_; }
+    VkImageView layer_view(uint32_t layer) const { return layer_views_[layer]; }
+    const ImageInfo& info() const { return info_; }
+    VkImageAspectFlags aspect() const;
+
+private:
+    ImageInfo info_;
+    Handle<VkDeviceMemory> memory_;
+    Handle<VkImage> image_;
+    Handle<VkImageView> view_;
+    std::vector<Handle<VkImageView>> layer_views_;
+};
+
+bool is_depth_format(VkFormat format);
+
+// One layout transition of all subresources with synchronization2 masks.
+struct ImageBarrier {
+    VkImageLayout old_layout;
+    VkImageLayout new_layout;
+    VkPipelineStageFlags2 src_stage;
+    VkAccessFlags2 src_access;
+    VkPipelineStageFlags2 dst_stage;
+    VkAccessFlags2 dst_access;
+};
+void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& barrier);
+
+// Uploads RGBA8 / RGBA32F pixels into layer 0, mip 0 and leaves the image shader-readable.
+Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
+                   const void* pixels, size_t bytes);
+
+}  // namespace parallax::vk

@@ -1,0 +1,56 @@
+#pragma once
+// Graphics pipelines for dynamic rendering, built from embedded SPIR-V. Viewport,
+// scissor and cull mode are dynamic so one pipeline serves every resolution scale and
+// both single- and double-sided materials.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "render/vk/handle.hpp"
+#include "render/vk/vulkan_context.hpp"
+
+namespace parallax::vk {
+
+Handle<VkShaderModule> make_shader(VkDevice device, std::span<const uint32_t> spirv);
+
+struct GraphicsPipelineDesc {
+    std::span<const uint32_t> vertex_spirv;
+    std::span<const uint32_t> fragment_spirv;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    std::vector<VkVertexInputBindingDescription> vertex_bindings;
+    std::vector<VkVertexInputAttributeDescription> vertex_attributes;
+    std::vector<VkFormat> color_formats;
+    VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    bool depth_test = false;
+    bool depth_write = false;
+    VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
+    bool alpha_blend = false;
+    uint32_t view_mask = 0;  // 0b11 for multiview stereo
+    std::vector<uint32_t> specialization;  // constant_id i = specialization[i], both stages
+};
+
+Handle<VkPipeline> make_graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc);
+
+Handle<VkPipelineLayout> make_pipeline_layout(VkDevice device, std::span<const VkDescriptorSetLayout> sets,
+                                              uint32_t push_constant_bytes);
+
+struct DescriptorBinding {
+    uint32_t binding;
+    VkDescriptorType type;
+    uint32_t count = 1;
+};
+Handle<VkDescriptorSetLayout> make_set_layout(VkDevice device, std::span<const DescriptorBinding> bindings);
+// A pool sized for `sets` copies of `bindings`.
+Handle<VkDescriptorPool> make_descriptor_pool(VkDevice device, std::span<const DescriptorBinding> bindings,
+                                              uint32_t sets);
+VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
+
+Handle<VkSampler> make_sampler(VkDevice device, VkFilter mag, VkFilter min, VkSamplerAddressMode u,
+                               VkSamplerAddressMode v, float max_lod = 0.0f);
+
+void write_buffer_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                             VkBuffer buffer, VkDeviceSize size);
+void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, uint32_t element,
+                            VkImageView view, VkSampler sampler);
+
+}  // namespace parallax::vk

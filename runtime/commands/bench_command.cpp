@@ -1,0 +1,132 @@
+// parallax bench: N offline stereo frames with multiview and with the two-pass fallback,
+// in one run so that their ratio is fair; median/p99 frame time and per-pass GPU time.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "render/stereo_renderer.hpp"
+#include "render/vk/vulkan_context.hpp"
+#include "runtime/commands/command.hpp"
+#include "runtime/device_setup.hpp"
+#include "runtime/input_error.hpp"
+#include "runtime/output_files.hpp"
+#include "runtime/scene_setup.hpp"
+
+namespace parallax {
+namespace {
+
+struct BenchFlags {
+    std::string scene;
+    std::string hmd;
+    std::optional<std::string> pose;
+    int frames = 60;
+    float scale = 0.5f;
+    std::string json = "out/bench.json";
+    DeviceFlags device;
+};
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const double rank = p * (values.size() - 1);
+    const size_t lo = static_cast<size_t>(std::floor(rank));
+    const size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (rank - lo) * (values[hi] - values[lo]);
+}
+
+// A slow deterministic head turn, so culling and the views change as in use.
+Pose frame_pose(const Pose& start, int frame) {
+    Pose pose = start;
+    const double yaw = 0.2 * std::sin(frame * 0.05);
+    pose.orientation = start.orientation * glm::angleAxis(yaw, glm::dvec3(0, 1, 0));
+    return pose;
+}
+
+struct ModeResult {
+    std::vector<double> frame_ms;
+    std::map<std::string, std::vector<double>> pass_ms;
+};
+
+ModeResult run_mode(StereoRenderer& renderer, StereoMode mode, const Pose& start, int frames) {
+    renderer.set_stereo_mode(mode);
+    ModeResult result;
+    for (int i = -2; i < frames; ++i) {  // two warm-up frames, not counted
+        const auto t0 = std::chrono::steady_clock::now();
+        FrameStats stats = renderer.render(frame_pose(start, i));
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (i < 0) continue;
+        result.frame_ms.push_back(ms);
+        for (const PassTime& p : stats.passes) result.pass_ms[p.pass].push_back(p.gpu_ms);
+        if ((i + 1) % 10 == 0 || i + 1 == frames)
+            std::fprintf(stderr, "\r%s: frame %d/%d (%.1f ms)   ", to_string(mode), i + 1, frames, ms);
+    }
+    std::fprintf(stderr, "\n");
+    return result;
+}
+
+nlohmann::json summary(const ModeResult& r) {
+    nlohmann::json passes = nlohmann::json::object();
+    for (const auto& [name, ms] : r.pass_ms) passes[name] = percentile(ms, 0.5);
+    return {{"median_ms", percentile(r.frame_ms, 0.5)}, {"p99_ms", percentile(r.frame_ms, 0.99)},
+            {"frames", r.frame_ms.size()}, {"pass_gpu_ms", passes}};
+}
+
+void run_bench(const BenchFlags& flags) {
+    if (flags.frames < 1) throw InputError("--frames: expected at least 1");
+    if (!(flags.scale > 0.0f && flags.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
+    Scene scene = load_scene_or_default(flags.scene);
+    light_if_unlit(scene, flags.scene);
+    const Pose start = initial_pose(scene, hmd, flags.scene, flags.pose);
+
+    vk::VulkanContext ctx(context_options(flags.device));
+    RendererOptions options;
+    options.resolution_scale = flags.scale;
+    StereoRenderer renderer(ctx, hmd, scene, options);
+    const ModeResult multiview = run_mode(renderer, StereoMode::Multiview, start, flags.frames);
+    const ModeResult two_pass = run_mode(renderer, StereoMode::TwoPass, start, flags.frames);
+    require_silent_validation(ctx);
+
+    nlohmann::json report = {{"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
+                             {"resolution_scale", flags.scale},
+                             {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale),
+                                                    std::lround(hmd.eye_resolution[1] * flags.scale)}},
+                             {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
+    report["pass_gpu_ms"] = report["multiview"]["pass_gpu_ms"];
+    report["two_pass_over_multiview"] =
+        percentile(two_pass.frame_ms, 0.5) / std::max(1e-9, percentile(multiview.frame_ms, 0.5));
+    const std::filesystem::path out = flags.json;
+    if (out.has_parent_path()) ensure_output_dir(out.parent_path());
+    OutputFiles files;
+    files.add(out, [&](const std::filesystem::path& p) { write_json_file(p, report); });
+    files.commit();
+    std::printf("multiview median %.2f ms p99 %.2f ms | two-pass median %.2f ms p99 %.2f ms | ratio %.3f\n  %s\n",
+                report["multiview"]["median_ms"].get<double>(), report["multiview"]["p99_ms"].get<double>(),
+                report["two_pass"]["median_ms"].get<double>(), report["two_pass"]["p99_ms"].get<double>(),
+                report["two_pass_over_multiview"].get<double>(), out.c_str());
+}
+
+}  // namespace
+
+void register_bench_command(CLI::App& app, CommandResult& result) {
+    auto flags = std::make_shared<BenchFlags>();
+    CLI::App* cmd = app.add_subcommand("bench", "Time N offline stereo frames, multiview vs two-pass, to JSON");
+    cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
+    cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
+    cmd->add_option("--pose", flags->pose, "Starting head pose X,Y,Z,QX,QY,QZ,QW");
+    cmd->add_option("--frames", flags->frames, "Frames per mode")->capture_default_str();
+    cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();
+    cmd->add_option("--json", flags->json, "Output JSON file")->capture_default_str();
+    add_device_flags(*cmd, flags->device);
+    cmd->callback([flags, &result] {
+        run_bench(*flags);
+        result.exit_code = 0;
+    });
+}
+
+}  // namespace parallax

@@ -1,0 +1,7 @@
+// Push constants of one draw (render/passes/forward_pass.cpp, ForwardPushConstants).
+layout(push_constant) uniform Draw {
+    mat4 model;
+    vec4 normal_matrix[3];  // rows of inverse-transpose(mat3(model))
+    uint material;
+    uint eye_base;          // 0 in multiview; the eye in the two-pass fallback
+} draw;

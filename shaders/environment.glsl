@@ -1,0 +1,32 @@
+// Background radiance seen along a world direction: none (background colour), constant,
+// equirectangular map (OpenEXR lat-long convention, docs/formats.md), or analytic sky.
+// Needs frame.glsl and `environment_map` (sampler2D) bound by the including shader.
+
+vec2 equirect_uv(vec3 d) {
+    // OpenEXR LatLongMap: direction = (sin(lon)cos(lat), sin(lat), cos(lon)cos(lat)),
+    // lon = +pi at the left edge (u = 0) and -pi at the right edge, lat = +pi/2 at the top row.
+    float lon = atan(d.x, d.z);
+    float lat = asin(clamp(d.y, -1.0, 1.0));
+    return vec2(0.5 - lon / (2.0 * PI), 0.5 - lat / PI);
+}
+
+vec3 analytic_sky(vec3 d) {
+    vec3 sun = normalize(frame.sun_direction.xyz);
+    float h = clamp(d.y, -1.0, 1.0);
+    vec3 zenith = vec3(0.22, 0.40, 0.85);
+    vec3 horizon = vec3(0.75, 0.82, 0.92);
+    vec3 ground = vec3(0.28, 0.26, 0.24);
+    vec3 sky = h >= 0.0 ? mix(horizon, zenith, pow(h, 0.45)) : mix(horizon, ground, pow(-h, 0.35));
+    float c = max(dot(d, sun), 0.0);
+    sky += vec3(1.0, 0.9, 0.7) * (0.6 * pow(c, 8.0));        // glow around the sun
+    sky += vec3(1.0, 0.95, 0.85) * (c > 0.99989 ? 40.0 : 0.0); // ~0.85 degree disc
+    return sky;
+}
+
+vec3 environment_radiance(vec3 d, sampler2D environment_map) {
+    uint kind = uint(frame.background.w + 0.5);
+    if (kind == 1u) return frame.ambient.rgb;
+    if (kind == 2u) return textureLod(environment_map, equirect_uv(d), 0.0).rgb * frame.environment.x;
+    if (kind == 3u) return analytic_sky(d) * frame.environment.x;
+    return frame.background.rgb;
+}

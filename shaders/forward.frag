@@ -1,0 +1,115 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// glTF metallic-roughness shading of direct light (docs/rendering.md): GGX distribution,
+// height-correlated Smith visibility, Schlick Fresnel, Lambert diffuse weighted by (1 - F),
+// plus the environment's ambient radiance on the diffuse lobe (the seam for IBL).
+#include "frame.glsl"
+#include "draw.glsl"
+
+layout(location = 0) in vec3 in_world;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec4 in_tangent;
+layout(location = 3) in vec2 in_uv;
+layout(location = 4) flat in uint in_eye;
+
+layout(location = 0) out vec4 out_color;
+
+struct Material {
+    vec4 base_color;
+    vec4 emissive_alpha_cutoff;   // rgb emissive, a alpha cutoff
+    vec4 params;                  // x metallic, y roughness, z normal scale, w occlusion strength
+    ivec4 textures0;              // base colour, metallic-roughness, normal, occlusion
+    ivec4 textures1;              // x emissive, y alpha mode (0 opaque, 1 mask, 2 blend)
+};
+
+layout(set = 1, binding = 0, std430) readonly buffer Materials { Material materials[]; };
+layout(constant_id = 0) const int TEXTURE_COUNT = 1;
+layout(set = 1, binding = 1) uniform sampler2D textures[TEXTURE_COUNT];
+
+vec4 fetch(int index, vec4 fallback) {
+    return index < 0 ? fallback : texture(textures[index], in_uv);
+}
+
+float distribution_ggx(float n_dot_h, float a2) {
+    float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    return a2 / (PI * d * d);
+}
+
+float visibility_smith(float n_dot_v, float n_dot_l, float a2) {
+    float gv = n_dot_l * sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2);
+    float gl = n_dot_v * sqrt(n_dot_l * n_dot_l * (1.0 - a2) + a2);
+    return 0.5 / max(gv + gl, 1e-6);
+}
+
+vec3 light_incidence(Light light, vec3 p, out vec3 l) {
+    uint type = uint(light.position_type.w + 0.5);
+    vec3 radiance = light.color_intensity.rgb * light.color_intensity.w;
+    if (type == 0u) {
+        l = -normalize(light.direction_range.xyz);
+        return radiance;
+    }
+    vec3 to_light = light.position_type.xyz - p;
+    float d2 = max(dot(to_light, to_light), 1e-8);
+    l = to_light * inversesqrt(d2);
+    float attenuation = 1.0 / d2;
+    float range = light.direction_range.w;
+    if (range > 0.0) {  // KHR_lights_punctual recommended window
+        float r = sqrt(d2) / range;
+        attenuation *= clamp(1.0 - r * r * r * r, 0.0, 1.0);
+    }
+    if (type == 2u) {
+        float cos_angle = dot(normalize(light.direction_range.xyz), -l);
+        float t = clamp((cos_angle - light.cone.x) * light.cone.y, 0.0, 1.0);
+        attenuation *= t * t;
+    }
+    return radiance * attenuation;
+}
+
+vec3 shading_normal(Material m, bool front) {
+    vec3 n = normalize(in_normal);
+    if (!front) n = -n;
+    if (m.textures0.z < 0) return n;
+    vec3 t = in_tangent.xyz - n * dot(n, in_tangent.xyz);
+    if (dot(t, t) < 1e-12) return n;
+    t = normalize(t);
+    vec3 b = cross(n, t) * (in_tangent.w < 0.0 ? -1.0 : 1.0);
+    vec3 tn = texture(textures[m.textures0.z], in_uv).xyz * 2.0 - 1.0;
+    tn.xy *= m.params.z;
+    return normalize(mat3(t, b, n) * tn);
+}
+
+void main() {
+    Material m = materials[draw.material];
+    vec4 base = m.base_color * fetch(m.textures0.x, vec4(1.0));
+    int alpha_mode = m.textures1.y;
+    if (alpha_mode == 1 && base.a < m.emissive_alpha_cutoff.a) discard;
+
+    vec4 mr = fetch(m.textures0.y, vec4(1.0));
+    float metallic = clamp(m.params.x * mr.b, 0.0, 1.0);
+    float roughness = clamp(m.params.y * mr.g, 0.03, 1.0);
+    float occlusion = mix(1.0, fetch(m.textures0.w, vec4(1.0)).r, m.params.w);
+    vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, vec4(1.0)).rgb;
+
+    vec3 v = normalize(frame.eyes[in_eye].position.xyz - in_world);
+    vec3 n = shading_normal(m, gl_FrontFacing);
+    float n_dot_v = max(dot(n, v), 1e-4);
+    vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+    vec3 diffuse_color = base.rgb * (1.0 - metallic);
+    float a2 = roughness * roughness * roughness * roughness;
+
+    vec3 color = diffuse_color * frame.ambient.rgb * occlusion;
+    for (uint i = 0u; i < frame.counts.x; ++i) {
+        vec3 l;
+        vec3 incident = light_incidence(frame.lights[i], in_world, l);
+        float n_dot_l = dot(n, l);
+        if (n_dot_l <= 0.0) continue;
+        vec3 h = normalize(l + v);
+        float v_dot_h = max(dot(v, h), 0.0);
+        vec3 f = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);
+        vec3 specular = f * distribution_ggx(max(dot(n, h), 0.0), a2) * visibility_smith(n_dot_v, n_dot_l, a2);
+        vec3 diffuse = (1.0 - f) * diffuse_color / PI;
+        color += (diffuse + specular) * incident * n_dot_l;
+    }
+    color += emissive;
+    out_color = vec4(color, alpha_mode == 2 ? base.a : 1.0);
+}

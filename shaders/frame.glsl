@@ -1,0 +1,32 @@
+// Per-frame data shared by every pass; mirrors render/frame_uniforms.hpp (std140).
+struct Eye {
+    mat4 view;
+    mat4 projection;
+    mat4 view_projection;
+    mat4 inverse_view_projection;
+    vec4 position;
+    vec4 tan_fov;  // left, right, up, down
+};
+
+struct Light {
+    vec4 position_type;
+    vec4 direction_range;
+    vec4 color_intensity;
+    vec4 cone;
+};
+
+const uint MAX_LIGHTS = 8;
+const float PI = 3.14159265358979;
+
+layout(set = 0, binding = 0, std140) uniform Frame {
+    Eye eyes[2];
+    vec4 ambient;
+    vec4 background;
+    vec4 environment;
+    vec4 sun_direction;
+    vec4 render_scale;
+    vec4 distortion;
+    vec4 chroma;
+    uvec4 counts;
+    Light lights[MAX_LIGHTS];
+} frame;
