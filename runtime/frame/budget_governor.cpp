@@ -1,0 +1,165 @@
+#include "runtime/frame/budget_governor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+namespace parallax {
+namespace {
+
+std::string format_ms(const char* format, double a_ns, double b_ns, double share) {
+    char text[160];
+    std::snprintf(text, sizeof text, format, a_ns * 1e-6, share * 100.0, b_ns * 1e-6);
+    return text;
+}
+
+}  // namespace
+
+std::vector<double> default_resolution_scales() {
+    std::vector<double> scales;
+    for (int k = 0; k <= 8; ++k) scales.push_back(std::exp2(-k / 4.0));
+    scales.back() = 0.25;  // exact floor, not 0.2500000001
+    return scales;
+}
+
+BudgetGovernor::BudgetGovernor(const BudgetGovernorConfig& config) : config_(config) {
+    const auto& scales = config_.resolution_scales;
+    if (scales.empty()) throw std::invalid_argument("governor: no resolution scales");
+    for (size_t i = 0; i < scales.size(); ++i) {
+        if (!(scales[i] > 0.0) || (i > 0 && !(scales[i] < scales[i - 1]))) {
+            throw std::invalid_argument("governor: resolution scales must be positive and decreasing");
+        }
+    }
+    level_ = std::clamp(config_.initial_level, 0, level_count() - 1);
+    memory_.resize(static_cast<size_t>(level_count()));
+    changes_.push_back({0, level_, resolution_scale(), "initial level"});
+}
+
+void BudgetGovernor::add_knob(QualityKnob& knob) {
+    knobs_.push_back(&knob);
+    knob.set_level(0);
+    memory_.resize(static_cast<size_t>(level_count()));
+}
+
+int BudgetGovernor::level_count() const {
+    int count = static_cast<int>(config_.resolution_scales.size());
+    for (const QualityKnob* knob : knobs_) count += std::max(0, knob->level_count() - 1);
+    return count;
+}
+
+double BudgetGovernor::resolution_scale() const {
+    const auto& scales = config_.resolution_scales;
+    return scales[static_cast<size_t>(std::min<int>(level_, static_cast<int>(scales.size()) - 1))];
+}
+
+double BudgetGovernor::model_cost_factor(int level) const {
+    // Cost taken as proportional to the pixel count: it overstates what a step up costs
+    // when part of the frame is fixed, which errs on the side of not raising.
+    const auto& scales = config_.resolution_scales;
+    const int last_scale = static_cast<int>(scales.size()) - 1;
+    const double scale = scales[static_cast<size_t>(std::min(level, last_scale))];
+    double factor = scale * scale;
+    int steps = level - last_scale;
+    for (const QualityKnob* knob : knobs_) {
+        if (steps <= 0) break;
+        const int taken = std::min(steps, knob->level_count() - 1);
+        factor *= std::pow(knob->cost_factor_per_level(), taken);
+        steps -= taken;
+    }
+    return factor;
+}
+
+double BudgetGovernor::predicted_cost_ns(int level, int64_t now_ns) const {
+    const LevelMemory& memory = memory_[static_cast<size_t>(level)];
+    if (level != level_ && memory.valid && now_ns - memory.at_ns <= config_.memory_ns) {
+        return memory.cost_ns;
+    }
+    return cost_.value * model_cost_factor(level) / model_cost_factor(level_);
+}
+
+bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns,
+                             int64_t budget_ns) {
+    if (!has_changed_) {  // the first frame counts as the start of the current level
+        has_changed_ = true;
+        changed_at_ns_ = now_ns;
+    }
+    ++frames_since_change_;
+    if (frames_since_change_ <= config_.ignore_frames_after_change) return false;
+
+    const int64_t dt = has_sample_time_ ? now_ns - last_sample_ns_ : 0;
+    has_sample_time_ = true;
+    last_sample_ns_ = now_ns;
+    cost_.update(static_cast<double>(frame_ns), dt, config_.cost_tau_ns);
+    ++samples_;
+    memory_[static_cast<size_t>(level_)] = {cost_.value, now_ns, true};
+
+    if (samples_ < config_.min_samples || now_ns - changed_at_ns_ < config_.settle_ns) {
+        return false;
+    }
+
+    const double budget = static_cast<double>(budget_ns);
+    const double cost = cost_.value;
+    if (cost > config_.lower_above * budget) {
+        headroom_ = false;
+        if (level_ + 1 >= level_count()) return false;  // nothing left to give
+        // The best level predicted to land under the target; a large overshoot (native
+        // resolution at 3 fps) goes down several levels in one change.
+        int next = level_count() - 1;
+        for (int candidate = level_ + 1; candidate < level_count(); ++candidate) {
+            if (predicted_cost_ns(candidate, now_ns) <= config_.lower_target * budget) {
+                next = candidate;
+                break;
+            }
+        }
+        apply(frame_index, next,
+              format_ms("frame time %.2f ms > %.0f%% of budget %.2f ms", cost, budget,
+                        config_.lower_above),
+              now_ns);
+        return true;
+    }
+
+    if (level_ == 0) return false;
+    const double above = predicted_cost_ns(level_ - 1, now_ns);
+    if (above > config_.raise_below * budget) {
+        headroom_ = false;
+        return false;
+    }
+    if (!headroom_) {
+        headroom_ = true;
+        headroom_since_ns_ = now_ns;
+    }
+    if (now_ns - headroom_since_ns_ < config_.raise_hold_ns) return false;
+    apply(frame_index, level_ - 1,
+          format_ms("headroom: level above predicted %.2f ms < %.0f%% of budget %.2f ms", above,
+                    budget, config_.raise_below),
+          now_ns);
+    return true;
+}
+
+void BudgetGovernor::set_level(int64_t frame_index, int level, const std::string& reason) {
+    apply(frame_index, std::clamp(level, 0, level_count() - 1), reason,
+          has_sample_time_ ? last_sample_ns_ : 0);
+}
+
+void BudgetGovernor::apply(int64_t frame_index, int level, std::string reason, int64_t now_ns) {
+    level_ = level;
+    int steps = level - (static_cast<int>(config_.resolution_scales.size()) - 1);
+    for (QualityKnob* knob : knobs_) {
+        const int knob_level = std::clamp(steps, 0, knob->level_count() - 1);
+        knob->set_level(knob_level);
+        steps -= knob_level;
+    }
+    changes_.push_back({frame_index, level_, resolution_scale(), std::move(reason)});
+
+    // A fresh estimate for the new level; the old one described different work.
+    cost_ = SmoothedValue{};
+    frames_since_change_ = 0;
+    samples_ = 0;
+    changed_at_ns_ = now_ns;
+    has_sample_time_ = false;
+    headroom_ = false;
+}
+
+}  // namespace parallax

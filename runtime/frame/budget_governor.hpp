@@ -1,0 +1,108 @@
+#pragma once
+// Keeps the frame inside its budget by trading quality. Levels run from 0 (full quality)
+// downwards: first the render-resolution scale (1.0 to 0.25, each step about 0.71x the
+// pixels), then the registered knobs, one step at a time, in registration order. It lowers
+// when the smoothed frame time approaches the budget and raises only when the level above
+// is predicted to fit with room to spare, for a sustained time; see docs/frame-loop.md.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runtime/frame/exp_smoothing.hpp"
+#include "runtime/frame/quality_knob.hpp"
+
+namespace parallax {
+
+// 2^(-k/4) for k = 0..8: 1.0, 0.84, 0.71, 0.59, 0.5, 0.42, 0.35, 0.30, 0.25. Geometric, so
+// every step changes the pixel count by the same factor (~0.71) and two steps halve it.
+std::vector<double> default_resolution_scales();
+
+struct BudgetGovernorConfig {
+    std::vector<double> resolution_scales = default_resolution_scales();
+    // Lower when the smoothed frame time exceeds this share of the budget.
+    double lower_above = 0.92;
+    // When lowering, go to the best level predicted to land under this share.
+    double lower_target = 0.80;
+    // Raise only when the level above is predicted under this share; the gap to
+    // lower_above plus the step size is the hysteresis band.
+    double raise_below = 0.78;
+    // ... and only after the headroom has lasted this long.
+    int64_t raise_hold_ns = 1'000'000'000;
+    // After a change: frames the renderer needs to settle (reallocated targets) are
+    // ignored, then at least min_samples frames and settle_ns are measured before judging.
+    int ignore_frames_after_change = 1;
+    int min_samples = 3;
+    int64_t settle_ns = 100'000'000;
+    double cost_tau_ns = 100e6;
+    // A level measured over budget is predicted by that measurement, not by the model,
+    // for this long: the level that just failed is not retried while it still would fail.
+    int64_t memory_ns = 10'000'000'000;
+    int initial_level = 0;
+};
+
+struct QualitySetting {
+    int level = 0;
+    double resolution_scale = 1.0;
+};
+
+struct GovernorChange {
+    int64_t frame = 0;
+    int level = 0;
+    double resolution_scale = 1.0;
+    std::string reason;
+};
+
+class BudgetGovernor {
+public:
+    // Throws std::invalid_argument on an empty or non-decreasing scale list.
+    explicit BudgetGovernor(const BudgetGovernorConfig& config = {});
+
+    // Non-owning: the knob must outlive the governor. Added knobs start at full quality.
+    void add_knob(QualityKnob& knob);
+
+    int level_count() const;
+    int level() const { return level_; }
+    double resolution_scale() const;
+    QualitySetting setting() const { return {level_, resolution_scale()}; }
+
+    // One finished frame that ran at the current level: its measured start-to-complete
+    // time and the budget it had. Returns true when the level changed (for the next frame).
+    bool observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns, int64_t budget_ns);
+
+    // Forces a level (fixed-quality runs). Logged like any change.
+    void set_level(int64_t frame_index, int level, const std::string& reason);
+
+    // Every change, starting with the initial level at frame 0.
+    const std::vector<GovernorChange>& changes() const { return changes_; }
+    double smoothed_frame_ns() const { return cost_.value; }
+
+private:
+    struct LevelMemory {
+        double cost_ns = 0.0;
+        int64_t at_ns = 0;
+        bool valid = false;
+    };
+
+    // Relative frame cost of a level under the model (pixels x knob factors); 1 at level 0.
+    double model_cost_factor(int level) const;
+    double predicted_cost_ns(int level, int64_t now_ns) const;
+    void apply(int64_t frame_index, int level, std::string reason, int64_t now_ns);
+
+    BudgetGovernorConfig config_;
+    std::vector<QualityKnob*> knobs_;
+    int level_ = 0;
+    std::vector<GovernorChange> changes_;
+    std::vector<LevelMemory> memory_;
+
+    SmoothedValue cost_;  // at the current level, restarted on every change
+    int frames_since_change_ = 0;
+    int samples_ = 0;
+    bool has_changed_ = false;
+    int64_t changed_at_ns_ = 0;
+    bool has_sample_time_ = false;
+    int64_t last_sample_ns_ = 0;
+    bool headroom_ = false;
+    int64_t headroom_since_ns_ = 0;
+};
+
+}  // namespace parallax

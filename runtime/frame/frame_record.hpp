@@ -1,0 +1,31 @@
+#pragma once
+// One frame as the report sees it: the `per_frame` entries of the replay report, plus the
+// timestamps the timeline needs. Times in ns on the loop's monotonic clock; durations in ms.
+#include <cstdint>
+#include <limits>
+
+namespace parallax {
+
+struct FrameRecord {
+    int64_t index = 0;
+    int64_t wake_ns = 0;          // wait_frame returned: the frame's work started
+    int64_t pose_sample_ns = 0;   // the pose it shows was sampled
+    int64_t render_begin_ns = 0;  // view data written, GPU work submitted
+    int64_t ready_ns = 0;         // complete, handed to the display
+    int64_t predicted_display_ns = 0;
+    int64_t display_ns = 0;       // when it was actually shown (later than predicted if missed)
+    int64_t vsync_ns = 0;         // the refresh that latched it
+    double cpu_ms = 0.0;
+    double gpu_ms = 0.0;
+    double frame_ms = 0.0;        // start to complete: what has to fit the budget
+    double margin_ms = 0.0;       // pacer safety margin the frame was scheduled with
+    bool missed = false;
+    int quality_level = 0;
+    double resolution_scale = 1.0;
+    // Angle between the shown pose and the true pose at display_ns, before and after
+    // timewarp; NaN when the work cannot tell (no ground truth).
+    double prediction_error_deg = std::numeric_limits<double>::quiet_NaN();
+    double display_error_deg = std::numeric_limits<double>::quiet_NaN();
+};
+
+}  // namespace parallax
