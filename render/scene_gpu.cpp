@@ -42,7 +42,6 @@ SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scen
     material_buffer_ = vk::upload_buffer(ctx, gpu_materials.data(), gpu_materials.size() * sizeof(GpuMaterial),
                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
-    // Texture i of the scene is sampler slot i; its image is decoded sRGB or linear by format.
     VkDevice device = ctx.device();
     const uint8_t white[4] = {255, 255, 255, 255};
     fallback_image_ = vk::upload_image(ctx, VK_FORMAT_R8G8B8A8_UNORM, 1, 1, white, 4);
@@ -57,21 +56,28 @@ SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scen
         samplers_.push_back(vk::make_sampler(device, filter(t.mag_filter), filter(t.min_filter),
                                              address_mode(t.wrap_s), address_mode(t.wrap_t)));
     }
-    texture_slots_ = std::max<uint32_t>(1, static_cast<uint32_t>(scene.textures.size()));
 
     const vk::DescriptorBinding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_slots_},
+        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},           {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}, {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
     };
     set_layout_ = vk::make_set_layout(device, bindings);
-    pool_ = vk::make_descriptor_pool(device, bindings, 1);
-    set_ = vk::allocate_set(device, pool_, set_layout_);
-    vk::write_buffer_descriptor(device, set_, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, material_buffer_.get(),
-                                VK_WHOLE_SIZE);
-    for (uint32_t i = 0; i < texture_slots_; ++i) {
-        bool real = i < images_.size();
-        vk::write_image_descriptor(device, set_, 1, i, real ? images_[i].view() : fallback_image_.view(),
-                                   real ? samplers_[i].get() : fallback_sampler_.get());
+    const auto set_count = static_cast<uint32_t>(materials_.size());
+    pool_ = vk::make_descriptor_pool(device, bindings, set_count);
+    for (const Material& m : materials_) {
+        VkDescriptorSet set = vk::allocate_set(device, pool_, set_layout_);
+        vk::write_buffer_descriptor(device, set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, material_buffer_.get(),
+                                    VK_WHOLE_SIZE);
+        const int textures[5] = {m.base_color_texture, m.metallic_roughness_texture, m.normal_texture,
+                                 m.occlusion_texture, m.emissive_texture};
+        for (uint32_t slot = 0; slot < 5; ++slot) {
+            const int t = textures[slot];
+            const bool real = t >= 0 && t < static_cast<int>(images_.size());
+            vk::write_image_descriptor(device, set, slot + 1, 0, real ? images_[t].view() : fallback_image_.view(),
+                                       real ? samplers_[t].get() : fallback_sampler_.get());
+        }
+        sets_.push_back(set);
     }
 }
 

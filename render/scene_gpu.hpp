@@ -1,6 +1,7 @@
 #pragma once
 // A scene uploaded to the device: one vertex and one index pool, the material table
-// (a storage buffer indexed per draw), and the textures bound as one sampler array.
+// (a storage buffer indexed per draw), and one descriptor set per material holding its
+// five textures (lavapipe has no dynamic indexing of sampler arrays).
 #include <vector>
 
 #include "render/scene/scene.hpp"
@@ -26,8 +27,8 @@ public:
     VkBuffer vertices() const { return vertices_.get(); }
     VkBuffer indices() const { return indices_.get(); }
     VkDescriptorSetLayout set_layout() const { return set_layout_; }
-    VkDescriptorSet descriptor_set() const { return set_; }
-    uint32_t texture_slots() const { return texture_slots_; }
+    // The set of the material the shader indexes with material_index().
+    VkDescriptorSet material_set(uint32_t material_index) const { return sets_[material_index]; }
     // Material index the shader uses for a primitive (-1 maps to the glTF default material).
     uint32_t material_index(int material) const;
     const std::vector<Material>& materials() const { return materials_; }
@@ -41,10 +42,9 @@ private:
     std::vector<vk::Handle<VkSampler>> samplers_;
     vk::Image fallback_image_;
     vk::Handle<VkSampler> fallback_sampler_;
-    uint32_t texture_slots_ = 1;
     vk::Handle<VkDescriptorSetLayout> set_layout_;
     vk::Handle<VkDescriptorPool> pool_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    std::vector<VkDescriptorSet> sets_;
 };
 
 }  // namespace parallax

@@ -22,12 +22,17 @@ struct Material {
     ivec4 textures1;              // x emissive, y alpha mode (0 opaque, 1 mask, 2 blend)
 };
 
+// One descriptor set per material: its factors and its five textures (a 1×1 white
+// stand-in where the material has none; the index < 0 says to ignore it).
 layout(set = 1, binding = 0, std430) readonly buffer Materials { Material materials[]; };
-layout(constant_id = 0) const int TEXTURE_COUNT = 1;
-layout(set = 1, binding = 1) uniform sampler2D textures[TEXTURE_COUNT];
+layout(set = 1, binding = 1) uniform sampler2D base_color_texture;
+layout(set = 1, binding = 2) uniform sampler2D metallic_roughness_texture;
+layout(set = 1, binding = 3) uniform sampler2D normal_texture;
+layout(set = 1, binding = 4) uniform sampler2D occlusion_texture;
+layout(set = 1, binding = 5) uniform sampler2D emissive_texture;
 
-vec4 fetch(int index, vec4 fallback) {
-    return index < 0 ? fallback : texture(textures[index], in_uv);
+vec4 fetch(int index, sampler2D tex, vec4 fallback) {
+    return index < 0 ? fallback : texture(tex, in_uv);
 }
 
 float distribution_ggx(float n_dot_h, float a2) {
@@ -73,22 +78,22 @@ vec3 shading_normal(Material m, bool front) {
     if (dot(t, t) < 1e-12) return n;
     t = normalize(t);
     vec3 b = cross(n, t) * (in_tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 tn = texture(textures[m.textures0.z], in_uv).xyz * 2.0 - 1.0;
+    vec3 tn = texture(normal_texture, in_uv).xyz * 2.0 - 1.0;
     tn.xy *= m.params.z;
     return normalize(mat3(t, b, n) * tn);
 }
 
 void main() {
     Material m = materials[draw.material];
-    vec4 base = m.base_color * fetch(m.textures0.x, vec4(1.0));
+    vec4 base = m.base_color * fetch(m.textures0.x, base_color_texture, vec4(1.0));
     int alpha_mode = m.textures1.y;
     if (alpha_mode == 1 && base.a < m.emissive_alpha_cutoff.a) discard;
 
-    vec4 mr = fetch(m.textures0.y, vec4(1.0));
+    vec4 mr = fetch(m.textures0.y, metallic_roughness_texture, vec4(1.0));
     float metallic = clamp(m.params.x * mr.b, 0.0, 1.0);
     float roughness = clamp(m.params.y * mr.g, 0.03, 1.0);
-    float occlusion = mix(1.0, fetch(m.textures0.w, vec4(1.0)).r, m.params.w);
-    vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, vec4(1.0)).rgb;
+    float occlusion = mix(1.0, fetch(m.textures0.w, occlusion_texture, vec4(1.0)).r, m.params.w);
+    vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, emissive_texture, vec4(1.0)).rgb;
 
     vec3 v = normalize(frame.eyes[in_eye].position.xyz - in_world);
     vec3 n = shading_normal(m, gl_FrontFacing);

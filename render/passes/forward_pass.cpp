@@ -66,7 +66,6 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.depth_write = true;
     desc.depth_compare = VK_COMPARE_OP_GREATER;
     desc.view_mask = setup.view_mask;
-    desc.specialization = {gpu_.texture_slots()};
     VkDevice device = ctx_.device();
     opaque_ = vk::make_graphics_pipeline(device, desc);
 
@@ -80,11 +79,11 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.vertex_attributes.clear();
     desc.alpha_blend = false;
     desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // only where depth is still the cleared far value
-    desc.specialization.clear();
     sky_ = vk::make_graphics_pipeline(device, desc);
 }
 
 void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>& items) {
+    uint32_t bound_material = ~0u;
     for (const DrawItem& item : items) {
         const Instance& inst = scene_.instances[item.instance];
         const Primitive& prim = scene_.primitives[inst.primitive];
@@ -94,6 +93,11 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         for (int r = 0; r < 3; ++r) pc.normal_matrix[r] = glm::vec4(normal[0][r], normal[1][r], normal[2][r], 0.0f);
         pc.material = gpu_.material_index(prim.material);
         pc.eye_base = ctx.eye_base;
+        if (pc.material != bound_material) {
+            VkDescriptorSet set = gpu_.material_set(pc.material);
+            vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &set, 0, nullptr);
+            bound_material = pc.material;
+        }
         vkCmdSetCullMode(ctx.cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(pc), &pc);
@@ -102,8 +106,7 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
 }
 
 void ForwardPass::record(const PassContext& ctx) {
-    const VkDescriptorSet sets[] = {frame_set_, gpu_.descriptor_set()};
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 2, sets, 0, nullptr);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_, 0, nullptr);
     if (!draws_.opaque.empty() || !draws_.blended.empty()) {
         VkDeviceSize offset = 0;
         VkBuffer vertices = gpu_.vertices();

@@ -1,0 +1,105 @@
+// The render graph on the real device: passes nobody reads are dropped, order follows
+// the data, a read before any write is refused, and the renderer reports what ran.
+#include "render/graph/render_graph.hpp"
+#include "tests/render/render_testing.hpp"
+
+namespace parallax::testing {
+namespace {
+
+// Clears `target` (and reads `input` when given) — enough to exercise scheduling.
+class ClearPass final : public RenderPass {
+public:
+    ClearPass(std::string name, std::string target, std::string input = {})
+        : name_(std::move(name)), target_(std::move(target)), input_(std::move(input)) {}
+    std::string name() const override { return name_; }
+    PassIO declare() const override {
+        PassIO io;
+        if (!input_.empty()) io.sampled.push_back(input_);
+        io.color.push_back({target_, {VK_FORMAT_R8G8B8A8_UNORM, SizeClass::Render, 2}, std::array<float, 4>{1, 0, 0, 1}});
+        return io;
+    }
+    void prepare(const PassSetup& setup) override { view_mask = setup.view_mask; }
+    void record(const PassContext&) override { ++recorded; }
+    uint32_t view_mask = 99;
+    int recorded = 0;
+
+private:
+    std::string name_, target_, input_;
+};
+
+class RenderGraphTest : public VulkanTest {
+protected:
+    FrameExtents extents() const {
+        FrameExtents e;
+        e.render_full = {32, 16};
+        e.panel = {32, 16};
+        return e;
+    }
+    void run(RenderGraph& graph) {
+        GpuTimer timer(ctx(), 8);
+        ctx().submit_and_wait([&](VkCommandBuffer cmd) {
+            timer.reset(cmd);
+            graph.record(cmd, timer);
+        });
+    }
+};
+
+TEST_F(RenderGraphTest, DropsPassesWhoseOutputNobodyUses) {
+    ClearPass a("a", "image_a"), unused("unused", "image_unused"), b("b", "image_b", "image_a");
+    RenderGraph graph(ctx());
+    graph.add_pass(&a);
+    graph.add_pass(&unused);
+    graph.add_pass(&b);
+    graph.add_output("image_b");
+    graph.compile(extents(), StereoMode::Multiview);
+    EXPECT_EQ(graph.pass_names(), (std::vector<std::string>{"a", "b"}));
+    run(graph);
+    EXPECT_EQ(a.recorded, 1);
+    EXPECT_EQ(b.recorded, 1);
+    EXPECT_EQ(unused.recorded, 0);
+    EXPECT_EQ(a.view_mask, 0b11u);
+}
+
+TEST_F(RenderGraphTest, TwoPassRecordsEachPassOncePerEye) {
+    ClearPass a("a", "image_a");
+    RenderGraph graph(ctx());
+    graph.add_pass(&a);
+    graph.add_output("image_a");
+    graph.compile(extents(), StereoMode::TwoPass);
+    run(graph);
+    EXPECT_EQ(a.recorded, 2);
+    EXPECT_EQ(a.view_mask, 0u);
+}
+
+TEST_F(RenderGraphTest, RefusesAReadBeforeAnyWrite) {
+    ClearPass b("b", "image_b", "image_a"), a("a", "image_a");
+    RenderGraph graph(ctx());
+    graph.add_pass(&b);
+    graph.add_pass(&a);
+    graph.add_output("image_b");
+    EXPECT_THROW(graph.compile(extents(), StereoMode::Multiview), std::logic_error);
+}
+
+TEST_F(RenderGraphTest, RefusesAnOutputNobodyWrites) {
+    ClearPass a("a", "image_a");
+    RenderGraph graph(ctx());
+    graph.add_pass(&a);
+    graph.add_output("missing");
+    EXPECT_THROW(graph.compile(extents(), StereoMode::Multiview), std::logic_error);
+}
+
+TEST_F(RenderGraphTest, RendererRunsForwardThenDistortion) {
+    const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
+    Scene scene;
+    add_emissive_square(scene, glm::vec3(0, 0, -1), 0.1f, glm::vec3(1.0f));
+    StereoRenderer renderer(ctx(), small_hmd(64, 64, fov, fov), scene, RendererOptions{});
+    EXPECT_EQ(renderer.pass_names(), (std::vector<std::string>{"forward", "distortion"}));
+    FrameStats stats = renderer.render(Pose{});
+    ASSERT_EQ(stats.passes.size(), 2u);
+    EXPECT_EQ(stats.passes[0].pass, "forward");
+    EXPECT_GE(stats.passes[0].gpu_ms, 0.0);
+    EXPECT_EQ(stats.draws, 1u);
+}
+
+}  // namespace
+}  // namespace parallax::testing

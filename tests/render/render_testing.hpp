@@ -1,0 +1,45 @@
+#pragma once
+// Shared by the render tests: a validated device, small headsets, hand-built scenes,
+// and pixel measurements.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "render/hmd/hmd_profile.hpp"
+#include "render/scene/scene.hpp"
+#include "render/stereo_renderer.hpp"
+#include "render/vk/vulkan_context.hpp"
+
+namespace parallax::testing {
+
+// Every render test owns a device with validation on; any message fails the test.
+class VulkanTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    vk::VulkanContext& ctx() { return *ctx_; }
+
+private:
+    std::unique_ptr<vk::VulkanContext> ctx_;
+};
+
+// A small headset: `width`×`height` per eye, the given per-eye fovs, no distortion.
+HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd = 0.064f);
+
+// A square of side `size` in the plane z = centre.z (parallel to an unrotated eye's image
+// plane), emitting `radiance`; added as its own primitive and instance.
+void add_emissive_square(Scene& scene, const glm::vec3& centre, float size, const glm::vec3& radiance);
+
+struct Centroid {
+    double col = 0.0, row = 0.0, weight = 0.0;
+};
+// Luminance-weighted centroid (pixel centres at +0.5) of pixels brighter than `threshold`.
+Centroid bright_centroid(const std::vector<float>& rgba, uint32_t width, uint32_t height, float threshold);
+
+StereoImages render_once(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const Pose& head,
+                         RendererOptions options);
+
+}  // namespace parallax::testing
