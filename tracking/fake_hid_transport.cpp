@@ -82,6 +82,9 @@ int FakeHidTransport::read(std::span<uint8_t> buf, int timeout_ms, int generatio
         stale_.erase(stale_.begin());
         return copy_out(r);
     }
+    // A non-blocking read only sees what is already buffered (the stale reports); scripted
+    // events are the future and arrive on blocking reads.
+    if (timeout_ms == 0) return 0;
     if (events_.empty()) {
         idle_ = true;
         // Wait like a real device would, but wake as soon as the test scripts more.
