@@ -1,0 +1,205 @@
+// glTF loading: every file of glTF-Validator's malformed set is accepted exactly when the
+// validator reports no errors; the Khronos sample models load with sane contents.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "render/scene/scene_loader.hpp"
+#include "runtime/input_error.hpp"
+
+namespace parallax {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kGltf = fs::path(PARALLAX_SHARED_DATA) / "gltf";
+
+#define REQUIRE_SHARED_DATA() \
+    if (!fs::exists(PARALLAX_SHARED_DATA)) GTEST_SKIP() << "skipped: ../shared/data not found"
+
+std::vector<fs::path> malformed_files() {
+    std::vector<fs::path> files;
+    const fs::path dir = kGltf / "malformed_validator";
+    if (!fs::exists(dir)) return files;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        const auto ext = e.path().extension();
+        if (ext == ".gltf" || ext == ".glb") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+class Malformed : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(Malformed, RejectedExactlyWhenTheValidatorFindsErrors) {
+    const fs::path file = GetParam();
+    std::ifstream report(file.string() + ".report.json");
+    ASSERT_TRUE(report) << "no report for " << file;
+    const int errors = nlohmann::json::parse(report)["issues"]["numErrors"];
+    try {
+        load_gltf(file);
+        EXPECT_EQ(errors, 0) << file << " loaded, but the validator reports errors";
+    } catch (const InputError& e) {
+        EXPECT_GT(errors, 0) << file << " rejected: " << e.what();
+        const std::string message = e.what();
+        EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {
+    std::string name = info.param.parent_path().filename().string() + "_" + info.param.filename().string();
+    for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Validator, Malformed, ::testing::ValuesIn(malformed_files()), test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Malformed);
+
+TEST(GltfLoader, MalformedFolderPresent) {
+    REQUIRE_SHARED_DATA();
+    EXPECT_GE(malformed_files().size(), 40u);
+}
+
+void expect_sane(const Scene& s) {
+    ASSERT_FALSE(s.primitives.empty());
+    ASSERT_FALSE(s.instances.empty());
+    for (const Primitive& p : s.primitives) {
+        ASSERT_EQ(p.index_count % 3, 0u);
+        ASSERT_LE(size_t(p.first_index) + p.index_count, s.indices.size());
+        for (uint32_t i = 0; i < p.index_count; ++i) {
+            ASSERT_LT(size_t(p.vertex_offset) + s.indices[p.first_index + i], s.vertices.size());
+        }
+        ASSERT_LT(p.material, int(s.materials.size()));
+    }
+    for (const Vertex& v : s.vertices) {
+        ASSERT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-3f);
+        ASSERT_NEAR(glm::length(v.normal), 1.0f, 2e-2f);
+        ASSERT_NEAR(glm::dot(glm::normalize(v.normal), glm::vec3(v.tangent)), 0.0f, 2e-2f);
+        ASSERT_EQ(std::abs(v.tangent.w), 1.0f);
+    }
+    for (const Texture& t : s.textures) {
+        ASSERT_GE(t.image, 0);
+        ASSERT_LT(t.image, int(s.images.size()));
+        const TextureImage& img = s.images[size_t(t.image)];
+        ASSERT_EQ(img.rgba8.size(), size_t(img.width) * img.height * 4);
+    }
+}
+
+uint32_t triangles(const Scene& s) {
+    uint32_t n = 0;
+    for (const Instance& i : s.instances) n += s.primitives[size_t(i.primitive)].index_count / 3;
+    return n;
+}
+
+TEST(GltfLoader, EveryKhronosModelLoads) {
+    REQUIRE_SHARED_DATA();
+    int models = 0;
+    for (const auto& e : fs::recursive_directory_iterator(kGltf / "khronos")) {
+        const auto ext = e.path().extension();
+        if (ext != ".gltf" && ext != ".glb") continue;
+        SCOPED_TRACE(e.path().string());
+        expect_sane(load_gltf(e.path()));
+        ++models;
+    }
+    EXPECT_GE(models, 11);
+}
+
+TEST(GltfLoader, BoxHasTwelveTriangles) {
+    REQUIRE_SHARED_DATA();
+    const Scene s = load_gltf(kGltf / "khronos/Box/glTF-Binary/Box.glb");
+    EXPECT_EQ(triangles(s), 12u);
+    ASSERT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.name, "Box.glb");
+}
+
+TEST(GltfLoader, BoxTexturedSeparateFilesMatchBinary) {
+    REQUIRE_SHARED_DATA();
+    const Scene a = load_gltf(kGltf / "khronos/BoxTextured/glTF/BoxTextured.gltf");
+    const Scene b = load_gltf(kGltf / "khronos/BoxTextured/glTF-Binary/BoxTextured.glb");
+    EXPECT_EQ(triangles(a), 12u);
+    ASSERT_EQ(a.images.size(), 1u);
+    EXPECT_EQ(a.images[0].rgba8, b.images[0].rgba8);
+    ASSERT_GE(a.materials[0].base_color_texture, 0);
+    EXPECT_TRUE(a.textures[size_t(a.materials[0].base_color_texture)].srgb);
+}
+
+TEST(GltfLoader, AlphaModesAndSparse) {
+    REQUIRE_SHARED_DATA();
+    const Scene alpha = load_gltf(kGltf / "khronos/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb");
+    bool mask = false, blend = false;
+    for (const Material& m : alpha.materials) {
+        mask |= m.alpha_mode == AlphaMode::Mask;
+        blend |= m.alpha_mode == AlphaMode::Blend;
+    }
+    EXPECT_TRUE(mask && blend);
+    const Scene sparse = load_gltf(kGltf / "khronos/SimpleSparseAccessor/glTF/SimpleSparseAccessor.gltf");
+    float max_y = -1e9f;
+    for (const Vertex& v : sparse.vertices) max_y = std::max(max_y, v.position.y);
+    EXPECT_GT(max_y, 4.0f - 1e-3f);  // the sparse substitution lifts some vertices to y = 4
+}
+
+TEST(GltfLoader, MirroredUvsGetNegativeHandedness) {
+    REQUIRE_SHARED_DATA();
+    const Scene s = load_gltf(kGltf / "khronos/NormalTangentMirrorTest/glTF-Binary/NormalTangentMirrorTest.glb");
+    bool negative = false;
+    for (const Vertex& v : s.vertices) negative |= v.tangent.w < 0;
+    EXPECT_TRUE(negative);
+}
+
+fs::path scratch() {
+    const fs::path dir = fs::temp_directory_path() / "parallax_gltf_test";
+    fs::create_directories(dir / "inner");
+    return dir;
+}
+
+std::string error_of(const fs::path& file) {
+    try {
+        load_gltf(file);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(GltfLoader, UrisMayNotLeaveTheFolder) {
+    const fs::path dir = scratch();
+    std::ofstream(dir / "outside.bin") << std::string(16, '\0');
+    const auto write = [&](const std::string& uri) {
+        std::ofstream(dir / "inner/model.gltf")
+            << R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":16,"uri":")" + uri + R"("}]})";
+        return error_of(dir / "inner/model.gltf");
+    };
+    EXPECT_NE(write("../outside.bin").find("leaves the glTF file's folder"), std::string::npos);
+    EXPECT_NE(write("%2E%2E/outside.bin").find("leaves the glTF file's folder"), std::string::npos);
+    fs::remove(dir / "inner/link.bin");
+    fs::create_symlink(dir / "outside.bin", dir / "inner/link.bin");
+    EXPECT_NE(write("link.bin").find("leaves the glTF file's folder"), std::string::npos);
+    EXPECT_NE(write("missing.bin").find("file not found: missing.bin"), std::string::npos);
+    fs::copy_file(dir / "outside.bin", dir / "inner/inside.bin", fs::copy_options::overwrite_existing);
+    EXPECT_EQ(write("inside.bin"), "");
+}
+
+TEST(GltfLoader, IndexOutOfRangeIsRejected) {
+    const fs::path dir = scratch();
+    // One triangle whose third index (7) points past the 3 vertices.
+    const std::string bin = std::string("\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f", 36) +
+                            std::string("\0\0\x01\0\x07\0\0\0", 8);
+    std::ofstream(dir / "bad_index.bin", std::ios::binary) << bin;
+    std::ofstream(dir / "bad_index.gltf") << R"({"asset":{"version":"2.0"},
+      "buffers":[{"byteLength":44,"uri":"bad_index.bin"}],
+      "bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+                   {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}],
+      "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+      "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
+    EXPECT_NE(error_of(dir / "bad_index.gltf").find("index 7 exceeds the vertex count 3"), std::string::npos)
+        << error_of(dir / "bad_index.gltf");
+}
+
+}  // namespace
+}  // namespace parallax
