@@ -1,0 +1,35 @@
+#pragma once
+// Frame-time plot as a PNG: frame time per frame (blue) against the refresh period (red)
+// and the governor's budget (orange), resolution scale on a 0..1 axis (green), misses as
+// red ticks along the bottom, grid lines every 5 ms. No text: the report has the numbers.
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "runtime/frame/frame_record.hpp"
+
+namespace parallax {
+
+struct RgbaImage {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> pixels;  // RGBA8, row-major, top row first
+};
+
+struct FrameTimePlotOptions {
+    int width = 1200;
+    int height = 400;
+    double refresh_period_ms = 0.0;  // 0: not drawn
+    double budget_ms = 0.0;          // 0: not drawn
+};
+
+inline constexpr uint8_t kPlotBackground[4] = {255, 255, 255, 255};
+
+// Throws std::invalid_argument on a size below 64x32.
+RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
+                               const FrameTimePlotOptions& options);
+void write_frame_time_plot(const std::filesystem::path& path,
+                           const std::vector<FrameRecord>& frames,
+                           const FrameTimePlotOptions& options);
+
+}  // namespace parallax
