@@ -103,6 +103,11 @@ bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_
     const double cost = cost_.value;
     if (cost > config_.lower_above * budget) {
         headroom_ = false;
+        if (!over_) {
+            over_ = true;
+            over_since_ns_ = now_ns;
+        }
+        if (now_ns - over_since_ns_ < config_.lower_hold_ns) return false;
         if (level_ + 1 >= level_count()) return false;  // nothing left to give
         // The best level predicted to land under the target; a large overshoot (native
         // resolution at 3 fps) goes down several levels in one change.
@@ -120,6 +125,7 @@ bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_
         return true;
     }
 
+    over_ = false;
     if (level_ == 0) return false;
     const double above = predicted_cost_ns(level_ - 1, now_ns);
     if (above > config_.raise_below * budget) {
@@ -160,6 +166,7 @@ void BudgetGovernor::apply(int64_t frame_index, int level, std::string reason, i
     changed_at_ns_ = now_ns;
     has_sample_time_ = false;
     headroom_ = false;
+    over_ = false;
 }
 
 }  // namespace parallax

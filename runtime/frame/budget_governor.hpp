@@ -19,8 +19,11 @@ std::vector<double> default_resolution_scales();
 
 struct BudgetGovernorConfig {
     std::vector<double> resolution_scales = default_resolution_scales();
-    // Lower when the smoothed frame time exceeds this share of the budget.
+    // Lower when the smoothed frame time exceeds this share of the budget for lower_hold:
+    // long enough that a one-off spike (the pacer's business) does not cost quality, short
+    // against the seconds a user would watch a stuttering image.
     double lower_above = 0.92;
+    int64_t lower_hold_ns = 100'000'000;
     // When lowering, go to the best level predicted to land under this share.
     double lower_target = 0.80;
     // Raise only when the level above is predicted under this share; the gap to
@@ -103,6 +106,8 @@ private:
     int64_t last_sample_ns_ = 0;
     bool headroom_ = false;
     int64_t headroom_since_ns_ = 0;
+    bool over_ = false;
+    int64_t over_since_ns_ = 0;
 };
 
 }  // namespace parallax

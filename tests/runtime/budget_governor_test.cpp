@@ -82,15 +82,25 @@ FrameLoopResult run_at_boundary(double factor) {
 TEST(BudgetGovernor, DoesNotOscillateWhenTheCostSitsAtTheBoundary) {
     // Just under the line: inside the hysteresis band, nothing changes for a minute.
     EXPECT_EQ(run_at_boundary(0.97).governor.size(), 1u);
-    // On the line and just over it: one step down, then it stays there, although the
-    // level above is only a few percent over.
-    for (double factor : {1.0, 1.03}) {
-        const FrameLoopResult result = run_at_boundary(factor);
-        ASSERT_EQ(result.governor.size(), 2u) << factor;
-        EXPECT_EQ(result.governor[1].level, 3);
-        EXPECT_LT(result.governor[1].frame, 90);
-        EXPECT_EQ(count_missed(result, 90), 0);
-    }
+    // On the line, the noise crosses it back and forth: at most one step, never back.
+    const FrameLoopResult on_line = run_at_boundary(1.0);
+    EXPECT_LE(on_line.governor.size(), 2u);
+    EXPECT_EQ(reversals(on_line.governor), 0);
+    // Just over: one step down within the first second, then it stays there for the
+    // minute, although the level above is only a few percent over.
+    const FrameLoopResult over = run_at_boundary(1.03);
+    ASSERT_EQ(over.governor.size(), 2u);
+    EXPECT_EQ(over.governor[1].level, 3);
+    EXPECT_LT(over.governor[1].frame, 90);
+    EXPECT_EQ(count_missed(over, 90), 0);
+}
+
+TEST(BudgetGovernor, IgnoresAOneOffSpike) {
+    LoopRig rig(90.0, [](int64_t index, double) {
+        return ScriptedCost{1 * kMs, (index == 300 ? 18 : 6) * kMs};
+    });
+    BudgetGovernor governor;
+    EXPECT_EQ(rig.run(600, &governor).governor.size(), 1u);
 }
 
 TEST(BudgetGovernor, RaisesAgainWhenHeadroomReturns) {
