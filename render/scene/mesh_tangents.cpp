@@ -47,8 +47,7 @@ void generate_tangents(std::vector<Vertex>& vertices, const std::vector<uint32_t
         const glm::vec2 d2 = vertices[i[2]].uv - vertices[i[0]].uv;
         const float det = d1.x * d2.y - d2.x * d1.y;
         if (std::abs(det) < 1e-20f || !std::isfinite(det)) continue;
-        // Not dividing by |det| keeps the magnitude proportional to the triangle's UV
-        // area weighting; the sign of det carries the UV orientation.
+        // Lengyel's per-triangle UV gradients; large triangles weigh more in the vertex sum.
         const float r = 1.0f / det;
         const glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
         const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
@@ -63,7 +62,10 @@ void generate_tangents(std::vector<Vertex>& vertices, const std::vector<uint32_t
         glm::vec3 t = tan[v] - n * glm::dot(n, tan[v]);
         const float len = glm::length(t);
         t = (len > 1e-12f && std::isfinite(len)) ? t / len : perpendicular(n);
-        const float w = glm::dot(glm::cross(n, t), bitan[v]) < 0.0f ? -1.0f : 1.0f;
+        // glTF's bitangent, cross(n, t) * w, points toward decreasing v (glTF's v axis runs
+        // down the image; MikkTSpace works with v up). Checked against the tangents that
+        // NormalTangentMirrorTest ships.
+        const float w = glm::dot(glm::cross(n, t), bitan[v]) > 0.0f ? -1.0f : 1.0f;
         vertices[v].tangent = glm::vec4(t, w);
     }
 }

@@ -17,7 +17,7 @@ void unweld(std::vector<Vertex>& vertices, std::vector<uint32_t>& indices);
 void generate_flat_normals(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices);
 
 // Per-vertex tangents from UV gradients, Gram-Schmidt against the normal, with the
-// bitangent sign in w (+1 or -1, -1 where the UVs are mirrored). Vertices whose UVs are
+// bitangent sign in w (glTF convention: bitangent = cross(n, t) * w points toward -v). Vertices whose UVs are
 // degenerate get any unit tangent perpendicular to the normal.
 void generate_tangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices);
 

@@ -7,3 +7,9 @@ target_link_libraries(test_image_io PRIVATE parallax_image)
 
 parallax_add_test(test_gltf_loader test_gltf_loader.cpp)
 target_link_libraries(test_gltf_loader PRIVATE parallax_scene)
+
+parallax_add_test(test_scene_file test_scene_file.cpp)
+target_link_libraries(test_scene_file PRIVATE parallax_scene)
+
+parallax_add_test(test_default_scene test_default_scene.cpp)
+target_link_libraries(test_default_scene PRIVATE parallax_scene)

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/scene/mesh_tangents.hpp"
 #include "render/scene/scene_loader.hpp"
 #include "runtime/input_error.hpp"
 
@@ -143,12 +144,27 @@ TEST(GltfLoader, AlphaModesAndSparse) {
     EXPECT_GT(max_y, 4.0f - 1e-3f);  // the sparse substitution lifts some vertices to y = 4
 }
 
-TEST(GltfLoader, MirroredUvsGetNegativeHandedness) {
+// NormalTangentMirrorTest ships its own (MikkTSpace) tangents: regenerating them from
+// positions, normals and UVs must give the same directions and handedness.
+TEST(GltfLoader, GeneratedTangentsMatchShippedOnes) {
     REQUIRE_SHARED_DATA();
     const Scene s = load_gltf(kGltf / "khronos/NormalTangentMirrorTest/glTF-Binary/NormalTangentMirrorTest.glb");
-    bool negative = false;
-    for (const Vertex& v : s.vertices) negative |= v.tangent.w < 0;
-    EXPECT_TRUE(negative);
+    std::vector<Vertex> regenerated = s.vertices;
+    size_t agree = 0, total = 0;
+    bool mirrored = false;
+    for (const Primitive& p : s.primitives) {
+        std::vector<Vertex> verts(s.vertices.begin() + p.vertex_offset, s.vertices.end());
+        std::vector<uint32_t> idx(s.indices.begin() + p.first_index, s.indices.begin() + p.first_index + p.index_count);
+        std::vector<Vertex> gen = verts;
+        generate_tangents(gen, idx);
+        for (uint32_t i : idx) {
+            ++total;
+            mirrored |= verts[i].tangent.w < 0;
+            agree += gen[i].tangent.w == verts[i].tangent.w && glm::dot(glm::vec3(gen[i].tangent), glm::vec3(verts[i].tangent)) > 0.9f;
+        }
+    }
+    EXPECT_TRUE(mirrored);
+    EXPECT_GT(double(agree) / double(total), 0.95);
 }
 
 fs::path scratch() {

@@ -1,0 +1,142 @@
+// Scene files (docs/formats.md): a glTF, an environment, a background, extra lights and
+// the effects later issues read. Strict: unknown fields, wrong types and paths that
+// leave the file's folder are errors naming the file and the JSON path.
+#include <cmath>
+
+#include "render/common/contained_path.hpp"
+#include "render/common/file_bytes.hpp"
+#include "render/common/strict_json.hpp"
+#include "render/image/image_io.hpp"
+#include "render/scene/scene_loader.hpp"
+
+namespace parallax {
+namespace {
+
+using strict::json;
+
+constexpr uint64_t kMaxSceneFileBytes = 1 << 20;
+constexpr double kHalfPi = 1.57079632679489661923;
+
+class SceneFileReader {
+public:
+    SceneFileReader(std::filesystem::path file) : file_(std::move(file)), source_(file_.filename().string()) {
+        folder_ = std::filesystem::absolute(file_).parent_path();
+    }
+
+    Scene read() {
+        const json root = strict::parse(read_file_text(file_, kMaxSceneFileBytes, file_.string()), source_);
+        strict::Object o(root, source_, "");
+        Scene scene;
+        if (const json* g = o.optional("gltf")) {
+            scene = load_gltf(resolve_contained_path(strict::string(*g, source_, "gltf"), folder_, source_, "gltf"));
+        }
+        scene.name = file_.filename().string();
+        if (const json* e = o.optional("environment")) scene.environment = environment(*e);
+        if (const json* b = o.optional("background")) scene.background = color(*b, "background");
+        if (const json* l = o.optional("lights")) {
+            strict::array(*l, source_, "lights");
+            for (size_t i = 0; i < l->size(); ++i) scene.lights.push_back(light((*l)[i], strict::element_path("lights", i)));
+        }
+        if (const json* fx = o.optional("effects")) {
+            strict::Object(*fx, source_, "effects");  // must be an object; its keys belong to later issues
+            scene.effects = *fx;
+        }
+        o.finish();
+        return scene;
+    }
+
+private:
+    glm::vec3 vec3(const json& v, const std::string& path, double lo, double hi) const {
+        strict::array(v, source_, path, 3);
+        glm::vec3 out;
+        for (int i = 0; i < 3; ++i) out[i] = float(strict::number_in(v[size_t(i)], source_, strict::element_path(path, size_t(i)), lo, hi));
+        return out;
+    }
+
+    // Linear RGB; above 1 is allowed (HDR), negative is not.
+    glm::vec3 color(const json& v, const std::string& path) const { return vec3(v, path, 0.0, 1e6); }
+
+    glm::vec3 direction(const json& v, const std::string& path) const {
+        const glm::vec3 d = vec3(v, path, -1e6, 1e6);
+        if (glm::length(d) < 1e-6f) strict::fail(source_, path, "direction must not be zero");
+        return glm::normalize(d);
+    }
+
+    Environment environment(const json& v) const {
+        strict::Object o(v, source_, "environment");
+        Environment env;
+        const json* map = o.optional("map");
+        const json* constant = o.optional("constant");
+        const json* sky = o.optional("sky");
+        if (int(map != nullptr) + int(constant != nullptr) + int(sky != nullptr) != 1) {
+            strict::fail(source_, "environment", "expected exactly one of \"map\", \"constant\" or \"sky\"");
+        }
+        if (const json* i = o.optional("intensity")) env.intensity = float(strict::number_in(*i, source_, o.path("intensity"), 0.0, 1e6));
+        if (map) {
+            env.kind = Environment::Kind::Map;
+            const std::string& rel = strict::string(*map, source_, o.path("map"));
+            const auto path = resolve_contained_path(rel, folder_, source_, o.path("map"));
+            env.map = load_hdr_image(path);
+            env.map_path = path.string();
+        } else if (constant) {
+            env.kind = Environment::Kind::Constant;
+            env.constant = color(*constant, o.path("constant"));
+        } else {
+            env.kind = Environment::Kind::AnalyticSky;
+            strict::Object s(*sky, source_, o.path("sky"));
+            if (const json* d = s.optional("sun_direction")) env.sun_direction = direction(*d, s.path("sun_direction"));
+            s.finish();
+        }
+        o.finish();
+        return env;
+    }
+
+    LightShadow shadow(const json& v, const std::string& path) const {
+        strict::Object o(v, source_, path);
+        LightShadow s;
+        s.enabled = true;
+        if (const json* c = o.optional("cascades")) s.cascades = int(strict::integer_in(*c, source_, o.path("cascades"), 1, 8));
+        if (const json* r = o.optional("resolution")) {
+            s.resolution = int(strict::integer_in(*r, source_, o.path("resolution"), 256, 8192));
+            if ((s.resolution & (s.resolution - 1)) != 0) strict::fail(source_, o.path("resolution"), "must be a power of two");
+        }
+        o.finish();
+        return s;
+    }
+
+    Light light(const json& v, const std::string& path) const {
+        strict::Object o(v, source_, path);
+        Light l;
+        const std::string& type = strict::string(o.required("type"), source_, o.path("type"));
+        if (type == "directional") l.type = Light::Type::Directional;
+        else if (type == "point") l.type = Light::Type::Point;
+        else if (type == "spot") l.type = Light::Type::Spot;
+        else strict::fail(source_, o.path("type"), "expected \"directional\", \"point\" or \"spot\"");
+        // Only the fields a type uses are read; the rest stay unknown and finish() rejects them.
+        if (l.type != Light::Type::Point) l.direction = direction(o.required("direction"), o.path("direction"));
+        if (l.type != Light::Type::Directional) {
+            l.position = vec3(o.required("position"), o.path("position"), -1e7, 1e7);
+            if (const json* r = o.optional("range")) l.range = float(strict::number_in(*r, source_, o.path("range"), 1e-6, 1e7));
+        }
+        if (l.type == Light::Type::Spot) {
+            if (const json* c = o.optional("inner_cone_angle")) l.inner_cone = float(strict::number_in(*c, source_, o.path("inner_cone_angle"), 0.0, kHalfPi));
+            if (const json* c = o.optional("outer_cone_angle")) l.outer_cone = float(strict::number_in(*c, source_, o.path("outer_cone_angle"), 0.0, kHalfPi));
+            if (!(l.inner_cone < l.outer_cone)) strict::fail(source_, path, "inner_cone_angle must be less than outer_cone_angle");
+        }
+        if (const json* c = o.optional("color")) l.color = color(*c, o.path("color"));
+        if (const json* i = o.optional("intensity")) l.intensity = float(strict::number_in(*i, source_, o.path("intensity"), 0.0, 1e9));
+        if (const json* s = o.optional("shadows")) l.shadow = shadow(*s, o.path("shadows"));
+        o.finish();
+        return l;
+    }
+
+    std::filesystem::path file_;
+    std::string source_;
+    std::filesystem::path folder_;
+};
+
+}  // namespace
+
+Scene load_scene_file(const std::filesystem::path& file) { return SceneFileReader(file).read(); }
+
+}  // namespace parallax

@@ -1,0 +1,166 @@
+// Scene files: the issue's example loads; each field's wrong type, unknown fields, and
+// every way of leaving the scene folder are rejected with "<file>: <json path>: ...".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "render/image/image_io.hpp"
+#include "render/scene/scene_loader.hpp"
+#include "runtime/input_error.hpp"
+
+namespace parallax {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class SceneFile : public ::testing::Test {
+protected:
+    void SetUp() override {
+        root_ = fs::temp_directory_path() / ("parallax_scene_file_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(root_);
+        fs::create_directories(root_ / "scenes/assets");
+        const float sky[2 * 1 * 4] = {1, 2, 3, 1, 4, 5, 6, 1};
+        write_exr_rgb(root_ / "scenes/assets/sky.exr", 2, 1, sky);
+        write_exr_rgb(root_ / "outside.exr", 2, 1, sky);
+        write_gltf(make_default_scene(), root_ / "scenes/assets/room.glb");
+    }
+    void TearDown() override { fs::remove_all(root_); }
+
+    json example() const {
+        return json::parse(R"({
+          "gltf": "assets/room.glb",
+          "environment": {"map": "assets/sky.exr", "intensity": 1.0},
+          "background": [0, 0, 0],
+          "lights": [{"type": "directional", "direction": [-0.3, -1, -0.2], "color": [1, 1, 1], "intensity": 3.0,
+                      "shadows": {"cascades": 4, "resolution": 2048}},
+                     {"type": "point", "position": [0, 2, 0], "range": 10},
+                     {"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "inner_cone_angle": 0.2, "outer_cone_angle": 0.5}],
+          "effects": {"bloom": {"strength": 0.1}}
+        })");
+    }
+
+    fs::path write(const json& j) const {
+        const fs::path file = root_ / "scenes/scene.json";
+        std::ofstream(file) << j.dump();
+        return file;
+    }
+
+    std::string error_of(const json& j) const {
+        try {
+            load_scene(write(j));
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "";
+    }
+
+    fs::path root_;
+};
+
+TEST_F(SceneFile, IssueExampleLoads) {
+    const Scene s = load_scene(write(example()));
+    EXPECT_EQ(s.name, "scene.json");
+    EXPECT_EQ(s.environment.kind, Environment::Kind::Map);
+    EXPECT_EQ(s.environment.map.width, 2u);
+    EXPECT_EQ(s.environment.map.rgba[4], 4.0f);
+    ASSERT_EQ(s.lights.size(), 4u);  // the glTF's sun + three from the file
+    EXPECT_TRUE(s.lights[1].shadow.enabled);
+    EXPECT_EQ(s.lights[1].shadow.cascades, 4);
+    EXPECT_FALSE(s.lights[2].shadow.enabled);
+    EXPECT_NEAR(glm::length(s.lights[1].direction), 1.0f, 1e-6f);
+    EXPECT_EQ(s.effects["bloom"]["strength"], 0.1);
+    EXPECT_FALSE(s.primitives.empty());
+}
+
+TEST_F(SceneFile, EnvironmentOnlyAndConstant) {
+    const Scene s = load_scene(write(json::parse(R"({"environment": {"constant": [0.5, 0.5, 0.5]}})")));
+    EXPECT_EQ(s.environment.kind, Environment::Kind::Constant);
+    EXPECT_TRUE(s.primitives.empty());
+    const Scene sky = load_scene(write(json::parse(R"({"environment": {"sky": {"sun_direction": [0, 1, 0]}}})")));
+    EXPECT_EQ(sky.environment.kind, Environment::Kind::AnalyticSky);
+    EXPECT_EQ(load_scene(write(json::object())).environment.kind, Environment::Kind::None);
+}
+
+TEST_F(SceneFile, EachFieldWrongType) {
+    const std::vector<std::pair<std::string, json>> cases = {
+        {"/gltf", 5}, {"/environment", "sky.exr"}, {"/environment/map", 1}, {"/environment/intensity", "1"},
+        {"/background", "black"}, {"/background/0", "0"}, {"/lights", json::object()}, {"/lights/0", 1},
+        {"/lights/0/type", 1}, {"/lights/0/direction", "down"}, {"/lights/0/direction/1", nullptr},
+        {"/lights/0/color", 1}, {"/lights/0/intensity", "3"}, {"/lights/0/shadows", true},
+        {"/lights/0/shadows/cascades", 1.5}, {"/lights/0/shadows/resolution", "2048"},
+        {"/lights/1/position", 0}, {"/lights/1/range", "far"}, {"/lights/2/inner_cone_angle", "0"},
+        {"/effects", json::array()},
+    };
+    for (const auto& [pointer, value] : cases) {
+        json j = example();
+        j[json::json_pointer(pointer)] = value;
+        const std::string e = error_of(j);
+        EXPECT_EQ(e.rfind("scene.json: ", 0), 0u) << pointer << ": " << e;
+        EXPECT_NE(e.find("expected"), std::string::npos) << pointer << ": " << e;
+    }
+    json j = example();
+    j["lights"][0]["intensity"] = "3";
+    EXPECT_EQ(error_of(j), "scene.json: lights[0].intensity: expected a number");
+}
+
+TEST_F(SceneFile, UnknownFieldsAndMissingRequired) {
+    json j = example();
+    j["ligths"] = json::array();
+    EXPECT_EQ(error_of(j), "scene.json: ligths: unknown field");
+    j = example();
+    j["lights"][1]["direction"] = {0, -1, 0};  // points have no direction
+    EXPECT_EQ(error_of(j), "scene.json: lights[1].direction: unknown field");
+    j = example();
+    j["environment"]["constant"] = {1, 1, 1};
+    EXPECT_NE(error_of(j).find("exactly one of"), std::string::npos);
+    j = example();
+    j["lights"][0].erase("type");
+    EXPECT_EQ(error_of(j), "scene.json: lights[0]: missing required field \"type\"");
+    j = example();
+    j["lights"][0]["type"] = "area";
+    EXPECT_NE(error_of(j).find("lights[0].type: expected"), std::string::npos);
+    j = example();
+    j["lights"][0]["intensity"] = -1;
+    EXPECT_NE(error_of(j).find("lights[0].intensity: value -1"), std::string::npos);
+}
+
+TEST_F(SceneFile, PathsMayNotLeaveTheFolder) {
+    json j = example();
+    j["environment"]["map"] = "../outside.exr";
+    EXPECT_EQ(error_of(j), "scene.json: environment.map: path leaves the scene file's folder: ../outside.exr");
+    j["environment"]["map"] = "assets/../../outside.exr";
+    EXPECT_NE(error_of(j).find("leaves the scene file's folder"), std::string::npos);
+    j["environment"]["map"] = (root_ / "outside.exr").string();
+    EXPECT_NE(error_of(j).find("environment.map: absolute paths are not allowed"), std::string::npos);
+    fs::create_symlink(root_ / "outside.exr", root_ / "scenes/assets/link.exr");
+    j["environment"]["map"] = "assets/link.exr";
+    EXPECT_NE(error_of(j).find("through a symlink"), std::string::npos);
+    fs::create_directory_symlink(root_, root_ / "scenes/up");
+    j["environment"]["map"] = "up/outside.exr";
+    EXPECT_NE(error_of(j).find("through a symlink"), std::string::npos);
+    j["environment"]["map"] = "sky.exr";
+    EXPECT_EQ(error_of(j), "scene.json: environment.map: file not found: sky.exr");
+    j = example();
+    j["gltf"] = "../room.glb";
+    EXPECT_NE(error_of(j).find("scene.json: gltf: path leaves"), std::string::npos);
+}
+
+TEST_F(SceneFile, MissingAndBrokenFiles) {
+    try {
+        load_scene(root_ / "scenes/none.json");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("none.json: file not found"), std::string::npos);
+    }
+    const fs::path broken = root_ / "scenes/broken.json";
+    std::ofstream(broken) << "{\"gltf\": ";
+    EXPECT_THROW(load_scene(broken), InputError);
+    EXPECT_THROW(load_scene(root_ / "scenes/scene.txt"), InputError);
+}
+
+}  // namespace
+}  // namespace parallax
