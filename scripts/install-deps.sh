@@ -24,3 +24,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# glTF-Validator (Node.js) for the test that checks the project's own glTF output.
+# A no-op when already installed; the test skips with a message when it is absent.
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+if [ ! -d "$repo_root/tools/node_modules/gltf-validator" ]; then
+  if command -v npm >/dev/null 2>&1; then
+    (cd "$repo_root/tools" && npm ci --no-audit --no-fund --silent) ||
+      echo "install-deps: npm install of gltf-validator failed; its test will be skipped" >&2
+  else
+    echo "install-deps: npm not found; the glTF-Validator test will be skipped" >&2
+  fi
+fi
