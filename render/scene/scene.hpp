@@ -93,8 +93,10 @@ struct Light {
     LightShadow shadow;
 };
 
-// Linear float RGBA, rows top to bottom, equirectangular when used as an environment:
-// column 0 at azimuth -pi (toward -X... see docs/formats.md), row 0 at +Y (zenith).
+// Linear float RGBA, rows top to bottom. As an environment it is OpenEXR's lat-long map
+// (docs/formats.md): longitude atan2(d.x, d.z) runs from +pi at column 0 to -pi at the
+// last column (both edges look down -Z, the centre column looks down +Z, a quarter of
+// the way across is +X); row 0 is the zenith (+Y), the last row the nadir.
 struct HdrImage {
     uint32_t width = 0;
     uint32_t height = 0;
