@@ -9,6 +9,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "render/multiview_probe.hpp"
 #include "render/stereo_renderer.hpp"
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
@@ -98,6 +99,9 @@ void run_bench(const BenchFlags& flags) {
                                                     std::lround(hmd.eye_resolution[1] * flags.scale)}},
                              {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
     report["pass_gpu_ms"] = report["multiview"]["pass_gpu_ms"];
+    const MultiviewProbe probe = probe_multiview(ctx);
+    report["multiview_correct_on_device"] = probe.multiview_correct;
+    report["multiview_probe_max_difference"] = probe.max_difference;
     report["two_pass_over_multiview"] =
         percentile(two_pass.frame_ms, 0.5) / std::max(1e-9, percentile(multiview.frame_ms, 0.5));
     const std::filesystem::path out = flags.json;

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "render/image/image_io.hpp"
+#include "render/multiview_probe.hpp"
 #include "render/stereo_renderer.hpp"
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
@@ -25,18 +26,12 @@ struct RenderFlags {
     bool hdr = false;
     bool no_distortion = false;
     float scale = 1.0f;
-    std::string stereo = "multiview";
+    std::string stereo = "auto";
     DeviceFlags device;
 };
 
-StereoMode parse_stereo(const std::string& text) {
-    if (text == "multiview") return StereoMode::Multiview;
-    if (text == "two-pass") return StereoMode::TwoPass;
-    throw InputError("--stereo: expected multiview or two-pass, got '" + text + "'");
-}
-
 nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& renderer, const Scene& scene,
-                            const vk::VulkanContext& ctx) {
+                            const vk::VulkanContext& ctx, const StereoDecision& stereo) {
     nlohmann::json passes = nlohmann::json::array();
     nlohmann::json pass_ms = nlohmann::json::object();
     for (const PassTime& p : stats.passes) {
@@ -53,6 +48,7 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
             {"scene", scene.name},
             {"hmd", hmd.name},
             {"stereo", to_string(renderer.options().stereo)},
+            {"stereo_reason", stereo.reason},
             {"distortion", renderer.options().distortion},
             {"resolution_scale", renderer.options().resolution_scale},
             {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
@@ -61,7 +57,7 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
 
 void run_render(const RenderFlags& flags) {
     if (!(flags.scale > 0.0f && flags.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
-    const StereoMode stereo = parse_stereo(flags.stereo);
+    const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
     HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -69,8 +65,9 @@ void run_render(const RenderFlags& flags) {
     ensure_output_dir(flags.out);
 
     vk::VulkanContext ctx(context_options(flags.device));
+    const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
     RendererOptions options;
-    options.stereo = stereo;
+    options.stereo = stereo.mode;
     options.distortion = !flags.no_distortion;
     options.hdr_output = flags.hdr;
     options.resolution_scale = flags.scale;
@@ -91,13 +88,13 @@ void run_render(const RenderFlags& flags) {
                 write_exr_rgb(p, images.hdr_width, images.hdr_height, images.hdr[eye].data());
             });
     }
-    const nlohmann::json report = frame_report(stats, renderer, scene, ctx);
+    const nlohmann::json report = frame_report(stats, renderer, scene, ctx, stereo);
     if (!flags.report.empty())
         files.add(flags.report, [&](const std::filesystem::path& p) { write_json_file(p, report); });
     files.commit();
 
     std::printf("rendered %s on %s (%ux%u per eye, %s) in %.1f ms GPU\n", scene.name.c_str(), hmd.name.c_str(),
-                images.panel_width, images.panel_height, to_string(stereo), stats.gpu_ms);
+                images.panel_width, images.panel_height, to_string(stereo.mode), stats.gpu_ms);
     std::printf("  %s\n  %s\n", (dir / "left.png").c_str(), (dir / "right.png").c_str());
     if (flags.hdr) std::printf("  %s\n  %s\n", (dir / "left.exr").c_str(), (dir / "right.exr").c_str());
     if (!flags.report.empty()) std::printf("  %s\n", flags.report.c_str());
@@ -116,7 +113,7 @@ void register_render_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--hdr", flags->hdr, "Also write left.exr/right.exr: linear radiance before tone mapping and distortion");
     cmd->add_flag("--no-distortion", flags->no_distortion, "Write undistorted panel images");
     cmd->add_option("--scale", flags->scale, "Render-resolution scale of the eye resolution, (0, 1]")->capture_default_str();
-    cmd->add_option("--stereo", flags->stereo, "multiview or two-pass")->capture_default_str();
+    cmd->add_option("--stereo", flags->stereo, "auto (multiview where the device renders it correctly), multiview or two-pass")->capture_default_str();
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_render(*flags);

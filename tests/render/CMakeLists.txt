@@ -7,3 +7,6 @@ target_link_libraries(render_projection_test PRIVATE parallax_render_testing)
 
 parallax_add_test(render_graph_test render_graph_test.cpp)
 target_link_libraries(render_graph_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_stereo_modes_test stereo_modes_test.cpp)
+target_link_libraries(render_stereo_modes_test PRIVATE parallax_render_testing)

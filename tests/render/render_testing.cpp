@@ -1,5 +1,12 @@
 #include "tests/render/render_testing.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "render/image/image_io.hpp"
+
 namespace parallax::testing {
 
 void VulkanTest::SetUp() {
@@ -55,6 +62,88 @@ void add_emissive_square(Scene& scene, const glm::vec3& c, float size, const glm
     inst.world = glm::mat4(1.0f);
     inst.world[3] = glm::vec4(c, 1.0f);
     scene.instances.push_back(inst);
+}
+
+void add_box(Scene& scene, const glm::vec3& centre, const glm::vec3& size, const Material& material) {
+    scene.materials.push_back(material);
+    const glm::vec3 h = 0.5f * size;
+    const int32_t base = static_cast<int32_t>(scene.vertices.size());
+    const uint32_t first = static_cast<uint32_t>(scene.indices.size());
+    for (int axis = 0; axis < 3; ++axis)
+        for (float sign : {-1.0f, 1.0f}) {
+            glm::vec3 n(0.0f);
+            n[axis] = sign;
+            const glm::vec3 u = glm::vec3(n.y + n.z != 0.0f ? 1.0f : 0.0f, n.x != 0.0f ? 1.0f : 0.0f, 0.0f);
+            const glm::vec3 v = glm::cross(n, u);
+            const uint32_t start = static_cast<uint32_t>(scene.vertices.size()) - base;
+            for (int i = 0; i < 4; ++i) {
+                Vertex vert;
+                vert.position = (n + ((i & 1) ? 1.0f : -1.0f) * u + ((i & 2) ? 1.0f : -1.0f) * v) * h;
+                vert.normal = n;
+                vert.tangent = glm::vec4(u, 1.0f);
+                vert.uv = glm::vec2((i & 1) ? 1.0f : 0.0f, (i & 2) ? 1.0f : 0.0f);
+                scene.vertices.push_back(vert);
+            }
+            for (uint32_t i : {0u, 1u, 3u, 0u, 3u, 2u}) scene.indices.push_back(start + i);
+        }
+    Primitive p;
+    p.first_index = first;
+    p.index_count = 36;
+    p.vertex_offset = base;
+    p.material = static_cast<int>(scene.materials.size() - 1);
+    p.bounds_min = -h;
+    p.bounds_max = h;
+    scene.primitives.push_back(p);
+    Instance inst;
+    inst.primitive = static_cast<int>(scene.primitives.size() - 1);
+    inst.world[3] = glm::vec4(centre, 1.0f);
+    scene.instances.push_back(inst);
+}
+
+Scene lit_boxes_scene() {
+    Scene scene;
+    scene.name = "lit boxes";
+    Material red, metal, grey;
+    red.base_color_factor = glm::vec4(0.8f, 0.1f, 0.1f, 1.0f);
+    red.metallic_factor = 0.0f;
+    red.roughness_factor = 0.5f;
+    metal.base_color_factor = glm::vec4(0.9f, 0.8f, 0.5f, 1.0f);
+    metal.metallic_factor = 1.0f;
+    metal.roughness_factor = 0.3f;
+    grey.base_color_factor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    grey.metallic_factor = 0.0f;
+    grey.roughness_factor = 0.9f;
+    add_box(scene, glm::vec3(-0.3f, 0.0f, -1.0f), glm::vec3(0.3f), red);
+    add_box(scene, glm::vec3(0.4f, 0.2f, -2.5f), glm::vec3(0.8f), metal);
+    add_box(scene, glm::vec3(0.0f, -1.0f, -5.0f), glm::vec3(8.0f, 0.1f, 8.0f), grey);
+    add_emissive_square(scene, glm::vec3(-1.0f, 0.6f, -3.0f), 0.2f, glm::vec3(0.9f, 0.9f, 0.2f));
+    Light sun;
+    sun.direction = glm::normalize(glm::vec3(-0.3f, -1.0f, -0.4f));
+    sun.intensity = 2.0f;
+    scene.lights.push_back(sun);
+    scene.environment.kind = Environment::Kind::Constant;
+    scene.environment.constant = glm::vec3(0.2f, 0.25f, 0.3f);
+    return scene;
+}
+
+int max_channel_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+    int worst = a.size() == b.size() ? 0 : 255;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, std::abs(int(a[i]) - int(b[i])));
+    return worst;
+}
+
+float max_channel_difference(const std::vector<float>& a, const std::vector<float>& b) {
+    float worst = a.size() == b.size() ? 0.0f : INFINITY;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+    return worst;
+}
+
+void save_panels(const StereoImages& images, const std::string& name) {
+    std::filesystem::create_directories("test-output");
+    const char* eyes[2] = {"left", "right"};
+    for (int eye = 0; eye < 2; ++eye)
+        write_png_rgba8("test-output/" + name + "_" + eyes[eye] + ".png", images.panel_width, images.panel_height,
+                        images.panel[eye].data());
 }
 
 Centroid bright_centroid(const std::vector<float>& rgba, uint32_t width, uint32_t height, float threshold) {

@@ -33,6 +33,20 @@ HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const 
 // plane), emitting `radiance`; added as its own primitive and instance.
 void add_emissive_square(Scene& scene, const glm::vec3& centre, float size, const glm::vec3& radiance);
 
+// An axis-aligned box with its own material (24 vertices, outward normals).
+void add_box(Scene& scene, const glm::vec3& centre, const glm::vec3& size, const Material& material);
+
+// Boxes at several depths under a directional light in a constant environment.
+Scene lit_boxes_scene();
+
+// Largest per-channel difference between two images of the same size, in 1/255 steps
+// for RGBA8 or in absolute units for float.
+int max_channel_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
+float max_channel_difference(const std::vector<float>& a, const std::vector<float>& b);
+
+// Writes the panel images to <build>/test-output/<name>_{left,right}.png for a look.
+void save_panels(const StereoImages& images, const std::string& name);
+
 struct Centroid {
     double col = 0.0, row = 0.0, weight = 0.0;
 };
