@@ -2,8 +2,8 @@
 // Exponential smoothing in wall time rather than per frame: a sample taken dt after the
 // previous one moves the estimate by (1 - exp(-dt / tau)). At any refresh rate the estimate
 // then responds over the same number of milliseconds, where a per-frame constant (Monado's
-// 0.8/0.2) responds over the same number of frames: 2.2x faster in wall time at 120 Hz than
-// at 60 Hz, and twice as heavily on a sample that followed a missed refresh.
+// 0.8/0.2) responds over the same number of frames: twice as fast in wall time at 120 Hz as
+// at 60 Hz. A sample after a longer gap (a missed refresh) rightly counts for more.
 #include <cmath>
 #include <cstdint>
 
