@@ -203,8 +203,10 @@ TEST(GltfLoader, UrisMayNotLeaveTheFolder) {
 TEST(GltfLoader, IndexOutOfRangeIsRejected) {
     const fs::path dir = scratch();
     // One triangle whose third index (7) points past the 3 vertices.
-    const std::string bin = std::string("\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f", 36) +
-                            std::string("\0\0\x01\0\x07\0\0\0", 8);
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const uint16_t indices[4] = {0, 1, 7, 0};  // padded to 8 bytes
+    std::string bin(reinterpret_cast<const char*>(positions), sizeof positions);
+    bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
     std::ofstream(dir / "bad_index.bin", std::ios::binary) << bin;
     std::ofstream(dir / "bad_index.gltf") << R"({"asset":{"version":"2.0"},
       "buffers":[{"byteLength":44,"uri":"bad_index.bin"}],
