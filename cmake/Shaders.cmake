@@ -3,6 +3,8 @@
 # the binary carries its shaders and runs from any folder.
 function(parallax_add_shaders target)
   set(headers)
+  # Every shader depends on every shared include: glslang has no depfile output here.
+  file(GLOB includes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
   foreach(src ${ARGN})
     get_filename_component(name ${src} NAME)
     string(REPLACE "." "_" var ${name})
@@ -11,8 +13,7 @@ function(parallax_add_shaders target)
       OUTPUT ${out}
       COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3 --vn ${var}_spv
               -I${CMAKE_SOURCE_DIR}/shaders -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}
-      IMPLICIT_DEPENDS CXX ${CMAKE_CURRENT_SOURCE_DIR}/${src}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src} ${includes}
       COMMENT "glslang ${src}")
     list(APPEND headers ${out})
   endforeach()

@@ -86,6 +86,15 @@ void FrameResources::update(const std::array<EyeView, 2>& eyes, const HmdProfile
     data_.render_scale = glm::vec4(uv_scale_x, uv_scale_y, 0.0f, 0.0f);
     data_.distortion = glm::vec4(hmd.distortion.k1, hmd.distortion.k2, distortion ? 1.0f : 0.0f, 0.0f);
     data_.chroma = glm::vec4(hmd.distortion.chroma[0], hmd.distortion.chroma[1], hmd.distortion.chroma[2], 0.0f);
+    data_.timewarp[0] = data_.timewarp[1] = glm::mat4(1.0f);
+    uniforms_.write(&data_, sizeof(data_));
+}
+
+void FrameResources::set_timewarp(const glm::dquat& rendered, const glm::dquat& displayed) {
+    // Both eyes share the head's orientation, so one rotation serves both: a direction in
+    // the displayed eye frame, taken to world, then into the rendered eye frame.
+    const glm::mat4 warp = glm::mat4(glm::mat3_cast(glm::quat(glm::inverse(rendered) * displayed)));
+    data_.timewarp[0] = data_.timewarp[1] = warp;
     uniforms_.write(&data_, sizeof(data_));
 }
 

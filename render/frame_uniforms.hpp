@@ -33,6 +33,7 @@ struct alignas(16) FrameUniforms {
     glm::vec4 render_scale;    // xy: rendered sub-rectangle / full render image (uv scale)
     glm::vec4 distortion;      // x k1, y k2, z 1 = distort
     glm::vec4 chroma;          // rgb per-channel radial scale
+    glm::mat4 timewarp[2];     // rotation: display-pose eye space -> render-pose eye space
     glm::uvec4 counts;         // x light count
     GpuLight lights[kMaxLights];
 };

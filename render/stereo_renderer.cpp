@@ -99,41 +99,67 @@ void StereoRenderer::set_stereo_mode(StereoMode mode) {
     compile();
 }
 
-FrameStats StereoRenderer::render(const Pose& head) {
-    const auto cpu_start = std::chrono::steady_clock::now();
-    FrameStats stats;
+void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     const auto eyes = eye_views(hmd_, head);
     DrawList draws = build_draw_list(scene_, stereo_cull_frustum(eyes, head), glm::vec3(head.position));
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
     forward_->set_draws(std::move(draws));
-
     const FrameExtents& ext = graph_.extents();
     const VkExtent2D render = ext.render();
     frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
                    float(render.height) / ext.render_full.height);
+    rendered_pose_ = head;
+}
 
+void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
+    const auto cpu_start = std::chrono::steady_clock::now();
     PX_VK(vkResetCommandBuffer(cmd_, 0));
     VkCommandBufferBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     PX_VK(vkBeginCommandBuffer(cmd_, &begin));
     timer_.reset(cmd_);
-    graph_.record(cmd_, timer_);
+    graph_.record(cmd_, timer_, phase);
     PX_VK(vkEndCommandBuffer(cmd_));
-    stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
+    stats.cpu_record_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
 
-    VkSubmitInfo submit{};
-
-    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd_;
+    VkSubmitInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+    info.commandBufferCount = 1;
+    info.pCommandBuffers = &cmd_;
     PX_VK(vkResetFences(ctx_.device(), 1, &fence_));
-    PX_VK(vkQueueSubmit(ctx_.queue(), 1, &submit, fence_));
+    PX_VK(vkQueueSubmit(ctx_.queue(), 1, &info, fence_));
     PX_VK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+    for (const PassTime& p : timer_.read()) {
+        stats.passes.push_back(p);
+        stats.gpu_ms += p.gpu_ms;
+    }
+}
 
-    stats.passes = timer_.read();
-    for (const PassTime& p : stats.passes) stats.gpu_ms += p.gpu_ms;
+FrameStats StereoRenderer::render(const Pose& head) {
+    FrameStats stats;
+    const auto start = std::chrono::steady_clock::now();
+    prepare_frame(head, stats);
+    stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    submit(FramePhase::All, stats);
+    return stats;
+}
+
+FrameStats StereoRenderer::render_scene(const Pose& render_pose) {
+    FrameStats stats;
+    const auto start = std::chrono::steady_clock::now();
+    prepare_frame(render_pose, stats);
+    stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    submit(FramePhase::Scene, stats);
+    return stats;
+}
+
+FrameStats StereoRenderer::composite(const Pose& display_pose) {
+    FrameStats stats;
+    frame_->set_timewarp(rendered_pose_.orientation, display_pose.orientation);
+    submit(FramePhase::Composite, stats);
     return stats;
 }
 

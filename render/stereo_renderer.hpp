@@ -52,7 +52,12 @@ public:
     StereoRenderer(const StereoRenderer&) = delete;
     StereoRenderer& operator=(const StereoRenderer&) = delete;
 
+    // One submit: scene and panel passes for `head`, no timewarp.
     FrameStats render(const Pose& head);
+    // Two submits for late latching: the scene for the predicted pose, then — with a
+    // newer pose — the panel passes, which timewarp (rotation only) to it.
+    FrameStats render_scene(const Pose& render_pose);
+    FrameStats composite(const Pose& display_pose);
     StereoImages read_back();
 
     void set_resolution_scale(float scale);
@@ -63,6 +68,8 @@ public:
 
 private:
     void compile();
+    void prepare_frame(const Pose& head, FrameStats& stats);
+    void submit(FramePhase phase, FrameStats& stats);
 
     vk::VulkanContext& ctx_;
     HmdProfile hmd_;
@@ -76,6 +83,7 @@ private:
     GpuTimer timer_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
+    Pose rendered_pose_;
 };
 
 }  // namespace parallax

@@ -27,6 +27,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 render_scale;
     vec4 distortion;
     vec4 chroma;
+    mat4 timewarp[2];
     uvec4 counts;
     Light lights[MAX_LIGHTS];
 } frame;

@@ -126,10 +126,12 @@ void RenderGraph::barrier(VkCommandBuffer cmd, const std::string& name, VkImageL
     state = {layout, stage, access};
 }
 
-void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer) {
+void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase) {
     // Every frame rewrites its images; nothing carries over, so the first use discards.
-    for (auto& [name, state] : states_) state = {};
+    if (phase != FramePhase::Composite)
+        for (auto& [name, state] : states_) state = {};
     for (const Node& node : schedule_) {
+        if ((phase == FramePhase::Scene && node.io.late) || (phase == FramePhase::Composite && !node.io.late)) continue;
         for (const auto& s : node.io.sampled)
             barrier(cmd, s, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false);
@@ -147,6 +149,7 @@ void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer) {
         record_node(cmd, node);
         timer.end(cmd);
     }
+    if (phase == FramePhase::Scene) return;
     for (const auto& out : outputs_)
         barrier(cmd, out, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_TRANSFER_READ_BIT, false);

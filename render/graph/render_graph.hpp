@@ -49,7 +49,14 @@ struct PassIO {
     std::vector<ColorWrite> color;
     std::optional<DepthWrite> depth;
     SizeClass extent = SizeClass::Render;  // the viewport it renders
+    // Runs in the frame's second submit (composite), after the newest pose is known:
+    // the passes that turn finished eye images into panel images (distortion, timewarp).
+    bool late = false;
 };
+
+// A frame is recorded as one submit (All) or as Scene then Composite, so that the late
+// passes can use a pose sampled after the scene was rendered.
+enum class FramePhase { All, Scene, Composite };
 
 struct PassSetup {
     uint32_t view_mask = 0;  // pipeline view mask: 0b11 multiview, 0 two-pass
@@ -92,7 +99,7 @@ public:
 
     void compile(const FrameExtents& extents, StereoMode mode);
     void set_resolution_scale(float scale) { extents_.resolution_scale = scale; }
-    void record(VkCommandBuffer cmd, GpuTimer& timer);
+    void record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase = FramePhase::All);
 
     const vk::Image& image(const std::string& name) const;
     const FrameExtents& extents() const { return extents_; }

@@ -26,6 +26,7 @@ PassIO DistortionPass::declare() const {
     io.sampled = {"hdr_color"};
     io.color.push_back({"panel", {kPanelFormat, SizeClass::Panel, 2}, std::array<float, 4>{0, 0, 0, 1}});
     io.extent = SizeClass::Panel;
+    io.late = true;
     return io;
 }
 

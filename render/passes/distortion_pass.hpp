@@ -1,7 +1,7 @@
 #pragma once
-// The last pass: the panel image of each eye from its HDR render — lens distortion and
-// chromatic-aberration pre-compensation (or a plain resample when distortion is off),
-// then the display encoding (sRGB attachment).
+// The last pass: the panel image of each eye from its HDR render — rotational timewarp
+// to the newest pose, lens distortion and chromatic-aberration pre-compensation (or a
+// plain resample when distortion is off), then the display encoding (sRGB attachment).
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
 
