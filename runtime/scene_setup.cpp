@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/scene/scene_loader.hpp"
+#include "render/stereo_views.hpp"
 #include "runtime/input_error.hpp"
 
 namespace parallax {
@@ -95,7 +96,9 @@ Pose initial_pose(const Scene& scene, const HmdProfile& hmd, const std::string& 
     for (const EyeFov& f : hmd.fov)
         half_angle = std::min({half_angle, -f.angle_left, f.angle_right, f.angle_up, -f.angle_down});
     Pose pose;
-    pose.position = glm::dvec3(centre) + glm::dvec3(0.0, 0.0, 1.15 * radius / std::sin(half_angle));
+    // Never closer than a few near planes, or a millimetre-sized model vanishes behind it.
+    const double distance = std::max(1.15 * radius / std::sin(half_angle), 3.0 * kNearPlane + radius);
+    pose.position = glm::dvec3(centre) + glm::dvec3(0.0, 0.0, distance);
     return pose;
 }
 

@@ -29,6 +29,10 @@ fi
 # A no-op when already installed; the test skips with a message when it is absent.
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ ! -d "$repo_root/tools/node_modules/gltf-validator" ]; then
+  if ! command -v npm >/dev/null 2>&1 && [ "$(id -u)" -eq 0 ]; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends npm >/dev/null ||
+      echo "install-deps: could not install npm" >&2
+  fi
   if command -v npm >/dev/null 2>&1; then
     (cd "$repo_root/tools" && npm ci --no-audit --no-fund --silent) ||
       echo "install-deps: npm install of gltf-validator failed; its test will be skipped" >&2

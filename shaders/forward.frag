@@ -2,7 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // glTF metallic-roughness shading of direct light (docs/rendering.md): GGX distribution,
 // height-correlated Smith visibility, Schlick Fresnel, Lambert diffuse weighted by (1 - F),
-// plus the environment's ambient radiance on the diffuse lobe (the seam for IBL).
+// plus the environment's mean radiance as ambient light on both lobes (the seam that
+// image-based lighting replaces): diffuse × ambient, and specular through Karis' analytic
+// fit of the split-sum environment BRDF.
 #include "frame.glsl"
 #include "draw.glsl"
 
@@ -44,6 +46,16 @@ float visibility_smith(float n_dot_v, float n_dot_l, float a2) {
     float gv = n_dot_l * sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2);
     float gl = n_dot_v * sqrt(n_dot_l * n_dot_l * (1.0 - a2) + a2);
     return 0.5 / max(gv + gl, 1e-6);
+}
+
+// Karis 2014, "Physically Based Shading on Mobile": scale and bias to F0 of the
+// hemispherically integrated GGX BRDF.
+vec2 environment_brdf(float roughness, float n_dot_v) {
+    const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+    const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+    vec4 r = roughness * c0 + c1;
+    float a004 = min(r.x * r.x, exp2(-9.28 * n_dot_v)) * r.x + r.y;
+    return vec2(-1.04, 1.04) * a004 + r.zw;
 }
 
 vec3 light_incidence(Light light, vec3 p, out vec3 l) {
@@ -102,7 +114,8 @@ void main() {
     vec3 diffuse_color = base.rgb * (1.0 - metallic);
     float a2 = roughness * roughness * roughness * roughness;
 
-    vec3 color = diffuse_color * frame.ambient.rgb * occlusion;
+    vec2 env = environment_brdf(roughness, n_dot_v);
+    vec3 color = (diffuse_color + f0 * env.x + env.y) * frame.ambient.rgb * occlusion;
     for (uint i = 0u; i < frame.counts.x; ++i) {
         vec3 l;
         vec3 incident = light_incidence(frame.lights[i], in_world, l);

@@ -10,3 +10,10 @@ target_link_libraries(render_graph_test PRIVATE parallax_render_testing)
 
 parallax_add_test(render_stereo_modes_test stereo_modes_test.cpp)
 target_link_libraries(render_stereo_modes_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_golden_test golden_test.cpp)
+target_link_libraries(render_golden_test PRIVATE parallax_render_testing parallax_commands)
+
+parallax_add_test(render_cli_test cli_test.cpp)
+target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(render_cli_test parallax)

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, builds the release and the sanitizer
+# flavours, and runs every test in both with the Vulkan validation layer on.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$root/scripts/install-deps.sh"
+export PARALLAX_VALIDATION=1
+
+bash "$root/scripts/build.sh" release
+ctest --test-dir "$root/build/release" -j 2 --output-on-failure --timeout 600
+
+bash "$root/scripts/build.sh" asan
+# LeakSanitizer is off: Mesa's LLVM JIT (lavapipe) keeps allocations alive on purpose.
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$root/build/asan" -j 2 --output-on-failure --timeout 900

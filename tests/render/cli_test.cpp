@@ -1,0 +1,143 @@
+// `parallax render` end to end, as a user runs it: the real binary with validation on
+// (PARALLAX_VALIDATION=1: any message makes it exit 1). Bad input exits 2 with one line
+// naming the file; nothing is left half-written.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kShared = PARALLAX_SHARED_DATA;
+
+struct CommandRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class CliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("parallax_cli_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        // A 64×64-per-eye headset keeps each render to a fraction of a second.
+        std::ofstream(dir_ / "tiny.json") << R"({"name": "tiny", "refresh_hz": 90, "eye_resolution": [64, 64],
+            "ipd_m": 0.063, "fov": {"left": {"angle_left": -0.9, "angle_right": 0.75, "angle_up": 0.85, "angle_down": -0.9},
+            "right": {"angle_left": -0.75, "angle_right": 0.9, "angle_up": 0.85, "angle_down": -0.9}},
+            "distortion": {"k1": 0.22, "k2": 0.24, "chroma": [0.994, 1.0, 1.012]}, "photon_latency_ms": 2.0})";
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    CommandRun parallax(const std::string& args) {
+        const std::string cmd = "PARALLAX_VALIDATION=1 " + std::string(PARALLAX_BINARY) + " " + args + " >" +
+                                (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
+        CommandRun run;
+        const int status = std::system(cmd.c_str());
+        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        run.out = slurp(dir_ / "stdout");
+        run.err = slurp(dir_ / "stderr");
+        return run;
+    }
+    CommandRun render(const std::string& scene, const std::string& extra = "") {
+        return parallax("render --hmd " + (dir_ / "tiny.json").string() + " --out " + (dir_ / "out").string() +
+                        (scene.empty() ? "" : " --scene '" + scene + "'") + " " + extra);
+    }
+    fs::path dir_;
+};
+
+int lines(const std::string& text) {
+    int n = 0;
+    for (char c : text) n += c == '\n';
+    return n;
+}
+
+TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
+    const CommandRun run = render("", "--hdr --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    for (const char* f : {"left.png", "right.png", "left.exr", "right.exr"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "distortion"}));
+    EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
+    EXPECT_GE(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);
+    EXPECT_NE(run.out.find("left.png"), std::string::npos) << "prints where the images went";
+}
+
+TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
+    const CommandRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "panel_resample"}));
+}
+
+TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {
+    const CommandRun run = render((dir_ / "nope.glb").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find("nope.glb"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+TEST_F(CliTest, BadPoseAndScaleExitTwo) {
+    EXPECT_EQ(render("", "--pose 0,1,2").exit_code, 2);
+    EXPECT_EQ(render("", "--pose 0,1.6,0,0,0,0,2").exit_code, 2);
+    EXPECT_EQ(render("", "--pose 0,nan,0,0,0,0,1").exit_code, 2);
+    EXPECT_EQ(render("", "--scale 0").exit_code, 2);
+    EXPECT_EQ(render("", "--stereo sideways").exit_code, 2);
+}
+
+TEST_F(CliTest, HeadsetProfileErrorsNameTheFile) {
+    std::ofstream(dir_ / "bad.json") << R"({"name": "x", "refresh_hz": "fast"})";
+    const CommandRun run = parallax("render --hmd " + (dir_ / "bad.json").string() + " --out " + (dir_ / "out").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find("bad.json"), std::string::npos) << run.err;
+    EXPECT_EQ(parallax("render --hmd no-such-headset").exit_code, 2);
+}
+
+TEST_F(CliTest, HmdListAndShow) {
+    const CommandRun list = parallax("hmd list");
+    ASSERT_EQ(list.exit_code, 0);
+    EXPECT_GE(lines(list.out), 3);
+    const CommandRun show = parallax("hmd show vive-90");
+    ASSERT_EQ(show.exit_code, 0);
+    EXPECT_EQ(nlohmann::json::parse(show.out)["refresh_hz"], 90);
+}
+
+// Every file of the glTF-Validator's malformed set: exit 2 with one line when the
+// validator counts errors, a render when it counts none; never a crash.
+TEST_F(CliTest, MalformedValidatorFiles) {
+    const fs::path folder = kShared / "gltf" / "malformed_validator";
+    if (!fs::exists(folder)) GTEST_SKIP() << "skipped: ../shared/data not found";
+    int checked = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+        const fs::path file = entry.path();
+        if (file.extension() != ".gltf" && file.extension() != ".glb") continue;
+        const auto report = nlohmann::json::parse(slurp(file.string() + ".report.json"));
+        const int errors = report["issues"]["numErrors"];
+        const CommandRun run = render(file.string());
+        if (errors > 0) {
+            EXPECT_EQ(run.exit_code, 2) << file << ": " << run.err;
+            EXPECT_EQ(lines(run.err), 1) << file << ": " << run.err;
+            EXPECT_NE(run.err.find(file.filename().string()), std::string::npos) << run.err;
+        } else {
+            EXPECT_EQ(run.exit_code, 0) << file << ": " << run.err;
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, 40);
+}
+
+}  // namespace
