@@ -15,8 +15,10 @@ int main(int argc, char** argv) {
     parallax::register_scene_command(app, result);
     parallax::register_predict_command(app, result);
     parallax::register_trace_command(app, result);
+    parallax::register_replay_command(app, result);
     try {
         app.parse(argc, argv);
+        if (app.get_subcommands().empty()) parallax::run_default_replay(result);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {

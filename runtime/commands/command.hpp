@@ -16,5 +16,8 @@ void register_hmd_command(CLI::App& app, CommandResult& result);
 void register_scene_command(CLI::App& app, CommandResult& result);
 void register_predict_command(CLI::App& app, CommandResult& result);
 void register_trace_command(CLI::App& app, CommandResult& result);
+void register_replay_command(CLI::App& app, CommandResult& result);
+// Plain `parallax`: a short realtime replay of the embedded defaults into out/replay/.
+void run_default_replay(CommandResult& result);
 
 }  // namespace parallax

@@ -1,0 +1,419 @@
+// parallax replay: the frame loop end to end. A head-motion trace plays back on the loop's
+// clock, the renderer draws each frame for the predicted pose and timewarps it to the
+// newest one, a simulated display (the headset's refresh and photon latency) shows it, and
+// the report says how often it missed and how far the shown pose was from the true one.
+// Plain `parallax` (no arguments) runs the default replay into out/replay/.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "render/image/image_io.hpp"
+#include "render/multiview_probe.hpp"
+#include "render/stereo_renderer.hpp"
+#include "render/vk/vulkan_context.hpp"
+#include "runtime/commands/command.hpp"
+#include "runtime/contact_sheet.hpp"
+#include "runtime/device_setup.hpp"
+#include "runtime/frame/budget_governor.hpp"
+#include "runtime/frame/clock.hpp"
+#include "runtime/frame/frame_loop.hpp"
+#include "runtime/frame/frame_time_plot.hpp"
+#include "runtime/frame/replay_report.hpp"
+#include "runtime/frame/simulated_display.hpp"
+#include "runtime/frame/trace_event_timeline.hpp"
+#include "runtime/input_error.hpp"
+#include "runtime/output_files.hpp"
+#include "runtime/replay_work.hpp"
+#include "runtime/scene_setup.hpp"
+#include "tracking/trace_reader.hpp"
+#include "tracking/trace_synth.hpp"
+
+namespace parallax {
+namespace {
+
+// The embedded default trace: synthesized, not read from disk, so a fresh clone without
+// ../shared (or replays/) still runs. 10 s keeps the first command of the README short.
+constexpr const char* kDefaultTraceName = "embedded:look-around(seed 4, 10 s, 120 Hz)";
+SynthOptions default_trace_options() {
+    SynthOptions o;
+    o.kind = "look-around";
+    o.seconds = 10.0;
+    o.rate_hz = 120.0;
+    o.seed = 4;
+    o.noise_deg = 0.0;
+    o.noise_mm = 0.0;
+    return o;
+}
+
+constexpr int kThumbnailWidth = 320;  // both eyes side by side
+constexpr int kSheetColumns = 5;
+// The offline timewarp sample: this long before the latch (the distortion pass's share).
+constexpr int64_t kOfflineCompositeNs = 2'000'000;
+
+struct ReplayFlags {
+    std::string scene;
+    std::string trace;
+    std::string hmd;
+    double rate = 0.0;  // 0: the headset's refresh rate
+    bool realtime = false;
+    bool offline = false;
+    double seconds = 0.0;  // 0: the trace's length
+    std::string frames;
+    double frames_every_s = 0.5;
+    bool no_governor = false;
+    bool no_timewarp = false;
+    float scale = 1.0f;
+    std::string predictor;
+    std::string stereo = "auto";
+    std::string report;
+    std::string plot;
+    std::string timeline;
+    std::string contact_sheet;
+    bool quiet = false;
+    DeviceFlags device;
+};
+
+struct LoadedTrace {
+    Trace trace;
+    std::string name;
+};
+
+LoadedTrace load_trace(const std::string& path) {
+    if (path.empty()) return {synthesize_trace(default_trace_options()), kDefaultTraceName};
+    Trace trace = read_trace_file(path);
+    if (trace.samples.size() < 2) throw InputError(path + ": a replay needs at least two samples");
+    return {std::move(trace), path};
+}
+
+double trace_seconds(const Trace& trace) {
+    return 1e-9 * double(trace.samples.back().t_ns - trace.samples.front().t_ns);
+}
+
+void check_flags(const ReplayFlags& f) {
+    if (f.realtime && f.offline) throw InputError("--realtime and --offline exclude each other");
+    if (f.rate < 0.0 || !std::isfinite(f.rate)) throw InputError("--rate: expected a positive refresh rate in Hz");
+    if (f.seconds < 0.0 || !std::isfinite(f.seconds)) throw InputError("--seconds: expected a positive duration");
+    if (!(f.scale > 0.0f && f.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    if (!(f.frames_every_s > 0.0)) throw InputError("--frames-every: expected a positive interval in seconds");
+}
+
+// Governed: the default steps scaled by --scale. Fixed (--no-governor): one level, so
+// the loop runs at --scale throughout and the report still logs the level.
+BudgetGovernorConfig governor_config(const ReplayFlags& f) {
+    BudgetGovernorConfig config;
+    if (f.no_governor) {
+        config.resolution_scales = {double(f.scale)};
+        return config;
+    }
+    for (double& s : config.resolution_scales) s *= f.scale;
+    return config;
+}
+
+// Panel PNGs go to a hidden staging folder while the loop runs (holding native panels in
+// memory for a whole replay would take gigabytes) and are renamed into place with the
+// other outputs, so a failed run leaves nothing behind.
+class FrameStore {
+public:
+    FrameStore(std::filesystem::path dir, bool save_panels) : dir_(std::move(dir)), save_panels_(save_panels) {
+        if (save_panels_) {
+            staging_ = dir_ / (".replay-staging-" + std::to_string(::getpid()));
+            ensure_output_dir(staging_);
+        }
+    }
+    ~FrameStore() {
+        std::error_code ignored;
+        if (!staging_.empty()) std::filesystem::remove_all(staging_, ignored);
+    }
+    FrameStore(const FrameStore&) = delete;
+    FrameStore& operator=(const FrameStore&) = delete;
+
+    void capture(int64_t index, const StereoImages& images) {
+        const uint32_t w = images.panel_width, h = images.panel_height;
+        std::vector<uint8_t> both(size_t(2 * w) * h * 4);
+        for (uint32_t y = 0; y < h; ++y)
+            for (int eye = 0; eye < 2; ++eye)
+                std::copy_n(images.panel[eye].begin() + size_t(y) * w * 4, size_t(w) * 4,
+                            both.begin() + (size_t(y) * 2 * w + eye * w) * 4);
+        thumbnails_.push_back(make_thumbnail(index, 2 * w, h, both.data(), kThumbnailWidth));
+        if (!save_panels_) return;
+        const char* names[2] = {"left", "right"};
+        for (int eye = 0; eye < 2; ++eye) {
+            char file[64];
+            std::snprintf(file, sizeof file, "frame_%06lld_%s.png", static_cast<long long>(index), names[eye]);
+            write_png_rgba8(staging_ / file, w, h, images.panel[eye].data());
+            staged_.push_back(file);
+        }
+    }
+
+    void add_outputs(OutputFiles& files, const std::filesystem::path& sheet_path) const {
+        for (const std::string& name : staged_) {
+            const std::filesystem::path from = staging_ / name;
+            files.add(dir_ / name, [from](const std::filesystem::path& tmp) { std::filesystem::rename(from, tmp); });
+        }
+        if (sheet_path.empty() || thumbnails_.empty()) return;
+        files.add(sheet_path, [this](const std::filesystem::path& tmp) {
+            const ContactSheet sheet = make_contact_sheet(thumbnails_, kSheetColumns);
+            write_png_rgba8(tmp, sheet.width, sheet.height, sheet.rgba.data());
+        });
+    }
+    size_t panel_files() const { return staged_.size(); }
+
+private:
+    std::filesystem::path dir_;
+    bool save_panels_;
+    std::filesystem::path staging_;
+    std::vector<std::string> staged_;
+    std::vector<Thumbnail> thumbnails_;
+};
+
+// One line on stderr, rewritten in place on a terminal, every few seconds otherwise (logs).
+class Progress {
+public:
+    explicit Progress(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+    void frame(const FrameRecord& r) {
+        if (quiet_) return;
+        misses_ += r.missed ? 1 : 0;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_ < (tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5000))) return;
+        last_ = now;
+        std::fprintf(stderr, "%sreplay: %lld frames, frame time %.1f ms, scale %.2f, %lld missed%s",
+                     tty_ ? "\r" : "", static_cast<long long>(r.index + 1), r.frame_ms, r.resolution_scale,
+                     static_cast<long long>(misses_), tty_ ? "   " : "\n");
+        printed_ = true;
+    }
+    void finish() {
+        if (printed_ && tty_) std::fprintf(stderr, "\n");
+    }
+
+private:
+    bool quiet_;
+    bool tty_;
+    bool printed_ = false;
+    int64_t misses_ = 0;
+    std::chrono::steady_clock::time_point last_{};
+};
+
+struct ReplayOutputs {
+    std::filesystem::path report;
+    std::filesystem::path plot;
+    std::filesystem::path timeline;
+    std::filesystem::path contact_sheet;
+    std::filesystem::path frames_dir;  // panel PNGs; empty: none
+};
+
+struct ReplayRun {
+    ReplayReport report;
+    ReplaySummary summary;
+    size_t panel_files = 0;
+};
+
+void ensure_parent(const std::filesystem::path& file) {
+    if (!file.empty() && file.has_parent_path()) ensure_output_dir(file.parent_path());
+}
+
+nlohmann::json percentile_json(const Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}}; }
+
+// The resolution scale the run ended at, as a summary of where the governor settled:
+// the median over the last quarter of the frames (the last level can be a brief probe).
+double settled_scale(const std::vector<FrameRecord>& frames) {
+    std::vector<double> tail;
+    const size_t count = std::max<size_t>(1, frames.size() / 4);
+    for (size_t i = frames.size() - std::min(count, frames.size()); i < frames.size(); ++i)
+        tail.push_back(frames[i].resolution_scale);
+    return percentiles(tail).p50;
+}
+
+ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
+    check_flags(flags);
+    const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
+    const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
+    Scene scene = load_scene_or_default(flags.scene);
+    light_if_unlit(scene, flags.scene);
+    LoadedTrace trace = load_trace(flags.trace);
+    const double trace_s = trace_seconds(trace.trace);
+    const double seconds = flags.seconds > 0.0 ? flags.seconds : trace_s;
+    if (seconds > trace_s + 1e-9)
+        throw InputError(trace.name + ": trace is " + std::to_string(trace_s) + " s long, --seconds asks for more");
+    const double refresh_hz = flags.rate > 0.0 ? flags.rate : hmd.refresh_hz;
+    for (const auto* p : {&out.report, &out.plot, &out.timeline, &out.contact_sheet}) ensure_parent(*p);
+    if (!out.frames_dir.empty()) ensure_output_dir(out.frames_dir);
+
+    vk::VulkanContext ctx(context_options(flags.device));
+    const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
+    RendererOptions options;
+    options.stereo = stereo.mode;
+    options.resolution_scale = flags.scale;
+    StereoRenderer renderer(ctx, hmd, scene, options);
+    const Pose start = initial_pose(scene, hmd, flags.scene, std::nullopt);
+    // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
+    // frame costs and would only teach the governor something false.
+    renderer.render(start);
+
+    SteadyClock clock;
+    SimulatedDisplay display(simulated_display_config(refresh_hz, hmd.photon_latency_ms), clock);
+    BudgetGovernor governor(governor_config(flags));
+
+    ReplayWorkConfig work_config;
+    work_config.predictor = flags.predictor;
+    work_config.timewarp = !flags.no_timewarp;
+    work_config.offline = flags.offline;
+    const int64_t first_vsync = display.next_vsync(0);
+    work_config.offline_warp_lead_ns =
+        display.display_time(first_vsync) - first_vsync + display.latch_lead_ns() + kOfflineCompositeNs;
+    const bool capture = !out.frames_dir.empty() || !out.contact_sheet.empty();
+    work_config.capture_interval_ns = capture ? std::llround(flags.frames_every_s * 1e9) : 0;
+    FrameStore store(out.frames_dir, !out.frames_dir.empty());
+    const TraceAnchor anchor = anchor_trace(trace.trace.samples.front().pose, start);
+    ReplayWork work(clock, renderer, trace.trace, anchor, work_config,
+                    [&store](int64_t index, const StereoImages& images) { store.capture(index, images); });
+
+    FrameLoopConfig loop_config;
+    loop_config.mode = flags.offline ? FrameLoopMode::offline : FrameLoopMode::realtime;
+    loop_config.duration_ns = std::llround(seconds * 1e9);
+    Progress progress(flags.quiet);
+    loop_config.on_frame = [&progress](const FrameRecord& r) { progress.frame(r); };
+    FrameLoop loop(clock, display, work, &governor, loop_config);
+    const int64_t wall_start = clock.now_ns();
+    const FrameLoopResult result = loop.run();
+    const double wall_s = 1e-9 * double(clock.now_ns() - wall_start);
+    progress.finish();
+    require_silent_validation(ctx);
+    if (result.frames.empty()) throw InputError("--seconds: too short for one frame at " + std::to_string(refresh_hz) + " Hz");
+
+    ReplayRun run;
+    ReplayReport& report = run.report;
+    report.mode = flags.offline ? "offline" : "realtime";
+    report.refresh_hz = refresh_hz;
+    report.duration_s = seconds;
+    report.hmd = hmd.name;
+    report.scene = flags.scene.empty() ? "embedded:" + scene.name : flags.scene;
+    report.trace = trace.name;
+    report.passes = renderer.pass_names();
+    report.governor = result.governor;
+    report.frames = result.frames;
+    run.summary = summarize(result.frames);
+    const Percentiles warp = percentiles(work.timewarp_deg());
+    report.extra = {{"governor_enabled", !flags.no_governor},
+                    {"timewarp", !flags.no_timewarp},
+                    {"timewarp_rotation_deg", percentile_json(warp)},
+                    {"predictor", work.predictor_name()},
+                    {"stereo", to_string(stereo.mode)},
+                    {"stereo_reason", stereo.reason},
+                    {"device", ctx.device_name()},
+                    {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
+                    {"full_quality_scale", flags.scale},
+                    {"settled_resolution_scale", settled_scale(result.frames)},
+                    {"frame_budget_ms", 1e-6 * double(loop.frame_budget_ns())},
+                    {"pass_gpu_ms", work.mean_pass_gpu_ms()},
+                    {"wall_s", wall_s},
+                    {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)}};
+
+    OutputFiles files;
+    files.add(out.report, [&](const std::filesystem::path& p) { write_replay_report(p, report); });
+    if (!out.plot.empty()) {
+        FrameTimePlotOptions plot;
+        plot.refresh_period_ms = 1e-6 * double(result.refresh_period_ns);
+        plot.budget_ms = 1e-6 * double(loop.frame_budget_ns());
+        files.add(out.plot, [&](const std::filesystem::path& p) { write_frame_time_plot(p, result.frames, plot); });
+    }
+    if (!out.timeline.empty())
+        files.add(out.timeline, [&](const std::filesystem::path& p) {
+            write_trace_timeline(p, result.frames, result.start_ns, result.refresh_period_ns);
+        });
+    store.add_outputs(files, out.contact_sheet);
+    files.commit();
+    run.panel_files = store.panel_files();
+    return run;
+}
+
+void print_summary(const ReplayRun& run) {
+    const ReplayReport& r = run.report;
+    const ReplaySummary& s = run.summary;
+    const nlohmann::json& x = r.extra;
+    std::printf("%s replay: %s on %s at %.0f Hz, trace %s\n", r.mode.c_str(), r.scene.c_str(), r.hmd.c_str(),
+                r.refresh_hz, r.trace.c_str());
+    std::printf("  %zu frames in %.1f s (%.1f fps), device %s, %s, governor %s, timewarp %s\n", r.frames.size(),
+                x["wall_s"].get<double>(), x["frames_per_s"].get<double>(), x["device"].get<std::string>().c_str(),
+                x["stereo"].get<std::string>().c_str(), x["governor_enabled"].get<bool>() ? "on" : "off",
+                x["timewarp"].get<bool>() ? "on" : "off");
+    std::printf("  frame time      p50 %.1f  p99 %.1f  max %.1f ms (budget %.1f ms)\n", s.frame_time_ms.p50,
+                s.frame_time_ms.p99, s.frame_time_ms.max, x["frame_budget_ms"].get<double>());
+    std::printf("  missed frames   %lld (%.1f%%)\n", static_cast<long long>(s.missed_frames), s.missed_frame_pct);
+    std::printf("  motion-to-photon p50 %.1f  p99 %.1f ms\n", s.motion_to_photon_ms.p50, s.motion_to_photon_ms.p99);
+    std::printf("  prediction error p50 %.2f  p99 %.2f deg\n", s.prediction_error_deg.p50, s.prediction_error_deg.p99);
+    std::printf("  display error    p50 %.2f  p99 %.2f deg (after timewarp)\n", s.display_error_deg.p50,
+                s.display_error_deg.p99);
+    std::printf("  resolution scale settled at %.2f (%zu governor changes)\n",
+                x["settled_resolution_scale"].get<double>(), r.governor.size() > 0 ? r.governor.size() - 1 : 0);
+}
+
+void print_outputs(const ReplayOutputs& out, const ReplayRun& run) {
+    for (const auto* p : {&out.report, &out.plot, &out.timeline, &out.contact_sheet})
+        if (!p->empty()) std::printf("  %s\n", p->c_str());
+    if (!out.frames_dir.empty()) std::printf("  %s/ (%zu panel PNGs)\n", out.frames_dir.c_str(), run.panel_files);
+}
+
+}  // namespace
+
+void register_replay_command(CLI::App& app, CommandResult& result) {
+    auto flags = std::make_shared<ReplayFlags>();
+    CLI::App* cmd = app.add_subcommand("replay", "Replay a head-motion trace through the frame loop; report misses, latency, pose error");
+    cmd->add_option("--scene", flags->scene, "Scene: .gltf, .glb or scene .json (default: the embedded scene)");
+    cmd->add_option("--trace", flags->trace, "Trace CSV (default: an embedded 10 s synthetic look-around)");
+    cmd->add_option("--hmd", flags->hmd, "Headset: built-in name or profile .json (default: parallax hmd list)");
+    cmd->add_option("--rate", flags->rate, "Display refresh rate, Hz (default: the headset's)");
+    cmd->add_flag("--realtime", flags->realtime, "Pace against real time and a simulated display (default)");
+    cmd->add_flag("--offline", flags->offline, "One frame per refresh at fixed display times, as fast as possible: identical images every run");
+    cmd->add_option("--seconds", flags->seconds, "How much of the trace to replay (default: all of it)");
+    cmd->add_option("--frames", flags->frames, "Save panel PNGs of captured frames and contact_sheet.png into this folder");
+    cmd->add_option("--frames-every", flags->frames_every_s, "Capture the first frame shown in every interval of this many seconds")->capture_default_str();
+    cmd->add_flag("--no-governor", flags->no_governor, "Fixed resolution scale (--scale) instead of the budget governor");
+    cmd->add_flag("--no-timewarp", flags->no_timewarp, "Composite with the render pose: no late re-projection");
+    cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
+    cmd->add_option("--predictor", flags->predictor, "Pose predictor model (default: parallax predict's default)");
+    cmd->add_option("--stereo", flags->stereo, "auto, multiview or two-pass")->capture_default_str();
+    cmd->add_option("--report", flags->report, "Report JSON file")->required();
+    cmd->add_option("--plot", flags->plot, "Also write a frame-time plot PNG");
+    cmd->add_option("--timeline", flags->timeline, "Also write a Chrome trace-event timeline JSON (Perfetto, chrome://tracing)");
+    cmd->add_flag("--quiet", flags->quiet, "No progress line on stderr");
+    add_device_flags(*cmd, flags->device);
+    cmd->callback([flags, &result] {
+        ReplayOutputs out;
+        out.report = flags->report;
+        out.plot = flags->plot;
+        out.timeline = flags->timeline;
+        if (!flags->frames.empty()) {
+            out.frames_dir = flags->frames;
+            out.contact_sheet = out.frames_dir / "contact_sheet.png";
+        }
+        const ReplayRun run = run_replay(*flags, out);
+        print_summary(run);
+        print_outputs(out, run);
+        result.exit_code = 0;
+    });
+}
+
+void run_default_replay(CommandResult& result) {
+    ReplayFlags flags;
+    const std::filesystem::path dir = "out/replay";
+    ReplayOutputs out;
+    out.report = dir / "report.json";
+    out.plot = dir / "frame_time.png";
+    out.timeline = dir / "timeline.json";
+    out.contact_sheet = dir / "contact_sheet.png";
+    std::printf("parallax: no command given, so a %.0f s realtime replay of the embedded scene and trace on %s,\n"
+                "writing into %s/ (see parallax --help for the commands)\n",
+                default_trace_options().seconds, default_hmd_name(), dir.c_str());
+    std::fflush(stdout);
+    const ReplayRun run = run_replay(flags, out);
+    print_summary(run);
+    std::printf("files:\n");
+    print_outputs(out, run);
+    result.exit_code = 0;
+}
+
+}  // namespace parallax

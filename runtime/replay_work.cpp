@@ -1,0 +1,124 @@
+#include "runtime/replay_work.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tracking/predictor_registry.hpp"
+#include "tracking/quaternion_math.hpp"
+
+namespace parallax {
+namespace {
+
+double degrees(double radians) { return radians * 180.0 / M_PI; }
+
+}  // namespace
+
+TraceAnchor anchor_trace(const Pose& trace_first, const Pose& scene_start) {
+    TraceAnchor anchor;
+    anchor.rotation = renormalized(scene_start.orientation * glm::inverse(trace_first.orientation));
+    anchor.translation = scene_start.position - anchor.rotation * trace_first.position;
+    return anchor;
+}
+
+Pose to_scene(const TraceAnchor& anchor, const Pose& trace_pose) {
+    Pose pose;
+    pose.position = anchor.rotation * trace_pose.position + anchor.translation;
+    pose.orientation = renormalized(anchor.rotation * trace_pose.orientation);
+    return pose;
+}
+
+ReplayWork::ReplayWork(Clock& clock, StereoRenderer& renderer, Trace trace, const TraceAnchor& anchor,
+                       const ReplayWorkConfig& config, FrameCapture capture)
+    : clock_(clock),
+      renderer_(renderer),
+      trace_(std::move(trace)),
+      anchor_(anchor),
+      config_(config),
+      capture_(std::move(capture)),
+      predictor_(make_predictor(config.predictor.empty() ? default_predictor_model() : config.predictor)),
+      predictor_name_(predictor_->name()) {
+    if (trace_.samples.empty()) throw std::invalid_argument("ReplayWork: empty trace");
+}
+
+int64_t ReplayWork::host_time(size_t sample) const {
+    return frame_.run_start_ns + (trace_.samples[sample].t_ns - trace_.samples.front().t_ns);
+}
+
+Pose ReplayWork::truth_at(int64_t host_ns) {
+    const int64_t t = trace_.samples.front().t_ns + (host_ns - frame_.run_start_ns);
+    return pose_at(trace_, t, &truth_hint_);
+}
+
+void ReplayWork::feed_until(int64_t now_ns) {
+    while (next_sample_ < trace_.samples.size() && host_time(next_sample_) <= now_ns) {
+        predictor_->observe({host_time(next_sample_), trace_.samples[next_sample_].pose});
+        ++next_sample_;
+    }
+}
+
+void ReplayWork::cpu_work_before_pose(const FrameContext& frame) {
+    frame_ = frame;
+    // Nothing here needs the pose; the renderer culls and records after predict(), since
+    // its culling frustum is the predicted one.
+}
+
+void ReplayWork::sample_pose(int64_t now_ns) {
+    // The loop never samples before its start, and the trace's first sample plays at the
+    // start, so there is always at least one sample.
+    feed_until(now_ns);
+}
+
+void ReplayWork::predict(int64_t display_ns) {
+    predicted_ = predictor_->predict(display_ns);
+    warp_target_ = predicted_;
+}
+
+double ReplayWork::render(double resolution_scale) {
+    if (resolution_scale != scale_) {
+        renderer_.set_resolution_scale(static_cast<float>(resolution_scale));
+        scale_ = resolution_scale;
+    }
+    const FrameStats scene = renderer_.render_scene(to_scene(anchor_, predicted_));
+    if (config_.timewarp) {
+        // Late latch: the newest samples, predicted to the same display time over the
+        // (shorter) remaining horizon.
+        const int64_t warp_ns = config_.offline ? frame_.predicted_display_ns - config_.offline_warp_lead_ns
+                                                : clock_.now_ns();
+        feed_until(warp_ns);
+        warp_target_ = predictor_->predict(frame_.predicted_display_ns);
+    }
+    const FrameStats panel = renderer_.composite(to_scene(anchor_, warp_target_));
+    timewarp_deg_.push_back(degrees(rotation_angle_between(predicted_.orientation, warp_target_.orientation)));
+    for (const FrameStats* stats : {&scene, &panel})
+        for (const PassTime& p : stats->passes) {
+            auto& [sum, count] = pass_ms_[p.pass];
+            sum += p.gpu_ms;
+            ++count;
+        }
+    return scene.gpu_ms + panel.gpu_ms;
+}
+
+FrameErrors ReplayWork::present(const DisplayedFrame& frame) {
+    // Against the time the photons were actually shown: a missed frame is shown late and
+    // its error grows with the delay, as a user would see it.
+    const Pose truth = truth_at(frame.display_ns);
+    FrameErrors errors;
+    errors.prediction_error_deg = degrees(rotation_angle_between(predicted_.orientation, truth.orientation));
+    errors.display_error_deg = degrees(rotation_angle_between(warp_target_.orientation, truth.orientation));
+    if (capture_ && config_.capture_interval_ns > 0 &&
+        frame.display_ns - frame_.run_start_ns >= next_capture_ns_) {
+        capture_(frame.index, renderer_.read_back());
+        const int64_t since_start = frame.display_ns - frame_.run_start_ns;
+        next_capture_ns_ = (since_start / config_.capture_interval_ns + 1) * config_.capture_interval_ns;
+    }
+    return errors;
+}
+
+std::map<std::string, double> ReplayWork::mean_pass_gpu_ms() const {
+    std::map<std::string, double> mean;
+    for (const auto& [name, sum_count] : pass_ms_)
+        mean[name] = sum_count.second > 0 ? sum_count.first / double(sum_count.second) : 0.0;
+    return mean;
+}
+
+}  // namespace parallax
