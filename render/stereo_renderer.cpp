@@ -138,23 +138,18 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
     }
 }
 
-FrameStats StereoRenderer::render(const Pose& head) {
+FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
     FrameStats stats;
     const auto start = std::chrono::steady_clock::now();
     prepare_frame(head, stats);
     stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    submit(FramePhase::All, stats);
+    submit(phase, stats);
     return stats;
 }
 
-FrameStats StereoRenderer::render_scene(const Pose& render_pose) {
-    FrameStats stats;
-    const auto start = std::chrono::steady_clock::now();
-    prepare_frame(render_pose, stats);
-    stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    submit(FramePhase::Scene, stats);
-    return stats;
-}
+FrameStats StereoRenderer::render(const Pose& head) { return draw(head, FramePhase::All); }
+
+FrameStats StereoRenderer::render_scene(const Pose& render_pose) { return draw(render_pose, FramePhase::Scene); }
 
 FrameStats StereoRenderer::composite(const Pose& display_pose) {
     FrameStats stats;

@@ -68,6 +68,7 @@ public:
 
 private:
     void compile();
+    FrameStats draw(const Pose& head, FramePhase phase);
     void prepare_frame(const Pose& head, FrameStats& stats);
     void submit(FramePhase phase, FrameStats& stats);
 
