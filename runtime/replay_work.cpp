@@ -1,5 +1,6 @@
 #include "runtime/replay_work.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,7 +52,8 @@ Pose ReplayWork::truth_at(int64_t host_ns) {
 
 void ReplayWork::feed_until(int64_t now_ns) {
     while (next_sample_ < trace_.samples.size() && host_time(next_sample_) <= now_ns) {
-        predictor_->observe({host_time(next_sample_), trace_.samples[next_sample_].pose});
+        newest_sample_ns_ = host_time(next_sample_);
+        predictor_->observe({newest_sample_ns_, trace_.samples[next_sample_].pose});
         ++next_sample_;
     }
 }
@@ -68,8 +70,12 @@ void ReplayWork::sample_pose(int64_t now_ns) {
     feed_until(now_ns);
 }
 
+int64_t ReplayWork::prediction_target(int64_t display_ns) const {
+    return std::max(display_ns, newest_sample_ns_);
+}
+
 void ReplayWork::predict(int64_t display_ns) {
-    predicted_ = predictor_->predict(display_ns);
+    predicted_ = predictor_->predict(prediction_target(display_ns));
     warp_target_ = predicted_;
 }
 
@@ -85,7 +91,7 @@ double ReplayWork::render(double resolution_scale) {
         const int64_t warp_ns = config_.offline ? frame_.predicted_display_ns - config_.offline_warp_lead_ns
                                                 : clock_.now_ns();
         feed_until(warp_ns);
-        warp_target_ = predictor_->predict(frame_.predicted_display_ns);
+        warp_target_ = predictor_->predict(prediction_target(frame_.predicted_display_ns));
     }
     const FrameStats panel = renderer_.composite(to_scene(anchor_, warp_target_));
     timewarp_deg_.push_back(degrees(rotation_angle_between(predicted_.orientation, warp_target_.orientation)));

@@ -76,6 +76,10 @@ private:
     Pose truth_at(int64_t host_ns);
     // Feeds the predictor every trace sample stamped at or before `now_ns` (host time).
     void feed_until(int64_t now_ns);
+    // A frame running late can sample poses stamped after its predicted display time (it
+    // will miss and be shown later); it then shows the newest pose rather than predict
+    // backwards, which the predictors refuse.
+    int64_t prediction_target(int64_t display_ns) const;
 
     Clock& clock_;
     StereoRenderer& renderer_;
@@ -88,6 +92,7 @@ private:
 
     FrameContext frame_;
     size_t next_sample_ = 0;
+    int64_t newest_sample_ns_ = 0;
     size_t truth_hint_ = 0;
     Pose predicted_;     // rendered with
     Pose warp_target_;   // composited to (== predicted_ without timewarp)

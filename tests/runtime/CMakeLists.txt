@@ -6,3 +6,14 @@ parallax_add_test(frame_timing_tests
   frame_loop_test.cpp
   replay_report_test.cpp)
 target_link_libraries(frame_timing_tests PRIVATE parallax_frame PkgConfig::STB)
+
+# Replay with the real renderer (lavapipe, validation on): report, determinism, timewarp.
+parallax_add_test(replay_tests replay_test.cpp)
+target_link_libraries(replay_tests PRIVATE parallax_commands parallax_render_testing)
+target_compile_definitions(replay_tests PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+
+# `parallax replay` as a user runs it: exit codes, messages, files.
+parallax_add_test(replay_cli_test replay_cli_test.cpp)
+target_link_libraries(replay_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
+target_compile_definitions(replay_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+add_dependencies(replay_cli_test parallax)

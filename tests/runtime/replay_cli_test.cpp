@@ -1,0 +1,123 @@
+// `parallax replay` run as a user would, with validation on (PARALLAX_VALIDATION=1): a
+// short offline replay on a 64x64 headset succeeds and writes everything it promised; a
+// bad trace fails with exit 2 and one line that names the file.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "render/hmd/hmd_profile.hpp"
+
+namespace parallax {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+CliRun run_parallax(const std::string& args, const fs::path& dir) {
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string command = "PARALLAX_VALIDATION=1 '" + std::string(PARALLAX_BINARY) + "' " + args + " >'" +
+                                out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    CliRun run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = slurp(out);
+    run.err = slurp(err);
+    return run;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = fs::path(PARALLAX_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+fs::path tiny_hmd_file(const fs::path& dir) {
+    HmdProfile hmd;
+    hmd.name = "tiny-64";
+    hmd.refresh_hz = 90.0;
+    hmd.eye_resolution = {64, 64};
+    const fs::path file = dir / "tiny_hmd.json";
+    std::ofstream(file) << to_json(hmd).dump(2);
+    return file;
+}
+
+TEST(ReplayCli, ShortOfflineReplayWithValidationWritesReportFramesAndContactSheet) {
+    const fs::path dir = fresh_dir("replay_cli_ok");
+    const fs::path report = dir / "report.json", frames = dir / "frames";
+    const CliRun run = run_parallax("replay --offline --seconds 0.5 --hmd '" + tiny_hmd_file(dir).string() +
+                                     "' --frames '" + frames.string() + "' --frames-every 0.1 --report '" +
+                                     report.string() + "' --plot '" + (dir / "plot.png").string() + "' --timeline '" +
+                                     (dir / "timeline.json").string() + "'",
+                                 dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    std::ifstream in(report);
+    const nlohmann::json json = nlohmann::json::parse(in);
+    EXPECT_EQ(json["mode"], "offline");
+    EXPECT_EQ(json["hmd"], "tiny-64");
+    EXPECT_EQ(json["refresh_hz"].get<double>(), 90.0);
+    EXPECT_EQ(json["frames"].get<size_t>(), json["per_frame"].size());
+    EXPECT_GE(json["frames"].get<int>(), 40);  // 0.5 s at 90 Hz, less the first lead
+    EXPECT_EQ(json["missed_frames"].get<int>(), 0);  // offline never misses
+    EXPECT_TRUE(json["governor_enabled"].get<bool>());
+    EXPECT_TRUE(json["timewarp"].get<bool>());
+    EXPECT_FALSE(json["device"].get<std::string>().empty());
+    EXPECT_FALSE(json["stereo"].get<std::string>().empty());
+    EXPECT_GE(json["passes"].size(), 2u);
+    EXPECT_TRUE(json["prediction_error_deg"]["p99"].is_number());
+    EXPECT_TRUE(json["display_error_deg"]["p99"].is_number());
+    EXPECT_TRUE(fs::exists(dir / "plot.png"));
+    EXPECT_TRUE(fs::exists(dir / "timeline.json"));
+    EXPECT_TRUE(fs::exists(frames / "contact_sheet.png"));
+    EXPECT_TRUE(fs::exists(frames / "frame_000000_left.png"));
+    EXPECT_TRUE(fs::exists(frames / "frame_000000_right.png"));
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(frames)) {
+        EXPECT_EQ(e.path().filename().string().rfind(".replay-staging", 0), std::string::npos) << "staging left behind";
+        pngs += e.path().extension() == ".png" ? 1 : 0;
+    }
+    EXPECT_EQ(pngs, 2 * 5 + 1);  // a capture every 0.1 s of 0.5 s, two eyes, plus the sheet
+}
+
+TEST(ReplayCli, BadTraceExitsTwoWithOneLineNamingTheFile) {
+    const fs::path dir = fresh_dir("replay_cli_bad_trace");
+    const fs::path trace = dir / "broken_trace.csv";
+    std::ofstream(trace) << "t_ns,px,py,pz,qx,qy,qz,qw\n0,0,1.6,0,0,0,0,1\nnot-a-number,0,0,0,0,0,0,1\n";
+    const fs::path report = dir / "report.json";
+    const CliRun run = run_parallax("replay --offline --seconds 0.5 --trace '" + trace.string() + "' --report '" +
+                                     report.string() + "'",
+                                 dir);
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    ASSERT_FALSE(run.err.empty());
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "more than one line: " << run.err;
+    EXPECT_NE(run.err.find("broken_trace.csv"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(report));
+}
+
+TEST(ReplayCli, MissingTraceExitsTwoNamingTheFile) {
+    const fs::path dir = fresh_dir("replay_cli_missing_trace");
+    const CliRun run = run_parallax("replay --trace no_such_trace.csv --report '" + (dir / "r.json").string() + "'", dir);
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_NE(run.err.find("no_such_trace.csv"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace parallax

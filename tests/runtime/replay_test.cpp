@@ -1,0 +1,221 @@
+// The replay pipeline with a real renderer (lavapipe, validation on, 64x64 per eye): the
+// frame loop around ReplayWork, its report, offline determinism and what timewarp buys.
+#include <cmath>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "runtime/frame/clock.hpp"
+#include "runtime/frame/frame_loop.hpp"
+#include "runtime/frame/replay_report.hpp"
+#include "runtime/frame/simulated_display.hpp"
+#include "runtime/replay_work.hpp"
+#include "runtime/scene_setup.hpp"
+#include "tests/render/render_testing.hpp"
+#include "tracking/trace_synth.hpp"
+
+namespace parallax {
+namespace {
+
+constexpr int64_t kMs = 1'000'000;
+
+HmdProfile tiny_hmd() {
+    const EyeFov fov{-0.7f, 0.7f, 0.7f, -0.7f};
+    HmdProfile hmd = testing::small_hmd(64, 64, fov, fov);
+    hmd.refresh_hz = 90.0;
+    hmd.photon_latency_ms = 2.0;
+    return hmd;
+}
+
+Trace synth(const std::string& kind, double seconds) {
+    SynthOptions o;
+    o.kind = kind;
+    o.seconds = seconds;
+    o.seed = 3;
+    o.noise_deg = 0.0;
+    o.noise_mm = 0.0;
+    return synthesize_trace(o);
+}
+
+struct ReplayResult {
+    FrameLoopResult loop;
+    std::vector<StereoImages> captured;
+    std::vector<int64_t> captured_index;
+    std::vector<double> timewarp_deg;
+};
+
+struct ReplaySetup {
+    FrameLoopMode mode = FrameLoopMode::offline;
+    bool timewarp = true;
+    double seconds = 1.0;
+    int64_t capture_interval_ns = 0;
+    std::string trace_kind = "look-around";
+};
+
+class ReplayTest : public testing::VulkanTest {
+protected:
+    ReplayResult replay(const ReplaySetup& s) {
+        const HmdProfile hmd = tiny_hmd();
+        const Scene scene = load_scene_or_default("");
+        RendererOptions options;
+        options.stereo = StereoMode::TwoPass;  // lavapipe 22.3 multiview is wrong (multiview_probe.hpp)
+        StereoRenderer renderer(ctx(), hmd, scene, options);
+        SteadyClock clock;
+        SimulatedDisplay display(simulated_display_config(hmd.refresh_hz, hmd.photon_latency_ms), clock);
+        BudgetGovernor governor;
+
+        const Trace trace = synth(s.trace_kind, s.seconds + 0.5);
+        ReplayWorkConfig config;
+        config.timewarp = s.timewarp;
+        config.offline = s.mode == FrameLoopMode::offline;
+        config.offline_warp_lead_ns = display.photon_latency_ns() + display.refresh_period_ns() / 2 + 2 * kMs;
+        config.capture_interval_ns = s.capture_interval_ns;
+        ReplayResult result;
+        ReplayWork work(clock, renderer, trace, anchor_trace(trace.samples.front().pose, default_head_pose()), config,
+                        [&](int64_t index, const StereoImages& images) {
+                            result.captured.push_back(images);
+                            result.captured_index.push_back(index);
+                        });
+        FrameLoopConfig loop_config;
+        loop_config.mode = s.mode;
+        loop_config.duration_ns = std::llround(s.seconds * 1e9);
+        FrameLoop loop(clock, display, work, &governor, loop_config);
+        result.loop = loop.run();
+        result.timewarp_deg = work.timewarp_deg();
+        return result;
+    }
+};
+
+TEST(TraceAnchor, MapsTheFirstTracePoseOntoTheStartPoseAndKeepsRelativeRotations) {
+    Pose first;
+    first.position = {0.1, 1.7, -0.2};
+    first.orientation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)));
+    Pose later = first;
+    later.orientation = glm::angleAxis(0.3, glm::dvec3(0, 1, 0)) * first.orientation;
+    later.position += glm::dvec3(0.05, 0.0, 0.0);
+    const Pose start = default_head_pose();
+    const TraceAnchor anchor = anchor_trace(first, start);
+    const Pose mapped = to_scene(anchor, first);
+    EXPECT_NEAR(glm::length(mapped.position - start.position), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(glm::dot(mapped.orientation, start.orientation)), 1.0, 1e-12);
+    // Rigid: distances and angles between poses survive.
+    const Pose mapped_later = to_scene(anchor, later);
+    EXPECT_NEAR(glm::length(mapped_later.position - mapped.position), 0.05, 1e-12);
+    EXPECT_NEAR(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(mapped_later.orientation, mapped.orientation)))), 0.3,
+                1e-9);
+}
+
+TEST_F(ReplayTest, ShortRealtimeReplayWritesAReportConsistentWithItsPerFrameRecords) {
+    ReplaySetup setup;
+    setup.mode = FrameLoopMode::realtime;
+    setup.seconds = 1.0;
+    const ReplayResult r = replay(setup);
+    const std::vector<FrameRecord>& frames = r.loop.frames;
+    ASSERT_GE(frames.size(), 5u);
+
+    ReplayReport report;
+    report.refresh_hz = 90.0;
+    report.duration_s = setup.seconds;
+    report.governor = r.loop.governor;
+    report.frames = frames;
+    const std::filesystem::path file = std::filesystem::path(PARALLAX_TEST_OUTPUT_DIR) / "replay_realtime.json";
+    std::filesystem::create_directories(file.parent_path());
+    write_replay_report(file, report);
+    std::ifstream in(file);
+    const nlohmann::json json = nlohmann::json::parse(in);
+
+    const nlohmann::json& per_frame = json["per_frame"];
+    ASSERT_EQ(json["frames"].get<size_t>(), per_frame.size());
+    int64_t missed = 0;
+    std::vector<double> frame_ms, mtp_ms, prediction, display;
+    int64_t previous_display = 0;
+    for (size_t i = 0; i < per_frame.size(); ++i) {
+        const nlohmann::json& f = per_frame[i];
+        EXPECT_EQ(f["index"].get<int64_t>(), int64_t(i));
+        const int64_t wake = f["wake_ns"], sample = f["pose_sample_ns"], predicted = f["predicted_display_ns"],
+                      shown = f["display_ns"];
+        EXPECT_LE(wake, sample);           // sampled after the frame started...
+        // A frame normally samples before its predicted display time; on a loaded machine the
+        // OS can wake it too late for that, and then it misses. Either way it is shown after.
+        EXPECT_TRUE(sample < predicted || f["missed"].get<bool>()) << "frame " << i;
+        EXPECT_LT(sample, shown);
+        EXPECT_GE(shown, predicted);       // shown when predicted, or later if it missed
+        EXPECT_EQ(f["missed"].get<bool>(), shown > predicted) << "frame " << i;
+        EXPECT_GT(shown, previous_display);  // one frame per refresh, never queued
+        previous_display = shown;
+        missed += f["missed"].get<bool>() ? 1 : 0;
+        frame_ms.push_back(f["frame_ms"]);
+        mtp_ms.push_back(1e-6 * double(shown - sample));
+        prediction.push_back(f["prediction_error_deg"]);
+        display.push_back(f["display_error_deg"]);
+        EXPECT_GE(f["gpu_ms"].get<double>(), 0.0);
+    }
+    EXPECT_EQ(json["missed_frames"].get<int64_t>(), missed);
+    EXPECT_NEAR(json["missed_frame_pct"].get<double>(), 100.0 * double(missed) / double(per_frame.size()), 1e-9);
+    EXPECT_NEAR(json["frame_time_ms"]["p50"].get<double>(), percentiles(frame_ms).p50, 1e-9);
+    EXPECT_NEAR(json["frame_time_ms"]["max"].get<double>(), percentiles(frame_ms).max, 1e-9);
+    EXPECT_NEAR(json["motion_to_photon_ms"]["p99"].get<double>(), percentiles(mtp_ms).p99, 1e-6);
+    EXPECT_NEAR(json["prediction_error_deg"]["p99"].get<double>(), percentiles(prediction).p99, 1e-9);
+    EXPECT_NEAR(json["display_error_deg"]["p50"].get<double>(), percentiles(display).p50, 1e-9);
+    // Motion-to-photon is at least the photon latency plus half a refresh.
+    EXPECT_GE(json["motion_to_photon_ms"]["p50"].get<double>(), 2.0 + 0.5 * 1000.0 / 90.0);
+
+    // Each frame runs at the level of the last governor change before it.
+    const nlohmann::json& changes = json["governor"];
+    ASSERT_GE(changes.size(), 1u);
+    for (size_t i = 0; i < per_frame.size(); ++i) {
+        int level = changes[0]["level"];
+        for (const nlohmann::json& c : changes)
+            if (c["frame"].get<int64_t>() > 0 && c["frame"].get<int64_t>() < int64_t(i)) level = c["level"];
+        EXPECT_EQ(per_frame[i]["quality_level"].get<int>(), level) << "frame " << i;
+    }
+}
+
+TEST_F(ReplayTest, OfflineReplayTwiceGivesIdenticalImages) {
+    ReplaySetup setup;
+    setup.seconds = 1.0;
+    setup.trace_kind = "fast-turns";  // a fixation, then a turn of about 100 deg within 1 s
+    setup.capture_interval_ns = 1;    // every frame
+    const ReplayResult a = replay(setup);
+    const ReplayResult b = replay(setup);
+    ASSERT_EQ(a.captured.size(), a.loop.frames.size());
+    ASSERT_EQ(a.captured.size(), b.captured.size());
+    ASSERT_GE(a.captured.size(), 20u);
+    for (size_t i = 0; i < a.captured.size(); ++i) {
+        EXPECT_EQ(a.loop.frames[i].display_ns, b.loop.frames[i].display_ns);
+        EXPECT_EQ(a.loop.frames[i].pose_sample_ns, b.loop.frames[i].pose_sample_ns);
+        for (int eye = 0; eye < 2; ++eye)
+            EXPECT_TRUE(a.captured[i].panel[eye] == b.captured[i].panel[eye]) << "frame " << i << " eye " << eye;
+    }
+    // The head moved, so the frames differ from one another: the test compares real motion.
+    EXPECT_FALSE(a.captured.front().panel[0] == a.captured.back().panel[0]);
+    testing::save_panels(a.captured.back(), "replay_offline_last");
+}
+
+TEST_F(ReplayTest, TimewarpCutsTheRotationalErrorAtDisplayOnFastTurns) {
+    ReplaySetup setup;
+    setup.seconds = 2.0;
+    setup.trace_kind = "fast-turns";
+    const ReplayResult warped = replay(setup);
+    setup.timewarp = false;
+    const ReplayResult unwarped = replay(setup);
+
+    std::vector<double> before, after, without;
+    for (const FrameRecord& f : warped.loop.frames) {
+        before.push_back(f.prediction_error_deg);
+        after.push_back(f.display_error_deg);
+    }
+    for (const FrameRecord& f : unwarped.loop.frames) {
+        without.push_back(f.display_error_deg);
+        EXPECT_EQ(f.display_error_deg, f.prediction_error_deg);  // nothing re-projected
+    }
+    const Percentiles p_before = percentiles(before), p_after = percentiles(after), p_without = percentiles(without);
+    // Same schedule and poses offline, so the render-pose error is identical in both runs.
+    EXPECT_NEAR(p_before.p99, p_without.p99, 1e-12);
+    EXPECT_LT(p_after.p99, 0.7 * p_before.p99) << "p99 before " << p_before.p99 << " after " << p_after.p99;
+    EXPECT_LT(p_after.p50, p_before.p50);
+    EXPECT_GT(percentiles(warped.timewarp_deg).max, 0.1);  // it did rotate the image
+}
+
+}  // namespace
+}  // namespace parallax
