@@ -8,6 +8,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
+#include "render/passes/display_encode_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/scene_gpu.hpp"
@@ -54,8 +55,10 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
     frame_ = std::make_unique<FrameResources>(ctx, scene);
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
+    display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
     distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
     graph_.add_pass(forward_.get());
+    graph_.add_pass(display_encode_.get());
     graph_.add_pass(distortion_.get());
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output("hdr_color");

@@ -21,6 +21,7 @@ class VulkanContext;
 class SceneGpu;
 class FrameResources;
 class ForwardPass;
+class DisplayEncodePass;
 class DistortionPass;
 
 struct RendererOptions {
@@ -79,6 +80,7 @@ private:
     std::unique_ptr<SceneGpu> scene_gpu_;
     std::unique_ptr<FrameResources> frame_;
     std::unique_ptr<ForwardPass> forward_;
+    std::unique_ptr<DisplayEncodePass> display_encode_;
     std::unique_ptr<DistortionPass> distortion_;
     RenderGraph graph_;
     GpuTimer timer_;

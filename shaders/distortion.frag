@@ -1,16 +1,17 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_multiview : require
-// Produces the panel image from the eye's HDR render. With distortion on, each panel
+// Produces the panel image from the eye's rendered image. With distortion on, each panel
 // pixel's tangent-space position t (relative to the optical axis) samples the render at
 // t·(1 + k1 r² + k2 r⁴)·chroma[c] per colour channel, pre-compensating the lens' pincushion
 // and its chromatic aberration. Timewarp then rotates that direction from the pose the
-// panel will show into the pose the image was rendered for (rotation only). Display transform for now: clamp to [0, 1]; the sRGB
-// encoding is done by the R8G8B8A8_SRGB attachment. NaN never reaches the panel.
+// panel will show into the pose the image was rendered for (rotation only). The input is
+// already display-encoded (display_encode.frag); the sRGB images decode on fetch and
+// encode on write, so filtering happens on linear values.
 #include "frame.glsl"
 
 layout(push_constant) uniform Draw { uint eye_base; } draw;
-layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
+layout(set = 0, binding = 1) uniform sampler2DArray display_color;
 layout(location = 0) in vec2 in_uv;
 layout(location = 0) out vec4 out_color;
 
@@ -27,7 +28,7 @@ float channel(vec2 t, float scale, int c, vec4 tf, uint eye) {
     if (behind) return 0.0;
     vec2 uv = vec2((s.x - tf.x) / (tf.y - tf.x), (tf.z - s.y) / (tf.z - tf.w));
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 0.0;
-    return textureLod(hdr_color, vec3(uv * frame.render_scale.xy, float(eye)), 0.0)[c];
+    return textureLod(display_color, vec3(uv * frame.render_scale.xy, float(eye)), 0.0)[c];
 }
 
 void main() {
@@ -42,6 +43,5 @@ void main() {
     } else {
         for (int c = 0; c < 3; ++c) color[c] = channel(t, 1.0, c, tf, eye);
     }
-    color = mix(color, vec3(0.0), isnan(color));
-    out_color = vec4(clamp(color, 0.0, 1.0), 1.0);
+    out_color = vec4(color, 1.0);
 }

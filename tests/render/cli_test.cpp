@@ -69,7 +69,7 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     for (const char* f : {"left.png", "right.png", "left.exr", "right.exr"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
     EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
     EXPECT_GE(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);
     EXPECT_NE(run.out.find("left.png"), std::string::npos) << "prints where the images went";
@@ -79,7 +79,7 @@ TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
     const CommandRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "panel_resample"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "panel_resample"}));
 }
 
 TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {

@@ -1,0 +1,36 @@
+#pragma once
+// The shared mechanism of image-to-image passes: one fullscreen triangle per view, the
+// frame uniforms at set 0 binding 0, one sampled input array at binding 1, the eye in a
+// push constant. A subclass names itself, declares its IO and brings its shader.
+#include <span>
+
+#include "render/frame_resources.hpp"
+#include "render/graph/render_graph.hpp"
+
+namespace parallax {
+
+class FullscreenPass : public RenderPass {
+public:
+    FullscreenPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
+                   std::span<const uint32_t> fragment_spirv);
+
+    void prepare(const PassSetup& setup) override;
+    void record(const PassContext& ctx) override;
+
+protected:
+    const std::string& input() const { return input_; }
+
+private:
+    vk::VulkanContext& ctx_;
+    const FrameResources& frame_;
+    std::string input_;
+    std::span<const uint32_t> fragment_spirv_;
+    vk::Handle<VkDescriptorSetLayout> set_layout_;
+    vk::Handle<VkDescriptorPool> pool_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    vk::Handle<VkPipelineLayout> layout_;
+    uint32_t view_mask_ = ~0u;
+    vk::Handle<VkPipeline> pipeline_;
+};
+
+}  // namespace parallax
