@@ -17,3 +17,6 @@ target_link_libraries(render_golden_test PRIVATE parallax_render_testing paralla
 parallax_add_test(render_cli_test cli_test.cpp)
 target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(render_cli_test parallax)
+
+parallax_add_test(render_depth_range_test depth_range_test.cpp)
+target_link_libraries(render_depth_range_test PRIVATE parallax_render_testing)
