@@ -1,11 +1,12 @@
 #include "render/passes/distortion_pass.hpp"
 
 #include "shaders/distortion.frag.spv.h"
+#include "shaders/distortion.vert.spv.h"
 
 namespace parallax {
 
 DistortionPass::DistortionPass(vk::VulkanContext& ctx, const FrameResources& frame, bool distort)
-    : FullscreenPass(ctx, frame, "display_color", distortion_frag_spv), distort_(distort) {}
+    : FullscreenPass(ctx, frame, "display_color", distortion_frag_spv, distortion_vert_spv), distort_(distort) {}
 
 PassIO DistortionPass::declare() const {
     PassIO io;

@@ -5,8 +5,12 @@
 namespace parallax {
 
 FullscreenPass::FullscreenPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                               std::span<const uint32_t> fragment_spirv)
-    : ctx_(ctx), frame_(frame), input_(std::move(input)), fragment_spirv_(fragment_spirv) {
+                               std::span<const uint32_t> fragment_spirv, std::span<const uint32_t> vertex_spirv)
+    : ctx_(ctx),
+      frame_(frame),
+      input_(std::move(input)),
+      fragment_spirv_(fragment_spirv),
+      vertex_spirv_(vertex_spirv.empty() ? std::span<const uint32_t>(fullscreen_vert_spv) : vertex_spirv) {
     VkDevice device = ctx.device();
     const vk::DescriptorBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
@@ -26,7 +30,7 @@ void FullscreenPass::prepare(const PassSetup& setup) {
     if (setup.view_mask == view_mask_) return;
     view_mask_ = setup.view_mask;
     vk::GraphicsPipelineDesc desc;
-    desc.vertex_spirv = fullscreen_vert_spv;
+    desc.vertex_spirv = vertex_spirv_;
     desc.fragment_spirv = fragment_spirv_;
     desc.layout = layout_;
     desc.color_formats = setup.color_formats;

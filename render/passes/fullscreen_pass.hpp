@@ -12,7 +12,7 @@ namespace parallax {
 class FullscreenPass : public RenderPass {
 public:
     FullscreenPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                   std::span<const uint32_t> fragment_spirv);
+                   std::span<const uint32_t> fragment_spirv, std::span<const uint32_t> vertex_spirv = {});
 
     void prepare(const PassSetup& setup) override;
     void record(const PassContext& ctx) override;
@@ -25,6 +25,7 @@ private:
     const FrameResources& frame_;
     std::string input_;
     std::span<const uint32_t> fragment_spirv_;
+    std::span<const uint32_t> vertex_spirv_;
     vk::Handle<VkDescriptorSetLayout> set_layout_;
     vk::Handle<VkDescriptorPool> pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
