@@ -87,6 +87,7 @@ void StereoRenderer::compile() {
     extents.render_full = {hmd_.eye_resolution[0], hmd_.eye_resolution[1]};
     extents.panel = extents.render_full;
     extents.resolution_scale = options_.resolution_scale;
+    extents.panel_follows_scale = options_.panel_follows_scale;
     vkDeviceWaitIdle(ctx_.device());
     graph_.compile(extents, options_.stereo);
 }
@@ -164,9 +165,10 @@ FrameStats StereoRenderer::composite(const Pose& display_pose) {
 StereoImages StereoRenderer::read_back() {
     StereoImages images;
     const FrameExtents& ext = graph_.extents();
-    images.panel_width = ext.panel.width;
-    images.panel_height = ext.panel.height;
-    for (uint32_t eye = 0; eye < 2; ++eye) images.panel[eye] = read_layer(ctx_, graph_.image("panel"), eye, ext.panel, 4);
+    const VkExtent2D panel = ext.panel_rendered();
+    images.panel_width = panel.width;
+    images.panel_height = panel.height;
+    for (uint32_t eye = 0; eye < 2; ++eye) images.panel[eye] = read_layer(ctx_, graph_.image("panel"), eye, panel, 4);
     if (options_.hdr_output) {
         const VkExtent2D render = ext.render();
         images.hdr_width = render.width;

@@ -29,6 +29,7 @@ struct RendererOptions {
     bool distortion = true;
     bool hdr_output = false;        // keep the HDR eye images for read_back()
     float resolution_scale = 1.0f;  // of the eye resolution; the governor's first knob
+    bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
 };
 
 struct FrameStats {

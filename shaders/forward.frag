@@ -12,7 +12,7 @@ layout(location = 0) in vec3 in_world;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec4 in_tangent;
 layout(location = 3) in vec2 in_uv;
-layout(location = 4) flat in uint in_eye;
+layout(location = 4) in vec3 in_to_eye;
 
 layout(location = 0) out vec4 out_color;
 
@@ -107,7 +107,7 @@ void main() {
     float occlusion = mix(1.0, fetch(m.textures0.w, occlusion_texture, vec4(1.0)).r, m.params.w);
     vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, emissive_texture, vec4(1.0)).rgb;
 
-    vec3 v = normalize(frame.eyes[in_eye].position.xyz - in_world);
+    vec3 v = normalize(in_to_eye);
     vec3 n = shading_normal(m, gl_FrontFacing);
     float n_dot_v = max(dot(n, v), 1e-4);
     vec3 f0 = mix(vec3(0.04), base.rgb, metallic);

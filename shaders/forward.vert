@@ -13,7 +13,7 @@ layout(location = 0) out vec3 out_world;
 layout(location = 1) out vec3 out_normal;
 layout(location = 2) out vec4 out_tangent;
 layout(location = 3) out vec2 out_uv;
-layout(location = 4) flat out uint out_eye;
+layout(location = 4) out vec3 out_to_eye;  // affine in position: interpolates exactly
 
 void main() {
     uint eye = gl_ViewIndex + draw.eye_base;
@@ -24,6 +24,6 @@ void main() {
     out_normal = normal_matrix * in_normal;
     out_tangent = vec4(mat3(draw.model) * in_tangent.xyz, in_tangent.w);
     out_uv = in_uv;
-    out_eye = eye;
+    out_to_eye = frame.eyes[eye].position.xyz - world.xyz;
     gl_Position = frame.eyes[eye].view_projection * world;
 }

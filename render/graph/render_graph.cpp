@@ -9,11 +9,19 @@ namespace parallax {
 
 const char* to_string(StereoMode mode) { return mode == StereoMode::Multiview ? "multiview" : "two_pass"; }
 
-VkExtent2D FrameExtents::render() const {
-    auto scaled = [this](uint32_t full) {
-        return std::max(1u, static_cast<uint32_t>(std::lround(full * resolution_scale)));
-    };
-    return {scaled(render_full.width), scaled(render_full.height)};
+namespace {
+
+VkExtent2D scaled(VkExtent2D full, float scale) {
+    auto s = [scale](uint32_t v) { return std::max(1u, static_cast<uint32_t>(std::lround(v * scale))); };
+    return {s(full.width), s(full.height)};
+}
+
+}  // namespace
+
+VkExtent2D FrameExtents::render() const { return scaled(render_full, resolution_scale); }
+
+VkExtent2D FrameExtents::panel_rendered() const {
+    return panel_follows_scale ? scaled(panel, resolution_scale) : panel;
 }
 
 RenderGraph::RenderGraph(vk::VulkanContext& ctx) : ctx_(ctx) {}
@@ -156,7 +164,7 @@ void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase)
 }
 
 void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
-    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel : extents_.render();
+    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
     VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, extent};
     auto run = [&](std::optional<uint32_t> layer) {
@@ -174,7 +182,7 @@ void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
 }
 
 void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, std::optional<uint32_t> layer) {
-    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel : extents_.render();
+    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
     auto view_of = [&](const std::string& name) {
         const vk::Image& image = images_.at(name);
         return layer ? image.layer_view(*layer) : image.view();

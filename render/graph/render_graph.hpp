@@ -86,7 +86,11 @@ struct FrameExtents {
     VkExtent2D render_full{};  // render-class image size (eye resolution)
     VkExtent2D panel{};
     float resolution_scale = 1.0f;
+    // Headless replays on a simulated display: nothing scans the panel out, so the
+    // governor's scale may shrink the panel passes too (docs/rendering.md).
+    bool panel_follows_scale = false;
     VkExtent2D render() const;
+    VkExtent2D panel_rendered() const;  // the panel viewport
 };
 
 class RenderGraph {

@@ -103,3 +103,37 @@ TEST_F(RenderGraphTest, RendererRunsForwardEncodeDistortion) {
 
 }  // namespace
 }  // namespace parallax::testing
+
+namespace parallax::testing {
+namespace {
+
+class ResolutionScaleTest : public VulkanTest {};
+
+TEST_F(ResolutionScaleTest, ScaleShrinksTheRenderAndOptionallyThePanel) {
+    const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
+    const Scene scene = lit_boxes_scene();
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.hdr_output = true;
+    StereoRenderer renderer(ctx(), small_hmd(80, 64, fov, fov), scene, options);
+    renderer.set_resolution_scale(0.5f);
+    renderer.render(Pose{});
+    StereoImages images = renderer.read_back();
+    EXPECT_EQ(images.hdr_width, 40u);
+    EXPECT_EQ(images.hdr_height, 32u);
+    EXPECT_EQ(images.panel_width, 80u);  // a real panel stays native
+
+    options.panel_follows_scale = true;
+    StereoRenderer headless(ctx(), small_hmd(80, 64, fov, fov), scene, options);
+    headless.set_resolution_scale(0.5f);
+    headless.render(Pose{});
+    images = headless.read_back();
+    EXPECT_EQ(images.panel_width, 40u);
+    EXPECT_EQ(images.panel_height, 32u);
+    int lit = 0;
+    for (size_t i = 0; i < images.panel[1].size(); i += 4) lit += images.panel[1][i] > 20;
+    EXPECT_GT(lit, 100) << "the scaled panel shows the scene";
+}
+
+}  // namespace
+}  // namespace parallax::testing
