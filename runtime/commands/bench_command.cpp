@@ -12,6 +12,7 @@
 #include "render/multiview_probe.hpp"
 #include "render/stereo_renderer.hpp"
 #include "render/vk/vulkan_context.hpp"
+#include "runtime/frame/frame_time_plot.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/input_error.hpp"
@@ -70,6 +71,20 @@ ModeResult run_mode(StereoRenderer& renderer, StereoMode mode, const Pose& start
     return result;
 }
 
+// Multiview's frames, then two-pass's, as one frame-time curve against the refresh period.
+std::vector<FrameRecord> plot_records(const ModeResult& multiview, const ModeResult& two_pass) {
+    std::vector<FrameRecord> records;
+    for (const ModeResult* mode : {&multiview, &two_pass})
+        for (double ms : mode->frame_ms) {
+            FrameRecord r;
+            r.index = static_cast<int64_t>(records.size());
+            r.frame_ms = ms;
+            r.gpu_ms = ms;
+            records.push_back(r);
+        }
+    return records;
+}
+
 nlohmann::json summary(const ModeResult& r) {
     nlohmann::json passes = nlohmann::json::object();
     for (const auto& [name, ms] : r.pass_ms) passes[name] = percentile(ms, 0.5);
@@ -106,13 +121,20 @@ void run_bench(const BenchFlags& flags) {
         percentile(two_pass.frame_ms, 0.5) / std::max(1e-9, percentile(multiview.frame_ms, 0.5));
     const std::filesystem::path out = flags.json;
     if (out.has_parent_path()) ensure_output_dir(out.parent_path());
+    std::filesystem::path plot = out;
+    plot.replace_extension(".png");
+    FrameTimePlotOptions plot_options;
+    plot_options.refresh_period_ms = 1000.0 / hmd.refresh_hz;
+    const std::vector<FrameRecord> records = plot_records(multiview, two_pass);
     OutputFiles files;
     files.add(out, [&](const std::filesystem::path& p) { write_json_file(p, report); });
+    files.add(plot, [&](const std::filesystem::path& p) { write_frame_time_plot(p, records, plot_options); });
     files.commit();
     std::printf("multiview median %.2f ms p99 %.2f ms | two-pass median %.2f ms p99 %.2f ms | ratio %.3f\n  %s\n",
                 report["multiview"]["median_ms"].get<double>(), report["multiview"]["p99_ms"].get<double>(),
                 report["two_pass"]["median_ms"].get<double>(), report["two_pass"]["p99_ms"].get<double>(),
                 report["two_pass_over_multiview"].get<double>(), out.c_str());
+    std::printf("  %s (frame times: multiview, then two-pass)\n", plot.c_str());
 }
 
 }  // namespace

@@ -90,16 +90,20 @@ RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
     }
     Canvas canvas{image};
 
-    // Room for twice the refresh period, or the slowest frame when it is within 4x of that:
-    // a single enormous stall should not flatten every other frame onto the axis.
-    double slowest = 0.0;
-    for (const FrameRecord& f : frames) slowest = std::max(slowest, f.frame_ms);
+    // Room for twice the refresh period and for the slowest frame short of the worst 2%: a
+    // few enormous stalls should not flatten every other frame onto the axis, but a run whose
+    // every frame is slow (lavapipe at native size) must still show its curve.
+    std::vector<double> times;
+    for (const FrameRecord& f : frames) times.push_back(f.frame_ms);
+    std::sort(times.begin(), times.end());
+    const double typical_slow = times.empty() ? 0.0 : times[static_cast<size_t>(0.98 * double(times.size() - 1))];
     const double reference = std::max({options.refresh_period_ms, options.budget_ms, 1.0});
-    const double max_ms = std::max(2.0 * reference, std::min(slowest * 1.1, 8.0 * reference));
+    const double max_ms = std::max(2.0 * reference, 1.1 * typical_slow);
 
     const PlotArea area{40, 10, image.width - 10, image.height - 20,
                         static_cast<double>(std::max<size_t>(frames.size(), 1)), max_ms};
-    for (double ms = 5.0; ms < max_ms; ms += 5.0) {
+    const double grid_ms = max_ms > 200.0 ? 50.0 : 5.0;  // at most ~40 lines
+    for (double ms = grid_ms; ms < max_ms; ms += grid_ms) {
         canvas.hline(area.left, area.right, area.y(ms, max_ms), kGrid);
     }
     if (options.budget_ms > 0) {

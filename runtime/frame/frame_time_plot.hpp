@@ -1,7 +1,7 @@
 #pragma once
 // Frame-time plot as a PNG: frame time per frame (blue) against the refresh period (red)
 // and the governor's budget (orange), resolution scale on a 0..1 axis (green), misses as
-// red ticks along the bottom, grid lines every 5 ms. No text: the report has the numbers.
+// red ticks along the bottom, grid lines every 5 ms (50 ms past 200 ms). No text: the report has the numbers.
 #include <cstdint>
 #include <filesystem>
 #include <vector>
