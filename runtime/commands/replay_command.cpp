@@ -247,6 +247,9 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     RendererOptions options;
     options.stereo = stereo.mode;
     options.resolution_scale = flags.scale;
+    // The display is simulated: nothing scans the panel out, so the governor's scale may
+    // shrink the panel passes too (docs/rendering.md, "the panel scale").
+    options.panel_follows_scale = true;
     StereoRenderer renderer(ctx, hmd, scene, options);
     const Pose start = initial_pose(scene, hmd, flags.scene, std::nullopt);
     // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
@@ -318,7 +321,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
         FrameTimePlotOptions plot;
         plot.refresh_period_ms = 1e-6 * double(result.refresh_period_ns);
         plot.budget_ms = 1e-6 * double(loop.frame_budget_ns());
-        files.add(out.plot, [&](const std::filesystem::path& p) { write_frame_time_plot(p, result.frames, plot); });
+        files.add(out.plot, [&, plot](const std::filesystem::path& p) { write_frame_time_plot(p, result.frames, plot); });
     }
     if (!out.timeline.empty())
         files.add(out.timeline, [&](const std::filesystem::path& p) {
