@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "tracking/atomic_file.hpp"
+#include "runtime/atomic_file.hpp"
 
 namespace parallax {
 namespace {

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "render/common/file_bytes.hpp"
-#include "render/image/atomic_write.hpp"
+#include "runtime/atomic_file.hpp"
 #include "render/image/image_io.hpp"
 #include "render/image/image_limits.hpp"
 

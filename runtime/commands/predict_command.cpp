@@ -6,7 +6,7 @@
 
 #include "runtime/commands/command.hpp"
 #include "runtime/input_error.hpp"
-#include "tracking/atomic_file.hpp"
+#include "runtime/atomic_file.hpp"
 #include "tracking/prediction_evaluator.hpp"
 #include "tracking/prediction_report.hpp"
 #include "tracking/predictor_registry.hpp"

@@ -10,7 +10,7 @@
 // Debian's libstb.so carries the implementation; only the declarations are needed here.
 #include <stb_image_write.h>
 
-#include "runtime/frame/atomic_file.hpp"
+#include "runtime/atomic_file.hpp"
 
 namespace parallax {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "runtime/frame/atomic_file.hpp"
+#include "runtime/atomic_file.hpp"
 
 namespace parallax {
 namespace {

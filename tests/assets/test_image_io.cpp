@@ -40,7 +40,8 @@ TEST(ImageIo, PngRoundTrip) {
     for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = uint8_t(i * 37 % 256);
     const fs::path file = temp_dir() / "round.png";
     write_png_rgba8(file, w, h, rgba.data());
-    EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+    for (const auto& entry : fs::directory_iterator(file.parent_path()))
+        EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path() << " left behind";
     const TextureImage back = load_image_rgba8(file);
     EXPECT_EQ(back.width, w);
     EXPECT_EQ(back.height, h);

@@ -169,7 +169,7 @@ TEST(ReplayReport, WritesAtomicallyAndNamesABadPath) {
     const fs::path path = dir.path() / "report.json";
     write_replay_report(path, eventful_report());
     EXPECT_TRUE(fs::exists(path));
-    EXPECT_FALSE(fs::exists(dir.path() / "report.json.tmp"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 1) << "only the report remains";
     EXPECT_NO_THROW(read_json(path));
     try {
         write_replay_report(dir.path() / "missing" / "report.json", eventful_report());
@@ -226,7 +226,7 @@ TEST(FrameTimePlot, WritesAPngOfTheRequestedSizeWithTheCurvesOnIt) {
     options.refresh_period_ms = 1e3 / 90.0;
     options.budget_ms = 1e3 / 90.0 - 2.0;
     write_frame_time_plot(path, run.frames, options);
-    EXPECT_FALSE(fs::exists(dir.path() / "frame_time.png.tmp"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 1) << "only the plot remains";
 
     int width = 0, height = 0, channels = 0;
     unsigned char* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
