@@ -1,5 +1,6 @@
 #include "tracking/regression_predictor.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -74,12 +75,13 @@ RegressionPredictor::Fit RegressionPredictor::fit_channel(const std::vector<Poin
     }
     const double dof = static_cast<double>(pts.size()) - terms;
     const double sigma2 = dof > 0.0 ? rss / (3.0 * sum_w) * static_cast<double>(pts.size()) / dof : 0.0;
-    // Shrink each estimate by |b|^2 / (|b|^2 + var b): a coefficient the data cannot tell
-    // from noise fades towards zero (hold), a clear one passes unchanged.
+    // Positive-part James-Stein shrinkage, b * max(0, 1 - var b / |b|^2): a coefficient
+    // the data cannot tell from noise becomes zero (hold: a still head is not extrapolated
+    // from sensor noise), a clear one passes almost unchanged.
     auto shrink = [&](const glm::dvec3& b, double inv_kk) {
         const double var = 3.0 * sigma2 * inv_kk * config_.shrinkage;
         const double b2 = glm::dot(b, b);
-        return b2 + var > 0.0 ? b * (b2 / (b2 + var)) : b;
+        return b2 > 0.0 ? b * std::max(0.0, 1.0 - var / b2) : b;
     };
     Fit f;
     f.velocity = shrink(beta[1], inv[1][1]);

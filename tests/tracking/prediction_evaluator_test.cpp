@@ -69,6 +69,25 @@ TEST(PredictionEvaluator, DefaultBeatsHoldOnNoisyJitterySynthetic) {
     }
 }
 
+// A still head with sensor noise has nothing to predict: the default must not extrapolate
+// the noise (it ties hold; before positive-part shrinkage it was 25% worse at 50 ms).
+TEST(PredictionEvaluator, DefaultIsNoWorseThanHoldOnAStillNoisyHead) {
+    SynthOptions o;
+    o.kind = "sitting";
+    o.seconds = 30;
+    o.noise_deg = 0.05;
+    o.noise_mm = 0.5;
+    o.jitter_ms = 3;
+    const Table r = evaluate(synthesize_trace(o));
+    for (double h : kHorizons) {
+        const auto& def = r.at({default_predictor_model(), h});
+        const auto& hold = r.at({"hold", h});
+        EXPECT_LE(def.angular_deg.p50, 1.02 * hold.angular_deg.p50) << "@" << h << " ms";
+        EXPECT_LE(def.angular_deg.p95, 1.02 * hold.angular_deg.p95) << "@" << h << " ms";
+        EXPECT_LE(def.position_mm.p50, 1.02 * hold.position_mm.p50) << "@" << h << " ms";
+    }
+}
+
 TEST(PredictionEvaluator, ReportHasTheIssueShape) {
     SynthOptions o;
     o.seconds = 2;
