@@ -65,6 +65,11 @@ public:
     void set_resolution_scale(float scale);
     void set_stereo_mode(StereoMode mode);
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
+    // For presentation: the panel image (2 layers, RGBA8 holding sRGB-encoded bytes, in
+    // TRANSFER_SRC_OPTIMAL after render()/composite()) and the viewport actually drawn
+    // in it (smaller than the image when the panel follows the resolution scale).
+    const vk::Image& panel_image() const { return graph_.image("panel"); }
+    VkExtent2D panel_extent() const { return graph_.extents().panel_rendered(); }
     const HmdProfile& hmd() const { return hmd_; }
     const RendererOptions& options() const { return options_; }
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     parallax::register_predict_command(app, result);
     parallax::register_trace_command(app, result);
     parallax::register_replay_command(app, result);
+    parallax::register_view_command(app, result);
     try {
         app.parse(argc, argv);
         if (app.get_subcommands().empty()) parallax::run_default_replay(result);

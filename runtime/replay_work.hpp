@@ -37,6 +37,14 @@ struct TraceAnchor {
 TraceAnchor anchor_trace(const Pose& trace_first, const Pose& scene_start);
 Pose to_scene(const TraceAnchor& anchor, const Pose& trace_pose);
 
+// The trace a replay (or `parallax view --source trace`) plays: the file, or with an empty
+// path the embedded default (docs/frame-loop.md). Throws InputError on a bad file.
+struct LoadedTrace {
+    Trace trace;
+    std::string name;
+};
+LoadedTrace load_trace(const std::string& path);
+
 struct ReplayWorkConfig {
     std::string predictor;  // a name from predictor_registry.hpp; empty: the default
     bool timewarp = true;

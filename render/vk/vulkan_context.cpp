@@ -53,9 +53,9 @@ std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
 }  // namespace
 
 VulkanContext::VulkanContext(const ContextOptions& options) : validation_(options.validation) {
-    create_instance();
+    create_instance(options.instance_extensions);
     pick_physical_device(options.device_name);
-    create_device();
+    create_device(options.device_extensions);
 }
 
 VulkanContext::~VulkanContext() {
@@ -73,7 +73,7 @@ VulkanContext::~VulkanContext() {
     if (instance_) vkDestroyInstance(instance_, nullptr);
 }
 
-void VulkanContext::create_instance() {
+void VulkanContext::create_instance(const std::vector<const char*>& extra_extensions) {
     VkApplicationInfo app{};
     app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
     app.pApplicationName = "parallax";
@@ -81,7 +81,7 @@ void VulkanContext::create_instance() {
     app.apiVersion = VK_API_VERSION_1_3;
 
     std::vector<const char*> layers;
-    std::vector<const char*> extensions;
+    std::vector<const char*> extensions(extra_extensions);
     if (validation_) {
         if (!has_layer(kValidationLayer))
             throw std::runtime_error("validation requested but VK_LAYER_KHRONOS_validation is not installed");
@@ -130,7 +130,7 @@ void VulkanContext::pick_physical_device(const std::string& wanted) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 }
 
-void VulkanContext::create_device() {
+void VulkanContext::create_device(const std::vector<const char*>& extensions) {
     uint32_t family_count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &family_count, nullptr);
     std::vector<VkQueueFamilyProperties> families(family_count);
@@ -174,6 +174,8 @@ void VulkanContext::create_device() {
     info.pNext = &features;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue_info;
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     PX_VK(vkCreateDevice(physical_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

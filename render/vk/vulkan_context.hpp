@@ -15,6 +15,10 @@ namespace parallax::vk {
 struct ContextOptions {
     bool validation = false;
     std::string device_name;  // substring of the device name; empty = lavapipe, else the first
+    // Extra extensions, e.g. a window's surface extensions (glfwGetRequiredInstanceExtensions)
+    // and VK_KHR_swapchain. Empty: a headless context, as every offline command uses.
+    std::vector<const char*> instance_extensions;
+    std::vector<const char*> device_extensions;
 };
 
 class VulkanContext {
@@ -53,9 +57,9 @@ public:
     void end_one_shot(VkCommandBuffer cmd);
 
 private:
-    void create_instance();
+    void create_instance(const std::vector<const char*>& extra_extensions);
     void pick_physical_device(const std::string& wanted);
-    void create_device();
+    void create_device(const std::vector<const char*>& extensions);
 
     bool validation_ = false;
     VkInstance instance_ = VK_NULL_HANDLE;

@@ -17,6 +17,7 @@ void register_scene_command(CLI::App& app, CommandResult& result);
 void register_predict_command(CLI::App& app, CommandResult& result);
 void register_trace_command(CLI::App& app, CommandResult& result);
 void register_replay_command(CLI::App& app, CommandResult& result);
+void register_view_command(CLI::App& app, CommandResult& result);
 // Plain `parallax`: a short realtime replay of the embedded defaults into out/replay/.
 void run_default_replay(CommandResult& result);
 

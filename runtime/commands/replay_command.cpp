@@ -77,10 +77,7 @@ struct ReplayFlags {
     DeviceFlags device;
 };
 
-struct LoadedTrace {
-    Trace trace;
-    std::string name;
-};
+}  // namespace
 
 LoadedTrace load_trace(const std::string& path) {
     if (path.empty()) return {synthesize_trace(default_trace_options()), kDefaultTraceName};
@@ -88,6 +85,8 @@ LoadedTrace load_trace(const std::string& path) {
     if (trace.samples.size() < 2) throw InputError(path + ": a replay needs at least two samples");
     return {std::move(trace), path};
 }
+
+namespace {
 
 double trace_seconds(const Trace& trace) {
     return 1e-9 * double(trace.samples.back().t_ns - trace.samples.front().t_ns);

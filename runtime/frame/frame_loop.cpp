@@ -46,8 +46,8 @@ WorkTimes run_work(FrameWork& work, Clock& clock, const FrameContext& frame,
 FrameLoop::FrameLoop(Clock& clock, DisplayClock& display, FrameWork& work,
                      BudgetGovernor* governor, const FrameLoopConfig& config)
     : clock_(clock), display_(display), work_(work), governor_(governor), config_(config) {
-    if (config_.max_frames <= 0 && config_.duration_ns <= 0) {
-        throw std::invalid_argument("frame loop: set max_frames or duration_ns");
+    if (config_.max_frames <= 0 && config_.duration_ns <= 0 && !config_.should_stop) {
+        throw std::invalid_argument("frame loop: set max_frames, duration_ns or should_stop");
     }
 }
 
@@ -61,6 +61,7 @@ QualitySetting FrameLoop::quality() const {
 
 bool FrameLoop::done(int64_t frames, int64_t predicted_display_ns, int64_t start_ns) const {
     if (config_.max_frames > 0 && frames >= config_.max_frames) return true;
+    if (config_.should_stop && config_.should_stop()) return true;
     return config_.duration_ns > 0 && predicted_display_ns - start_ns >= config_.duration_ns;
 }
 

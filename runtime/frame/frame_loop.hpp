@@ -24,9 +24,12 @@ enum class FrameLoopMode { realtime, offline };
 struct FrameLoopConfig {
     FrameLoopMode mode = FrameLoopMode::realtime;
     // Stop after this many frames, or before the first frame whose predicted display time
-    // is duration_ns or more after the start; 0 means no limit (one of them must be set).
+    // is duration_ns or more after the start; 0 means no limit (one of them, or
+    // should_stop, must be set).
     int64_t max_frames = 0;
     int64_t duration_ns = 0;
+    // Asked before every frame; true ends the loop (a window that was closed).
+    std::function<bool()> should_stop;
     FramePacerConfig pacer;
     // Offline: pose sample to display time. Negative: one refresh period plus the latch
     // lead plus the vsync-to-display offset, the latency of a frame whose work took one
