@@ -17,3 +17,10 @@ parallax_add_test(replay_cli_test replay_cli_test.cpp)
 target_link_libraries(replay_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
 target_compile_definitions(replay_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(replay_cli_test parallax)
+
+# `parallax view`: the present display clock on a fake clock, and the command in a window
+# on a private Xvfb server (skipped, with a message, when Xvfb cannot start).
+parallax_add_test(view_tests view_test.cpp)
+target_link_libraries(view_tests PRIVATE parallax_window nlohmann_json::nlohmann_json)
+target_compile_definitions(view_tests PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+add_dependencies(view_tests parallax)
