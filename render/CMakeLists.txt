@@ -8,6 +8,7 @@ file(GLOB PARALLAX_RENDER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/graph/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ibl/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(parallax_render STATIC ${PARALLAX_RENDER_SOURCES})
 add_dependencies(parallax_render parallax_shaders)

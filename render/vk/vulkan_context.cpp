@@ -156,6 +156,9 @@ void VulkanContext::create_device(const std::vector<const char*>& extensions) {
     features13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    // Core and required in 1.3; glslang's SPIR-V 1.6 compute shaders size workgroups with
+    // LocalSizeId, which needs it (the IBL precomputation, render/ibl/).
+    features13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceVulkan12Features features12{};
     features12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES;
     features12.pNext = &features13;

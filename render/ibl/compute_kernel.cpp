@@ -1,0 +1,123 @@
+#include "render/ibl/compute_kernel.hpp"
+
+#include "render/vk/check.hpp"
+#include "render/vk/pipeline.hpp"
+
+namespace parallax::ibl {
+namespace {
+
+vk::Handle<VkDescriptorSetLayout> make_layout(VkDevice device, std::span<const VkDescriptorType> bindings) {
+    std::vector<VkDescriptorSetLayoutBinding> b;
+    for (uint32_t i = 0; i < bindings.size(); ++i)
+        b.push_back({i, bindings[i], 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    VkDescriptorSetLayoutCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+    info.bindingCount = static_cast<uint32_t>(b.size());
+    info.pBindings = b.data();
+    VkDescriptorSetLayout layout;
+    PX_VK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+    return vk::Handle<VkDescriptorSetLayout>(layout, [device](VkDescriptorSetLayout l) {
+        vkDestroyDescriptorSetLayout(device, l, nullptr);
+    });
+}
+
+vk::Handle<VkDescriptorPool> make_pool(VkDevice device, std::span<const VkDescriptorType> bindings, uint32_t sets) {
+    std::vector<VkDescriptorPoolSize> sizes;
+    for (VkDescriptorType t : bindings) sizes.push_back({t, sets});
+    VkDescriptorPoolCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+    info.maxSets = sets;
+    info.poolSizeCount = static_cast<uint32_t>(sizes.size());
+    info.pPoolSizes = sizes.data();
+    VkDescriptorPool pool;
+    PX_VK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+    return vk::Handle<VkDescriptorPool>(pool, [device](VkDescriptorPool p) { vkDestroyDescriptorPool(device, p, nullptr); });
+}
+
+}  // namespace
+
+ComputeKernel::ComputeKernel(VkDevice device, std::span<const uint32_t> spirv,
+                             std::span<const VkDescriptorType> bindings, uint32_t push_bytes, uint32_t max_sets)
+    : device_(device), push_bytes_(push_bytes) {
+    set_layout_ = make_layout(device, bindings);
+    pool_ = make_pool(device, bindings, max_sets);
+
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes};
+    VkDescriptorSetLayout set_layout = set_layout_;
+    VkPipelineLayoutCreateInfo layout_info{};
+    layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+    layout_info.setLayoutCount = 1;
+    layout_info.pSetLayouts = &set_layout;
+    layout_info.pushConstantRangeCount = push_bytes > 0 ? 1 : 0;
+    layout_info.pPushConstantRanges = &range;
+    VkPipelineLayout layout;
+    PX_VK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout));
+    layout_ = vk::Handle<VkPipelineLayout>(layout, [device](VkPipelineLayout l) { vkDestroyPipelineLayout(device, l, nullptr); });
+
+    vk::Handle<VkShaderModule> module = vk::make_shader(device, spirv);
+    VkComputePipelineCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
+    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    info.layout = layout;
+    VkPipeline pipeline;
+    PX_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    pipeline_ = vk::Handle<VkPipeline>(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });
+}
+
+VkDescriptorSet ComputeKernel::new_set() { return vk::allocate_set(device_, pool_, set_layout_); }
+
+void ComputeKernel::write_buffer(VkDescriptorSet set, uint32_t binding, VkBuffer buffer, VkDeviceSize size) const {
+    vk::write_buffer_descriptor(device_, set, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer, size);
+}
+
+void ComputeKernel::write_storage(VkDescriptorSet set, uint32_t binding, VkImageView view) const {
+    VkDescriptorImageInfo info{VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
+    VkWriteDescriptorSet write{};
+    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    write.dstSet = set;
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    write.pImageInfo = &info;
+    vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+}
+
+void ComputeKernel::write_sampled(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler,
+                                  VkImageLayout layout) const {
+    VkDescriptorImageInfo info{sampler, view, layout};
+    VkWriteDescriptorSet write{};
+    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    write.dstSet = set;
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &info;
+    vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+}
+
+void ComputeKernel::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, const void* push, uint32_t width,
+                             uint32_t height, uint32_t depth) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set, 0, nullptr);
+    if (push_bytes_ > 0) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
+    vkCmdDispatch(cmd, (width + 7) / 8, (height + 7) / 8, depth);
+}
+
+void compute_barrier(VkCommandBuffer cmd) {
+    VkMemoryBarrier2 barrier{};
+    barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+    VkDependencyInfo dep{};
+    dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+    dep.memoryBarrierCount = 1;
+    dep.pMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace parallax::ibl

@@ -1,0 +1,94 @@
+#include "render/ibl/ibl_cache.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+#include "runtime/atomic_file.hpp"
+
+namespace parallax::ibl {
+namespace {
+
+constexpr char kMagic[8] = {'P', 'X', 'I', 'B', 'L', '0', '0', '1'};
+
+struct Header {
+    char magic[8];
+    uint64_t key;
+    uint32_t irradiance_size, prefilter_size, prefilter_levels, reserved;
+    uint64_t irradiance_bytes, prefiltered_bytes;
+    uint64_t checksum;  // of both payloads
+};
+
+uint64_t payload_checksum(const CachedMaps& maps) {
+    return fnv1a(maps.prefiltered.data(), maps.prefiltered.size(), fnv1a(maps.irradiance.data(), maps.irradiance.size()));
+}
+
+}  // namespace
+
+uint64_t fnv1a(const void* data, size_t bytes, uint64_t hash) {
+    const auto* p = static_cast<const uint8_t*>(data);
+    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+    return hash;
+}
+
+std::filesystem::path default_cache_dir() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "parallax" / "ibl";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".cache" / "parallax" / "ibl";
+    return {};
+}
+
+std::filesystem::path cache_file(const std::filesystem::path& dir, uint64_t key) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%016llx.pxibl", static_cast<unsigned long long>(key));
+    return dir / name;
+}
+
+std::optional<CachedMaps> read_cache(const std::filesystem::path& file, uint64_t key) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return std::nullopt;
+    Header h{};
+    if (!in.read(reinterpret_cast<char*>(&h), sizeof(h))) return std::nullopt;
+    if (std::memcmp(h.magic, kMagic, sizeof(kMagic)) != 0 || h.key != key) return std::nullopt;
+    // Sizes come from the file: bound them before allocating (a 4096² face chain is < 1 GiB).
+    if (h.irradiance_bytes > (1ull << 30) || h.prefiltered_bytes > (1ull << 30)) return std::nullopt;
+    CachedMaps maps;
+    maps.irradiance_size = h.irradiance_size;
+    maps.prefilter_size = h.prefilter_size;
+    maps.prefilter_levels = h.prefilter_levels;
+    maps.irradiance.resize(h.irradiance_bytes);
+    maps.prefiltered.resize(h.prefiltered_bytes);
+    if (!in.read(reinterpret_cast<char*>(maps.irradiance.data()), std::streamsize(h.irradiance_bytes)) ||
+        !in.read(reinterpret_cast<char*>(maps.prefiltered.data()), std::streamsize(h.prefiltered_bytes)))
+        return std::nullopt;
+    if (in.peek() != std::ifstream::traits_type::eof()) return std::nullopt;  // trailing bytes: not ours
+    if (payload_checksum(maps) != h.checksum) return std::nullopt;
+    return maps;
+}
+
+bool write_cache(const std::filesystem::path& file, uint64_t key, const CachedMaps& maps) {
+    Header h{};
+    std::memcpy(h.magic, kMagic, sizeof(kMagic));
+    h.key = key;
+    h.irradiance_size = maps.irradiance_size;
+    h.prefilter_size = maps.prefilter_size;
+    h.prefilter_levels = maps.prefilter_levels;
+    h.irradiance_bytes = maps.irradiance.size();
+    h.prefiltered_bytes = maps.prefiltered.size();
+    h.checksum = payload_checksum(maps);
+    std::string bytes(reinterpret_cast<const char*>(&h), sizeof(h));
+    bytes.append(reinterpret_cast<const char*>(maps.irradiance.data()), maps.irradiance.size());
+    bytes.append(reinterpret_cast<const char*>(maps.prefiltered.data()), maps.prefiltered.size());
+    try {
+        std::error_code ec;
+        std::filesystem::create_directories(file.parent_path(), ec);
+        write_file_atomic(file, bytes);
+        return true;
+    } catch (const std::exception&) {
+        return false;  // a read-only or full cache must not fail a render
+    }
+}
+
+}  // namespace parallax::ibl

@@ -1,0 +1,36 @@
+#pragma once
+// The on-disk cache of pre-convolved environments: one file per environment, named by a
+// 64-bit content key (the environment's radiance data and parameters plus the build
+// settings), holding the irradiance cube and the pre-filtered mip chain as the GPU's raw
+// RGBA16F texels. A file that is missing, truncated, of another version or key, or whose
+// payload checksum does not match, is simply not a hit: the caller rebuilds and rewrites it.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace parallax::ibl {
+
+// FNV-1a, 64 bit: the cache key and the payload checksum (not cryptographic; a collision
+// only costs a wrong-looking environment, and the key also covers sizes and settings).
+uint64_t fnv1a(const void* data, size_t bytes, uint64_t hash = 14695981039346656037ull);
+inline uint64_t fnv1a(std::string_view s, uint64_t hash) { return fnv1a(s.data(), s.size(), hash); }
+
+struct CachedMaps {
+    uint32_t irradiance_size = 0;
+    uint32_t prefilter_size = 0;
+    uint32_t prefilter_levels = 0;
+    std::vector<uint8_t> irradiance;   // 6 faces, RGBA16F, face-major then rows
+    std::vector<uint8_t> prefiltered;  // every mip in order, each 6 faces
+};
+
+// $XDG_CACHE_HOME/parallax/ibl, else $HOME/.cache/parallax/ibl, else empty (no caching).
+std::filesystem::path default_cache_dir();
+std::filesystem::path cache_file(const std::filesystem::path& dir, uint64_t key);
+
+std::optional<CachedMaps> read_cache(const std::filesystem::path& file, uint64_t key);
+// Writes atomically (runtime/atomic_file.hpp); false (and nothing left behind) on failure.
+bool write_cache(const std::filesystem::path& file, uint64_t key, const CachedMaps& maps);
+
+}  // namespace parallax::ibl
