@@ -1,6 +1,8 @@
 #include "runtime/window/present_display_clock.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <utility>
 
@@ -13,6 +15,9 @@ int64_t floor_div(int64_t a, int64_t b) {
     if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
     return q;
 }
+
+// Consecutive blocking presents at one phase that make a display's vsync grid.
+constexpr int kSightings = 3;
 
 }  // namespace
 
@@ -50,12 +55,30 @@ PresentResult PresentDisplayClock::present(int64_t target_vsync_ns) {
     const int64_t returned = clock_.now_ns();
     last_call_ns_ = returned - call_start;
 
+    // Handed over after its vsync (the sleep overran: a loaded machine): the display
+    // latched it at the next vsync of the timeline.
+    if (call_start > vsync) vsync = next_vsync(call_start - config_.latch_lead_ns);
     // A present that returns half a period or more after the vsync it was sent for was
-    // held by the real display to a later vsync: that is where the grid is, re-lock to it.
+    // held by the real display to a later vsync. Once kSightings in a row agree on where
+    // that grid is (slow calls on a loaded machine are preemption, not a display, and do
+    // not repeat at one phase), re-lock to it.
     if (returned - vsync >= period / 2) {
-        phase_ns_ = returned;
-        vsync = returned;
-        ++relocks_;
+        const int64_t phase = returned % period;
+        const int64_t apart = std::abs(phase - candidate_phase_ns_);
+        if (sightings_ > 0 && std::min(apart, period - apart) <= period / 64) {
+            ++sightings_;
+        } else {
+            sightings_ = 1;
+            candidate_phase_ns_ = phase;
+        }
+        if (sightings_ >= kSightings) {
+            phase_ns_ = returned;
+            vsync = returned;
+            ++relocks_;
+            sightings_ = 0;
+        }
+    } else {
+        sightings_ = 0;
     }
     has_latched_ = true;
     last_latched_vsync_ns_ = vsync;

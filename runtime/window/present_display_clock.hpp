@@ -7,10 +7,14 @@
 //   - when the present returns promptly (Xvfb, or a compositor that does not block), the
 //     clock's own timeline is the display: it paces the loop itself, one frame per vsync;
 //   - when the present blocks past the vsync it was sent for by at least half a period
-//     (a real display whose vsync grid disagrees with ours, FIFO holding the frame), the
-//     measured return time is taken as the vsync that latched it: the phase is re-locked
-//     to it and the frame counts as shown there (late, if that is after its target).
-// Copy costs shorter than half a period (a software present copies ~5 ns per pixel) do
+//     (a real display whose vsync grid disagrees with ours, FIFO holding the frame), three
+//     times in a row at the same phase (within period/64: a
+//     real vsync grid is exact, contention on a loaded machine is not), the measured
+//     return time is taken as the vsync that latched it: the phase is re-locked to it and
+//     the frame counts as shown there (late, if that is after its target). Slow calls on a
+//     loaded machine (preemption) do not repeat at one phase and do not move it.
+//   - a frame handed over after its vsync (the sleep overran) is shown at the next one.
+// Copy costs shorter than half a period (a software present copies ~2-5 ns per pixel) do
 // not move the phase, so the timeline does not drift by them.
 #include <cstdint>
 #include <functional>
@@ -59,6 +63,8 @@ private:
     int64_t last_latched_vsync_ns_ = 0;
     int64_t last_call_ns_ = 0;
     int64_t relocks_ = 0;
+    int sightings_ = 0;  // blocking presents in a row at candidate_phase_ns_, unconfirmed
+    int64_t candidate_phase_ns_ = 0;
 };
 
 }  // namespace parallax

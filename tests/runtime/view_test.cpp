@@ -93,18 +93,39 @@ TEST(PresentDisplayClock, ReLocksToADisplayWhosePresentBlocksUntilItsOwnVsync) {
         clock.sleep_until(real_phase + (t / period + 1) * period);
     };
     PresentDisplayClock display(config_100hz(), clock, block_to_real_vsync);
-    // Our first vsync (10 ms, sent at 9 ms) really latches at 17 ms: 7 ms late, re-lock.
-    const PresentResult first = display.present(display.next_vsync(0));
-    EXPECT_EQ(first.vsync_ns, 17 * kMs);
-    EXPECT_TRUE(first.missed);
+    // Our vsyncs (10, 20 ms, sent 1 ms before) really latch at 17, 27 ms: two sightings.
+    EXPECT_EQ(display.present(display.next_vsync(0)).vsync_ns, 10 * kMs);
+    EXPECT_EQ(display.present(20 * kMs).vsync_ns, 20 * kMs);
+    EXPECT_EQ(display.phase_relocks(), 0);
+    // The third (30 ms) returns at 37 ms, the same phase again: re-lock.
+    const PresentResult third = display.present(30 * kMs);
+    EXPECT_EQ(third.vsync_ns, 37 * kMs);
+    EXPECT_TRUE(third.missed);
     EXPECT_EQ(display.phase_relocks(), 1);
     // From then on frames are sent 1 ms before the real vsync and land on it, on time.
     for (int k = 1; k <= 10; ++k) {
         const PresentResult r = display.present(display.next_vsync(clock.now_ns()));
-        EXPECT_EQ(r.vsync_ns, 17 * kMs + k * period);
+        EXPECT_EQ(r.vsync_ns, 37 * kMs + k * period);
         EXPECT_FALSE(r.missed);
     }
     EXPECT_EQ(display.phase_relocks(), 1);
+}
+
+TEST(PresentDisplayClock, TwoSlowPresentsArePreemptionNotADisplay) {
+    ManualClock clock(0);
+    int calls = 0;
+    PresentDisplayClock display(config_100hz(), clock, [&] { ++calls; clock.advance(calls == 3 || calls == 4 ? 8 * kMs : 0); });
+    for (int k = 1; k <= 6; ++k) EXPECT_EQ(display.present(k * 10 * kMs).vsync_ns, k * 10 * kMs);
+    EXPECT_EQ(display.phase_relocks(), 0);
+}
+
+TEST(PresentDisplayClock, AFrameHandedOverAfterItsVsyncIsShownAtTheNext) {
+    ManualClock clock(0);
+    PresentDisplayClock display(config_100hz(), clock, [] {});
+    clock.advance(10 * kMs + 1);  // woke past the vsync it was meant for
+    const PresentResult r = display.present(10 * kMs);
+    EXPECT_EQ(r.vsync_ns, 20 * kMs);
+    EXPECT_TRUE(r.missed);
 }
 
 // A private X server for the window test, killed (by its pid) when the test ends.
