@@ -193,8 +193,10 @@ void Swapchain::record_blit(VkImage target, const vk::Image& panel, VkExtent2D e
         r.dstOffsets[0] = {x0 + int32_t(eye) * eye_w, y0, 0};
         r.dstOffsets[1] = {x0 + int32_t(eye + 1) * eye_w, y0 + eye_h, 1};
     }
+    // Nearest, not linear: a linear blit of a sub-rectangle reads the texels just outside
+    // it, which hold a previous frame's larger panel when the panel follows the scale.
     vkCmdBlitImage(cmd_, panel.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 2, regions, VK_FILTER_LINEAR);
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 2, regions, VK_FILTER_NEAREST);
 
     // The next frame's graph barrier waits on the copy stage: chain the blit's read into it.
     image_barrier(cmd_, panel.get(), 2, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
