@@ -9,22 +9,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_testing.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kShared = PARALLAX_SHARED_DATA;
 
-struct CommandRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using parallax::testing::CliRun;
+using parallax::testing::slurp;
 
 class CliTest : public ::testing::Test {
 protected:
@@ -41,31 +34,18 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    CommandRun parallax(const std::string& args) {
-        const std::string cmd = "PARALLAX_VALIDATION=1 " + std::string(PARALLAX_BINARY) + " " + args + " >" +
-                                (dir_ / "stdout").string() + " 2>" + (dir_ / "stderr").string();
-        CommandRun run;
-        const int status = std::system(cmd.c_str());
-        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        run.out = slurp(dir_ / "stdout");
-        run.err = slurp(dir_ / "stderr");
-        return run;
-    }
-    CommandRun render(const std::string& scene, const std::string& extra = "") {
+    CliRun parallax(const std::string& args) { return ::parallax::testing::run_parallax(args, dir_); }
+    CliRun render(const std::string& scene, const std::string& extra = "") {
         return parallax("render --hmd " + (dir_ / "tiny.json").string() + " --out " + (dir_ / "out").string() +
                         (scene.empty() ? "" : " --scene '" + scene + "'") + " " + extra);
     }
     fs::path dir_;
 };
 
-int lines(const std::string& text) {
-    int n = 0;
-    for (char c : text) n += c == '\n';
-    return n;
-}
+int lines(const std::string& text) { return parallax::testing::line_count(text); }
 
 TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
-    const CommandRun run = render("", "--hdr --report " + (dir_ / "report.json").string());
+    const CliRun run = render("", "--hdr --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     for (const char* f : {"left.png", "right.png", "left.exr", "right.exr"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
@@ -76,14 +56,14 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
 }
 
 TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
-    const CommandRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
+    const CliRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "panel_resample"}));
 }
 
 TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {
-    const CommandRun run = render((dir_ / "nope.glb").string());
+    const CliRun run = render((dir_ / "nope.glb").string());
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_EQ(lines(run.err), 1) << run.err;
     EXPECT_NE(run.err.find("nope.glb"), std::string::npos) << run.err;
@@ -100,7 +80,7 @@ TEST_F(CliTest, BadPoseAndScaleExitTwo) {
 
 TEST_F(CliTest, HeadsetProfileErrorsNameTheFile) {
     std::ofstream(dir_ / "bad.json") << R"({"name": "x", "refresh_hz": "fast"})";
-    const CommandRun run = parallax("render --hmd " + (dir_ / "bad.json").string() + " --out " + (dir_ / "out").string());
+    const CliRun run = parallax("render --hmd " + (dir_ / "bad.json").string() + " --out " + (dir_ / "out").string());
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_EQ(lines(run.err), 1) << run.err;
     EXPECT_NE(run.err.find("bad.json"), std::string::npos) << run.err;
@@ -108,10 +88,10 @@ TEST_F(CliTest, HeadsetProfileErrorsNameTheFile) {
 }
 
 TEST_F(CliTest, HmdListAndShow) {
-    const CommandRun list = parallax("hmd list");
+    const CliRun list = parallax("hmd list");
     ASSERT_EQ(list.exit_code, 0);
     EXPECT_GE(lines(list.out), 3);
-    const CommandRun show = parallax("hmd show vive-90");
+    const CliRun show = parallax("hmd show vive-90");
     ASSERT_EQ(show.exit_code, 0);
     EXPECT_EQ(nlohmann::json::parse(show.out)["refresh_hz"], 90);
 }
@@ -127,7 +107,7 @@ TEST_F(CliTest, MalformedValidatorFiles) {
         if (file.extension() != ".gltf" && file.extension() != ".glb") continue;
         const auto report = nlohmann::json::parse(slurp(file.string() + ".report.json"));
         const int errors = report["issues"]["numErrors"];
-        const CommandRun run = render(file.string());
+        const CliRun run = render(file.string());
         if (errors > 0) {
             EXPECT_EQ(run.exit_code, 2) << file << ": " << run.err;
             EXPECT_EQ(lines(run.err), 1) << file << ": " << run.err;

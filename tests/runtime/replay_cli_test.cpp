@@ -13,35 +13,16 @@
 #include <nlohmann/json.hpp>
 
 #include "render/hmd/hmd_profile.hpp"
+#include "tests/cli_testing.hpp"
 
 namespace parallax {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-CliRun run_parallax(const std::string& args, const fs::path& dir) {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string command = "PARALLAX_VALIDATION=1 '" + std::string(PARALLAX_BINARY) + "' " + args + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    CliRun run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(out);
-    run.err = slurp(err);
-    return run;
-}
+using testing::CliRun;
+using testing::run_parallax;
+using testing::slurp;
 
 fs::path fresh_dir(const std::string& name) {
     const fs::path dir = fs::path(PARALLAX_TEST_OUTPUT_DIR) / name;

@@ -23,6 +23,7 @@
 
 #include "runtime/frame/clock.hpp"
 #include "runtime/window/present_display_clock.hpp"
+#include "tests/cli_testing.hpp"
 
 extern char** environ;
 
@@ -185,27 +186,18 @@ private:
     int display_ = 0;
 };
 
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 TEST(ViewCli, OneSecondOfTheTraceInAWindowUnderXvfbWithValidation) {
     XvfbServer xvfb;
     if (!xvfb.running()) GTEST_SKIP() << "no X server: Xvfb (package xvfb, scripts/install-deps.sh) could not be started";
     const fs::path dir = fs::path(PARALLAX_TEST_OUTPUT_DIR) / "view_cli";
     fs::remove_all(dir);
     fs::create_directories(dir);
-    const fs::path report = dir / "R.json", err = dir / "stderr.txt";
-    const std::string command = "DISPLAY=" + xvfb.display() + " PARALLAX_VALIDATION=1 '" + std::string(PARALLAX_BINARY) +
-                                "' view --source trace --seconds 1 --scale 0.25 --report '" + report.string() + "' >'" +
-                                (dir / "stdout.txt").string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    ASSERT_TRUE(WIFEXITED(status));
-    ASSERT_EQ(WEXITSTATUS(status), 0) << slurp(err);
-    EXPECT_EQ(slurp(err).find("vulkan validation"), std::string::npos) << slurp(err);
+    const fs::path report = dir / "R.json";
+    ::setenv("DISPLAY", xvfb.display().c_str(), 1);
+    const testing::CliRun run =
+        testing::run_parallax("view --source trace --seconds 1 --scale 0.25 --report '" + report.string() + "'", dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.err.find("vulkan validation"), std::string::npos) << run.err;
 
     std::ifstream in(report);
     const nlohmann::json json = nlohmann::json::parse(in);
