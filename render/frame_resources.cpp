@@ -20,11 +20,14 @@ glm::vec3 mean_radiance(const HdrImage& map) {
     return weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
 }
 
-FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene) {
+FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene, const IblSettings& ibl) {
     uniforms_ = vk::Buffer(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostVisible);
     VkDevice device = ctx.device();
     linear_clamp_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+    // Trilinear with every mip reachable: the pre-filtered cube's levels are roughness steps.
+    ibl_sampler_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_LOD_CLAMP_NONE);
     environment_sampler_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR,
                                             VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     const Environment& env = scene.environment;
@@ -37,12 +40,55 @@ FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene) {
     }
     set_environment(scene);
     set_lights(scene);
+    if (env.kind == Environment::Kind::None) {
+        make_standins(ctx);
+        return;
+    }
+    // The precomputation reads the environment's parameters from the uniform block.
+    uniforms_.write(&data_, sizeof(data_));
+    lighting_ = std::make_unique<EnvironmentLighting>(ctx, env, uniforms_.get(), environment_.view(),
+                                                      environment_sampler_, ibl);
+}
+
+void FrameResources::make_standins(vk::VulkanContext& ctx) {
+    standin_cube_ = vk::Cubemap(ctx, VK_FORMAT_R16G16B16A16_SFLOAT, 1, 1,
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    standin_lut_ = vk::Image(ctx, vk::ImageInfo{VK_FORMAT_R16G16B16A16_SFLOAT, {1, 1}, 1, 1,
+                                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    const vk::ImageBarrier to_dst{VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    const vk::ImageBarrier to_read{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                   VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    const VkClearColorValue black{};
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        const VkImageSubresourceRange cube_range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6};
+        const VkImageSubresourceRange lut_range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vk::transition(cmd, standin_cube_, to_dst);
+        vk::transition(cmd, standin_lut_, to_dst);
+        vkCmdClearColorImage(cmd, standin_cube_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &cube_range);
+        vkCmdClearColorImage(cmd, standin_lut_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &lut_range);
+        vk::transition(cmd, standin_cube_, to_read);
+        vk::transition(cmd, standin_lut_, to_read);
+    });
+}
+
+VkImageView FrameResources::irradiance_view() const {
+    return lighting_ ? lighting_->irradiance_view() : standin_cube_.cube_view();
+}
+VkImageView FrameResources::prefiltered_view() const {
+    return lighting_ ? lighting_->prefiltered_view() : standin_cube_.cube_view();
+}
+VkImageView FrameResources::brdf_lut_view() const {
+    return lighting_ ? lighting_->brdf_lut_view() : standin_lut_.view();
 }
 
 void FrameResources::set_environment(const Scene& scene) {
     const Environment& env = scene.environment;
-    // The ambient term is the order-0 (constant) part of image-based lighting: for a
-    // constant environment it is exact for the diffuse lobe. Full IBL replaces it.
+    // `ambient` is the environment's mean radiance: for a constant environment it is the
+    // radiance environment.glsl returns; for the others it is informational only, since
+    // shading reads the pre-convolved cubes (docs/rendering.md, "Image-based lighting").
     glm::vec3 ambient(0.0f);
     switch (env.kind) {
         case Environment::Kind::Constant: ambient = env.constant * env.intensity; break;

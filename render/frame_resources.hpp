@@ -1,10 +1,13 @@
 #pragma once
-// What every pass of a frame shares: the per-frame uniform buffer and the environment
-// map (a 1×1 stand-in when the scene has none, so layouts never change with the scene).
+// What every pass of a frame shares: the per-frame uniform buffer, the environment map and
+// its image-based lighting (1×1 black stand-ins when the scene has no environment, so
+// layouts never change with the scene and such a scene does no IBL work at all).
 #include <array>
+#include <memory>
 
 #include "render/frame_uniforms.hpp"
 #include "render/hmd/hmd_profile.hpp"
+#include "render/ibl/environment_lighting.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_views.hpp"
 #include "render/vk/buffer.hpp"
@@ -15,7 +18,8 @@ namespace parallax {
 
 class FrameResources {
 public:
-    FrameResources(vk::VulkanContext& ctx, const Scene& scene);
+    // Runs (or loads from the cache) the IBL precomputation when the scene has an environment.
+    FrameResources(vk::VulkanContext& ctx, const Scene& scene, const IblSettings& ibl = default_ibl_settings());
 
     // Writes the uniform block for this frame's eyes (host-visible, read at submit).
     void update(const std::array<EyeView, 2>& eyes, const HmdProfile& hmd, bool distortion, float uv_scale_x,
@@ -28,16 +32,28 @@ public:
     VkSampler environment_sampler() const { return environment_sampler_; }
     VkSampler linear_clamp_sampler() const { return linear_clamp_; }
     const FrameUniforms& data() const { return data_; }
+    // Image-based lighting: irradiance (E/π) and pre-filtered cubes, split-sum table.
+    VkImageView irradiance_view() const;
+    VkImageView prefiltered_view() const;
+    VkImageView brdf_lut_view() const;
+    VkSampler ibl_sampler() const { return ibl_sampler_; }
+    // Null when the scene has no environment (no IBL was computed).
+    const EnvironmentLighting* lighting() const { return lighting_.get(); }
 
 private:
     void set_environment(const Scene& scene);
     void set_lights(const Scene& scene);
+    void make_standins(vk::VulkanContext& ctx);
 
     FrameUniforms data_{};
     vk::Buffer uniforms_;
     vk::Image environment_;
     vk::Handle<VkSampler> environment_sampler_;
     vk::Handle<VkSampler> linear_clamp_;
+    vk::Handle<VkSampler> ibl_sampler_;
+    std::unique_ptr<EnvironmentLighting> lighting_;
+    vk::Cubemap standin_cube_;
+    vk::Image standin_lut_;
 };
 
 // Mean radiance of an equirectangular map over the sphere (solid-angle weighted).

@@ -26,7 +26,7 @@ struct alignas(16) GpuLight {
 
 struct alignas(16) FrameUniforms {
     GpuEye eyes[2];
-    glm::vec4 ambient;         // rgb: environment ambient radiance (order-0 IBL; see docs/rendering.md)
+    glm::vec4 ambient;         // rgb: mean environment radiance (a constant environment's radiance)
     glm::vec4 background;      // rgb background, w: environment kind (0 none, 1 constant, 2 map, 3 sky)
     glm::vec4 environment;     // x intensity
     glm::vec4 sun_direction;   // xyz toward the sun (analytic sky)

@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // glTF metallic-roughness shading of direct light (docs/rendering.md): GGX distribution,
 // height-correlated Smith visibility, Schlick Fresnel, Lambert diffuse weighted by (1 - F),
-// plus the environment's mean radiance as ambient light on both lobes (the seam that
-// image-based lighting replaces): diffuse × ambient, and specular through Karis' analytic
-// fit of the split-sum environment BRDF.
+// plus image-based lighting from the pre-convolved environment: the split sum (pre-filtered
+// radiance × (F0·A + B)) with Fdez-Agüera's multiple-scattering energy compensation, and the
+// irradiance cube on the diffuse lobe ("Image-based lighting" in docs/rendering.md).
 #include "frame.glsl"
 #include "draw.glsl"
 
@@ -15,6 +15,10 @@ layout(location = 3) in vec2 in_uv;
 layout(location = 4) in vec3 in_to_eye;
 
 layout(location = 0) out vec4 out_color;
+
+layout(set = 0, binding = 2) uniform samplerCube irradiance_map;   // E/π
+layout(set = 0, binding = 3) uniform samplerCube prefiltered_map;  // GGX, mip = roughness × (levels − 1)
+layout(set = 0, binding = 4) uniform sampler2D brdf_lut;           // (n·v, roughness) → (A, B)
 
 struct Material {
     vec4 base_color;
@@ -48,14 +52,27 @@ float visibility_smith(float n_dot_v, float n_dot_l, float a2) {
     return 0.5 / max(gv + gl, 1e-6);
 }
 
-// Karis 2014, "Physically Based Shading on Mobile": scale and bias to F0 of the
-// hemispherically integrated GGX BRDF.
-vec2 environment_brdf(float roughness, float n_dot_v) {
-    const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
-    const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
-    vec4 r = roughness * c0 + c1;
-    float a004 = min(r.x * r.x, exp2(-9.28 * n_dot_v)) * r.x + r.y;
-    return vec2(-1.04, 1.04) * a004 + r.zw;
+// Environment light reflected toward v. Split sum (Karis 2013): specular = pre-filtered
+// radiance × (F0·A + B). Single-scattering GGX loses energy at high roughness (A + B < 1),
+// so the lost part comes back as multiply scattered light (Fdez-Agüera 2019, "A
+// Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting"), lit by the
+// irradiance; the diffuse lobe gets what neither specular term took. A white surface in a
+// uniform environment of radiance L therefore reflects exactly L (the white furnace).
+vec3 environment_light(vec3 n, vec3 v, float n_dot_v, float roughness, vec3 f0, vec3 diffuse_color) {
+    if (uint(frame.background.w + 0.5) == 0u) return vec3(0.0);  // no environment: no IBL
+    // Explicit lod 0 on the single-level images: no derivatives or lod selection per fetch
+    // (measurably cheaper on lavapipe, the same result).
+    vec2 ab = textureLod(brdf_lut, vec2(n_dot_v, roughness), 0.0).rg;
+    vec3 r = reflect(-v, n);
+    float lod = roughness * float(textureQueryLevels(prefiltered_map) - 1);
+    vec3 radiance = textureLod(prefiltered_map, r, lod).rgb;
+    vec3 irradiance = textureLod(irradiance_map, n, 0.0).rgb;
+    vec3 single = f0 * ab.x + ab.y;
+    float lost = 1.0 - (ab.x + ab.y);
+    vec3 f_average = f0 + (1.0 - f0) / 21.0;
+    vec3 multiple = lost * single * f_average / max(1.0 - f_average * lost, vec3(1e-4));
+    vec3 diffuse = diffuse_color * (1.0 - single - multiple);
+    return single * radiance + (multiple + diffuse) * irradiance;
 }
 
 vec3 light_incidence(Light light, vec3 p, out vec3 l) {
@@ -114,8 +131,7 @@ void main() {
     vec3 diffuse_color = base.rgb * (1.0 - metallic);
     float a2 = roughness * roughness * roughness * roughness;
 
-    vec2 env = environment_brdf(roughness, n_dot_v);
-    vec3 color = (diffuse_color + f0 * env.x + env.y) * frame.ambient.rgb * occlusion;
+    vec3 color = environment_light(n, v, n_dot_v, roughness, f0, diffuse_color) * occlusion;
     for (uint i = 0u; i < frame.counts.x; ++i) {
         vec3 l;
         vec3 incident = light_incidence(frame.lights[i], in_world, l);

@@ -28,6 +28,9 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     const vk::DescriptorBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // irradiance cube
+        {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // pre-filtered specular cube
+        {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // split-sum BRDF table
     };
     frame_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
@@ -35,6 +38,9 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     vk::write_buffer_descriptor(device, frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.uniforms(),
                                 sizeof(FrameUniforms));
     vk::write_image_descriptor(device, frame_set_, 1, 0, frame.environment_view(), frame.environment_sampler());
+    vk::write_image_descriptor(device, frame_set_, 2, 0, frame.irradiance_view(), frame.ibl_sampler());
+    vk::write_image_descriptor(device, frame_set_, 3, 0, frame.prefiltered_view(), frame.ibl_sampler());
+    vk::write_image_descriptor(device, frame_set_, 4, 0, frame.brdf_lut_view(), frame.ibl_sampler());
     const VkDescriptorSetLayout sets[] = {frame_layout_, gpu.set_layout()};
     layout_ = vk::make_pipeline_layout(device, sets, sizeof(ForwardPushConstants));
 }

@@ -20,3 +20,6 @@ add_dependencies(render_cli_test parallax)
 
 parallax_add_test(render_depth_range_test depth_range_test.cpp)
 target_link_libraries(render_depth_range_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_ibl_test ibl_test.cpp)
+target_link_libraries(render_ibl_test PRIVATE parallax_render_testing)

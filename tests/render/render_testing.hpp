@@ -36,6 +36,9 @@ void add_emissive_square(Scene& scene, const glm::vec3& centre, float size, cons
 // An axis-aligned box with its own material (24 vertices, outward normals).
 void add_box(Scene& scene, const glm::vec3& centre, const glm::vec3& size, const Material& material);
 
+// A UV sphere (procedural_mesh's make_sphere, 64 × 32) of `radius` with its own material.
+void add_sphere(Scene& scene, const glm::vec3& centre, float radius, const Material& material);
+
 // Boxes at several depths under a directional light in a constant environment.
 Scene lit_boxes_scene();
 

@@ -1,0 +1,369 @@
+// Image-based lighting (docs/rendering.md, "Image-based lighting"), on the real device with
+// validation on: the white furnace, one bright pixel lighting a Lambertian plane, the GPU
+// irradiance against a brute-force CPU convolution, the cube's orientation against the
+// OpenEXR lat-long convention, and the disk cache.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "render/frame_resources.hpp"
+#include "render/image/image_io.hpp"
+#include "tests/render/render_testing.hpp"
+
+namespace parallax::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kHdr = fs::path(PARALLAX_SHARED_DATA) / "hdr";
+
+// Mirrors cube_direction() in shaders/ibl.glsl (Vulkan's face order and orientation).
+glm::dvec3 cube_direction(int face, double u, double v) {
+    const double s = 2.0 * u - 1.0, t = 2.0 * v - 1.0;
+    glm::dvec3 d;
+    switch (face) {
+        case 0: d = {1.0, -t, -s}; break;
+        case 1: d = {-1.0, -t, s}; break;
+        case 2: d = {s, 1.0, t}; break;
+        case 3: d = {s, -1.0, -t}; break;
+        case 4: d = {s, -t, 1.0}; break;
+        default: d = {-s, -t, -1.0}; break;
+    }
+    return glm::normalize(d);
+}
+
+// OpenEXR LatLongMap, as shaders/environment.glsl: pixel centre → direction.
+glm::dvec3 latlong_direction(const HdrImage& map, double x, double y) {
+    const double lon = (0.5 - (x + 0.5) / map.width) * 2.0 * M_PI;
+    const double lat = (0.5 - (y + 0.5) / map.height) * M_PI;
+    return {std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat)};
+}
+
+// Nearest lat-long pixel in direction d.
+glm::dvec3 latlong_nearest(const HdrImage& map, const glm::dvec3& d) {
+    const double u = 0.5 - std::atan2(d.x, d.z) / (2.0 * M_PI);
+    const double v = 0.5 - std::asin(std::clamp(d.y, -1.0, 1.0)) / M_PI;
+    const uint32_t x = std::min(uint32_t(u * map.width), map.width - 1);
+    const uint32_t y = std::min(uint32_t(v * map.height), map.height - 1);
+    const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
+    return {p[0], p[1], p[2]};
+}
+
+double pixel_solid_angle(const HdrImage& map, uint32_t y) {
+    const double lat0 = M_PI * (0.5 - double(y) / map.height), lat1 = M_PI * (0.5 - double(y + 1) / map.height);
+    return 2.0 * M_PI / map.width * (std::sin(lat0) - std::sin(lat1));
+}
+
+// Brute force over every pixel: E(n)/π, what the irradiance cube stores.
+glm::dvec3 cpu_irradiance_over_pi(const HdrImage& map, const glm::dvec3& n) {
+    glm::dvec3 sum(0.0);
+    for (uint32_t y = 0; y < map.height; ++y) {
+        const double omega = pixel_solid_angle(map, y);
+        for (uint32_t x = 0; x < map.width; ++x) {
+            const double c = glm::dot(n, latlong_direction(map, x, y));
+            if (c <= 0.0) continue;
+            const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
+            sum += glm::dvec3(p[0], p[1], p[2]) * (omega * c);
+        }
+    }
+    return sum / M_PI;
+}
+
+glm::dvec3 texel(const std::vector<float>& cube, uint32_t size, int face, uint32_t x, uint32_t y) {
+    const float* p = &cube[4 * ((size_t(face) * size + y) * size + x)];
+    return {p[0], p[1], p[2]};
+}
+
+Scene map_scene(const fs::path& file) {
+    Scene scene;
+    scene.environment.kind = Environment::Kind::Map;
+    scene.environment.map = load_hdr_image(file);
+    scene.environment.map_path = file.string();
+    return scene;
+}
+
+IblSettings uncached() {
+    IblSettings s;
+    s.progress = false;
+    return s;
+}
+
+// A fresh, empty cache folder per test.
+class IblTest : public VulkanTest {
+protected:
+    void SetUp() override {
+        VulkanTest::SetUp();
+        cache_ = fs::temp_directory_path() /
+                 ("parallax_ibl_test_" + std::to_string(::getpid()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(cache_);
+    }
+    void TearDown() override {
+        fs::remove_all(cache_);
+        VulkanTest::TearDown();
+    }
+    fs::path cache_;
+};
+
+// Head at `eye` looking at the origin, where a sphere sits; square eyes of `size` pixels.
+struct SphereView {
+    static constexpr uint32_t kSize = 64;
+    static HmdProfile hmd() {
+        const EyeFov fov{-0.4f, 0.4f, 0.4f, -0.4f};
+        return small_hmd(kSize, kSize, fov, fov, 0.0f);
+    }
+};
+
+StereoImages render_sphere(vk::VulkanContext& ctx, const Scene& scene) {
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.hdr_output = true;
+    options.distortion = false;
+    Pose head;
+    head.position = glm::dvec3(0.0, 0.0, 3.0);  // looks down −Z at the sphere at the origin
+    return render_once(ctx, SphereView::hmd(), scene, head, options);
+}
+
+// Worst relative error from `expected` over the pixels well inside the sphere's outline
+// (radius 1 at distance 3 covers ≈ 21 px of the 32 px half-width; the disc checked is 12 px).
+double worst_inside_disc(const StereoImages& images, double expected) {
+    const int c = SphereView::kSize / 2;
+    double worst = 0.0;
+    for (int y = c - 12; y < c + 12; ++y)
+        for (int x = c - 12; x < c + 12; ++x) {
+            if ((x + 0.5 - c) * (x + 0.5 - c) + (y + 0.5 - c) * (y + 0.5 - c) > 144.0) continue;
+            const float* p = &images.hdr[0][4 * (size_t(y) * SphereView::kSize + x)];
+            for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(p[ch] - expected) / expected);
+        }
+    return worst;
+}
+
+Scene furnace(const Material& material) {
+    Scene scene;
+    scene.environment.kind = Environment::Kind::Constant;
+    scene.environment.constant = glm::vec3(1.0f);
+    add_sphere(scene, glm::vec3(0.0f), 1.0f, material);
+    return scene;
+}
+
+TEST_F(IblTest, WhiteFurnaceIsOneAtEveryRoughness) {
+    for (float metallic : {0.0f, 1.0f}) {
+        for (float roughness : {0.05f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+            Material white;
+            white.metallic_factor = metallic;
+            white.roughness_factor = roughness;
+            const double worst = worst_inside_disc(render_sphere(ctx(), furnace(white)), 1.0);
+            EXPECT_LT(worst, 0.02) << "metallic " << metallic << ", roughness " << roughness;
+        }
+    }
+}
+
+TEST_F(IblTest, FurnaceSphereIsReallyThere) {
+    // The control for the test above: a grey sphere in the same furnace is not 1, so the
+    // disc checked is the sphere, not the (also 1) background.
+    Material grey;
+    grey.base_color_factor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    grey.metallic_factor = 0.0f;
+    const StereoImages images = render_sphere(ctx(), furnace(grey));
+    const float* centre = &images.hdr[0][4 * ((SphereView::kSize / 2) * SphereView::kSize + SphereView::kSize / 2)];
+    EXPECT_LT(centre[0], 0.7f);
+    EXPECT_GT(centre[0], 0.45f);
+}
+
+TEST_F(IblTest, OneBrightPixelLightsAFacingLambertianPlane) {
+    const fs::path file = kHdr / "threejs" / "spot1Lux.hdr";
+    if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
+    Scene scene = map_scene(file);
+    const HdrImage& map = scene.environment.map;
+    // The light: the brightest pixel; its direction, and the map's total Σ L·Ω.
+    size_t brightest = 0;
+    double integrated = 0.0;
+    for (uint32_t y = 0; y < map.height; ++y)
+        for (uint32_t x = 0; x < map.width; ++x) {
+            const size_t i = size_t(y) * map.width + x;
+            integrated += map.rgba[4 * i] * pixel_solid_angle(map, y);
+            if (map.rgba[4 * i] > map.rgba[4 * brightest]) brightest = i;
+        }
+    EXPECT_NEAR(integrated, 0.96, 0.05);
+    const glm::dvec3 d = latlong_direction(map, double(brightest % map.width), double(brightest / map.width));
+
+    // A white, fully rough dielectric plane at the origin facing d, seen head-on from 1.5 d:
+    // a white Lambertian reflects E/π with E ≈ Σ L·Ω (the light is at normal incidence).
+    const glm::dvec3 up = std::abs(d.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 x_axis = glm::normalize(glm::cross(up, d));
+    const glm::dmat3 basis(x_axis, glm::cross(d, x_axis), d);  // +Z → d
+    Material white;
+    white.metallic_factor = 0.0f;
+    white.roughness_factor = 1.0f;
+    add_box(scene, glm::vec3(0.0f), glm::vec3(2.0f, 2.0f, 0.02f), white);
+    scene.instances.back().world = glm::mat4(glm::mat3(basis));
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.hdr_output = true;
+    options.distortion = false;
+    Pose head;
+    head.position = 1.5 * d;
+    head.orientation = glm::quat_cast(basis);  // the eye's −Z looks along −d
+    const EyeFov fov{-0.3f, 0.3f, 0.3f, -0.3f};
+    const StereoImages images = render_once(ctx(), small_hmd(32, 32, fov, fov, 0.0f), scene, head, options);
+    const double expected = integrated / M_PI;
+    for (uint32_t y = 12; y < 20; ++y)
+        for (uint32_t x = 12; x < 20; ++x) {
+            const float* p = &images.hdr[0][4 * (y * 32 + x)];
+            for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(p[ch], expected, 0.03 * expected) << x << "," << y;
+        }
+
+    // The irradiance cube itself, in the light's direction, to 2%.
+    FrameResources frame(ctx(), scene, uncached());
+    const vk::Cubemap& irradiance = frame.lighting()->irradiance();
+    const std::vector<float> cube = read_cube_level(ctx(), irradiance, 0);
+    int best_face = 0;
+    for (int f = 1; f < 6; ++f)
+        if (glm::dot(cube_direction(f, 0.5, 0.5), d) > glm::dot(cube_direction(best_face, 0.5, 0.5), d)) best_face = f;
+    double best = -1.0;
+    glm::dvec3 value(0.0);
+    const uint32_t n = irradiance.size();
+    for (uint32_t y = 0; y < n; ++y)
+        for (uint32_t x = 0; x < n; ++x) {
+            const double c = glm::dot(cube_direction(best_face, (x + 0.5) / n, (y + 0.5) / n), d);
+            if (c > best) best = c, value = texel(cube, n, best_face, x, y);
+        }
+    EXPECT_NEAR(value.r, expected * best, 0.02 * expected);
+}
+
+TEST_F(IblTest, IrradianceMatchesABruteForceCpuConvolution) {
+    const fs::path file = kHdr / "threejs" / "royal_esplanade_1k.hdr";
+    if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
+    const Scene scene = map_scene(file);
+    FrameResources frame(ctx(), scene, uncached());
+    ASSERT_NE(frame.lighting(), nullptr);
+    const vk::Cubemap& irradiance = frame.lighting()->irradiance();
+    const std::vector<float> cube = read_cube_level(ctx(), irradiance, 0);
+    const uint32_t n = irradiance.size();
+    for (int face = 0; face < 6; ++face)
+        for (auto [x, y] : {std::pair<uint32_t, uint32_t>{n / 2, n / 2}, {3, 5}, {n - 4, n / 3}}) {
+            const glm::dvec3 expected = cpu_irradiance_over_pi(scene.environment.map,
+                                                               cube_direction(face, (x + 0.5) / n, (y + 0.5) / n));
+            const glm::dvec3 gpu = texel(cube, n, face, x, y);
+            for (int ch = 0; ch < 3; ++ch)
+                EXPECT_NEAR(gpu[ch], expected[ch], 0.02 * expected[ch] + 1e-4)
+                    << "face " << face << " texel " << x << "," << y << " channel " << ch;
+        }
+}
+
+// The cube made from OpenEXR's labelled lat-long test image: each cube texel must show
+// what the lat-long pixel in its direction shows (OpenEXR's LatLongMap convention, read
+// independently here), on the face Vulkan samples for that direction. The comparison is
+// discriminating: the same faces read mirrored (u → 1 − u) or swapped with the opposite
+// face differ several times more, so a flipped or misplaced face fails. The image is
+// mostly a bright background with the axis labels, so the errors sum over every texel.
+TEST_F(IblTest, LatLongOrientationSurvivesTheCubeConversion) {
+    const fs::path file = kHdr / "openexr-images" / "MultiResolution" / "OrientationLatLong.exr";
+    if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
+    const Scene scene = map_scene(file);
+    const HdrImage& map = scene.environment.map;
+    FrameResources frame(ctx(), scene, uncached());
+    const vk::Cubemap& source = frame.lighting()->source();
+    ASSERT_TRUE(source.valid());
+    const std::vector<float> cube = read_cube_level(ctx(), source, 0);
+    const uint32_t n = source.size();
+    for (int face = 0; face < 6; ++face) {
+        double right = 0.0, mirrored = 0.0, opposite = 0.0, mean = 0.0;
+        for (uint32_t y = 0; y < n; ++y)
+            for (uint32_t x = 0; x < n; ++x) {
+                const glm::dvec3 gpu = texel(cube, n, face, x, y);
+                // The CPU side averages the same 4×4 sub-texel grid as the GPU kernel.
+                auto diff = [&](int f, bool mirror) {
+                    glm::dvec3 sum(0.0);
+                    for (int j = 0; j < 4; ++j)
+                        for (int i = 0; i < 4; ++i) {
+                            const double su = (x + (i + 0.5) / 4.0) / n, sv = (y + (j + 0.5) / 4.0) / n;
+                            sum += latlong_nearest(map, cube_direction(f, mirror ? 1.0 - su : su, sv));
+                        }
+                    const glm::dvec3 e = sum / 16.0 - gpu;
+                    return std::abs(e.r) + std::abs(e.g) + std::abs(e.b);
+                };
+                right += diff(face, false);
+                mirrored += diff(face, true);
+                opposite += diff(face ^ 1, false);
+                const glm::dvec3 g = texel(cube, n, face, x, y);
+                mean += g.r + g.g + g.b;
+            }
+        EXPECT_LT(right, 0.1 * mean) << "face " << face;
+        // Measured: mirrored ≈ 10×, opposite face ≈ 4–5× the right mapping's error.
+        EXPECT_LT(right * 3.0, mirrored) << "face " << face;
+        EXPECT_LT(right * 3.0, opposite) << "face " << face;
+    }
+}
+
+TEST_F(IblTest, SecondBuildHitsTheCacheWithIdenticalMaps) {
+    Scene scene;
+    scene.environment.kind = Environment::Kind::AnalyticSky;
+    IblSettings settings = uncached();
+    settings.cache_dir = cache_;
+    FrameResources first(ctx(), scene, settings);
+    ASSERT_FALSE(first.lighting()->from_cache());
+    ASSERT_TRUE(fs::exists(first.lighting()->cache_path()));
+    FrameResources second(ctx(), scene, settings);
+    EXPECT_TRUE(second.lighting()->from_cache());
+    const auto& a = *first.lighting();
+    const auto& b = *second.lighting();
+    EXPECT_EQ(read_cube_level(ctx(), a.irradiance(), 0), read_cube_level(ctx(), b.irradiance(), 0));
+    for (uint32_t level = 0; level < a.prefiltered().mip_levels(); ++level)
+        EXPECT_EQ(read_cube_level(ctx(), a.prefiltered(), level), read_cube_level(ctx(), b.prefiltered(), level))
+            << "level " << level;
+
+    // Another environment is another entry.
+    scene.environment.intensity = 2.0f;
+    FrameResources brighter(ctx(), scene, settings);
+    EXPECT_FALSE(brighter.lighting()->from_cache());
+    EXPECT_NE(brighter.lighting()->cache_path(), first.lighting()->cache_path());
+}
+
+TEST_F(IblTest, CorruptOrTruncatedCacheEntryIsRebuilt) {
+    Scene scene;
+    scene.environment.kind = Environment::Kind::Constant;
+    scene.environment.constant = glm::vec3(0.5f, 1.0f, 2.0f);
+    IblSettings settings = uncached();
+    settings.cache_dir = cache_;
+    fs::path file;
+    std::vector<float> reference;
+    {
+        FrameResources frame(ctx(), scene, settings);
+        file = frame.lighting()->cache_path();
+        reference = read_cube_level(ctx(), frame.lighting()->irradiance(), 0);
+    }
+    const auto size = fs::file_size(file);
+    {  // flip payload bytes in the middle
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(std::streamoff(size / 2));
+        f.write("\x13\x37\x13\x37", 4);
+    }
+    {
+        FrameResources frame(ctx(), scene, settings);
+        EXPECT_FALSE(frame.lighting()->from_cache());
+        EXPECT_EQ(read_cube_level(ctx(), frame.lighting()->irradiance(), 0), reference);
+    }
+    FrameResources rewritten(ctx(), scene, settings);
+    EXPECT_TRUE(rewritten.lighting()->from_cache());
+
+    fs::resize_file(file, size - 100);
+    FrameResources after_truncation(ctx(), scene, settings);
+    EXPECT_FALSE(after_truncation.lighting()->from_cache());
+    EXPECT_EQ(fs::file_size(file), size);
+}
+
+TEST_F(IblTest, NoEnvironmentDoesNoImageBasedLighting) {
+    Scene scene;
+    add_box(scene, glm::vec3(0, 0, -2), glm::vec3(1.0f), Material{});
+    IblSettings settings = uncached();
+    settings.cache_dir = cache_;
+    FrameResources frame(ctx(), scene, settings);
+    EXPECT_EQ(frame.lighting(), nullptr);
+    EXPECT_FALSE(fs::exists(cache_));
+}
+
+}  // namespace
+}  // namespace parallax::testing
