@@ -82,6 +82,13 @@ StereoRenderer::~StereoRenderer() {
     vkFreeCommandBuffers(ctx_.device(), ctx_.command_pool(), 1, &cmd_);
 }
 
+std::vector<SetupStep> StereoRenderer::setup_steps() const {
+    std::vector<SetupStep> steps;
+    if (const EnvironmentLighting* ibl = frame_->lighting())
+        steps.push_back({"ibl", ibl->build_ms(), ibl->from_cache()});
+    return steps;
+}
+
 void StereoRenderer::compile() {
     FrameExtents extents;
     extents.render_full = {hmd_.eye_resolution[0], hmd_.eye_resolution[1]};

@@ -47,6 +47,13 @@ struct StereoImages {
     std::array<std::vector<float>, 2> hdr;      // linear RGBA, render resolution (if hdr_output)
 };
 
+// One-off work done at set-up, before the first frame (not a render-graph pass).
+struct SetupStep {
+    std::string step;     // "ibl": the image-based-lighting precomputation
+    double ms = 0.0;      // wall time, GPU waits included
+    bool cached = false;  // loaded from the disk cache instead of computed
+};
+
 class StereoRenderer {
 public:
     StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const RendererOptions& options);
@@ -65,6 +72,8 @@ public:
     void set_resolution_scale(float scale);
     void set_stereo_mode(StereoMode mode);
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
+    // Empty for a scene without an environment: it does no image-based-lighting work.
+    std::vector<SetupStep> setup_steps() const;
     // For presentation: the panel image (2 layers, RGBA8 holding sRGB-encoded bytes, in
     // TRANSFER_SRC_OPTIMAL after render()/composite()) and the viewport actually drawn
     // in it (smaller than the image when the panel follows the resolution scale).

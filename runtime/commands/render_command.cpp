@@ -38,8 +38,12 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
         passes.push_back(p.pass);
         pass_ms[p.pass] = p.gpu_ms;
     }
+    nlohmann::json setup = nlohmann::json::array();
+    for (const SetupStep& step : renderer.setup_steps())
+        setup.push_back({{"step", step.step}, {"ms", step.ms}, {"cached", step.cached}});
     const HmdProfile& hmd = renderer.hmd();
     return {{"passes", passes},
+            {"setup", setup},
             {"pass_gpu_ms", pass_ms},
             {"gpu_ms", stats.gpu_ms},
             {"cpu_record_ms", stats.cpu_record_ms},

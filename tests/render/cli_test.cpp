@@ -44,6 +44,15 @@ protected:
 
 int lines(const std::string& text) { return parallax::testing::line_count(text); }
 
+TEST_F(CliTest, SceneWithoutEnvironmentDoesNoImageBasedLighting) {
+    std::ofstream(dir_ / "lights.json") << R"({"lights": [{"type": "directional", "direction": [0, -1, 0]}]})";
+    const CliRun run = render((dir_ / "lights.json").string(), "--report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["setup"], nlohmann::json::array());
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+}
+
 TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     const CliRun run = render("", "--hdr --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -52,6 +61,9 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
     EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
     EXPECT_GE(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);
+    // The default scene's sky is an environment: its lighting was precomputed (or cached).
+    ASSERT_EQ(report["setup"].size(), 1u);
+    EXPECT_EQ(report["setup"][0]["step"], "ibl");
     EXPECT_NE(run.out.find("left.png"), std::string::npos) << "prints where the images went";
 }
 
