@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <system_error>
 
 #include <glm/gtc/packing.hpp>
 
@@ -272,7 +273,8 @@ void EnvironmentLighting::build_brdf_lut(vk::VulkanContext& ctx) {
 }
 
 bool EnvironmentLighting::load_cache(vk::VulkanContext& ctx) {
-    if (cache_path_.empty() || !std::filesystem::exists(cache_path_)) return false;
+    std::error_code ec;  // an unreadable cache folder is a miss, not an error
+    if (cache_path_.empty() || !std::filesystem::exists(cache_path_, ec)) return false;
     std::optional<ibl::CachedMaps> maps = ibl::read_cache(cache_path_, key_);
     if (!maps || maps->irradiance_size != irradiance_.size() || maps->prefilter_size != prefiltered_.size() ||
         maps->prefilter_levels != prefiltered_.mip_levels() || maps->irradiance.size() != cube_bytes(irradiance_) ||
