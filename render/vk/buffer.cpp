@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/vk/check.hpp"
+#include "render/vk/memory.hpp"
 
 namespace parallax::vk {
 
@@ -17,20 +18,11 @@ Buffer::Buffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, 
     PX_VK(vkCreateBuffer(device, &info, nullptr, &buffer));
     buffer_ = Handle<VkBuffer>(buffer, [device](VkBuffer b) { vkDestroyBuffer(device, b, nullptr); });
 
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device, buffer, &req);
-    VkMemoryPropertyFlags flags = use == MemoryUse::HostVisible
-                                      ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                      : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, flags);
-    VkDeviceMemory memory;
-    PX_VK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    memory_ = Handle<VkDeviceMemory>(memory, [device](VkDeviceMemory m) { vkFreeMemory(device, m, nullptr); });
-    PX_VK(vkBindBufferMemory(device, buffer, memory, 0));
-    if (use == MemoryUse::HostVisible) PX_VK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    const VkMemoryPropertyFlags flags = use == MemoryUse::HostVisible
+                                            ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                            : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    memory_ = bind_new_memory(ctx, buffer, flags);
+    if (use == MemoryUse::HostVisible) PX_VK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 
 Buffer upload_buffer(VulkanContext& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage) {

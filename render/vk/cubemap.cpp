@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/vk/check.hpp"
+#include "render/vk/memory.hpp"
 
 namespace parallax::vk {
 namespace {
@@ -41,16 +42,7 @@ Cubemap::Cubemap(VulkanContext& ctx, VkFormat format, uint32_t size, uint32_t mi
     PX_VK(vkCreateImage(device, &create, nullptr, &image));
     image_ = Handle<VkImage>(image, [device](VkImage i) { vkDestroyImage(device, i, nullptr); });
 
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(device, image, &req);
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkDeviceMemory memory;
-    PX_VK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    memory_ = Handle<VkDeviceMemory>(memory, [device](VkDeviceMemory m) { vkFreeMemory(device, m, nullptr); });
-    PX_VK(vkBindImageMemory(device, image, memory, 0));
+    memory_ = bind_new_memory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 
     cube_view_ = make_view(device, image, format, VK_IMAGE_VIEW_TYPE_CUBE, 0, mip_levels);
     for (uint32_t level = 0; level < mip_levels; ++level)

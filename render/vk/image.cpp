@@ -2,6 +2,7 @@
 
 #include "render/vk/buffer.hpp"
 #include "render/vk/check.hpp"
+#include "render/vk/memory.hpp"
 
 namespace parallax::vk {
 namespace {
@@ -43,16 +44,7 @@ Image::Image(VulkanContext& ctx, const ImageInfo& info) : info_(info) {
     PX_VK(vkCreateImage(device, &create, nullptr, &image));
     image_ = Handle<VkImage>(image, [device](VkImage i) { vkDestroyImage(device, i, nullptr); });
 
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(device, image, &req);
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkDeviceMemory memory;
-    PX_VK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-    memory_ = Handle<VkDeviceMemory>(memory, [device](VkDeviceMemory m) { vkFreeMemory(device, m, nullptr); });
-    PX_VK(vkBindImageMemory(device, image, memory, 0));
+    memory_ = bind_new_memory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
 
     view_ = make_view(device, image, info, aspect(), 0, info.layers);
     for (uint32_t layer = 0; layer < info.layers && info.layers > 1; ++layer)
