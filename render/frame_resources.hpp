@@ -24,6 +24,8 @@ public:
     // Writes the uniform block for this frame's eyes (host-visible, read at submit).
     void update(const std::array<EyeView, 2>& eyes, const HmdProfile& hmd, bool distortion, float uv_scale_x,
                 float uv_scale_y);
+    // This frame's shadow cascades; written with the next update().
+    void set_shadows(const GpuShadows& shadows) { data_.shadows = shadows; }
     // Rotation-only timewarp from the rendered head orientation to the displayed one.
     void set_timewarp(const glm::dquat& rendered, const glm::dquat& displayed);
 

@@ -7,6 +7,7 @@
 namespace parallax {
 
 constexpr uint32_t kMaxLights = 8;
+constexpr uint32_t kMaxShadowCascades = 4;  // = kMaxCascades (render/shadow_cascades.hpp)
 
 struct alignas(16) GpuEye {
     glm::mat4 view;
@@ -24,6 +25,16 @@ struct alignas(16) GpuLight {
     glm::vec4 cone;              // x cos(outer), y 1/max(cos(inner)-cos(outer), 1e-4)
 };
 
+// The cascades of the one shadowed directional light (docs/rendering.md, "Shadows").
+struct alignas(16) GpuShadows {
+    glm::mat4 cascades[kMaxShadowCascades];  // world -> light clip (standard depth, uv = xy/2 + 1/2)
+    glm::vec4 split_far;   // view depth where each cascade ends
+    glm::vec4 texel;       // world size of a texel per cascade (normal offset scales with it)
+    glm::vec4 depth_per_metre;  // per cascade: light-clip depth units per metre along the light
+    glm::vec4 params;      // x cascade count (0: no shadows), y shadowed light index, z strength, w blend band
+    glm::vec4 filtering;     // x depth bias in texels, y normal offset in texels, z PCF radius in texels, w resolution
+};
+
 struct alignas(16) FrameUniforms {
     GpuEye eyes[2];
     glm::vec4 ambient;         // rgb: mean environment radiance (a constant environment's radiance)
@@ -36,6 +47,7 @@ struct alignas(16) FrameUniforms {
     glm::mat4 timewarp[2];     // rotation: display-pose eye space -> render-pose eye space
     glm::uvec4 counts;         // x light count
     GpuLight lights[kMaxLights];
+    GpuShadows shadows;
 };
 
 }  // namespace parallax

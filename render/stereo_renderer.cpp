@@ -11,6 +11,8 @@
 #include "render/passes/display_encode_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
 #include "render/passes/forward_pass.hpp"
+#include "render/passes/shadow_pass.hpp"
+#include "render/shadow_cascades.hpp"
 #include "render/scene_gpu.hpp"
 #include "render/stereo_views.hpp"
 #include "render/vk/buffer.hpp"
@@ -54,9 +56,12 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), graph_(ctx), timer_(ctx, kMaxTimedPasses) {
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
     frame_ = std::make_unique<FrameResources>(ctx, scene);
+    if (const auto light = shadowed_light(scene))
+        shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, cascade_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
     display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
     distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
+    if (shadow_) graph_.add_pass(shadow_.get());
     graph_.add_pass(forward_.get());
     graph_.add_pass(display_encode_.get());
     graph_.add_pass(distortion_.get());
@@ -116,11 +121,21 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
     forward_->set_draws(std::move(draws));
+    update_shadows(eyes);
     const FrameExtents& ext = graph_.extents();
     const VkExtent2D render = ext.render();
     frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
                    float(render.height) / ext.render_full.height);
     rendered_pose_ = head;
+}
+
+void StereoRenderer::update_shadows(const std::array<EyeView, 2>& eyes) {
+    const auto light = shadowed_light(scene_);
+    if (!light) return;  // the uniform block's cascade count stays 0
+    const CascadeSettings settings = cascade_settings(scene_.lights[*light]);
+    // One cascade set for both eyes, fitted to the union of their frusta.
+    const auto cascades = fit_cascades(eyes, scene_.lights[*light].direction, settings);
+    frame_->set_shadows(gpu_shadows(cascades, settings, *light));
 }
 
 void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {

@@ -11,6 +11,7 @@
 #include "render/graph/render_graph.hpp"
 #include "render/hmd/hmd_profile.hpp"
 #include "render/scene/scene.hpp"
+#include "render/stereo_views.hpp"
 #include "tracking/pose.hpp"
 
 namespace parallax {
@@ -21,6 +22,7 @@ class VulkanContext;
 class SceneGpu;
 class FrameResources;
 class ForwardPass;
+class ShadowPass;
 class DisplayEncodePass;
 class DistortionPass;
 
@@ -86,6 +88,7 @@ private:
     void compile();
     FrameStats draw(const Pose& head, FramePhase phase);
     void prepare_frame(const Pose& head, FrameStats& stats);
+    void update_shadows(const std::array<EyeView, 2>& eyes);
     void submit(FramePhase phase, FrameStats& stats);
 
     vk::VulkanContext& ctx_;
@@ -94,6 +97,7 @@ private:
     RendererOptions options_;
     std::unique_ptr<SceneGpu> scene_gpu_;
     std::unique_ptr<FrameResources> frame_;
+    std::unique_ptr<ShadowPass> shadow_;  // only with a shadow-casting directional light
     std::unique_ptr<ForwardPass> forward_;
     std::unique_ptr<DisplayEncodePass> display_encode_;
     std::unique_ptr<DistortionPass> distortion_;

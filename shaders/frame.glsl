@@ -15,6 +15,15 @@ struct Light {
     vec4 cone;
 };
 
+struct Shadows {
+    mat4 cascades[4];  // world -> light clip; standard depth, uv = xy * 0.5 + 0.5
+    vec4 split_far;    // view depth where each cascade ends
+    vec4 texel;        // world size of a texel per cascade
+    vec4 depth_per_metre;  // light-clip depth units per metre along the light, per cascade
+    vec4 params;       // x cascade count (0: none), y shadowed light index, z strength, w blend band
+    vec4 filtering;       // x depth bias (texels), y normal offset (texels), z PCF radius (texels), w resolution
+};
+
 const uint MAX_LIGHTS = 8;
 const float PI = 3.14159265358979;
 
@@ -30,4 +39,5 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 timewarp[2];
     uvec4 counts;
     Light lights[MAX_LIGHTS];
+    Shadows shadows;
 } frame;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace parallax {
 
@@ -68,8 +69,18 @@ std::vector<RenderGraph::Node> RenderGraph::sort_and_cull() const {
     return schedule;
 }
 
-VkExtent2D RenderGraph::extent_of(SizeClass size) const {
-    return size == SizeClass::Panel ? extents_.panel : extents_.render_full;
+VkExtent2D RenderGraph::extent_of(const GraphImageDesc& desc) const {
+    if (desc.fixed_extent) return *desc.fixed_extent;
+    return desc.size == SizeClass::Panel ? extents_.panel : extents_.render_full;
+}
+
+VkExtent2D RenderGraph::viewport_of(const Node& node) const {
+    if (!node.io.per_view) {
+        // Not an eye pass: it renders its whole attachment, whatever the governor's scale.
+        if (node.io.depth) return extent_of(node.io.depth->desc);
+        if (!node.io.color.empty()) return extent_of(node.io.color.front().desc);
+    }
+    return node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
 }
 
 void RenderGraph::create_images() {
@@ -77,8 +88,11 @@ void RenderGraph::create_images() {
     usage_.clear();
     auto declare = [this](const std::string& name, const GraphImageDesc& desc, VkImageUsageFlags usage) {
         auto [it, inserted] = descs_.emplace(name, desc);
+        const auto fixed = [](const GraphImageDesc& d) {
+            return d.fixed_extent ? std::pair{d.fixed_extent->width, d.fixed_extent->height} : std::pair{0u, 0u};
+        };
         if (!inserted && (it->second.format != desc.format || it->second.layers != desc.layers ||
-                          it->second.size != desc.size))
+                          it->second.size != desc.size || fixed(it->second) != fixed(desc)))
             throw std::logic_error("render graph: image '" + name + "' declared twice differently");
         usage_[name] |= usage;
     };
@@ -93,7 +107,7 @@ void RenderGraph::create_images() {
     images_.clear();
     states_.clear();
     for (const auto& [name, desc] : descs_) {
-        images_.emplace(name, vk::Image(ctx_, vk::ImageInfo{desc.format, extent_of(desc.size), desc.layers, 1,
+        images_.emplace(name, vk::Image(ctx_, vk::ImageInfo{desc.format, extent_of(desc), desc.layers, 1,
                                                             usage_[name]}));
         states_[name] = {};
     }
@@ -106,7 +120,7 @@ void RenderGraph::compile(const FrameExtents& extents, StereoMode mode) {
     create_images();
     for (const Node& node : schedule_) {
         PassSetup setup;
-        setup.view_mask = mode == StereoMode::Multiview ? 0b11u : 0u;
+        setup.view_mask = mode == StereoMode::Multiview && node.io.per_view ? 0b11u : 0u;
         for (const auto& c : node.io.color) setup.color_formats.push_back(c.desc.format);
         if (node.io.depth) setup.depth_format = node.io.depth->desc.format;
         for (const auto& s : node.io.sampled) setup.sampled[s] = images_.at(s).view();
@@ -164,25 +178,31 @@ void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase)
 }
 
 void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
-    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
+    const VkExtent2D extent = viewport_of(node);
     VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, extent};
     auto run = [&](std::optional<uint32_t> layer) {
-        begin_rendering(cmd, node, layer);
+        begin_rendering(cmd, node, extent, layer);
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         node.pass->record({cmd, extent, layer.value_or(0)});
         vkCmdEndRendering(cmd);
     };
-    if (mode_ == StereoMode::Multiview) {
+    if (!node.io.per_view) {
+        // One scope per layer (a cascade), each on that layer's view: no multiview and
+        // no gl_Layer (which would need an extension), so it is the same in both modes.
+        const uint32_t layers = node.io.depth ? node.io.depth->desc.layers
+                                              : (node.io.color.empty() ? 1u : node.io.color.front().desc.layers);
+        for (uint32_t layer = 0; layer < layers; ++layer) run(layer);
+    } else if (mode_ == StereoMode::Multiview) {
         run(std::nullopt);
     } else {
         for (uint32_t eye = 0; eye < 2; ++eye) run(eye);
     }
 }
 
-void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, std::optional<uint32_t> layer) {
-    VkExtent2D extent = node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
+void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent,
+                                  std::optional<uint32_t> layer) {
     auto view_of = [&](const std::string& name) {
         const vk::Image& image = images_.at(name);
         return layer ? image.layer_view(*layer) : image.view();

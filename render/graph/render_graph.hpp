@@ -26,9 +26,18 @@ const char* to_string(StereoMode mode);
 enum class SizeClass { Render, Panel };
 
 struct GraphImageDesc {
+    // A constructor rather than an aggregate: the passes' {format, size, layers} stay
+    // valid (and -Wmissing-field-initializers quiet) with the optional fourth field.
+    GraphImageDesc(VkFormat format_ = VK_FORMAT_R8G8B8A8_UNORM, SizeClass size_ = SizeClass::Render,
+                   uint32_t layers_ = 2, std::optional<VkExtent2D> fixed_extent_ = std::nullopt)
+        : format(format_), size(size_), layers(layers_), fixed_extent(fixed_extent_) {}
+
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     SizeClass size = SizeClass::Render;
     uint32_t layers = 2;  // one per eye
+    // An absolute size instead of the size class (a shadow map's resolution does not
+    // follow the eyes or the governor's scale).
+    std::optional<VkExtent2D> fixed_extent;
 };
 
 struct ColorWrite {
@@ -52,6 +61,11 @@ struct PassIO {
     // Runs in the frame's second submit (composite), after the newest pose is known:
     // the passes that turn finished eye images into panel images (distortion, timewarp).
     bool late = false;
+    // false: not an eye pass (a shadow map). The graph records it once, not once per eye,
+    // with view mask 0; an attachment with several layers gets one rendering scope per
+    // layer, and PassContext::eye_base carries the layer index. The viewport is then the
+    // attachment's fixed extent (or its size class).
+    bool per_view = true;
 };
 
 // A frame is recorded as one submit (All) or as Scene then Composite, so that the late
@@ -69,7 +83,8 @@ struct PassSetup {
 struct PassContext {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkExtent2D extent{};    // the viewport in pixels
-    uint32_t eye_base = 0;  // added to gl_ViewIndex: 0 in multiview, the eye in two-pass
+    uint32_t eye_base = 0;  // added to gl_ViewIndex: 0 in multiview, the eye in two-pass;
+                            // the layer for a pass that is not per view
 };
 
 class RenderPass {
@@ -123,11 +138,12 @@ private:
 
     std::vector<Node> sort_and_cull() const;
     void create_images();
-    VkExtent2D extent_of(SizeClass size) const;
+    VkExtent2D extent_of(const GraphImageDesc& desc) const;
+    VkExtent2D viewport_of(const Node& node) const;
     void barrier(VkCommandBuffer cmd, const std::string& image, VkImageLayout layout,
                  VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool discard);
     void record_node(VkCommandBuffer cmd, const Node& node);
-    void begin_rendering(VkCommandBuffer cmd, const Node& node, std::optional<uint32_t> layer);
+    void begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent, std::optional<uint32_t> layer);
 
     vk::VulkanContext& ctx_;
     std::vector<RenderPass*> passes_;

@@ -2,6 +2,9 @@
 
 #include <cstddef>
 
+#include "render/passes/shadow_pass.hpp"
+#include "render/vk/check.hpp"
+
 #include "shaders/forward.frag.spv.h"
 #include "shaders/forward.vert.spv.h"
 #include "shaders/forward_sky.frag.spv.h"
@@ -20,6 +23,22 @@ struct ForwardPushConstants {
 };
 static_assert(sizeof(ForwardPushConstants) == 128);
 
+// Nearest in every dimension, mip mode included: D32 has no linear-filter feature, and the
+// shader compares each tap itself (manual PCF), so it needs the raw stored depths.
+vk::Handle<VkSampler> make_shadow_sampler(VkDevice device) {
+    VkSamplerCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+    info.magFilter = VK_FILTER_NEAREST;
+    info.minFilter = VK_FILTER_NEAREST;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler;
+    PX_VK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return vk::Handle<VkSampler>(sampler, [device](VkSampler s) { vkDestroySampler(device, s, nullptr); });
+}
+
 }  // namespace
 
 ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame)
@@ -31,6 +50,7 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // irradiance cube
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // pre-filtered specular cube
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // split-sum BRDF table
+        {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // shadow cascades (depth array)
     };
     frame_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
@@ -41,18 +61,46 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     vk::write_image_descriptor(device, frame_set_, 2, 0, frame.irradiance_view(), frame.ibl_sampler());
     vk::write_image_descriptor(device, frame_set_, 3, 0, frame.prefiltered_view(), frame.ibl_sampler());
     vk::write_image_descriptor(device, frame_set_, 4, 0, frame.brdf_lut_view(), frame.ibl_sampler());
+    shadow_sampler_ = make_shadow_sampler(device);
+    shadowed_ = shadowed_light(scene).has_value();
+    if (!shadowed_) make_shadow_standin();
     const VkDescriptorSetLayout sets[] = {frame_layout_, gpu.set_layout()};
     layout_ = vk::make_pipeline_layout(device, sets, sizeof(ForwardPushConstants));
 }
 
+void ForwardPass::make_shadow_standin() {
+    // Never sampled (the cascade count is 0) but the layout has the binding: a cleared
+    // 2-layer image keeps the descriptor valid without a shadow pass.
+    shadow_standin_ = vk::Image(ctx_, vk::ImageInfo{VK_FORMAT_R16G16B16A16_SFLOAT, {1, 1}, 2, 1,
+                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    const vk::ImageBarrier to_dst{VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    const vk::ImageBarrier to_read{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                   VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    const VkClearColorValue far{{1.0f, 1.0f, 1.0f, 1.0f}};
+    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 2};
+    ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+        vk::transition(cmd, shadow_standin_, to_dst);
+        vkCmdClearColorImage(cmd, shadow_standin_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
+        vk::transition(cmd, shadow_standin_, to_read);
+    });
+    vk::write_image_descriptor(ctx_.device(), frame_set_, 5, 0, shadow_standin_.view(), shadow_sampler_);
+}
+
 PassIO ForwardPass::declare() const {
     PassIO io;
+    if (shadowed_) io.sampled.push_back(kShadowMapImage);
     io.color.push_back({"hdr_color", {kHdrColorFormat, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
     io.depth = DepthWrite{"depth", {kDepthFormat, SizeClass::Render, 2}, 0.0f};  // reverse-Z: far = 0
     return io;
 }
 
 void ForwardPass::prepare(const PassSetup& setup) {
+    // The graph's images are new after every compile (the renderer waits idle first).
+    if (shadowed_)
+        vk::write_image_descriptor(ctx_.device(), frame_set_, 5, 0, setup.sampled.at(kShadowMapImage), shadow_sampler_);
     if (setup.view_mask == view_mask_) return;
     view_mask_ = setup.view_mask;
     vk::GraphicsPipelineDesc desc;

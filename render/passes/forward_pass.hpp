@@ -1,6 +1,8 @@
 #pragma once
 // Forward shading of the scene into the HDR eye images (both eyes in one multiview
-// scope), then the background where nothing was drawn. Reverse-Z float depth.
+// scope), then the background where nothing was drawn. Reverse-Z float depth. Reads the
+// cascaded shadow map when the scene has a shadow-casting directional light (only then:
+// otherwise nobody reads the shadow pass and the graph drops it).
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
@@ -24,6 +26,7 @@ public:
 
 private:
     void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items);
+    void make_shadow_standin();
 
     vk::VulkanContext& ctx_;
     const Scene& scene_;
@@ -38,6 +41,9 @@ private:
     vk::Handle<VkPipeline> opaque_;
     vk::Handle<VkPipeline> blended_;
     vk::Handle<VkPipeline> sky_;
+    bool shadowed_ = false;            // the scene has a shadow-casting directional light
+    vk::Image shadow_standin_;         // 2-layer 1×1 stand-in for the shadow map otherwise
+    vk::Handle<VkSampler> shadow_sampler_;
 };
 
 }  // namespace parallax

@@ -23,3 +23,9 @@ target_link_libraries(render_depth_range_test PRIVATE parallax_render_testing)
 
 parallax_add_test(render_ibl_test ibl_test.cpp)
 target_link_libraries(render_ibl_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_shadow_cascades_test shadow_cascades_test.cpp)
+target_link_libraries(render_shadow_cascades_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_shadow_test shadow_test.cpp)
+target_link_libraries(render_shadow_test PRIVATE parallax_render_testing)

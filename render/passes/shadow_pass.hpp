@@ -1,0 +1,51 @@
+#pragma once
+// The cascaded shadow map of the first shadow-casting directional light: depth only, one
+// D32 layer per cascade at the light's resolution, shared by both eyes (docs/rendering.md,
+// "Shadows"). Not a per-eye pass: the graph records one scope per cascade layer.
+#include <optional>
+
+#include "render/frame_resources.hpp"
+#include "render/graph/render_graph.hpp"
+#include "render/scene_gpu.hpp"
+#include "render/shadow_cascades.hpp"
+
+namespace parallax {
+
+constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
+constexpr const char* kShadowMapImage = "shadow_map";
+
+// Index into Scene::lights of the light that casts the shadows: the first directional
+// light with shadows enabled (point and spot lights are not shadowed yet).
+std::optional<size_t> shadowed_light(const Scene& scene);
+
+// The cascade settings for that light (cascades clamped to kMaxCascades).
+CascadeSettings cascade_settings(const Light& light);
+
+// What forward reads: the cascades, the light index and the filter knobs.
+GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light);
+
+class ShadowPass final : public RenderPass {
+public:
+    ShadowPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
+               const CascadeSettings& settings);
+
+    std::string name() const override { return "shadow"; }
+    PassIO declare() const override;
+    void prepare(const PassSetup& setup) override;
+    void record(const PassContext& ctx) override;
+
+private:
+    vk::VulkanContext& ctx_;
+    const Scene& scene_;
+    const SceneGpu& gpu_;
+    CascadeSettings settings_;
+    std::vector<int> casters_;  // opaque and masked instances (all of them: casters outside
+                                // the eyes' view still shadow what is inside it)
+    vk::Handle<VkDescriptorSetLayout> frame_layout_;
+    vk::Handle<VkDescriptorPool> pool_;
+    VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
+    vk::Handle<VkPipelineLayout> layout_;
+    vk::Handle<VkPipeline> pipeline_;
+};
+
+}  // namespace parallax

@@ -1,0 +1,221 @@
+// Cascaded shadow maps in real renders (validation on): boxes above a plane under a
+// directional light, one box in each cascade. The CPU predicts every plane pixel's shadow
+// by casting its ray onto the plane and a ray from there toward the light; pixels within a
+// margin of a predicted shadow edge are not judged.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "render/multiview_probe.hpp"
+#include "render/passes/shadow_pass.hpp"
+#include "render/shadow_cascades.hpp"
+#include "tests/render/render_testing.hpp"
+
+namespace parallax::testing {
+namespace {
+
+constexpr uint32_t kSize = 256;
+constexpr float kPlaneHalf = 20.0f;  // the plane's top face is y = 0, x in ±20, z in [-40, 0]
+
+struct Box {
+    glm::vec3 centre, size;
+};
+
+// Near, middle and far casters: view depths ≈ 2, 6 and 15 m fall in cascades 0, 1 and 2.
+const Box kBoxes[] = {{{-0.3f, 0.35f, -1.4f}, glm::vec3(0.3f)},
+                      {{0.0f, 0.6f, -6.0f}, glm::vec3(0.8f)},
+                      {{0.5f, 1.2f, -16.0f}, glm::vec3(2.0f)}};
+
+const glm::vec3 kLightDirection = glm::normalize(glm::vec3(0.6f, -1.0f, 0.1f));
+
+Scene shadow_scene(bool shadows) {
+    Scene scene;
+    scene.name = "shadow boxes";
+    Material white;
+    white.base_color_factor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    white.metallic_factor = 0.0f;
+    white.roughness_factor = 1.0f;
+    add_box(scene, glm::vec3(0.0f, -0.05f, -kPlaneHalf), glm::vec3(2 * kPlaneHalf, 0.1f, 2 * kPlaneHalf), white);
+    for (const Box& b : kBoxes) add_box(scene, b.centre, b.size, white);
+    Light sun;
+    sun.direction = kLightDirection;
+    sun.intensity = 3.0f;
+    sun.shadow.enabled = shadows;
+    sun.shadow.cascades = 3;
+    sun.shadow.resolution = 1024;
+    scene.lights.push_back(sun);
+    return scene;  // no environment: a shadowed plane pixel is black
+}
+
+Pose looking_down() {
+    Pose head;
+    head.position = glm::dvec3(0.0, 1.6, 0.0);
+    head.orientation = glm::angleAxis(-0.5236, glm::dvec3(1, 0, 0));  // 30° down
+    return head;
+}
+
+HmdProfile hmd() {
+    const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
+    return small_hmd(kSize, kSize, fov, fov);
+}
+
+// Slab test; the entry distance when the ray meets the (grown) box at t > 0.
+std::optional<float> hit_box(const glm::vec3& o, const glm::vec3& d, const Box& b, float grow) {
+    const glm::vec3 lo = b.centre - 0.5f * b.size - grow, hi = b.centre + 0.5f * b.size + grow;
+    float t0 = 0.0f, t1 = 1e30f;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-9f) {
+            if (o[a] < lo[a] || o[a] > hi[a]) return std::nullopt;
+            continue;
+        }
+        float ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    if (t0 > t1) return std::nullopt;
+    return t0;
+}
+
+enum class Predicted { Skip, Lit, Shadowed };
+
+struct PlanePixel {
+    Predicted predicted = Predicted::Skip;
+    glm::vec3 world{0.0f};
+    float view_depth = 0.0f;
+};
+
+// What the eye sees at a pixel: the plane (not hidden by a box), and whether the plane
+// point is certainly lit or certainly shadowed by the boxes, `margin` from any edge.
+PlanePixel classify(const EyeView& eye, uint32_t col, uint32_t row) {
+    const glm::mat4 inverse = glm::inverse(eye.projection * eye.view);
+    const glm::vec2 ndc((col + 0.5f) / kSize * 2.0f - 1.0f, (row + 0.5f) / kSize * 2.0f - 1.0f);
+    const glm::vec4 far_point = inverse * glm::vec4(ndc, 0.5f, 1.0f);
+    const glm::vec3 dir = glm::normalize(glm::vec3(far_point) / far_point.w - eye.position);
+    PlanePixel px;
+    if (dir.y >= -1e-4f) return px;
+    const float t = -eye.position.y / dir.y;
+    px.world = eye.position + t * dir;
+    if (std::abs(px.world.x) > kPlaneHalf - 1 || px.world.z < -2 * kPlaneHalf + 1 || px.world.z > -0.1f) return px;
+    for (const Box& b : kBoxes)
+        if (auto tb = hit_box(eye.position, dir, b, 0.05f); tb && *tb < t) return px;  // a box hides it
+    px.view_depth = -(eye.view * glm::vec4(px.world, 1.0f)).z;
+    if (px.view_depth > 30.0f) return px;  // the last cascade fades out near its far end
+    // Shadow-map texels, PCF and the pixel footprint all grow with distance.
+    const float margin = 0.05f + 0.02f * px.view_depth;
+    const glm::vec3 to_light = -kLightDirection;
+    bool grown = false, shrunk = false;
+    for (const Box& b : kBoxes) {
+        grown |= hit_box(px.world, to_light, b, margin).has_value();
+        shrunk |= hit_box(px.world, to_light, b, -margin).has_value();
+    }
+    px.predicted = shrunk ? Predicted::Shadowed : grown ? Predicted::Skip : Predicted::Lit;
+    return px;
+}
+
+const float* pixel(const std::vector<float>& rgba, uint32_t col, uint32_t row) { return &rgba[4 * (row * kSize + col)]; }
+
+class ShadowTest : public VulkanTest {
+protected:
+    StereoImages render(const Scene& scene, StereoMode mode) {
+        RendererOptions options;
+        options.stereo = mode;
+        options.distortion = false;
+        options.hdr_output = true;
+        return render_once(ctx(), hmd(), scene, looking_down(), options);
+    }
+};
+
+// Dark where the CPU predicts shadow, equal to the unshadowed render where it predicts
+// light (any acne would darken it), in each cascade and in both eyes.
+TEST_F(ShadowTest, PredictedShadowIsDarkAndTheRestLitInEveryCascade) {
+    const Scene shadowed = shadow_scene(true), reference_scene = shadow_scene(false);
+    const auto eyes = eye_views(hmd(), looking_down());
+    const auto cascades = fit_cascades(eyes, kLightDirection, cascade_settings(shadowed.lights[0]));
+    ASSERT_EQ(cascades.size(), 3u);
+    // Some drivers (lavapipe) render multiview's view 1 wrongly (stereo_modes_test): there
+    // only the left eye of the multiview render is judged.
+    const bool multiview_right_ok = probe_multiview(ctx()).multiview_correct;
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        const StereoImages images = render(shadowed, mode);
+        const StereoImages reference = render(reference_scene, mode);
+        ASSERT_EQ(images.hdr_width, kSize);
+        for (int e = 0; e < 2; ++e) {
+            if (mode == StereoMode::Multiview && e == 1 && !multiview_right_ok) continue;
+            int shadow_count[3] = {0, 0, 0}, lit_count[3] = {0, 0, 0}, wrong_dark = 0, wrong_lit = 0;
+            float worst_lit_error = 0.0f;
+            for (uint32_t row = 0; row < kSize; ++row)
+                for (uint32_t col = 0; col < kSize; ++col) {
+                    const PlanePixel px = classify(eyes[e], col, row);
+                    if (px.predicted == Predicted::Skip) continue;
+                    int c = 0;
+                    while (c < 2 && px.view_depth > cascades[c].split_far) ++c;
+                    const float got = pixel(images.hdr[e], col, row)[1];
+                    const float unshadowed = pixel(reference.hdr[e], col, row)[1];
+                    ASSERT_GT(unshadowed, 0.05f) << to_string(mode) << " eye " << e << " " << col << "," << row;
+                    if (px.predicted == Predicted::Shadowed) {
+                        ++shadow_count[c];
+                        wrong_lit += got > 0.05f * unshadowed;
+                    } else {
+                        ++lit_count[c];
+                        const float error = std::abs(got - unshadowed) / unshadowed;
+                        worst_lit_error = std::max(worst_lit_error, error);
+                        wrong_dark += error > 0.02f;
+                    }
+                }
+            SCOPED_TRACE(std::string(to_string(mode)) + (e == 0 ? " left" : " right"));
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_GE(shadow_count[c], 8) << "cascade " << c << " has too few predicted shadow pixels";
+                EXPECT_GE(lit_count[c], 50) << "cascade " << c;
+            }
+            EXPECT_EQ(wrong_lit, 0) << "predicted-shadow pixels that are lit";
+            EXPECT_EQ(wrong_dark, 0) << "predicted-lit pixels darker than unshadowed (acne); worst "
+                                     << worst_lit_error;
+        }
+    }
+}
+
+// A point the left eye sees in shadow is dark where the right eye sees it too: one
+// cascade set, picked by a view depth both eyes share.
+TEST_F(ShadowTest, BothEyesAgreeOnShadowedPoints) {
+    const auto eyes = eye_views(hmd(), looking_down());
+    const StereoImages images = render(shadow_scene(true), StereoMode::TwoPass);
+    int checked = 0;
+    for (uint32_t row = 0; row < kSize; ++row)
+        for (uint32_t col = 0; col < kSize; ++col) {
+            const PlanePixel left = classify(eyes[0], col, row);
+            if (left.predicted != Predicted::Shadowed) continue;
+            const glm::vec4 clip = eyes[1].projection * eyes[1].view * glm::vec4(left.world, 1.0f);
+            const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+            const int rc = int(std::floor((ndc.x * 0.5f + 0.5f) * kSize)), rr = int(std::floor((ndc.y * 0.5f + 0.5f) * kSize));
+            if (rc < 0 || rr < 0 || rc >= int(kSize) || rr >= int(kSize)) continue;
+            if (classify(eyes[1], uint32_t(rc), uint32_t(rr)).predicted != Predicted::Shadowed) continue;
+            ++checked;
+            EXPECT_LT(pixel(images.hdr[0], col, row)[1], 1e-3f);
+            EXPECT_LT(pixel(images.hdr[1], uint32_t(rc), uint32_t(rr))[1], 1e-3f);
+        }
+    EXPECT_GT(checked, 20);
+}
+
+TEST_F(ShadowTest, NoShadowCastingLightMeansNoShadowPass) {
+    RendererOptions options;
+    options.distortion = false;
+    const Scene without_scene = shadow_scene(false);  // the renderer keeps a reference
+    StereoRenderer without(ctx(), hmd(), without_scene, options);
+    const auto names = without.pass_names();
+    EXPECT_EQ(std::count(names.begin(), names.end(), "shadow"), 0);
+    const Scene lit = lit_boxes_scene();  // its sun casts no shadow
+    StereoRenderer lit_renderer(ctx(), hmd(), lit, options);
+    const auto lit_names = lit_renderer.pass_names();
+    EXPECT_EQ(std::count(lit_names.begin(), lit_names.end(), "shadow"), 0);
+    const Scene with_scene = shadow_scene(true);
+    StereoRenderer with(ctx(), hmd(), with_scene, options);
+    const auto with_names = with.pass_names();
+    ASSERT_FALSE(with_names.empty());
+    EXPECT_EQ(with_names.front(), "shadow");
+}
+
+}  // namespace
+}  // namespace parallax::testing
