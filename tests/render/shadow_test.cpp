@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -24,13 +25,17 @@ struct Box {
 };
 
 // Near, middle and far casters: view depths ≈ 2, 6 and 15 m fall in cascades 0, 1 and 2.
-const Box kBoxes[] = {{{-0.3f, 0.35f, -1.4f}, glm::vec3(0.3f)},
+const std::vector<Box> kBoxes = {{{-0.3f, 0.35f, -1.4f}, glm::vec3(0.3f)},
                       {{0.0f, 0.6f, -6.0f}, glm::vec3(0.8f)},
                       {{0.5f, 1.2f, -16.0f}, glm::vec3(2.0f)}};
 
 const glm::vec3 kLightDirection = glm::normalize(glm::vec3(0.6f, -1.0f, 0.1f));
 
-Scene shadow_scene(bool shadows) {
+// A thin rod along the view direction: its shadow runs from depth ≈ 1.7 m to 10 m, across
+// the cascade 0/1 and 1/2 boundaries (3.5 and 8.6 m).
+const std::vector<Box> kRod = {{{0.0f, 0.5f, -6.0f}, {0.3f, 0.3f, 10.0f}}};
+
+Scene shadow_scene(bool shadows, const std::vector<Box>& boxes = kBoxes) {
     Scene scene;
     scene.name = "shadow boxes";
     Material white;
@@ -38,7 +43,7 @@ Scene shadow_scene(bool shadows) {
     white.metallic_factor = 0.0f;
     white.roughness_factor = 1.0f;
     add_box(scene, glm::vec3(0.0f, -0.05f, -kPlaneHalf), glm::vec3(2 * kPlaneHalf, 0.1f, 2 * kPlaneHalf), white);
-    for (const Box& b : kBoxes) add_box(scene, b.centre, b.size, white);
+    for (const Box& b : boxes) add_box(scene, b.centre, b.size, white);
     Light sun;
     sun.direction = kLightDirection;
     sun.intensity = 3.0f;
@@ -89,7 +94,8 @@ struct PlanePixel {
 
 // What the eye sees at a pixel: the plane (not hidden by a box), and whether the plane
 // point is certainly lit or certainly shadowed by the boxes, `margin` from any edge.
-PlanePixel classify(const EyeView& eye, uint32_t col, uint32_t row) {
+PlanePixel classify(const EyeView& eye, uint32_t col, uint32_t row, const std::vector<Box>& boxes = kBoxes,
+                    std::optional<float> fixed_margin = std::nullopt) {
     const glm::mat4 inverse = glm::inverse(eye.projection * eye.view);
     const glm::vec2 ndc((col + 0.5f) / kSize * 2.0f - 1.0f, (row + 0.5f) / kSize * 2.0f - 1.0f);
     const glm::vec4 far_point = inverse * glm::vec4(ndc, 0.5f, 1.0f);
@@ -99,15 +105,15 @@ PlanePixel classify(const EyeView& eye, uint32_t col, uint32_t row) {
     const float t = -eye.position.y / dir.y;
     px.world = eye.position + t * dir;
     if (std::abs(px.world.x) > kPlaneHalf - 1 || px.world.z < -2 * kPlaneHalf + 1 || px.world.z > -0.1f) return px;
-    for (const Box& b : kBoxes)
+    for (const Box& b : boxes)
         if (auto tb = hit_box(eye.position, dir, b, 0.05f); tb && *tb < t) return px;  // a box hides it
     px.view_depth = -(eye.view * glm::vec4(px.world, 1.0f)).z;
     if (px.view_depth > 30.0f) return px;  // the last cascade fades out near its far end
     // Shadow-map texels, PCF and the pixel footprint all grow with distance.
-    const float margin = 0.05f + 0.02f * px.view_depth;
+    const float margin = fixed_margin.value_or(0.05f + 0.02f * px.view_depth);
     const glm::vec3 to_light = -kLightDirection;
     bool grown = false, shrunk = false;
-    for (const Box& b : kBoxes) {
+    for (const Box& b : boxes) {
         grown |= hit_box(px.world, to_light, b, margin).has_value();
         shrunk |= hit_box(px.world, to_light, b, -margin).has_value();
     }
@@ -197,6 +203,40 @@ TEST_F(ShadowTest, BothEyesAgreeOnShadowedPoints) {
             EXPECT_LT(pixel(images.hdr[1], uint32_t(rc), uint32_t(rr))[1], 1e-3f);
         }
     EXPECT_GT(checked, 20);
+}
+
+// No seam across a cascade boundary: along the rod's shadow, the rendered shadow's width
+// in each image row (one view depth per row) follows the CPU prediction to within 2 pixels,
+// in the rows around each boundary as elsewhere, and does not jump between neighbouring rows.
+TEST_F(ShadowTest, NoSeamAcrossCascadeBoundaries) {
+    const auto eyes = eye_views(hmd(), looking_down());
+    const Scene rod = shadow_scene(true, kRod), rod_unshadowed = shadow_scene(false, kRod);
+    const auto cascades = fit_cascades(eyes, kLightDirection, cascade_settings(rod.lights[0]));
+    const StereoImages images = render(rod, StereoMode::TwoPass);
+    const StereoImages reference = render(rod_unshadowed, StereoMode::TwoPass);
+    int rows_near_boundary = 0, previous_width = -1, worst_error = 0, worst_jump = 0;
+    for (uint32_t row = 0; row < kSize; ++row) {
+        int predicted = 0, rendered = 0;
+        float depth = 0.0f;
+        for (uint32_t col = 0; col < kSize; ++col) {
+            const PlanePixel px = classify(eyes[0], col, row, kRod, 0.0f);
+            if (px.predicted == Predicted::Skip) continue;
+            depth = px.view_depth;
+            predicted += px.predicted == Predicted::Shadowed;
+            rendered += pixel(images.hdr[0], col, row)[1] < 0.5f * pixel(reference.hdr[0], col, row)[1];
+        }
+        if (predicted == 0 || depth < 2.5f || depth > 9.5f) {
+            previous_width = -1;
+            continue;
+        }
+        for (int c = 0; c < 2; ++c) rows_near_boundary += std::abs(depth - cascades[c].split_far) < 0.5f;
+        worst_error = std::max(worst_error, std::abs(rendered - predicted));
+        if (previous_width >= 0) worst_jump = std::max(worst_jump, std::abs(rendered - previous_width));
+        previous_width = rendered;
+    }
+    EXPECT_GE(rows_near_boundary, 4);
+    EXPECT_LE(worst_error, 2) << "rendered shadow width vs predicted, pixels";
+    EXPECT_LE(worst_jump, 2) << "shadow width change between neighbouring rows, pixels";
 }
 
 TEST_F(ShadowTest, NoShadowCastingLightMeansNoShadowPass) {
