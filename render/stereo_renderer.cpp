@@ -135,7 +135,7 @@ void StereoRenderer::update_shadows(const std::array<EyeView, 2>& eyes) {
     const CascadeSettings settings = cascade_settings(scene_.lights[*light]);
     // One cascade set for both eyes, fitted to the union of their frusta.
     const auto cascades = fit_cascades(eyes, scene_.lights[*light].direction, settings);
-    frame_->set_shadows(gpu_shadows(cascades, settings, *light));
+    frame_->set_shadows(gpu_shadows(cascades, settings, *light, scene_.lights[*light].shadow.strength));
 }
 
 void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {

@@ -18,11 +18,10 @@ struct ShadowPushConstants {
 static_assert(sizeof(ShadowPushConstants) == 80);
 
 // Filter defaults (docs/rendering.md, "Shadows"): bias and normal offset in texels of the
-// cascade, so they scale with its footprint; a 3×3 PCF kernel; full removal of the light.
+// cascade, so they scale with its footprint; a 3×3 PCF kernel.
 constexpr float kDepthBiasTexels = 1.0f;
 constexpr float kNormalOffsetTexels = 1.5f;
 constexpr float kPcfRadiusTexels = 1.0f;
-constexpr float kShadowStrength = 1.0f;
 
 }  // namespace
 
@@ -39,7 +38,8 @@ CascadeSettings cascade_settings(const Light& light) {
     return s;
 }
 
-GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light) {
+GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light,
+                       float strength) {
     GpuShadows g{};
     const size_t count = std::min<size_t>(cascades.size(), kMaxShadowCascades);
     for (size_t i = 0; i < count; ++i) {
@@ -50,7 +50,7 @@ GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettin
         // Orthographic: clip z = (distance along the light) / (back + radius) (fit_cascade).
         g.depth_per_metre[i] = 1.0f / (2.0f * c.radius + std::max(0.0f, settings.caster_distance));
     }
-    g.params = glm::vec4(float(count), float(light), kShadowStrength, settings.blend_band);
+    g.params = glm::vec4(float(count), float(light), std::clamp(strength, 0.0f, 1.0f), settings.blend_band);
     g.filtering = glm::vec4(kDepthBiasTexels, kNormalOffsetTexels, kPcfRadiusTexels, float(settings.resolution));
     return g;
 }

@@ -22,7 +22,8 @@ std::optional<size_t> shadowed_light(const Scene& scene);
 CascadeSettings cascade_settings(const Light& light);
 
 // What forward reads: the cascades, the light index and the filter knobs.
-GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light);
+GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light,
+                       float strength);
 
 class ShadowPass final : public RenderPass {
 public:

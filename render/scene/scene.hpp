@@ -78,6 +78,7 @@ struct LightShadow {
     bool enabled = false;
     int cascades = 1;
     int resolution = 2048;
+    float strength = 1.0f;  // 1: the light is removed in shadow; below 1 it only darkens
 };
 
 struct Light {

@@ -100,6 +100,7 @@ private:
             s.resolution = int(strict::integer_in(*r, source_, o.path("resolution"), 256, 8192));
             if ((s.resolution & (s.resolution - 1)) != 0) strict::fail(source_, o.path("resolution"), "must be a power of two");
         }
+        if (const json* st = o.optional("strength")) s.strength = float(strict::number_in(*st, source_, o.path("strength"), 0.0, 1.0));
         o.finish();
         return s;
     }

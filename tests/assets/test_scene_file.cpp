@@ -36,7 +36,7 @@ protected:
           "environment": {"map": "assets/sky.exr", "intensity": 1.0},
           "background": [0, 0, 0],
           "lights": [{"type": "directional", "direction": [-0.3, -1, -0.2], "color": [1, 1, 1], "intensity": 3.0,
-                      "shadows": {"cascades": 4, "resolution": 2048}},
+                      "shadows": {"cascades": 4, "resolution": 2048, "strength": 0.6}},
                      {"type": "point", "position": [0, 2, 0], "range": 10},
                      {"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "inner_cone_angle": 0.2, "outer_cone_angle": 0.5}],
           "effects": {"bloom": {"strength": 0.1}}
@@ -70,6 +70,7 @@ TEST_F(SceneFile, IssueExampleLoads) {
     ASSERT_EQ(s.lights.size(), 4u);  // the glTF's sun + three from the file
     EXPECT_TRUE(s.lights[1].shadow.enabled);
     EXPECT_EQ(s.lights[1].shadow.cascades, 4);
+    EXPECT_FLOAT_EQ(s.lights[1].shadow.strength, 0.6f);
     EXPECT_FALSE(s.lights[2].shadow.enabled);
     EXPECT_NEAR(glm::length(s.lights[1].direction), 1.0f, 1e-6f);
     EXPECT_EQ(s.effects["bloom"]["strength"], 0.1);
@@ -92,6 +93,7 @@ TEST_F(SceneFile, EachFieldWrongType) {
         {"/lights/0/type", 1}, {"/lights/0/direction", "down"}, {"/lights/0/direction/1", nullptr},
         {"/lights/0/color", 1}, {"/lights/0/intensity", "3"}, {"/lights/0/shadows", true},
         {"/lights/0/shadows/cascades", 1.5}, {"/lights/0/shadows/resolution", "2048"},
+        {"/lights/0/shadows/strength", "1"},
         {"/lights/1/position", 0}, {"/lights/1/range", "far"}, {"/lights/2/inner_cone_angle", "0"},
         {"/effects", json::array()},
     };

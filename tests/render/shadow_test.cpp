@@ -239,6 +239,23 @@ TEST_F(ShadowTest, NoSeamAcrossCascadeBoundaries) {
     EXPECT_LE(worst_jump, 2) << "shadow width change between neighbouring rows, pixels";
 }
 
+// Strength below 1 only darkens: at 0.5 a shadowed plane point keeps half the light.
+TEST_F(ShadowTest, StrengthBelowOneOnlyDarkens) {
+    const auto eyes = eye_views(hmd(), looking_down());
+    Scene half = shadow_scene(true);
+    half.lights[0].shadow.strength = 0.5f;
+    const StereoImages images = render(half, StereoMode::TwoPass);
+    const StereoImages reference = render(shadow_scene(false), StereoMode::TwoPass);
+    int checked = 0;
+    for (uint32_t row = 0; row < kSize; ++row)
+        for (uint32_t col = 0; col < kSize; ++col) {
+            if (classify(eyes[0], col, row).predicted != Predicted::Shadowed) continue;
+            ++checked;
+            EXPECT_NEAR(pixel(images.hdr[0], col, row)[1], 0.5f * pixel(reference.hdr[0], col, row)[1], 0.01f);
+        }
+    EXPECT_GT(checked, 50);
+}
+
 TEST_F(ShadowTest, NoShadowCastingLightMeansNoShadowPass) {
     RendererOptions options;
     options.distortion = false;
