@@ -27,6 +27,26 @@ private:
     std::string name_, target_, input_;
 };
 
+// A depth-only pass that is not per eye (like the shadow pass): a fixed-size 3-layer image.
+class LayerPass final : public RenderPass {
+public:
+    std::string name() const override { return "layers"; }
+    PassIO declare() const override {
+        PassIO io;
+        io.depth = DepthWrite{"layered", {VK_FORMAT_D32_SFLOAT, SizeClass::Render, 3, VkExtent2D{64, 48}}, 1.0f};
+        io.per_view = false;
+        return io;
+    }
+    void prepare(const PassSetup& setup) override { view_mask = setup.view_mask; }
+    void record(const PassContext& ctx) override {
+        layers.push_back(ctx.eye_base);
+        extent = ctx.extent;
+    }
+    uint32_t view_mask = 99;
+    std::vector<uint32_t> layers;
+    VkExtent2D extent{};
+};
+
 class RenderGraphTest : public VulkanTest {
 protected:
     FrameExtents extents() const {
@@ -69,6 +89,27 @@ TEST_F(RenderGraphTest, TwoPassRecordsEachPassOncePerEye) {
     run(graph);
     EXPECT_EQ(a.recorded, 2);
     EXPECT_EQ(a.view_mask, 0u);
+}
+
+// Not per eye: recorded once per layer (eye_base = layer), view mask 0, at the image's
+// fixed extent, in both stereo modes; its depth image is then sampled by the reader.
+TEST_F(RenderGraphTest, APassThatIsNotPerViewIsRecordedOncePerLayerAtItsFixedExtent) {
+    for (StereoMode mode : {StereoMode::Multiview, StereoMode::TwoPass}) {
+        LayerPass layered;
+        ClearPass reader("reader", "image_r", "layered");
+        RenderGraph graph(ctx());
+        graph.add_pass(&layered);
+        graph.add_pass(&reader);
+        graph.add_output("image_r");
+        graph.compile(extents(), mode);
+        run(graph);
+        EXPECT_EQ(layered.layers, (std::vector<uint32_t>{0, 1, 2})) << to_string(mode);
+        EXPECT_EQ(layered.view_mask, 0u);
+        EXPECT_EQ(layered.extent.width, 64u);
+        EXPECT_EQ(layered.extent.height, 48u);
+        EXPECT_EQ(graph.image("layered").info().extent.width, 64u);
+        EXPECT_EQ(graph.image("layered").info().layers, 3u);
+    }
 }
 
 TEST_F(RenderGraphTest, RefusesAReadBeforeAnyWrite) {
