@@ -26,11 +26,14 @@ struct alignas(16) GpuLight {
 };
 
 // The cascades of the one shadowed directional light (docs/rendering.md, "Shadows").
+// Layer (and matrix) set·count + c holds cascade c of set `set`: one set shared by both
+// eyes, or — the comparison variant only — one set per eye.
 struct alignas(16) GpuShadows {
-    glm::mat4 cascades[kMaxShadowCascades];  // world -> light clip (standard depth, uv = xy/2 + 1/2)
+    glm::mat4 cascades[2 * kMaxShadowCascades];  // world -> light clip (standard depth, uv = xy/2 + 1/2)
     glm::vec4 split_far;   // view depth where each cascade ends
-    glm::vec4 texel;       // world size of a texel per cascade (normal offset scales with it)
-    glm::vec4 depth_per_metre;  // per cascade: light-clip depth units per metre along the light
+    glm::vec4 texel[2];    // per set, world size of a texel per cascade (normal offset scales with it)
+    glm::vec4 depth_per_metre[2];  // per set and cascade: light-clip depth units per metre along the light
+    glm::vec4 sets;        // x: 1 shared by both eyes, 2 one set per eye
     glm::vec4 params;      // x cascade count (0: no shadows), y shadowed light index, z strength, w blend band
     glm::vec4 filtering;     // x depth bias in texels, y normal offset in texels, z PCF radius in texels, w resolution
 };

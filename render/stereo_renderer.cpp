@@ -57,7 +57,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
     frame_ = std::make_unique<FrameResources>(ctx, scene);
     if (const auto light = shadowed_light(scene))
-        shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, cascade_settings(scene.lights[*light]));
+        shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, cascade_settings(scene.lights[*light]),
+                                               options.shadow_per_eye ? 2 : 1);
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
     display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
     distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
@@ -133,9 +134,16 @@ void StereoRenderer::update_shadows(const std::array<EyeView, 2>& eyes) {
     const auto light = shadowed_light(scene_);
     if (!light) return;  // the uniform block's cascade count stays 0
     const CascadeSettings settings = cascade_settings(scene_.lights[*light]);
-    // One cascade set for both eyes, fitted to the union of their frusta.
-    const auto cascades = fit_cascades(eyes, scene_.lights[*light].direction, settings);
-    frame_->set_shadows(gpu_shadows(cascades, settings, *light, scene_.lights[*light].shadow.strength));
+    const glm::vec3 direction = scene_.lights[*light].direction;
+    std::vector<std::vector<Cascade>> sets;
+    if (options_.shadow_per_eye) {
+        // The comparison variant: each eye's own set, fitted to its frustum alone.
+        for (const EyeView& eye : eyes) sets.push_back(fit_cascades({eye, eye}, direction, settings));
+    } else {
+        // One cascade set for both eyes, fitted to the union of their frusta.
+        sets.push_back(fit_cascades(eyes, direction, settings));
+    }
+    frame_->set_shadows(gpu_shadows(sets, settings, *light, scene_.lights[*light].shadow.strength));
 }
 
 void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {

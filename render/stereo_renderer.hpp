@@ -32,6 +32,8 @@ struct RendererOptions {
     bool hdr_output = false;        // keep the HDR eye images for read_back()
     float resolution_scale = 1.0f;  // of the eye resolution; the governor's first knob
     bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
+    // One cascade set per eye instead of one shared set: only to measure what sharing saves.
+    bool shadow_per_eye = false;
 };
 
 struct FrameStats {

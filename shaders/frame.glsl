@@ -16,10 +16,11 @@ struct Light {
 };
 
 struct Shadows {
-    mat4 cascades[4];  // world -> light clip; standard depth, uv = xy * 0.5 + 0.5
+    mat4 cascades[8];  // [set * count + cascade]: world -> light clip; standard depth, uv = xy * 0.5 + 0.5
     vec4 split_far;    // view depth where each cascade ends
-    vec4 texel;        // world size of a texel per cascade
-    vec4 depth_per_metre;  // light-clip depth units per metre along the light, per cascade
+    vec4 texel[2];     // per set: world size of a texel per cascade
+    vec4 depth_per_metre[2];  // per set: light-clip depth units per metre along the light, per cascade
+    vec4 sets;         // x: 1 shared by both eyes, 2 one set per eye (comparison only)
     vec4 params;       // x cascade count (0: none), y shadowed light index, z strength, w blend band
     vec4 filtering;       // x depth bias (texels), y normal offset (texels), z PCF radius (texels), w resolution
 };

@@ -38,26 +38,33 @@ CascadeSettings cascade_settings(const Light& light) {
     return s;
 }
 
-GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light,
+GpuShadows gpu_shadows(const std::vector<std::vector<Cascade>>& sets, const CascadeSettings& settings, size_t light,
                        float strength) {
     GpuShadows g{};
-    const size_t count = std::min<size_t>(cascades.size(), kMaxShadowCascades);
-    for (size_t i = 0; i < count; ++i) {
-        const Cascade& c = cascades[i];
-        g.cascades[i] = c.view_projection;
-        g.split_far[i] = c.split_far;
-        g.texel[i] = c.texel;
-        // Orthographic: clip z = (distance along the light) / (back + radius) (fit_cascade).
-        g.depth_per_metre[i] = 1.0f / (2.0f * c.radius + std::max(0.0f, settings.caster_distance));
+    if (sets.empty()) return g;
+    const size_t set_count = std::min<size_t>(sets.size(), 2);
+    const size_t count = std::min<size_t>(sets[0].size(), kMaxShadowCascades);
+    for (size_t s = 0; s < 2; ++s) {
+        // A shared set fills both slots, so per-set lookups never read zeros.
+        const std::vector<Cascade>& cascades = sets[std::min(s, set_count - 1)];
+        for (size_t i = 0; i < count && i < cascades.size(); ++i) {
+            const Cascade& c = cascades[i];
+            if (s < set_count) g.cascades[s * count + i] = c.view_projection;
+            g.split_far[i] = c.split_far;
+            g.texel[s][i] = c.texel;
+            // Orthographic: clip z = (distance along the light) / (back + radius) (fit_cascade).
+            g.depth_per_metre[s][i] = 1.0f / (2.0f * c.radius + std::max(0.0f, settings.caster_distance));
+        }
     }
+    g.sets = glm::vec4(float(set_count), 0.0f, 0.0f, 0.0f);
     g.params = glm::vec4(float(count), float(light), std::clamp(strength, 0.0f, 1.0f), settings.blend_band);
     g.filtering = glm::vec4(kDepthBiasTexels, kNormalOffsetTexels, kPcfRadiusTexels, float(settings.resolution));
     return g;
 }
 
 ShadowPass::ShadowPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
-                       const CascadeSettings& settings)
-    : ctx_(ctx), scene_(scene), gpu_(gpu), settings_(settings) {
+                       const CascadeSettings& settings, int cascade_sets)
+    : ctx_(ctx), scene_(scene), gpu_(gpu), settings_(settings), sets_(std::clamp(cascade_sets, 1, 2)) {
     for (size_t i = 0; i < scene.instances.size(); ++i) {
         const Primitive& prim = scene.primitives[scene.instances[i].primitive];
         const bool blended = prim.material >= 0 && scene.materials[prim.material].alpha_mode == AlphaMode::Blend;
@@ -78,7 +85,7 @@ PassIO ShadowPass::declare() const {
     PassIO io;
     // At least two layers: a one-layer image would get a 2D view, and forward samples a 2D
     // array. The extra layer is only cleared (record() draws nothing into it).
-    GraphImageDesc desc{kShadowFormat, SizeClass::Render, uint32_t(std::max(settings_.cascades, 2)),
+    GraphImageDesc desc{kShadowFormat, SizeClass::Render, uint32_t(std::max(settings_.cascades * sets_, 2)),
                         VkExtent2D{settings_.resolution, settings_.resolution}};
     io.depth = DepthWrite{kShadowMapImage, desc, 1.0f};  // standard depth: far = 1
     io.per_view = false;
@@ -106,7 +113,7 @@ void ShadowPass::record(const PassContext& ctx) {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
     // No face culling: closed and open meshes alike cast, whatever the winding.
     vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);
-    if (casters_.empty() || int(ctx.eye_base) >= settings_.cascades) return;
+    if (casters_.empty() || int(ctx.eye_base) >= settings_.cascades * sets_) return;
     VkDeviceSize offset = 0;
     VkBuffer vertices = gpu_.vertices();
     vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &vertices, &offset);
@@ -116,7 +123,7 @@ void ShadowPass::record(const PassContext& ctx) {
         const Primitive& prim = scene_.primitives[inst.primitive];
         ShadowPushConstants pc{};
         pc.model = inst.world;
-        pc.cascade = ctx.eye_base;  // the layer being rendered (PassIO::per_view = false)
+        pc.cascade = ctx.eye_base;  // the layer being rendered (PassIO::per_view = false) = its matrix
         vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(pc), &pc);
         vkCmdDrawIndexed(ctx.cmd, prim.index_count, 1, prim.first_index, prim.vertex_offset, 0);

@@ -21,14 +21,16 @@ std::optional<size_t> shadowed_light(const Scene& scene);
 // The cascade settings for that light (cascades clamped to kMaxCascades).
 CascadeSettings cascade_settings(const Light& light);
 
-// What forward reads: the cascades, the light index and the filter knobs.
-GpuShadows gpu_shadows(const std::vector<Cascade>& cascades, const CascadeSettings& settings, size_t light,
+// What forward reads: the cascade sets (one shared, or one per eye), the light index and
+// the filter knobs.
+GpuShadows gpu_shadows(const std::vector<std::vector<Cascade>>& sets, const CascadeSettings& settings, size_t light,
                        float strength);
 
 class ShadowPass final : public RenderPass {
 public:
+    // `sets`: 1, the cascade set shared by both eyes; 2, one per eye (the comparison only).
     ShadowPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
-               const CascadeSettings& settings);
+               const CascadeSettings& settings, int sets = 1);
 
     std::string name() const override { return "shadow"; }
     PassIO declare() const override;
@@ -40,6 +42,7 @@ private:
     const Scene& scene_;
     const SceneGpu& gpu_;
     CascadeSettings settings_;
+    int sets_ = 1;
     std::vector<int> casters_;  // opaque and masked instances (all of them: casters outside
                                 // the eyes' view still shadow what is inside it)
     vk::Handle<VkDescriptorSetLayout> frame_layout_;

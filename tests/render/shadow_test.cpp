@@ -125,61 +125,78 @@ const float* pixel(const std::vector<float>& rgba, uint32_t col, uint32_t row) {
 
 class ShadowTest : public VulkanTest {
 protected:
-    StereoImages render(const Scene& scene, StereoMode mode) {
+    StereoImages render(const Scene& scene, StereoMode mode, bool per_eye = false) {
         RendererOptions options;
         options.stereo = mode;
+        options.shadow_per_eye = per_eye;
         options.distortion = false;
         options.hdr_output = true;
         return render_once(ctx(), hmd(), scene, looking_down(), options);
     }
 };
 
-// Dark where the CPU predicts shadow, equal to the unshadowed render where it predicts
-// light (any acne would darken it), in each cascade and in both eyes.
-TEST_F(ShadowTest, PredictedShadowIsDarkAndTheRestLitInEveryCascade) {
-    const Scene shadowed = shadow_scene(true), reference_scene = shadow_scene(false);
-    const auto eyes = eye_views(hmd(), looking_down());
-    const auto cascades = fit_cascades(eyes, kLightDirection, cascade_settings(shadowed.lights[0]));
-    ASSERT_EQ(cascades.size(), 3u);
+class PredictedShadowTest : public ShadowTest {
+protected:
+    // Dark where the CPU predicts shadow, equal to the unshadowed render where it predicts
+    // light (any acne would darken it), with enough judged pixels in every cascade.
+    void expect_predicted(const StereoImages& images, const StereoImages& reference, int eye) {
+        const auto eyes = eye_views(hmd(), looking_down());
+        const auto cascades = fit_cascades(eyes, kLightDirection, cascade_settings(shadow_scene(true).lights[0]));
+        ASSERT_EQ(cascades.size(), 3u);
+        ASSERT_EQ(images.hdr_width, kSize);
+        int shadow_count[3] = {0, 0, 0}, lit_count[3] = {0, 0, 0}, wrong_dark = 0, wrong_lit = 0;
+        float worst_lit_error = 0.0f;
+        for (uint32_t row = 0; row < kSize; ++row)
+            for (uint32_t col = 0; col < kSize; ++col) {
+                const PlanePixel px = classify(eyes[eye], col, row);
+                if (px.predicted == Predicted::Skip) continue;
+                int c = 0;
+                while (c < 2 && px.view_depth > cascades[c].split_far) ++c;
+                const float got = pixel(images.hdr[eye], col, row)[1];
+                const float unshadowed = pixel(reference.hdr[eye], col, row)[1];
+                ASSERT_GT(unshadowed, 0.05f) << "eye " << eye << " " << col << "," << row;
+                if (px.predicted == Predicted::Shadowed) {
+                    ++shadow_count[c];
+                    wrong_lit += got > 0.05f * unshadowed;
+                } else {
+                    ++lit_count[c];
+                    const float error = std::abs(got - unshadowed) / unshadowed;
+                    worst_lit_error = std::max(worst_lit_error, error);
+                    wrong_dark += error > 0.02f;
+                }
+            }
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_GE(shadow_count[c], 8) << "cascade " << c << " has too few predicted shadow pixels";
+            EXPECT_GE(lit_count[c], 50) << "cascade " << c;
+        }
+        EXPECT_EQ(wrong_lit, 0) << "predicted-shadow pixels that are lit";
+        EXPECT_EQ(wrong_dark, 0) << "predicted-lit pixels darker than unshadowed (acne); worst " << worst_lit_error;
+    }
+};
+
+// In each cascade and in both eyes, in both stereo modes.
+TEST_F(PredictedShadowTest, PredictedShadowIsDarkAndTheRestLitInEveryCascade) {
     // Some drivers (lavapipe) render multiview's view 1 wrongly (stereo_modes_test): there
     // only the left eye of the multiview render is judged.
     const bool multiview_right_ok = probe_multiview(ctx()).multiview_correct;
     for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
-        const StereoImages images = render(shadowed, mode);
-        const StereoImages reference = render(reference_scene, mode);
-        ASSERT_EQ(images.hdr_width, kSize);
+        const StereoImages images = render(shadow_scene(true), mode);
+        const StereoImages reference = render(shadow_scene(false), mode);
         for (int e = 0; e < 2; ++e) {
             if (mode == StereoMode::Multiview && e == 1 && !multiview_right_ok) continue;
-            int shadow_count[3] = {0, 0, 0}, lit_count[3] = {0, 0, 0}, wrong_dark = 0, wrong_lit = 0;
-            float worst_lit_error = 0.0f;
-            for (uint32_t row = 0; row < kSize; ++row)
-                for (uint32_t col = 0; col < kSize; ++col) {
-                    const PlanePixel px = classify(eyes[e], col, row);
-                    if (px.predicted == Predicted::Skip) continue;
-                    int c = 0;
-                    while (c < 2 && px.view_depth > cascades[c].split_far) ++c;
-                    const float got = pixel(images.hdr[e], col, row)[1];
-                    const float unshadowed = pixel(reference.hdr[e], col, row)[1];
-                    ASSERT_GT(unshadowed, 0.05f) << to_string(mode) << " eye " << e << " " << col << "," << row;
-                    if (px.predicted == Predicted::Shadowed) {
-                        ++shadow_count[c];
-                        wrong_lit += got > 0.05f * unshadowed;
-                    } else {
-                        ++lit_count[c];
-                        const float error = std::abs(got - unshadowed) / unshadowed;
-                        worst_lit_error = std::max(worst_lit_error, error);
-                        wrong_dark += error > 0.02f;
-                    }
-                }
             SCOPED_TRACE(std::string(to_string(mode)) + (e == 0 ? " left" : " right"));
-            for (int c = 0; c < 3; ++c) {
-                EXPECT_GE(shadow_count[c], 8) << "cascade " << c << " has too few predicted shadow pixels";
-                EXPECT_GE(lit_count[c], 50) << "cascade " << c;
-            }
-            EXPECT_EQ(wrong_lit, 0) << "predicted-shadow pixels that are lit";
-            EXPECT_EQ(wrong_dark, 0) << "predicted-lit pixels darker than unshadowed (acne); worst "
-                                     << worst_lit_error;
+            expect_predicted(images, reference, e);
         }
+    }
+}
+
+// The comparison variant (one cascade set per eye) shadows the same points.
+TEST_F(PredictedShadowTest, PerEyeCascadeSetsShadowTheSamePoints) {
+    const StereoImages images = render(shadow_scene(true), StereoMode::TwoPass, true);
+    const StereoImages reference = render(shadow_scene(false), StereoMode::TwoPass);
+    for (int e = 0; e < 2; ++e) {
+        SCOPED_TRACE(e == 0 ? "left" : "right");
+        expect_predicted(images, reference, e);
     }
 }
 
