@@ -29,6 +29,7 @@ struct BenchFlags {
     int frames = 60;
     float scale = 0.5f;
     std::string json = "out/bench.json";
+    bool shadow_per_eye = false;  // the comparison variant: one cascade set per eye
     DeviceFlags device;
 };
 
@@ -103,13 +104,14 @@ void run_bench(const BenchFlags& flags) {
     vk::VulkanContext ctx(context_options(flags.device));
     RendererOptions options;
     options.resolution_scale = flags.scale;
+    options.shadow_per_eye = flags.shadow_per_eye;
     StereoRenderer renderer(ctx, hmd, scene, options);
     const ModeResult multiview = run_mode(renderer, StereoMode::Multiview, start, flags.frames);
     const ModeResult two_pass = run_mode(renderer, StereoMode::TwoPass, start, flags.frames);
     require_silent_validation(ctx);
 
     nlohmann::json report = {{"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
-                             {"resolution_scale", flags.scale},
+                             {"resolution_scale", flags.scale}, {"shadow_per_eye", flags.shadow_per_eye},
                              {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale),
                                                     std::lround(hmd.eye_resolution[1] * flags.scale)}},
                              {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
@@ -148,6 +150,8 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--frames", flags->frames, "Frames per mode")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();
     cmd->add_option("--json", flags->json, "Output JSON file")->capture_default_str();
+    cmd->add_flag("--shadow-per-eye", flags->shadow_per_eye,
+                  "One shadow cascade set per eye instead of one shared set (to measure what sharing saves)");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_bench(*flags);
