@@ -74,28 +74,14 @@ void ComputeKernel::write_buffer(VkDescriptorSet set, uint32_t binding, VkBuffer
 }
 
 void ComputeKernel::write_storage(VkDescriptorSet set, uint32_t binding, VkImageView view) const {
-    VkDescriptorImageInfo info{VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet write{};
-    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    write.dstSet = set;
-    write.dstBinding = binding;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    write.pImageInfo = &info;
-    vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+    vk::write_image_descriptor(device_, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, view, VK_NULL_HANDLE,
+                               VK_IMAGE_LAYOUT_GENERAL);
 }
 
 void ComputeKernel::write_sampled(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler,
                                   VkImageLayout layout) const {
-    VkDescriptorImageInfo info{sampler, view, layout};
-    VkWriteDescriptorSet write{};
-    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    write.dstSet = set;
-    write.dstBinding = binding;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &info;
-    vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+    vk::write_image_descriptor(device_, set, binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, view, sampler,
+                               layout);
 }
 
 void ComputeKernel::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, const void* push, uint32_t width,

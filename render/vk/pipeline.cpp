@@ -195,18 +195,24 @@ void write_buffer_descriptor(VkDevice device, VkDescriptorSet set, uint32_t bind
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
 
-void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, uint32_t element,
-                            VkImageView view, VkSampler sampler) {
-    VkDescriptorImageInfo info{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                            VkImageView view, VkSampler sampler, VkImageLayout layout, uint32_t element) {
+    VkDescriptorImageInfo info{sampler, view, layout};
     VkWriteDescriptorSet write{};
     write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     write.dstSet = set;
     write.dstBinding = binding;
     write.dstArrayElement = element;
     write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.descriptorType = type;
     write.pImageInfo = &info;
     vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, uint32_t element,
+                            VkImageView view, VkSampler sampler) {
+    write_image_descriptor(device, set, binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, view, sampler,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, element);
 }
 
 }  // namespace parallax::vk

@@ -52,5 +52,8 @@ void write_buffer_descriptor(VkDevice device, VkDescriptorSet set, uint32_t bind
                              VkBuffer buffer, VkDeviceSize size);
 void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, uint32_t element,
                             VkImageView view, VkSampler sampler);
+// Any image descriptor: storage images (no sampler, GENERAL layout) as well as sampled ones.
+void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                            VkImageView view, VkSampler sampler, VkImageLayout layout, uint32_t element = 0);
 
 }  // namespace parallax::vk
