@@ -50,23 +50,7 @@ Cubemap::Cubemap(VulkanContext& ctx, VkFormat format, uint32_t size, uint32_t mi
 }
 
 void transition(VkCommandBuffer cmd, const Cubemap& cube, const ImageBarrier& b) {
-    VkImageMemoryBarrier2 barrier{};
-    barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-    barrier.srcStageMask = b.src_stage;
-    barrier.srcAccessMask = b.src_access;
-    barrier.dstStageMask = b.dst_stage;
-    barrier.dstAccessMask = b.dst_access;
-    barrier.oldLayout = b.old_layout;
-    barrier.newLayout = b.new_layout;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = cube.get();
-    barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, cube.mip_levels(), 0, 6};
-    VkDependencyInfo dep{};
-    dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    transition(cmd, cube.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, cube.mip_levels(), 0, 6}, b);
 }
 
 }  // namespace parallax::vk

@@ -57,7 +57,7 @@ VkImageAspectFlags Image::aspect() const {
     return is_depth_format(info_.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
 }
 
-void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& b) {
+void transition(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, const ImageBarrier& b) {
     VkImageMemoryBarrier2 barrier{};
     barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
     barrier.srcStageMask = b.src_stage;
@@ -68,13 +68,17 @@ void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& b) 
     barrier.newLayout = b.new_layout;
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = image.get();
-    barrier.subresourceRange = {image.aspect(), 0, image.info().mip_levels, 0, image.info().layers};
+    barrier.image = image;
+    barrier.subresourceRange = range;
     VkDependencyInfo dep{};
     dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
     dep.imageMemoryBarrierCount = 1;
     dep.pImageMemoryBarriers = &barrier;
     vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& b) {
+    transition(cmd, image.get(), {image.aspect(), 0, image.info().mip_levels, 0, image.info().layers}, b);
 }
 
 Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,

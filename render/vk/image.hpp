@@ -47,6 +47,8 @@ struct ImageBarrier {
     VkAccessFlags2 dst_access;
 };
 void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& barrier);
+// The same for an explicit subresource range (cubemaps, single mips).
+void transition(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, const ImageBarrier& barrier);
 
 // Uploads RGBA8 / RGBA32F pixels into layer 0, mip 0 and leaves the image shader-readable.
 Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
