@@ -32,6 +32,11 @@ struct CascadeSettings {
     // Fraction of a cascade's depth range, at its far end, where the shader blends into the
     // next cascade; each cascade after the first is fitted to include its predecessor's band.
     float blend_band = 0.1f;
+    // Filtering, read by the shader: bias and normal offset in texels of the cascade (so they
+    // scale with its footprint), a (2·pcf_radius + 1)² PCF kernel.
+    float depth_bias = 1.0f;
+    float normal_offset = 1.5f;
+    int pcf_radius = 1;
 };
 
 struct Cascade {

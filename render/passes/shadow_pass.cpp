@@ -17,12 +17,6 @@ struct ShadowPushConstants {
 };
 static_assert(sizeof(ShadowPushConstants) == 80);
 
-// Filter defaults (docs/rendering.md, "Shadows"): bias and normal offset in texels of the
-// cascade, so they scale with its footprint; a 3×3 PCF kernel.
-constexpr float kDepthBiasTexels = 1.0f;
-constexpr float kNormalOffsetTexels = 1.5f;
-constexpr float kPcfRadiusTexels = 1.0f;
-
 }  // namespace
 
 std::optional<size_t> shadowed_light(const Scene& scene) {
@@ -35,6 +29,12 @@ CascadeSettings cascade_settings(const Light& light) {
     CascadeSettings s;
     s.cascades = std::clamp(light.shadow.cascades, 1, kMaxCascades);
     s.resolution = uint32_t(std::max(1, light.shadow.resolution));
+    s.lambda = light.shadow.split_lambda;
+    s.blend_band = light.shadow.blend_band;
+    s.distance = light.shadow.distance;
+    s.depth_bias = light.shadow.depth_bias;
+    s.normal_offset = light.shadow.normal_offset;
+    s.pcf_radius = light.shadow.pcf_radius;
     return s;
 }
 
@@ -58,7 +58,7 @@ GpuShadows gpu_shadows(const std::vector<std::vector<Cascade>>& sets, const Casc
     }
     g.sets = glm::vec4(float(set_count), 0.0f, 0.0f, 0.0f);
     g.params = glm::vec4(float(count), float(light), std::clamp(strength, 0.0f, 1.0f), settings.blend_band);
-    g.filtering = glm::vec4(kDepthBiasTexels, kNormalOffsetTexels, kPcfRadiusTexels, float(settings.resolution));
+    g.filtering = glm::vec4(settings.depth_bias, settings.normal_offset, float(settings.pcf_radius), float(settings.resolution));
     return g;
 }
 

@@ -79,6 +79,13 @@ struct LightShadow {
     int cascades = 1;
     int resolution = 2048;
     float strength = 1.0f;  // 1: the light is removed in shadow; below 1 it only darkens
+    // Filtering and fitting (docs/rendering.md, "Shadows"); bias and offset in texels.
+    int pcf_radius = 1;           // (2r + 1)² taps
+    float depth_bias = 1.0f;
+    float normal_offset = 1.5f;
+    float split_lambda = 0.75f;   // practical splits: 0 uniform, 1 logarithmic
+    float blend_band = 0.1f;      // fraction of a cascade blended into the next
+    float distance = 40.0f;       // view depth beyond which nothing is shadowed (m)
 };
 
 struct Light {

@@ -95,12 +95,21 @@ private:
         strict::Object o(v, source_, path);
         LightShadow s;
         s.enabled = true;
-        if (const json* c = o.optional("cascades")) s.cascades = int(strict::integer_in(*c, source_, o.path("cascades"), 1, 8));
+        if (const json* c = o.optional("cascades")) s.cascades = int(strict::integer_in(*c, source_, o.path("cascades"), 1, 4));
         if (const json* r = o.optional("resolution")) {
             s.resolution = int(strict::integer_in(*r, source_, o.path("resolution"), 256, 8192));
             if ((s.resolution & (s.resolution - 1)) != 0) strict::fail(source_, o.path("resolution"), "must be a power of two");
         }
         if (const json* st = o.optional("strength")) s.strength = float(strict::number_in(*st, source_, o.path("strength"), 0.0, 1.0));
+        if (const json* r = o.optional("pcf_radius")) s.pcf_radius = int(strict::integer_in(*r, source_, o.path("pcf_radius"), 0, 8));
+        auto number = [&](const char* key, float& out, double lo, double hi) {
+            if (const json* n = o.optional(key)) out = float(strict::number_in(*n, source_, o.path(key), lo, hi));
+        };
+        number("depth_bias", s.depth_bias, 0.0, 16.0);
+        number("normal_offset", s.normal_offset, 0.0, 16.0);
+        number("split_lambda", s.split_lambda, 0.0, 1.0);
+        number("blend_band", s.blend_band, 0.0, 0.5);
+        number("distance", s.distance, 0.01, 1e6);
         o.finish();
         return s;
     }

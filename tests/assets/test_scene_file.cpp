@@ -77,6 +77,24 @@ TEST_F(SceneFile, IssueExampleLoads) {
     EXPECT_FALSE(s.primitives.empty());
 }
 
+TEST_F(SceneFile, ShadowFilterKnobs) {
+    json j = example();
+    j["lights"][0]["shadows"] = json::parse(R"({"cascades": 2, "pcf_radius": 3, "depth_bias": 2, "normal_offset": 0.5,
+                                               "split_lambda": 0.4, "blend_band": 0.2, "distance": 80})");
+    const LightShadow s = load_scene(write(j)).lights[1].shadow;
+    EXPECT_EQ(s.pcf_radius, 3);
+    EXPECT_FLOAT_EQ(s.depth_bias, 2.0f);
+    EXPECT_FLOAT_EQ(s.normal_offset, 0.5f);
+    EXPECT_FLOAT_EQ(s.split_lambda, 0.4f);
+    EXPECT_FLOAT_EQ(s.blend_band, 0.2f);
+    EXPECT_FLOAT_EQ(s.distance, 80.0f);
+    j["lights"][0]["shadows"]["cascades"] = 5;
+    EXPECT_NE(error_of(j).find("lights[0].shadows.cascades: value 5"), std::string::npos) << error_of(j);
+    j["lights"][0]["shadows"]["cascades"] = 2;
+    j["lights"][0]["shadows"]["pcf_radius"] = 9;
+    EXPECT_NE(error_of(j).find("lights[0].shadows.pcf_radius: value 9"), std::string::npos) << error_of(j);
+}
+
 TEST_F(SceneFile, EnvironmentOnlyAndConstant) {
     const Scene s = load_scene(write(json::parse(R"({"environment": {"constant": [0.5, 0.5, 0.5]}})")));
     EXPECT_EQ(s.environment.kind, Environment::Kind::Constant);
