@@ -1,10 +1,22 @@
 #include "render/draw_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace parallax {
 
-DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer) {
+float distance_to_bounds(const glm::mat4& world, const glm::vec3& bounds_min, const glm::vec3& bounds_max,
+                         const glm::vec3& point) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (const glm::vec3& w : world_box_corners(world, bounds_min, bounds_max)) {
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    return glm::length(point - glm::clamp(point, lo, hi));
+}
+
+DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer,
+                         float per_vertex_beyond) {
     DrawList list;
     std::vector<std::pair<float, DrawItem>> blended;
     for (int i = 0; i < static_cast<int>(scene.instances.size()); ++i) {
@@ -18,7 +30,9 @@ DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::
         const bool has_material = prim.material >= 0 && prim.material < static_cast<int>(scene.materials.size());
         const Material fallback;
         const Material& m = has_material ? scene.materials[prim.material] : fallback;
-        DrawItem item{i, m.double_sided};
+        const bool far = std::isfinite(per_vertex_beyond) &&
+                         distance_to_bounds(inst.world, prim.bounds_min, prim.bounds_max, viewer) > per_vertex_beyond;
+        DrawItem item{i, m.double_sided, m.rate == ShadingRate::PerVertex || far};
         if (m.alpha_mode == AlphaMode::Blend) {
             glm::vec3 centre = glm::vec3(inst.world * glm::vec4(0.5f * (prim.bounds_min + prim.bounds_max), 1.0f));
             blended.emplace_back(glm::dot(centre - viewer, centre - viewer), item);

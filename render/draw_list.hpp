@@ -1,6 +1,9 @@
 #pragma once
 // The draws of one frame: instances that survive culling against the frustum that
-// encloses both eyes, opaque and masked first, blended ones back to front.
+// encloses both eyes, opaque and masked first, blended ones back to front, each with its
+// shading rate (per vertex when its material asks, or when all of it is farther than the
+// governor's per-vertex distance).
+#include <limits>
 #include <vector>
 
 #include "render/scene/scene.hpp"
@@ -11,6 +14,7 @@ namespace parallax {
 struct DrawItem {
     int instance = 0;
     bool double_sided = false;
+    bool per_vertex = false;  // Gouraud: lit per vertex (docs/rendering.md, "Shading models")
 };
 
 struct DrawList {
@@ -19,6 +23,13 @@ struct DrawList {
     uint32_t culled = 0;
 };
 
-DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer);
+// `per_vertex_beyond`: instances whose world bounds lie entirely farther than this from
+// the viewer are shaded per vertex whatever their material says.
+DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer,
+                         float per_vertex_beyond = std::numeric_limits<float>::infinity());
+
+// Distance from `point` to the world-space box around an instance's local bounds (0 inside).
+float distance_to_bounds(const glm::mat4& world, const glm::vec3& bounds_min, const glm::vec3& bounds_max,
+                         const glm::vec3& point);
 
 }  // namespace parallax

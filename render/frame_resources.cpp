@@ -46,8 +46,12 @@ FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene, const
     }
     // The precomputation reads the environment's parameters from the uniform block.
     uniforms_.write(&data_, sizeof(data_));
+    IblSettings settings = ibl;
+    // Model only what the scene needs: the Phong chain only for Lambert + Phong materials.
+    settings.phong_chain = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                       [](const Material& m) { return m.model == ShadingModel::LambertPhong; });
     lighting_ = std::make_unique<EnvironmentLighting>(ctx, env, uniforms_.get(), environment_.view(),
-                                                      environment_sampler_, ibl);
+                                                      environment_sampler_, settings);
 }
 
 void FrameResources::make_standins(vk::VulkanContext& ctx) {
@@ -76,6 +80,9 @@ void FrameResources::make_standins(vk::VulkanContext& ctx) {
 
 VkImageView FrameResources::irradiance_view() const {
     return lighting_ ? lighting_->irradiance_view() : standin_cube_.cube_view();
+}
+VkImageView FrameResources::phong_view() const {
+    return lighting_ ? lighting_->phong_view() : standin_cube_.cube_view();
 }
 VkImageView FrameResources::prefiltered_view() const {
     return lighting_ ? lighting_->prefiltered_view() : standin_cube_.cube_view();

@@ -38,6 +38,8 @@ public:
     VkImageView irradiance_view() const;
     VkImageView prefiltered_view() const;
     VkImageView brdf_lut_view() const;
+    // The Phong pre-convolved chain (a stand-in unless a material uses Lambert + Phong).
+    VkImageView phong_view() const;
     VkSampler ibl_sampler() const { return ibl_sampler_; }
     // Null when the scene has no environment (no IBL was computed).
     const EnvironmentLighting* lighting() const { return lighting_.get(); }

@@ -24,10 +24,23 @@ GpuMaterial to_gpu(const Material& m) {
     g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
     g.textures0 = glm::ivec4(m.base_color_texture, m.metallic_roughness_texture, m.normal_texture, m.occlusion_texture);
     g.textures1 = glm::ivec4(m.emissive_texture, static_cast<int>(m.alpha_mode), 0, 0);
+    g.model = glm::vec4(gpu_shading_model(m), m.shininess, m.ior, m.smoothness);
+    g.specular = glm::vec4(m.model == ShadingModel::Pbs ? m.reflectivity : m.specular, 0.0f);
     return g;
 }
 
 }  // namespace
+
+float gpu_shading_model(const Material& m) {
+    switch (m.model) {
+        case ShadingModel::MetallicRoughness: return 0.0f;
+        case ShadingModel::Pbs: return 1.0f;
+        case ShadingModel::LambertPhong: return 2.0f;
+        case ShadingModel::Mirror: return 3.0f;
+        case ShadingModel::Refraction: return m.two_interfaces ? 5.0f : 4.0f;
+    }
+    return 0.0f;
+}
 
 SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scene.materials) {
     materials_.push_back(Material{});  // glTF default: white, metallic 1, roughness 1

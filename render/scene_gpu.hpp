@@ -11,14 +11,19 @@
 
 namespace parallax {
 
-// std430 mirror of `Material` in shaders/forward.frag.
+// std430 mirror of `Material` in shaders/material.glsl.
 struct GpuMaterial {
     glm::vec4 base_color;
     glm::vec4 emissive_alpha_cutoff;
     glm::vec4 params;     // metallic, roughness, normal scale, occlusion strength
     glm::ivec4 textures0;  // base colour, metallic-roughness, normal, occlusion
     glm::ivec4 textures1;  // emissive, alpha mode
+    glm::vec4 model;      // x shading model (gpu_shading_model), y shininess, z ior, w smoothness
+    glm::vec4 specular;   // rgb: reflectivity (Pbs) or specular colour (LambertPhong)
 };
+
+// The shader's model ids (MODEL_* in shaders/material.glsl).
+float gpu_shading_model(const Material& m);
 
 class SceneGpu {
 public:

@@ -118,7 +118,8 @@ void StereoRenderer::set_stereo_mode(StereoMode mode) {
 
 void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     const auto eyes = eye_views(hmd_, head);
-    DrawList draws = build_draw_list(scene_, stereo_cull_frustum(eyes, head), glm::vec3(head.position));
+    DrawList draws = build_draw_list(scene_, stereo_cull_frustum(eyes, head), glm::vec3(head.position),
+                                     options_.per_vertex_beyond);
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
     forward_->set_draws(std::move(draws));

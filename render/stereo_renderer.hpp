@@ -3,6 +3,7 @@
 // render() draws both eyes for one head pose through the render graph and reports the
 // GPU time of every pass. read_back() returns the panel images (and HDR eye images).
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ struct RendererOptions {
     bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
     // One cascade set per eye instead of one shared set: only to measure what sharing saves.
     bool shadow_per_eye = false;
+    // Instances entirely farther than this (m) are shaded per vertex (Gouraud); infinity:
+    // only materials that ask for it. The governor's "shading rate" knob moves it.
+    float per_vertex_beyond = std::numeric_limits<float>::infinity();
 };
 
 struct FrameStats {
@@ -75,6 +79,7 @@ public:
 
     void set_resolution_scale(float scale);
     void set_stereo_mode(StereoMode mode);
+    void set_per_vertex_beyond(float metres) { options_.per_vertex_beyond = metres; }
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
     // Empty for a scene without an environment: it does no image-based-lighting work.
     std::vector<SetupStep> setup_steps() const;

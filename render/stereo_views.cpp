@@ -66,12 +66,17 @@ Frustum stereo_cull_frustum(const std::array<EyeView, 2>& eyes, const Pose& head
     return f;
 }
 
-bool intersects(const Frustum& frustum, const glm::mat4& world, const glm::vec3& lo, const glm::vec3& hi) {
+std::array<glm::vec3, 8> world_box_corners(const glm::mat4& world, const glm::vec3& lo, const glm::vec3& hi) {
     std::array<glm::vec3, 8> corners;
     for (int i = 0; i < 8; ++i) {
         glm::vec3 local((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
         corners[i] = glm::vec3(world * glm::vec4(local, 1.0f));
     }
+    return corners;
+}
+
+bool intersects(const Frustum& frustum, const glm::mat4& world, const glm::vec3& lo, const glm::vec3& hi) {
+    const std::array<glm::vec3, 8> corners = world_box_corners(world, lo, hi);
     for (const glm::vec4& plane : frustum.planes) {
         bool all_outside = true;
         for (const glm::vec3& c : corners)

@@ -35,6 +35,9 @@ struct Frustum {
 // eyes, the widest top and bottom, the nearer near plane.
 Frustum stereo_cull_frustum(const std::array<EyeView, 2>& eyes, const Pose& head, float near = kNearPlane);
 
+// The 8 world-space corners of a local box under `world`.
+std::array<glm::vec3, 8> world_box_corners(const glm::mat4& world, const glm::vec3& lo, const glm::vec3& hi);
+
 // Conservative: false only when the world-space box is fully outside one plane.
 bool intersects(const Frustum& frustum, const glm::mat4& world, const glm::vec3& local_min,
                 const glm::vec3& local_max);

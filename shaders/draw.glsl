@@ -4,4 +4,8 @@ layout(push_constant) uniform Draw {
     vec4 normal_matrix[3];  // rows of inverse-transpose(mat3(model))
     uint material;
     uint eye_base;          // 0 in multiview; the eye in the two-pass fallback
+    uint flags;             // DRAW_* bits
 } draw;
+
+const uint DRAW_PER_VERTEX = 1u;    // Gouraud: the lighting is evaluated per vertex
+const uint DRAW_DOUBLE_SIDED = 2u;  // the material is double-sided

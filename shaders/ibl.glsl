@@ -33,16 +33,24 @@ vec2 hammersley(uint i, uint n) {
     return vec2((float(i) + 0.5) / float(n), float(bitfieldReverse(i)) * 2.3283064365386963e-10);
 }
 
-// A half vector drawn from the GGX distribution D(h)·(n·h) for alpha = roughness², around n.
-vec3 importance_ggx(vec2 xi, float alpha, vec3 n) {
-    float phi = 2.0 * IBL_PI * xi.x;
-    float cos_theta = sqrt((1.0 - xi.y) / (1.0 + (alpha * alpha - 1.0) * xi.y));
+// The unit direction at polar angle acos(cos_theta) and azimuth phi around n.
+vec3 around(vec3 n, float cos_theta, float phi) {
     float sin_theta = sqrt(max(1.0 - cos_theta * cos_theta, 0.0));
-    vec3 h = vec3(sin_theta * cos(phi), sin_theta * sin(phi), cos_theta);
     vec3 up = abs(n.z) < 0.999 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
     vec3 t = normalize(cross(up, n));
     vec3 b = cross(n, t);
-    return normalize(t * h.x + b * h.y + n * h.z);
+    return normalize((t * cos(phi) + b * sin(phi)) * sin_theta + n * cos_theta);
+}
+
+// A half vector drawn from the GGX distribution D(h)·(n·h) for alpha = roughness², around n.
+vec3 importance_ggx(vec2 xi, float alpha, vec3 n) {
+    float cos_theta = sqrt((1.0 - xi.y) / (1.0 + (alpha * alpha - 1.0) * xi.y));
+    return around(n, cos_theta, 2.0 * IBL_PI * xi.x);
+}
+
+// A direction drawn from the normalised Phong lobe (s + 1)/2π · cos^s θ around r.
+vec3 importance_phong(vec2 xi, float shininess, vec3 r) {
+    return around(r, pow(max(xi.y, 1e-7), 1.0 / (shininess + 1.0)), 2.0 * IBL_PI * xi.x);
 }
 
 float ggx_distribution(float n_dot_h, float alpha2) {

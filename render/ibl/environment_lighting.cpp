@@ -114,6 +114,10 @@ const char* kind_name(Environment::Kind kind) {
 
 }  // namespace
 
+constexpr float kPhongSummedShininess = 64.0f;
+
+float phong_level_shininess(uint32_t level) { return kPhongTopShininess / float(1u << (2 * level)); }
+
 IblSettings default_ibl_settings() {
     IblSettings s;
     s.cache_dir = ibl::default_cache_dir();
@@ -137,7 +141,7 @@ uint64_t environment_key(const Environment& env, const IblSettings& s) {
     add(env.sun_direction);
     add(source_face_size(env));
     for (uint32_t v : {s.source_samples, s.irradiance_size, s.irradiance_source_size, s.prefilter_levels,
-                       s.prefilter_samples})
+                       s.prefilter_samples, uint32_t(s.phong_chain), s.phong_levels, s.phong_samples})
         add(v);
     if (env.kind == Environment::Kind::Map) {
         add(env.map.width);
@@ -157,6 +161,12 @@ EnvironmentLighting::EnvironmentLighting(vk::VulkanContext& ctx, const Environme
     const uint32_t prefilter_size = std::max(face, 1u << (settings.prefilter_levels - 1));
     irradiance_ = vk::Cubemap(ctx, kCubeFormat, settings.irradiance_size, 1, kCubeUsage);
     prefiltered_ = vk::Cubemap(ctx, kCubeFormat, prefilter_size, settings.prefilter_levels, kCubeUsage);
+    if (settings.phong_chain) {
+        // Shininess 1024's lobe is ≈ 2° wide: 128² faces (0.7° texels) resolve it; each
+        // level below is 4× less shiny, twice as wide, and gets half the size.
+        const uint32_t top = std::clamp(face, 1u << (settings.phong_levels - 1), 128u);
+        phong_ = vk::Cubemap(ctx, kCubeFormat, top, settings.phong_levels, kCubeUsage);
+    }
     cube_sampler_ = vk::make_sampler(ctx.device(), VK_FILTER_LINEAR, VK_FILTER_LINEAR,
                                      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                      VK_LOD_CLAMP_NONE);
@@ -218,41 +228,89 @@ void EnvironmentLighting::build(vk::VulkanContext& ctx, VkBuffer frame_uniforms,
     }
     {
         const VkDescriptorType types[] = {storage, storage};
-        ibl::ComputeKernel irradiance(device, ibl_irradiance_comp_spv, types, 8, 1);
+        ibl::ComputeKernel irradiance(device, ibl_irradiance_comp_spv, types, 12, 1);
         const uint32_t source_size = std::min({settings_.irradiance_source_size, face, 32u});
         VkDescriptorSet set = irradiance.new_set();
         irradiance.write_storage(set, 0, source_.mip_view(mip_count(face) - mip_count(source_size)));
         irradiance.write_storage(set, 1, irradiance_.mip_view(0));
         stage("irradiance", [&](VkCommandBuffer cmd) {
             vk::transition(cmd, irradiance_, kUndefinedToGeneral);
-            const uint32_t push[2] = {settings_.irradiance_size, source_size};
-            irradiance.dispatch(cmd, set, push, settings_.irradiance_size, settings_.irradiance_size, 6);
+            const struct {
+                uint32_t size, source_size;
+                float shininess;  // 1: the cosine lobe, E/π
+            } push{settings_.irradiance_size, source_size, 1.0f};
+            irradiance.dispatch(cmd, set, &push, settings_.irradiance_size, settings_.irradiance_size, 6);
             vk::transition(cmd, irradiance_, kGeneralToReadable);
         });
     }
     {
         const VkDescriptorType types[] = {sampled, storage};
-        ibl::ComputeKernel prefilter(device, ibl_prefilter_comp_spv, types, 16, prefiltered_.mip_levels());
+        const uint32_t levels = prefiltered_.mip_levels() + phong_.mip_levels();
+        ibl::ComputeKernel prefilter(device, ibl_prefilter_comp_spv, types, 20, levels);
         vk::Handle<VkSampler> trilinear = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR,
                                                            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                                            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_LOD_CLAMP_NONE);
         stage("prefilter", [&](VkCommandBuffer cmd) {
             vk::transition(cmd, prefiltered_, kUndefinedToGeneral);
             for (uint32_t l = 0; l < prefiltered_.mip_levels(); ++l) {
-                VkDescriptorSet s = prefilter.new_set();
-                prefilter.write_sampled(s, 0, source_.cube_view(), trilinear, VK_IMAGE_LAYOUT_GENERAL);
-                prefilter.write_storage(s, 1, prefiltered_.mip_view(l));
-                struct {
-                    uint32_t size, samples;
-                    float roughness, source_size;
-                } push{prefiltered_.size(l), settings_.prefilter_samples,
-                       float(l) / float(std::max(prefiltered_.mip_levels() - 1, 1u)), float(face)};
-                prefilter.dispatch(cmd, s, &push, push.size, push.size, 6);
+                const float roughness = float(l) / float(std::max(prefiltered_.mip_levels() - 1, 1u));
+                dispatch_sampled_level(cmd, prefilter, trilinear, prefiltered_, l, roughness, 0.0f, face);
             }
             vk::transition(cmd, prefiltered_, kGeneralToReadable);
-            vk::transition(cmd, source_, kGeneralToReadable);
+            if (!phong_.valid()) vk::transition(cmd, source_, kGeneralToReadable);
         });
+        if (phong_.valid()) {
+            const VkDescriptorType brute_types[] = {storage, storage};
+            ibl::ComputeKernel brute(device, ibl_irradiance_comp_spv, brute_types, 12, phong_.mip_levels());
+            stage("phong", [&](VkCommandBuffer cmd) {
+                record_phong_chain(cmd, prefilter, brute, trilinear, face);
+                vk::transition(cmd, source_, kGeneralToReadable);
+            });
+        }
     }
+}
+
+// One level of a glossy chain by importance sampling (ibl_prefilter.comp): GGX at
+// `roughness`, or the Phong lobe when `shininess` > 0.
+void EnvironmentLighting::dispatch_sampled_level(VkCommandBuffer cmd, ibl::ComputeKernel& kernel, VkSampler trilinear,
+                                                 const vk::Cubemap& target, uint32_t level, float roughness,
+                                                 float shininess, uint32_t face) {
+    VkDescriptorSet set = kernel.new_set();
+    kernel.write_sampled(set, 0, source_.cube_view(), trilinear, VK_IMAGE_LAYOUT_GENERAL);
+    kernel.write_storage(set, 1, target.mip_view(level));
+    const struct {
+        uint32_t size, samples;
+        float roughness, source_size, shininess;
+    } push{target.size(level), shininess > 0.0f ? settings_.phong_samples : settings_.prefilter_samples, roughness,
+           float(face), shininess};
+    kernel.dispatch(cmd, set, &push, push.size, push.size, 6);
+}
+
+// Level l holds shininess phong_level_shininess(l). Wide lobes (s ≤ 64, ≥ 7° across) are
+// summed exactly over the 32² source level, like the irradiance: sampling them reads
+// coarse mips where a small bright source (the sun) is hit by a handful of samples, which
+// measured 6–11% off the brute-force CPU sum even at 1024 samples (summed: < 1%). Narrow
+// lobes need the fine levels and are importance sampled.
+void EnvironmentLighting::record_phong_chain(VkCommandBuffer cmd, ibl::ComputeKernel& sampled,
+                                             ibl::ComputeKernel& brute, VkSampler trilinear, uint32_t face) {
+    const uint32_t source_size = std::min(face, 32u);
+    vk::transition(cmd, phong_, kUndefinedToGeneral);
+    for (uint32_t l = 0; l < phong_.mip_levels(); ++l) {
+        const float shininess = phong_level_shininess(l);
+        if (shininess > kPhongSummedShininess) {
+            dispatch_sampled_level(cmd, sampled, trilinear, phong_, l, 0.0f, shininess, face);
+            continue;
+        }
+        VkDescriptorSet set = brute.new_set();
+        brute.write_storage(set, 0, source_.mip_view(mip_count(face) - mip_count(source_size)));
+        brute.write_storage(set, 1, phong_.mip_view(l));
+        const struct {
+            uint32_t size, source_size;
+            float shininess;
+        } push{phong_.size(l), source_size, shininess};
+        brute.dispatch(cmd, set, &push, push.size, push.size, 6);
+    }
+    vk::transition(cmd, phong_, kGeneralToReadable);
 }
 
 void EnvironmentLighting::build_brdf_lut(vk::VulkanContext& ctx) {
@@ -278,13 +336,15 @@ bool EnvironmentLighting::load_cache(vk::VulkanContext& ctx) {
     std::optional<ibl::CachedMaps> maps = ibl::read_cache(cache_path_, key_);
     if (!maps || maps->irradiance_size != irradiance_.size() || maps->prefilter_size != prefiltered_.size() ||
         maps->prefilter_levels != prefiltered_.mip_levels() || maps->irradiance.size() != cube_bytes(irradiance_) ||
-        maps->prefiltered.size() != cube_bytes(prefiltered_)) {
+        maps->prefiltered.size() != cube_bytes(prefiltered_) ||
+        maps->phong.size() != (phong_.valid() ? cube_bytes(phong_) : 0)) {
         if (settings_.progress)
             std::fprintf(stderr, "ibl: ignoring unreadable cache entry %s, rebuilding\n", cache_path_.string().c_str());
         return false;
     }
     upload_cube_bytes(ctx, irradiance_, maps->irradiance);
     upload_cube_bytes(ctx, prefiltered_, maps->prefiltered);
+    if (phong_.valid()) upload_cube_bytes(ctx, phong_, maps->phong);
     return true;
 }
 
@@ -296,6 +356,7 @@ void EnvironmentLighting::store_cache(vk::VulkanContext& ctx) {
     maps.prefilter_levels = prefiltered_.mip_levels();
     maps.irradiance = read_cube_bytes(ctx, irradiance_);
     maps.prefiltered = read_cube_bytes(ctx, prefiltered_);
+    if (phong_.valid()) maps.phong = read_cube_bytes(ctx, phong_);
     if (!ibl::write_cache(cache_path_, key_, maps) && settings_.progress)
         std::fprintf(stderr, "ibl: cannot write cache entry %s (continuing without)\n", cache_path_.string().c_str());
 }

@@ -15,6 +15,10 @@
 
 namespace parallax {
 
+namespace ibl {
+class ComputeKernel;
+}
+
 struct IblSettings {
     std::filesystem::path cache_dir;       // empty: no disk cache
     uint32_t source_samples = 4;           // per axis per source texel (equirect → cube)
@@ -22,10 +26,20 @@ struct IblSettings {
     uint32_t irradiance_source_size = 32;  // source level integrated by brute force (≤ 32)
     uint32_t prefilter_levels = 6;         // roughness 0, 0.2, ... 1
     uint32_t prefilter_samples = 128;      // GGX samples per texel
+    // The Phong pre-convolved chain (algorithms digest 2.3), built only when a material uses
+    // the Lambert + Phong model: level k holds shininess kPhongTopShininess / 4^k.
+    bool phong_chain = false;
+    uint32_t phong_levels = 6;      // shininess 1024, 256, 64, 16, 4, 1
+    uint32_t phong_samples = 128;   // Phong-lobe samples per texel
     uint32_t lut_size = 64;
     uint32_t lut_samples = 256;
     bool progress = true;                  // stderr lines while a large map is built
 };
+// Shininess of the Phong chain's level 0 (mirrored as PHONG_TOP_SHININESS in shaders/brdf.glsl).
+constexpr float kPhongTopShininess = 1024.0f;
+// The shininess level `level` of the Phong chain holds.
+float phong_level_shininess(uint32_t level);
+
 // The settings the renderer uses: defaults, cached under ibl::default_cache_dir().
 IblSettings default_ibl_settings();
 
@@ -43,6 +57,9 @@ public:
     VkImageView irradiance_view() const { return irradiance_.cube_view(); }
     VkImageView prefiltered_view() const { return prefiltered_.cube_view(); }
     VkImageView brdf_lut_view() const { return brdf_lut_.view(); }
+    // The Phong chain; the GGX cube stands in when it was not asked for (never sampled then).
+    VkImageView phong_view() const { return phong_.valid() ? phong_.cube_view() : prefiltered_.cube_view(); }
+    const vk::Cubemap& phong() const { return phong_; }
     VkSampler cube_sampler() const { return cube_sampler_; }
     const vk::Cubemap& irradiance() const { return irradiance_; }
     const vk::Cubemap& prefiltered() const { return prefiltered_; }
@@ -59,6 +76,11 @@ private:
     void build(vk::VulkanContext& ctx, VkBuffer frame_uniforms, VkImageView equirect, VkSampler equirect_sampler,
                uint32_t face);
     void build_brdf_lut(vk::VulkanContext& ctx);
+    void dispatch_sampled_level(VkCommandBuffer cmd, ibl::ComputeKernel& kernel, VkSampler trilinear,
+                                const vk::Cubemap& target, uint32_t level, float roughness, float shininess,
+                                uint32_t face);
+    void record_phong_chain(VkCommandBuffer cmd, ibl::ComputeKernel& sampled, ibl::ComputeKernel& brute,
+                            VkSampler trilinear, uint32_t face);
     bool load_cache(vk::VulkanContext& ctx);
     void store_cache(vk::VulkanContext& ctx);
 
@@ -67,6 +89,7 @@ private:
     vk::Cubemap source_;
     vk::Cubemap irradiance_;
     vk::Cubemap prefiltered_;
+    vk::Cubemap phong_;  // empty unless settings.phong_chain
     vk::Image brdf_lut_;
     vk::Handle<VkSampler> cube_sampler_;
     bool from_cache_ = false;

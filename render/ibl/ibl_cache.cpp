@@ -11,18 +11,19 @@
 namespace parallax::ibl {
 namespace {
 
-constexpr char kMagic[8] = {'P', 'X', 'I', 'B', 'L', '0', '0', '1'};
+constexpr char kMagic[8] = {'P', 'X', 'I', 'B', 'L', '0', '0', '2'};
 
 struct Header {
     char magic[8];
     uint64_t key;
     uint32_t irradiance_size, prefilter_size, prefilter_levels, reserved;
-    uint64_t irradiance_bytes, prefiltered_bytes;
-    uint64_t checksum;  // of both payloads
+    uint64_t irradiance_bytes, prefiltered_bytes, phong_bytes;
+    uint64_t checksum;  // of every payload
 };
 
 uint64_t payload_checksum(const CachedMaps& maps) {
-    return fnv1a(maps.prefiltered.data(), maps.prefiltered.size(), fnv1a(maps.irradiance.data(), maps.irradiance.size()));
+    const uint64_t h = fnv1a(maps.irradiance.data(), maps.irradiance.size());
+    return fnv1a(maps.phong.data(), maps.phong.size(), fnv1a(maps.prefiltered.data(), maps.prefiltered.size(), h));
 }
 
 }  // namespace
@@ -53,16 +54,17 @@ std::optional<CachedMaps> read_cache(const std::filesystem::path& file, uint64_t
     if (!in.read(reinterpret_cast<char*>(&h), sizeof(h))) return std::nullopt;
     if (std::memcmp(h.magic, kMagic, sizeof(kMagic)) != 0 || h.key != key) return std::nullopt;
     // Sizes come from the file: bound them before allocating (a 4096² face chain is < 1 GiB).
-    if (h.irradiance_bytes > (1ull << 30) || h.prefiltered_bytes > (1ull << 30)) return std::nullopt;
+    if (h.irradiance_bytes > (1ull << 30) || h.prefiltered_bytes > (1ull << 30) || h.phong_bytes > (1ull << 30))
+        return std::nullopt;
     CachedMaps maps;
     maps.irradiance_size = h.irradiance_size;
     maps.prefilter_size = h.prefilter_size;
     maps.prefilter_levels = h.prefilter_levels;
     maps.irradiance.resize(h.irradiance_bytes);
     maps.prefiltered.resize(h.prefiltered_bytes);
-    if (!in.read(reinterpret_cast<char*>(maps.irradiance.data()), std::streamsize(h.irradiance_bytes)) ||
-        !in.read(reinterpret_cast<char*>(maps.prefiltered.data()), std::streamsize(h.prefiltered_bytes)))
-        return std::nullopt;
+    maps.phong.resize(h.phong_bytes);
+    for (std::vector<uint8_t>* payload : {&maps.irradiance, &maps.prefiltered, &maps.phong})
+        if (!in.read(reinterpret_cast<char*>(payload->data()), std::streamsize(payload->size()))) return std::nullopt;
     if (in.peek() != std::ifstream::traits_type::eof()) return std::nullopt;  // trailing bytes: not ours
     if (payload_checksum(maps) != h.checksum) return std::nullopt;
     return maps;
@@ -77,10 +79,12 @@ bool write_cache(const std::filesystem::path& file, uint64_t key, const CachedMa
     h.prefilter_levels = maps.prefilter_levels;
     h.irradiance_bytes = maps.irradiance.size();
     h.prefiltered_bytes = maps.prefiltered.size();
+    h.phong_bytes = maps.phong.size();
     h.checksum = payload_checksum(maps);
     std::string bytes(reinterpret_cast<const char*>(&h), sizeof(h));
     bytes.append(reinterpret_cast<const char*>(maps.irradiance.data()), maps.irradiance.size());
     bytes.append(reinterpret_cast<const char*>(maps.prefiltered.data()), maps.prefiltered.size());
+    bytes.append(reinterpret_cast<const char*>(maps.phong.data()), maps.phong.size());
     try {
         std::error_code ec;
         std::filesystem::create_directories(file.parent_path(), ec);

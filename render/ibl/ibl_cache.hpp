@@ -1,7 +1,7 @@
 #pragma once
 // The on-disk cache of pre-convolved environments: one file per environment, named by a
 // 64-bit content key (the environment's radiance data and parameters plus the build
-// settings), holding the irradiance cube and the pre-filtered mip chain as the GPU's raw
+// settings), holding the irradiance cube and the pre-filtered mip chains as the GPU's raw
 // RGBA16F texels. A file that is missing, truncated, of another version or key, or whose
 // payload checksum does not match, is simply not a hit: the caller rebuilds and rewrites it.
 #include <cstdint>
@@ -23,6 +23,7 @@ struct CachedMaps {
     uint32_t prefilter_levels = 0;
     std::vector<uint8_t> irradiance;   // 6 faces, RGBA16F, face-major then rows
     std::vector<uint8_t> prefiltered;  // every mip in order, each 6 faces
+    std::vector<uint8_t> phong;        // the Phong chain, the same way; empty when not built
 };
 
 // $XDG_CACHE_HOME/parallax/ibl, else $HOME/.cache/parallax/ibl, else empty (no caching).

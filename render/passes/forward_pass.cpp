@@ -19,8 +19,11 @@ struct ForwardPushConstants {
     glm::vec4 normal_matrix[3];
     uint32_t material;
     uint32_t eye_base;
-    uint32_t pad[2];
+    uint32_t flags;  // DRAW_* in shaders/draw.glsl
+    uint32_t pad;
 };
+constexpr uint32_t kDrawPerVertex = 1;
+constexpr uint32_t kDrawDoubleSided = 2;
 static_assert(sizeof(ForwardPushConstants) == 128);
 
 // Nearest in every dimension, mip mode included: D32 has no linear-filter feature, and the
@@ -51,6 +54,7 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // pre-filtered specular cube
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // split-sum BRDF table
         {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // shadow cascades (depth array)
+        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // Phong pre-convolved cube
     };
     frame_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
@@ -61,6 +65,7 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     vk::write_image_descriptor(device, frame_set_, 2, 0, frame.irradiance_view(), frame.ibl_sampler());
     vk::write_image_descriptor(device, frame_set_, 3, 0, frame.prefiltered_view(), frame.ibl_sampler());
     vk::write_image_descriptor(device, frame_set_, 4, 0, frame.brdf_lut_view(), frame.ibl_sampler());
+    vk::write_image_descriptor(device, frame_set_, 7, 0, frame.phong_view(), frame.ibl_sampler());
     shadow_sampler_ = make_shadow_sampler(device);
     shadowed_ = shadowed_light(scene).has_value();
     if (!shadowed_) make_shadow_standin();
@@ -147,6 +152,7 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         for (int r = 0; r < 3; ++r) pc.normal_matrix[r] = glm::vec4(normal[0][r], normal[1][r], normal[2][r], 0.0f);
         pc.material = gpu_.material_index(prim.material);
         pc.eye_base = ctx.eye_base;
+        pc.flags = (item.per_vertex ? kDrawPerVertex : 0) | (item.double_sided ? kDrawDoubleSided : 0);
         if (pc.material != bound_material) {
             VkDescriptorSet set = gpu_.material_set(pc.material);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &set, 0, nullptr);

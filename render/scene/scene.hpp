@@ -39,7 +39,21 @@ struct Texture {
     FilterMode min_filter = FilterMode::Linear;
 };
 
-// glTF metallic-roughness. Texture fields index Scene::textures, -1 = none.
+// How a material reflects light (docs/rendering.md, "Shading models"). glTF gives
+// MetallicRoughness; the others come from a scene file's material overrides.
+enum class ShadingModel {
+    MetallicRoughness,  // glTF: GGX specular + Lambert diffuse weighted by 1 − F
+    Pbs,                // the digest's PBS: lerp(diffuse, specular, reflectivity)
+    LambertPhong,       // classic: Lambert diffuse + normalised Phong lobe, summed
+    Mirror,             // environment lookup along the reflected view direction
+    Refraction,         // environment lookup along the refracted direction (+ Fresnel reflection)
+};
+// Where the lighting is evaluated: per pixel (Phong shading) or per vertex, interpolated
+// (Gouraud: cheap, misses highlight shapes).
+enum class ShadingRate { PerPixel, PerVertex };
+
+// glTF metallic-roughness plus the override fields of the other models. Texture fields
+// index Scene::textures, -1 = none.
 struct Material {
     std::string name;
     glm::vec4 base_color_factor{1.0f};
@@ -56,6 +70,14 @@ struct Material {
     int normal_texture = -1;
     int occlusion_texture = -1;
     int emissive_texture = -1;
+    ShadingModel model = ShadingModel::MetallicRoughness;
+    ShadingRate rate = ShadingRate::PerPixel;
+    glm::vec3 reflectivity{0.04f};  // Pbs: fraction reflected at the surface, per channel
+    float smoothness = 0.5f;        // Pbs: 1 = mirror; roughness = 1 − smoothness
+    glm::vec3 specular{0.04f};      // LambertPhong: specular colour k_s (diffuse k_d = base colour)
+    float shininess = 32.0f;        // LambertPhong: Phong exponent
+    float ior = 1.5f;               // Refraction: index of refraction of the object
+    bool two_interfaces = false;    // Refraction: refract in and out of a closed object
 };
 
 // A contiguous run of triangles in the shared index pool with one material.

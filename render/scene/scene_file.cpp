@@ -37,6 +37,7 @@ public:
             strict::array(*l, source_, "lights");
             for (size_t i = 0; i < l->size(); ++i) scene.lights.push_back(light((*l)[i], strict::element_path("lights", i)));
         }
+        if (const json* m = o.optional("materials")) override_materials(*m, scene);
         if (const json* fx = o.optional("effects")) {
             strict::Object(*fx, source_, "effects");  // must be an object; its keys belong to later issues
             scene.effects = *fx;
@@ -89,6 +90,64 @@ private:
         }
         o.finish();
         return env;
+    }
+
+    // "materials": {"<glTF material name>": {"model": ..., model parameters}}: replaces how
+    // the named materials shade (docs/formats.md); a name no material has is an error.
+    void override_materials(const json& v, Scene& scene) const {
+        strict::Object(v, source_, "materials");  // must be an object; every key is a name
+        for (const auto& [name, value] : v.items()) {
+            const std::string path = strict::member_path("materials", name);
+            bool found = false;
+            for (Material& m : scene.materials)
+                if (m.name == name) {
+                    override_material(value, path, m);
+                    found = true;
+                }
+            if (!found) strict::fail(source_, path, "no material of that name in the glTF");
+        }
+    }
+
+    void override_material(const json& v, const std::string& path, Material& m) const {
+        strict::Object o(v, source_, path);
+        const std::string& model = strict::string(o.required("model"), source_, o.path("model"));
+        auto number = [&](const char* key, float& out, double lo, double hi) {
+            if (const json* n = o.optional(key)) out = float(strict::number_in(*n, source_, o.path(key), lo, hi));
+        };
+        if (model == "metallic_roughness") {
+            m.model = ShadingModel::MetallicRoughness;
+            number("metallic", m.metallic_factor, 0.0, 1.0);
+            number("roughness", m.roughness_factor, 0.0, 1.0);
+        } else if (model == "pbs") {
+            m.model = ShadingModel::Pbs;
+            if (const json* r = o.optional("reflectivity")) m.reflectivity = vec3(*r, o.path("reflectivity"), 0.0, 1.0);
+            number("smoothness", m.smoothness, 0.0, 1.0);
+        } else if (model == "lambert_phong") {
+            m.model = ShadingModel::LambertPhong;
+            if (const json* k = o.optional("specular")) m.specular = vec3(*k, o.path("specular"), 0.0, 1.0);
+            number("shininess", m.shininess, 0.0, 1e5);
+        } else if (model == "mirror") {
+            m.model = ShadingModel::Mirror;
+        } else if (model == "refraction") {
+            m.model = ShadingModel::Refraction;
+            number("ior", m.ior, 1.0, 4.0);
+            if (const json* n = o.optional("interfaces"))
+                m.two_interfaces = strict::integer_in(*n, source_, o.path("interfaces"), 1, 2) == 2;
+        } else {
+            strict::fail(source_, o.path("model"),
+                         "expected \"metallic_roughness\", \"pbs\", \"lambert_phong\", \"mirror\" or \"refraction\"");
+        }
+        if (const json* c = o.optional("base_color")) {
+            const glm::vec3 rgb = vec3(*c, o.path("base_color"), 0.0, 1.0);
+            m.base_color_factor = glm::vec4(rgb, m.base_color_factor.a);
+        }
+        if (const json* r = o.optional("rate")) {
+            const std::string& rate = strict::string(*r, source_, o.path("rate"));
+            if (rate == "per_pixel") m.rate = ShadingRate::PerPixel;
+            else if (rate == "per_vertex") m.rate = ShadingRate::PerVertex;
+            else strict::fail(source_, o.path("rate"), "expected \"per_pixel\" or \"per_vertex\"");
+        }
+        o.finish();
     }
 
     LightShadow shadow(const json& v, const std::string& path) const {

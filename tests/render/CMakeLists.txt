@@ -29,3 +29,6 @@ target_link_libraries(render_shadow_cascades_test PRIVATE parallax_render_testin
 
 parallax_add_test(render_shadow_test shadow_test.cpp)
 target_link_libraries(render_shadow_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_shading_models_test shading_models_test.cpp)
+target_link_libraries(render_shading_models_test PRIVATE parallax_render_testing)

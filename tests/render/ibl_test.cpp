@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -106,47 +107,6 @@ protected:
     }
     fs::path cache_;
 };
-
-// Head at `eye` looking at the origin, where a sphere sits; square eyes of `size` pixels.
-struct SphereView {
-    static constexpr uint32_t kSize = 64;
-    static HmdProfile hmd() {
-        const EyeFov fov{-0.4f, 0.4f, 0.4f, -0.4f};
-        return small_hmd(kSize, kSize, fov, fov, 0.0f);
-    }
-};
-
-StereoImages render_sphere(vk::VulkanContext& ctx, const Scene& scene) {
-    RendererOptions options;
-    options.stereo = StereoMode::TwoPass;
-    options.hdr_output = true;
-    options.distortion = false;
-    Pose head;
-    head.position = glm::dvec3(0.0, 0.0, 3.0);  // looks down −Z at the sphere at the origin
-    return render_once(ctx, SphereView::hmd(), scene, head, options);
-}
-
-// Worst relative error from `expected` over the pixels well inside the sphere's outline
-// (radius 1 at distance 3 covers ≈ 21 px of the 32 px half-width; the disc checked is 12 px).
-double worst_inside_disc(const StereoImages& images, double expected) {
-    const int c = SphereView::kSize / 2;
-    double worst = 0.0;
-    for (int y = c - 12; y < c + 12; ++y)
-        for (int x = c - 12; x < c + 12; ++x) {
-            if ((x + 0.5 - c) * (x + 0.5 - c) + (y + 0.5 - c) * (y + 0.5 - c) > 144.0) continue;
-            const float* p = &images.hdr[0][4 * (size_t(y) * SphereView::kSize + x)];
-            for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(p[ch] - expected) / expected);
-        }
-    return worst;
-}
-
-Scene furnace(const Material& material) {
-    Scene scene;
-    scene.environment.kind = Environment::Kind::Constant;
-    scene.environment.constant = glm::vec3(1.0f);
-    add_sphere(scene, glm::vec3(0.0f), 1.0f, material);
-    return scene;
-}
 
 TEST_F(IblTest, WhiteFurnaceIsOneAtEveryRoughness) {
     for (float metallic : {0.0f, 1.0f}) {
@@ -251,6 +211,56 @@ TEST_F(IblTest, IrradianceMatchesABruteForceCpuConvolution) {
                 EXPECT_NEAR(gpu[ch], expected[ch], 0.02 * expected[ch] + 1e-4)
                     << "face " << face << " texel " << x << "," << y << " channel " << ch;
         }
+}
+
+// The normalised Phong lobe integrated over every pixel: what Phong chain level k stores.
+glm::dvec3 cpu_phong(const HdrImage& map, const glm::dvec3& r, double shininess) {
+    glm::dvec3 sum(0.0);
+    for (uint32_t y = 0; y < map.height; ++y) {
+        const double omega = pixel_solid_angle(map, y);
+        for (uint32_t x = 0; x < map.width; ++x) {
+            const double c = glm::dot(r, latlong_direction(map, x, y));
+            if (c <= 0.0) continue;
+            const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
+            sum += glm::dvec3(p[0], p[1], p[2]) * (omega * (shininess + 1.0) / (2.0 * M_PI) * std::pow(c, shininess));
+        }
+    }
+    return sum;
+}
+
+TEST_F(IblTest, PhongChainMatchesABruteForceCpuConvolution) {
+    const fs::path file = kHdr / "threejs" / "royal_esplanade_1k.hdr";
+    if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
+    Scene scene = map_scene(file);
+    Material phong;
+    phong.model = ShadingModel::LambertPhong;
+    scene.materials.push_back(phong);  // the chain is built only for a scene that uses it
+    IblSettings settings = uncached();
+    settings.phong_samples = 1024;  // the convolution itself, not the default's sampling noise
+    FrameResources frame(ctx(), scene, settings);
+    const vk::Cubemap& chain = frame.lighting()->phong();
+    ASSERT_TRUE(chain.valid());
+    ASSERT_EQ(chain.mip_levels(), 6u);
+    for (uint32_t level = 0; level < chain.mip_levels(); ++level) {
+        const std::vector<float> cube = read_cube_level(ctx(), chain, level);
+        const uint32_t n = chain.size(level);
+        const double shininess = phong_level_shininess(level);
+        double worst = 0.0;
+        // Every face centre, and two texels near edges and corners.
+        for (auto [face, x, y] : {std::tuple<int, uint32_t, uint32_t>{0, n / 2, n / 2}, {1, n / 2, n / 2},
+                                  {2, n / 2, n / 2}, {3, n / 2, n / 2}, {4, n / 2, n / 2}, {5, n / 2, n / 2},
+                                  {2, 1, n - 2}, {5, n - 1, n / 3}}) {
+            const glm::dvec3 r = cube_direction(face, (x + 0.5) / n, (y + 0.5) / n);
+            const glm::dvec3 expected = cpu_phong(scene.environment.map, r, shininess);
+            const glm::dvec3 gpu = texel(cube, n, face, x, y);
+            for (int ch = 0; ch < 3; ++ch)
+                worst = std::max(worst, std::abs(gpu[ch] - expected[ch]) / (expected[ch] + 1e-3));
+        }
+        EXPECT_LT(worst, 0.03) << "shininess " << shininess;
+    }
+    // Without a Lambert + Phong material there is no chain (only what the scene needs).
+    FrameResources plain(ctx(), map_scene(file), uncached());
+    EXPECT_FALSE(plain.lighting()->phong().valid());
 }
 
 // The cube made from OpenEXR's labelled lat-long test image: each cube texel must show

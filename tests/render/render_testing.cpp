@@ -192,4 +192,47 @@ StereoImages render_once(vk::VulkanContext& ctx, const HmdProfile& hmd, const Sc
     return renderer.read_back();
 }
 
+HmdProfile SphereView::hmd() {
+    const EyeFov fov{-0.4f, 0.4f, 0.4f, -0.4f};
+    return small_hmd(kSize, kSize, fov, fov, 0.0f);
+}
+
+RendererOptions SphereView::options() {
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.hdr_output = true;
+    options.distortion = false;
+    return options;
+}
+
+Pose SphereView::head() {
+    Pose head;
+    head.position = glm::dvec3(0.0, 0.0, 3.0);
+    return head;
+}
+
+StereoImages render_sphere(vk::VulkanContext& ctx, const Scene& scene, const RendererOptions& options) {
+    return render_once(ctx, SphereView::hmd(), scene, SphereView::head(), options);
+}
+
+double worst_inside_disc(const StereoImages& images, double expected) {
+    const int c = SphereView::kSize / 2;
+    double worst = 0.0;
+    for (int y = c - 12; y < c + 12; ++y)
+        for (int x = c - 12; x < c + 12; ++x) {
+            if ((x + 0.5 - c) * (x + 0.5 - c) + (y + 0.5 - c) * (y + 0.5 - c) > 144.0) continue;
+            const float* p = &images.hdr[0][4 * (size_t(y) * SphereView::kSize + x)];
+            for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(p[ch] - expected) / expected);
+        }
+    return worst;
+}
+
+Scene furnace(const Material& material) {
+    Scene scene;
+    scene.environment.kind = Environment::Kind::Constant;
+    scene.environment.constant = glm::vec3(1.0f);
+    add_sphere(scene, glm::vec3(0.0f), 1.0f, material);
+    return scene;
+}
+
 }  // namespace parallax::testing

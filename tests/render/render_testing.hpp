@@ -59,4 +59,21 @@ Centroid bright_centroid(const std::vector<float>& rgba, uint32_t width, uint32_
 StereoImages render_once(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const Pose& head,
                          RendererOptions options);
 
+// A sphere of radius 1 at the origin seen from (0, 0, 3) down −Z: square 64-pixel eyes,
+// tan half-fov 0.4, no IPD (both eyes see the same), two-pass, HDR kept, no distortion.
+struct SphereView {
+    static constexpr uint32_t kSize = 64;
+    static HmdProfile hmd();
+    static RendererOptions options();
+    static Pose head();  // at (0, 0, 3), looking down −Z
+};
+StereoImages render_sphere(vk::VulkanContext& ctx, const Scene& scene, const RendererOptions& options = SphereView::options());
+
+// Worst relative error from `expected` over the pixels well inside the sphere's outline
+// (the disc checked is 12 px of the sphere's ≈ 22 px radius).
+double worst_inside_disc(const StereoImages& images, double expected);
+
+// The white furnace: a sphere of `material` in a constant environment of radiance 1.
+Scene furnace(const Material& material);
+
 }  // namespace parallax::testing

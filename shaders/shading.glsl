@@ -1,0 +1,40 @@
+// Everything that lights one point, shared by per-pixel (forward.frag) and per-vertex
+// (forward.vert, Gouraud) evaluation: the environment (scaled by ambient occlusion) and
+// every punctual light with its shadow.
+#include "brdf.glsl"
+#include "lights.glsl"
+#include "shadow_sampling.glsl"
+
+// `roughness_metallic`: the metallic-roughness texture's (g, b), 1 without one.
+Surface material_surface(Material m, vec3 base, vec2 roughness_metallic) {
+    Surface s;
+    s.model = uint(m.model.x + 0.5);
+    s.albedo = base;
+    s.metallic = clamp(m.params.x * roughness_metallic.y, 0.0, 1.0);
+    float roughness = s.model == MODEL_PBS ? 1.0 - m.model.w : m.params.y * roughness_metallic.x;
+    s.roughness = clamp(roughness, 0.03, 1.0);
+    s.specular = m.specular.rgb;
+    s.shininess = m.model.y;
+    s.ior = m.model.z;
+    return s;
+}
+
+Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
+    Reflected total = environment_reflected(s, n, v);
+    total.diffuse *= occlusion;
+    total.specular *= occlusion;
+    if (s.model >= MODEL_MIRROR) return total;
+    for (uint i = 0u; i < frame.counts.x; ++i) {
+        vec3 l;
+        vec3 incident = light_incidence(frame.lights[i], p, l);
+        if (dot(n, l) <= 0.0) continue;
+        if (frame.shadows.params.x > 0.5 && i == uint(frame.shadows.params.y + 0.5)) {
+            // Strength 1 removes the light fully; below 1 only darkens (algorithms digest 2.2).
+            incident *= mix(1.0, shadow_visibility(p, n, l), frame.shadows.params.z);
+        }
+        Reflected r = direct_reflected(s, n, v, l, incident);
+        total.diffuse += r.diffuse;
+        total.specular += r.specular;
+    }
+    return total;
+}
