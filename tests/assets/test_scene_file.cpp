@@ -95,6 +95,49 @@ TEST_F(SceneFile, ShadowFilterKnobs) {
     EXPECT_NE(error_of(j).find("lights[0].shadows.pcf_radius: value 9"), std::string::npos) << error_of(j);
 }
 
+TEST_F(SceneFile, MaterialOverridesPickShadingModels) {
+    json j = example();
+    j["materials"] = json::parse(R"({
+        "gold": {"model": "pbs", "reflectivity": [1, 0.8, 0.3], "smoothness": 0.9, "rate": "per_vertex"},
+        "rough stone": {"model": "lambert_phong", "specular": [0.1, 0.1, 0.1], "shininess": 64, "base_color": [0.5, 0.5, 0.5]},
+        "brushed steel": {"model": "mirror"},
+        "red plastic": {"model": "refraction", "ior": 1.33, "interfaces": 2},
+        "blue paint": {"model": "metallic_roughness", "roughness": 0.2}
+    })");
+    const Scene s = load_scene(write(j));
+    auto named = [&](const std::string& name) -> const Material& {
+        for (const Material& m : s.materials)
+            if (m.name == name) return m;
+        throw std::runtime_error("no " + name);
+    };
+    EXPECT_EQ(named("gold").model, ShadingModel::Pbs);
+    EXPECT_EQ(named("gold").rate, ShadingRate::PerVertex);
+    EXPECT_FLOAT_EQ(named("gold").reflectivity.g, 0.8f);
+    EXPECT_FLOAT_EQ(named("gold").smoothness, 0.9f);
+    EXPECT_EQ(named("rough stone").model, ShadingModel::LambertPhong);
+    EXPECT_FLOAT_EQ(named("rough stone").shininess, 64.0f);
+    EXPECT_FLOAT_EQ(named("rough stone").base_color_factor.r, 0.5f);
+    EXPECT_EQ(named("brushed steel").model, ShadingModel::Mirror);
+    EXPECT_EQ(named("red plastic").model, ShadingModel::Refraction);
+    EXPECT_TRUE(named("red plastic").two_interfaces);
+    EXPECT_FLOAT_EQ(named("red plastic").ior, 1.33f);
+    EXPECT_FLOAT_EQ(named("blue paint").roughness_factor, 0.2f);
+    EXPECT_EQ(named("ground").model, ShadingModel::MetallicRoughness);  // untouched
+
+    j["materials"] = json::parse(R"({"marble": {"model": "pbs"}})");
+    EXPECT_EQ(error_of(j), "scene.json: materials.marble: no material of that name in the glTF");
+    j["materials"] = json::parse(R"({"gold": {"model": "mirror", "shininess": 3}})");
+    EXPECT_EQ(error_of(j), "scene.json: materials.gold.shininess: unknown field");
+    j["materials"] = json::parse(R"({"gold": {"model": "velvet"}})");
+    EXPECT_NE(error_of(j).find("materials.gold.model: expected \"metallic_roughness\""), std::string::npos);
+    j["materials"] = json::parse(R"({"gold": {"model": "refraction", "ior": 0.5}})");
+    EXPECT_NE(error_of(j).find("materials.gold.ior: value 0.5"), std::string::npos) << error_of(j);
+    j["materials"] = json::parse(R"({"gold": {"model": "pbs", "rate": "sometimes"}})");
+    EXPECT_NE(error_of(j).find("materials.gold.rate: expected"), std::string::npos);
+    j["materials"] = json::array();
+    EXPECT_NE(error_of(j).find("materials: expected an object"), std::string::npos);
+}
+
 TEST_F(SceneFile, EnvironmentOnlyAndConstant) {
     const Scene s = load_scene(write(json::parse(R"({"environment": {"constant": [0.5, 0.5, 0.5]}})")));
     EXPECT_EQ(s.environment.kind, Environment::Kind::Constant);
