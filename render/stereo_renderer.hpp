@@ -80,6 +80,7 @@ public:
     void set_resolution_scale(float scale);
     void set_stereo_mode(StereoMode mode);
     void set_per_vertex_beyond(float metres) { options_.per_vertex_beyond = metres; }
+    float per_vertex_beyond() const { return options_.per_vertex_beyond; }
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
     // Empty for a scene without an environment: it does no image-based-lighting work.
     std::vector<SetupStep> setup_steps() const;

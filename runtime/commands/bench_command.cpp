@@ -30,6 +30,7 @@ struct BenchFlags {
     float scale = 0.5f;
     std::string json = "out/bench.json";
     bool shadow_per_eye = false;  // the comparison variant: one cascade set per eye
+    float per_vertex_beyond = -1.0f;  // < 0: off (every material as it asks)
     DeviceFlags device;
 };
 
@@ -105,6 +106,7 @@ void run_bench(const BenchFlags& flags) {
     RendererOptions options;
     options.resolution_scale = flags.scale;
     options.shadow_per_eye = flags.shadow_per_eye;
+    if (flags.per_vertex_beyond >= 0.0f) options.per_vertex_beyond = flags.per_vertex_beyond;
     StereoRenderer renderer(ctx, hmd, scene, options);
     const ModeResult multiview = run_mode(renderer, StereoMode::Multiview, start, flags.frames);
     const ModeResult two_pass = run_mode(renderer, StereoMode::TwoPass, start, flags.frames);
@@ -112,6 +114,7 @@ void run_bench(const BenchFlags& flags) {
 
     nlohmann::json report = {{"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
                              {"resolution_scale", flags.scale}, {"shadow_per_eye", flags.shadow_per_eye},
+                             {"per_vertex_beyond_m", flags.per_vertex_beyond >= 0.0f ? nlohmann::json(flags.per_vertex_beyond) : nlohmann::json(nullptr)},
                              {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale),
                                                     std::lround(hmd.eye_resolution[1] * flags.scale)}},
                              {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
@@ -150,6 +153,9 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--frames", flags->frames, "Frames per mode")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();
     cmd->add_option("--json", flags->json, "Output JSON file")->capture_default_str();
+    cmd->add_option("--per-vertex-beyond", flags->per_vertex_beyond,
+                    "Shade instances farther than this many metres per vertex (the governor's shading_rate knob)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--shadow-per-eye", flags->shadow_per_eye,
                   "One shadow cascade set per eye instead of one shared set (to measure what sharing saves)");
     add_device_flags(*cmd, flags->device);

@@ -19,6 +19,7 @@
 #include "runtime/contact_sheet.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/frame/frame_time_plot.hpp"
@@ -258,6 +259,8 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     SteadyClock clock;
     SimulatedDisplay display(simulated_display_config(refresh_hz, hmd.photon_latency_ms), clock);
     BudgetGovernor governor(governor_config(flags));
+    ShadingRateKnob shading_rate(renderer);
+    if (!flags.no_governor) governor.add_knob(shading_rate);  // fixed quality means fixed
 
     ReplayWorkConfig work_config;
     work_config.predictor = flags.predictor;

@@ -14,6 +14,7 @@
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/frame/replay_report.hpp"
@@ -191,6 +192,8 @@ int run_view(const ViewFlags& flags) {
     PoseFeed feed = make_feed(resolve_source(flags), flags, clock, renderer, window, start);
     PresentingWork work(*feed.work, renderer, swapchain, window);
     BudgetGovernor governor(governor_config(flags.scale));
+    ShadingRateKnob shading_rate(renderer);
+    governor.add_knob(shading_rate);
 
     FrameLoopConfig loop_config;
     loop_config.duration_ns = loop_duration_ns(flags, feed);

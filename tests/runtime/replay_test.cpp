@@ -12,6 +12,7 @@
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"
 #include "tests/render/render_testing.hpp"
+#include "runtime/shading_rate_knob.hpp"
 #include "tracking/trace_synth.hpp"
 
 namespace parallax {
@@ -103,6 +104,32 @@ TEST(TraceAnchor, MapsTheFirstTracePoseOntoTheStartPoseAndKeepsRelativeRotations
     EXPECT_NEAR(glm::length(mapped_later.position - mapped.position), 0.05, 1e-12);
     EXPECT_NEAR(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(mapped_later.orientation, mapped.orientation)))), 0.3,
                 1e-9);
+}
+
+TEST_F(ReplayTest, GovernorStepsIntoPerVertexShadingAfterTheResolutionFloor) {
+    const Scene scene = load_scene_or_default("");
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    StereoRenderer renderer(ctx(), tiny_hmd(), scene, options);
+    BudgetGovernor governor;
+    ShadingRateKnob knob(renderer);
+    governor.add_knob(knob);
+    const int floor = int(default_resolution_scales().size()) - 1;
+    ASSERT_EQ(governor.level_count(), floor + knob.level_count());
+    governor.set_level(0, floor, "resolution floor");
+    EXPECT_TRUE(std::isinf(renderer.per_vertex_beyond()));
+    renderer.render(default_head_pose());
+    const StereoImages per_pixel = renderer.read_back();
+    governor.set_level(1, governor.level_count() - 1, "cheapest");
+    EXPECT_EQ(knob.level(), knob.level_count() - 1);
+    EXPECT_FLOAT_EQ(renderer.per_vertex_beyond(), ShadingRateKnob::kPerVertexBeyond.back());
+    renderer.render(default_head_pose());
+    const StereoImages gouraud = renderer.read_back();
+    // Same resolution, the far half of the default scene now shaded per vertex.
+    ASSERT_EQ(per_pixel.panel[0].size(), gouraud.panel[0].size());
+    EXPECT_GT(testing::max_channel_difference(per_pixel.panel[0], gouraud.panel[0]), 2);
+    governor.set_level(2, 0, "full quality");
+    EXPECT_TRUE(std::isinf(renderer.per_vertex_beyond()));
 }
 
 TEST_F(ReplayTest, ShortRealtimeReplayWritesAReportConsistentWithItsPerFrameRecords) {
