@@ -55,5 +55,8 @@ void main() {
     }
     vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, emissive_texture, vec4(1.0)).rgb;
     vec3 color = surface_diffuse_color(s) * lit.diffuse + lit.specular + emissive;
+    // The HDR target is half float: a 10^6-lux light on a tight lobe exceeds 65504, which a
+    // driver may store as Inf. Clamp there (and drop NaN) so no frame ever holds either.
+    color = mix(min(color, vec3(65504.0)), vec3(0.0), isnan(color));
     out_color = vec4(color, alpha_mode == 2 ? base.a : 1.0);
 }

@@ -308,6 +308,40 @@ TEST_F(IblTest, LatLongOrientationSurvivesTheCubeConversion) {
     }
 }
 
+// HDR edge cases (±65504, NaN, Inf, 10^±38) as environments: sanitised at load, they must
+// leave no NaN or Inf anywhere in a frame, through every shading model and the background.
+TEST_F(IblTest, EdgeCaseEnvironmentsLeaveNoNanOrInfInAFrame) {
+    for (const char* name : {"AllHalfValues.exr", "BrightRingsNanInf.exr", "WideFloatRange.exr"}) {
+        const fs::path file = kHdr / "openexr-images" / "TestImages" / name;
+        if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
+        Scene scene = map_scene(file);
+        Material m;
+        m.metallic_factor = 0.0f;
+        add_sphere(scene, glm::vec3(-1.2f, 0.0f, 0.0f), 0.5f, m);
+        m.model = ShadingModel::LambertPhong;
+        m.shininess = 500.0f;
+        add_sphere(scene, glm::vec3(0.0f, 0.0f, 0.0f), 0.5f, m);
+        m.model = ShadingModel::Refraction;
+        m.two_interfaces = true;
+        add_sphere(scene, glm::vec3(1.2f, 0.0f, 0.0f), 0.5f, m);
+        Light sun;
+        sun.intensity = 1e6f;
+        scene.lights.push_back(sun);
+        const StereoImages images = render_sphere(ctx(), scene);
+        float brightest = 0.0f;
+        for (int eye = 0; eye < 2; ++eye) {
+            size_t bad = 0;
+            for (float v : images.hdr[eye]) {
+                bad += !std::isfinite(v);
+                brightest = std::max(brightest, v);
+            }
+            EXPECT_EQ(bad, 0u) << name << " eye " << eye;
+        }
+        EXPECT_GT(brightest, 1000.0f) << name;  // the extremes did reach the frame
+        EXPECT_LE(brightest, 65504.0f) << name;
+    }
+}
+
 TEST_F(IblTest, SecondBuildHitsTheCacheWithIdenticalMaps) {
     Scene scene;
     scene.environment.kind = Environment::Kind::AnalyticSky;
