@@ -1,37 +1,18 @@
 #include "render/ibl/compute_kernel.hpp"
 
+#include <vector>
+
 #include "render/vk/check.hpp"
 #include "render/vk/pipeline.hpp"
 
 namespace parallax::ibl {
 namespace {
 
-vk::Handle<VkDescriptorSetLayout> make_layout(VkDevice device, std::span<const VkDescriptorType> bindings) {
-    std::vector<VkDescriptorSetLayoutBinding> b;
-    for (uint32_t i = 0; i < bindings.size(); ++i)
-        b.push_back({i, bindings[i], 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    VkDescriptorSetLayoutCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    info.bindingCount = static_cast<uint32_t>(b.size());
-    info.pBindings = b.data();
-    VkDescriptorSetLayout layout;
-    PX_VK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-    return vk::Handle<VkDescriptorSetLayout>(layout, [device](VkDescriptorSetLayout l) {
-        vkDestroyDescriptorSetLayout(device, l, nullptr);
-    });
-}
-
-vk::Handle<VkDescriptorPool> make_pool(VkDevice device, std::span<const VkDescriptorType> bindings, uint32_t sets) {
-    std::vector<VkDescriptorPoolSize> sizes;
-    for (VkDescriptorType t : bindings) sizes.push_back({t, sets});
-    VkDescriptorPoolCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    info.maxSets = sets;
-    info.poolSizeCount = static_cast<uint32_t>(sizes.size());
-    info.pPoolSizes = sizes.data();
-    VkDescriptorPool pool;
-    PX_VK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
-    return vk::Handle<VkDescriptorPool>(pool, [device](VkDescriptorPool p) { vkDestroyDescriptorPool(device, p, nullptr); });
+// Binding i of the kernel's one set has type types[i].
+std::vector<vk::DescriptorBinding> numbered(std::span<const VkDescriptorType> types) {
+    std::vector<vk::DescriptorBinding> bindings;
+    for (uint32_t i = 0; i < types.size(); ++i) bindings.push_back({i, types[i], 1});
+    return bindings;
 }
 
 }  // namespace
@@ -39,20 +20,11 @@ vk::Handle<VkDescriptorPool> make_pool(VkDevice device, std::span<const VkDescri
 ComputeKernel::ComputeKernel(VkDevice device, std::span<const uint32_t> spirv,
                              std::span<const VkDescriptorType> bindings, uint32_t push_bytes, uint32_t max_sets)
     : device_(device), push_bytes_(push_bytes) {
-    set_layout_ = make_layout(device, bindings);
-    pool_ = make_pool(device, bindings, max_sets);
-
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes};
-    VkDescriptorSetLayout set_layout = set_layout_;
-    VkPipelineLayoutCreateInfo layout_info{};
-    layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &set_layout;
-    layout_info.pushConstantRangeCount = push_bytes > 0 ? 1 : 0;
-    layout_info.pPushConstantRanges = &range;
-    VkPipelineLayout layout;
-    PX_VK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout));
-    layout_ = vk::Handle<VkPipelineLayout>(layout, [device](VkPipelineLayout l) { vkDestroyPipelineLayout(device, l, nullptr); });
+    const std::vector<vk::DescriptorBinding> numbered_bindings = numbered(bindings);
+    set_layout_ = vk::make_set_layout(device, numbered_bindings, VK_SHADER_STAGE_COMPUTE_BIT);
+    pool_ = vk::make_descriptor_pool(device, numbered_bindings, max_sets);
+    const VkDescriptorSetLayout set_layout = set_layout_;
+    layout_ = vk::make_pipeline_layout(device, std::span(&set_layout, 1), push_bytes, VK_SHADER_STAGE_COMPUTE_BIT);
 
     vk::Handle<VkShaderModule> module = vk::make_shader(device, spirv);
     VkComputePipelineCreateInfo info{};
@@ -61,7 +33,7 @@ ComputeKernel::ComputeKernel(VkDevice device, std::span<const uint32_t> spirv,
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     info.stage.module = module;
     info.stage.pName = "main";
-    info.layout = layout;
+    info.layout = layout_;
     VkPipeline pipeline;
     PX_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
     pipeline_ = vk::Handle<VkPipeline>(pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); });

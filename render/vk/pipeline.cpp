@@ -113,8 +113,8 @@ Handle<VkPipeline> make_graphics_pipeline(VkDevice device, const GraphicsPipelin
 }
 
 Handle<VkPipelineLayout> make_pipeline_layout(VkDevice device, std::span<const VkDescriptorSetLayout> sets,
-                                              uint32_t push_constant_bytes) {
-    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_constant_bytes};
+                                              uint32_t push_constant_bytes, VkShaderStageFlags stages) {
+    VkPushConstantRange range{stages, 0, push_constant_bytes};
     VkPipelineLayoutCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     info.setLayoutCount = static_cast<uint32_t>(sets.size());
@@ -126,10 +126,10 @@ Handle<VkPipelineLayout> make_pipeline_layout(VkDevice device, std::span<const V
     return Handle<VkPipelineLayout>(layout, [device](VkPipelineLayout l) { vkDestroyPipelineLayout(device, l, nullptr); });
 }
 
-Handle<VkDescriptorSetLayout> make_set_layout(VkDevice device, std::span<const DescriptorBinding> bindings) {
+Handle<VkDescriptorSetLayout> make_set_layout(VkDevice device, std::span<const DescriptorBinding> bindings,
+                                              VkShaderStageFlags stages) {
     std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
-    for (const auto& b : bindings)
-        vk_bindings.push_back({b.binding, b.type, b.count, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+    for (const auto& b : bindings) vk_bindings.push_back({b.binding, b.type, b.count, stages, nullptr});
     VkDescriptorSetLayoutCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
     info.bindingCount = static_cast<uint32_t>(vk_bindings.size());

@@ -31,15 +31,19 @@ struct GraphicsPipelineDesc {
 
 Handle<VkPipeline> make_graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc);
 
+// Graphics passes use both stages; the IBL compute kernels pass VK_SHADER_STAGE_COMPUTE_BIT.
+constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
 Handle<VkPipelineLayout> make_pipeline_layout(VkDevice device, std::span<const VkDescriptorSetLayout> sets,
-                                              uint32_t push_constant_bytes);
+                                              uint32_t push_constant_bytes, VkShaderStageFlags stages = kGraphicsStages);
 
 struct DescriptorBinding {
     uint32_t binding;
     VkDescriptorType type;
     uint32_t count = 1;
 };
-Handle<VkDescriptorSetLayout> make_set_layout(VkDevice device, std::span<const DescriptorBinding> bindings);
+Handle<VkDescriptorSetLayout> make_set_layout(VkDevice device, std::span<const DescriptorBinding> bindings,
+                                              VkShaderStageFlags stages = kGraphicsStages);
 // A pool sized for `sets` copies of `bindings`.
 Handle<VkDescriptorPool> make_descriptor_pool(VkDevice device, std::span<const DescriptorBinding> bindings,
                                               uint32_t sets);
