@@ -14,6 +14,7 @@ namespace {
 struct BuiltinHmd {
     const char* name;
     std::string_view json;
+    double refresh_hz = 0.0;  // > 0: replaces the text's (a variant of the same headset)
 };
 
 // Rift DK2 class: one 1920x1080 OLED split in two, 75 Hz low-persistence.
@@ -45,7 +46,9 @@ constexpr std::string_view kVive = R"({
 })";
 
 // Quest 2 class: 1832x1920 per eye, 72/90/120 Hz; angles as its OpenXR runtime reports them.
-constexpr std::string_view kQuest90 = R"({
+// One panel description; the 120 Hz built-in is the same headset with its refresh changed
+// (resolve_hmd writes "name" and "refresh_hz" over the text's).
+constexpr std::string_view kQuest = R"({
   "name": "quest2-90",
   "refresh_hz": 90,
   "eye_resolution": [1832, 1920],
@@ -58,21 +61,8 @@ constexpr std::string_view kQuest90 = R"({
   "photon_latency_ms": 1.0
 })";
 
-constexpr std::string_view kQuest120 = R"({
-  "name": "quest2-120",
-  "refresh_hz": 120,
-  "eye_resolution": [1832, 1920],
-  "ipd_m": 0.063,
-  "fov": {
-    "left":  {"angle_left": -0.942, "angle_right": 0.698, "angle_up": 0.768, "angle_down": -0.838},
-    "right": {"angle_left": -0.698, "angle_right": 0.942, "angle_up": 0.768, "angle_down": -0.838}
-  },
-  "distortion": {"k1": 0.18, "k2": 0.10, "chroma": [0.996, 1.0, 1.008]},
-  "photon_latency_ms": 1.0
-})";
-
 constexpr BuiltinHmd kBuiltins[] = {
-    {"dk2-75", kDk2}, {"vive-90", kVive}, {"quest2-90", kQuest90}, {"quest2-120", kQuest120}};
+    {"dk2-75", kDk2}, {"vive-90", kVive}, {"quest2-90", kQuest}, {"quest2-120", kQuest, 120.0}};
 
 const BuiltinHmd* find_builtin(const std::string& name) {
     for (const auto& b : kBuiltins) {
@@ -100,7 +90,10 @@ const char* default_hmd_name() { return "vive-90"; }
 HmdProfile resolve_hmd(const std::string& name_or_path) {
     if (const BuiltinHmd* b = find_builtin(name_or_path)) {
         const std::string source = std::string("built-in headset ") + b->name;
-        return parse_hmd_profile(strict::parse(std::string(b->json), source), source);
+        strict::json profile = strict::parse(std::string(b->json), source);
+        profile["name"] = b->name;
+        if (b->refresh_hz > 0.0) profile["refresh_hz"] = b->refresh_hz;
+        return parse_hmd_profile(profile, source);
     }
     std::error_code ec;
     if (!std::filesystem::exists(name_or_path, ec)) {
