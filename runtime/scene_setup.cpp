@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "render/scene/scene_bounds.hpp"
 #include "render/scene/scene_loader.hpp"
 #include "render/stereo_views.hpp"
 #include "runtime/input_error.hpp"
@@ -64,26 +65,6 @@ void light_if_unlit(Scene& scene, const std::string& path) {
         scene.environment.constant = glm::vec3(0.25f);
     }
 }
-
-namespace {
-
-bool scene_bounds(const Scene& scene, glm::vec3& lo, glm::vec3& hi) {
-    lo = glm::vec3(INFINITY);
-    hi = glm::vec3(-INFINITY);
-    for (const Instance& inst : scene.instances) {
-        const Primitive& p = scene.primitives[inst.primitive];
-        for (int i = 0; i < 8; ++i) {
-            glm::vec3 c((i & 1) ? p.bounds_max.x : p.bounds_min.x, (i & 2) ? p.bounds_max.y : p.bounds_min.y,
-                        (i & 4) ? p.bounds_max.z : p.bounds_min.z);
-            glm::vec3 w = glm::vec3(inst.world * glm::vec4(c, 1.0f));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
-        }
-    }
-    return !scene.instances.empty() && std::isfinite(lo.x) && std::isfinite(hi.x);
-}
-
-}  // namespace
 
 Pose initial_pose(const Scene& scene, const HmdProfile& hmd, const std::string& scene_path,
                   const std::optional<std::string>& pose_text) {
