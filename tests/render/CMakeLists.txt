@@ -29,3 +29,6 @@ target_link_libraries(render_shadow_cascades_test PRIVATE parallax_render_testin
 
 parallax_add_test(render_shadow_test shadow_test.cpp)
 target_link_libraries(render_shadow_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_spot_shadow_fit_test spot_shadow_fit_test.cpp)
+target_link_libraries(render_spot_shadow_fit_test PRIVATE parallax_render_testing)
