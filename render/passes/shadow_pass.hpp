@@ -6,12 +6,12 @@
 
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
+#include "render/passes/shadow_casters.hpp"
 #include "render/scene_gpu.hpp"
 #include "render/shadow_cascades.hpp"
 
 namespace parallax {
 
-constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
 constexpr const char* kShadowMapImage = "shadow_map";
 
 // Index into Scene::lights of the light that casts the shadows: the first directional
@@ -38,18 +38,9 @@ public:
     void record(const PassContext& ctx) override;
 
 private:
-    vk::VulkanContext& ctx_;
-    const Scene& scene_;
-    const SceneGpu& gpu_;
+    ShadowCasters casters_;
     CascadeSettings settings_;
     int sets_ = 1;
-    std::vector<int> casters_;  // opaque and masked instances (all of them: casters outside
-                                // the eyes' view still shadow what is inside it)
-    vk::Handle<VkDescriptorSetLayout> frame_layout_;
-    vk::Handle<VkDescriptorPool> pool_;
-    VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
-    vk::Handle<VkPipelineLayout> layout_;
-    vk::Handle<VkPipeline> pipeline_;
 };
 
 }  // namespace parallax

@@ -1,0 +1,37 @@
+#pragma once
+// The depth-only draw of the scene's shadow casters, shared by the shadow passes: one
+// pipeline on shadow.vert/shadow.frag that picks its light matrix from the frame uniforms
+// by index.
+// Not a pass itself: each pass owns one and records it into its own attachment.
+#include <vector>
+
+#include "render/frame_resources.hpp"
+#include "render/scene_gpu.hpp"
+
+namespace parallax {
+
+constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
+
+class ShadowCasters {
+public:
+    ShadowCasters(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame);
+
+    // Builds the pipeline once: shadow maps have view mask 0 whatever the stereo mode.
+    void prepare(VkFormat depth_format);
+    // Every caster's depth through light matrix `matrix` into the open rendering scope.
+    void record(VkCommandBuffer cmd, uint32_t matrix) const;
+
+private:
+    vk::VulkanContext& ctx_;
+    const Scene& scene_;
+    const SceneGpu& gpu_;
+    std::vector<int> casters_;  // opaque and masked instances (all of them: casters outside
+                                // the eyes' view still shadow what is inside it)
+    vk::Handle<VkDescriptorSetLayout> frame_layout_;
+    vk::Handle<VkDescriptorPool> pool_;
+    VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
+    vk::Handle<VkPipelineLayout> layout_;
+    vk::Handle<VkPipeline> pipeline_;
+};
+
+}  // namespace parallax
