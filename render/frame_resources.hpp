@@ -26,6 +26,8 @@ public:
                 float uv_scale_y);
     // This frame's shadow cascades; written with the next update().
     void set_shadows(const GpuShadows& shadows) { data_.shadows = shadows; }
+    // This frame's spot-light shadow map; written with the next update().
+    void set_spot_shadow(const GpuSpotShadow& shadow) { data_.spot_shadow = shadow; }
     // Rotation-only timewarp from the rendered head orientation to the displayed one.
     void set_timewarp(const glm::dquat& rendered, const glm::dquat& displayed);
 

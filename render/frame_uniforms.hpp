@@ -38,6 +38,16 @@ struct alignas(16) GpuShadows {
     glm::vec4 filtering;     // x depth bias in texels, y normal offset in texels, z PCF radius in texels, w resolution
 };
 
+// The one shadowed spot light's perspective map (docs/rendering.md, "Shadows"); the same
+// for both eyes.
+struct alignas(16) GpuSpotShadow {
+    glm::mat4 view_projection;  // world -> light clip (standard depth, uv = xy/2 + 1/2)
+    glm::vec4 position_near;    // xyz light position, w near plane (m along the axis)
+    glm::vec4 direction_far;    // xyz unit axis, w far plane
+    glm::vec4 params;           // x 1 = on (0: none), y shadowed light index, z strength, w texel size per metre of depth
+    glm::vec4 filtering;        // x depth bias in texels, y normal offset in texels, z PCF radius in texels, w resolution
+};
+
 struct alignas(16) FrameUniforms {
     GpuEye eyes[2];
     glm::vec4 ambient;         // rgb: mean environment radiance (a constant environment's radiance)
@@ -51,6 +61,7 @@ struct alignas(16) FrameUniforms {
     glm::uvec4 counts;         // x light count
     GpuLight lights[kMaxLights];
     GpuShadows shadows;
+    GpuSpotShadow spot_shadow;
 };
 
 }  // namespace parallax

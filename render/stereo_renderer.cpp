@@ -12,6 +12,8 @@
 #include "render/passes/distortion_pass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
+#include "render/passes/spot_shadow_pass.hpp"
+#include "render/scene/scene_bounds.hpp"
 #include "render/shadow_cascades.hpp"
 #include "render/scene_gpu.hpp"
 #include "render/stereo_views.hpp"
@@ -59,10 +61,14 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     if (const auto light = shadowed_light(scene))
         shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, cascade_settings(scene.lights[*light]),
                                                options.shadow_per_eye ? 2 : 1);
+    if (const auto light = shadowed_spot_light(scene))
+        spot_shadow_ = std::make_unique<SpotShadowPass>(ctx, scene, *scene_gpu_, *frame_,
+                                                        spot_shadow_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
     display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
     distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
     if (shadow_) graph_.add_pass(shadow_.get());
+    if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
     graph_.add_pass(display_encode_.get());
     graph_.add_pass(distortion_.get());
@@ -123,6 +129,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     stats.culled = draws.culled;
     forward_->set_draws(std::move(draws));
     update_shadows(eyes);
+    update_spot_shadow();
     const FrameExtents& ext = graph_.extents();
     const VkExtent2D render = ext.render();
     frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
@@ -144,6 +151,18 @@ void StereoRenderer::update_shadows(const std::array<EyeView, 2>& eyes) {
         sets.push_back(fit_cascades(eyes, direction, settings));
     }
     frame_->set_shadows(gpu_shadows(sets, settings, *light, scene_.lights[*light].shadow.strength));
+}
+
+void StereoRenderer::update_spot_shadow() {
+    const auto light = shadowed_spot_light(scene_);
+    if (!light) return;  // the uniform block's spot_shadow stays off
+    // Fitted to the light and the scene only, so the one map serves both eyes.
+    std::optional<SceneBox> box;
+    if (SceneBox b; scene_bounds(scene_, b.lo, b.hi)) box = b;
+    const Light& spot = scene_.lights[*light];
+    const SpotShadowSettings settings = spot_shadow_settings(spot);
+    frame_->set_spot_shadow(gpu_spot_shadow(fit_spot_shadow(spot, settings, box), settings, *light,
+                                            spot.shadow.strength));
 }
 
 void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {

@@ -23,6 +23,7 @@ class SceneGpu;
 class FrameResources;
 class ForwardPass;
 class ShadowPass;
+class SpotShadowPass;
 class DisplayEncodePass;
 class DistortionPass;
 
@@ -91,6 +92,7 @@ private:
     FrameStats draw(const Pose& head, FramePhase phase);
     void prepare_frame(const Pose& head, FrameStats& stats);
     void update_shadows(const std::array<EyeView, 2>& eyes);
+    void update_spot_shadow();
     void submit(FramePhase phase, FrameStats& stats);
 
     vk::VulkanContext& ctx_;
@@ -100,6 +102,7 @@ private:
     std::unique_ptr<SceneGpu> scene_gpu_;
     std::unique_ptr<FrameResources> frame_;
     std::unique_ptr<ShadowPass> shadow_;  // only with a shadow-casting directional light
+    std::unique_ptr<SpotShadowPass> spot_shadow_;  // only with a shadow-casting spot light
     std::unique_ptr<ForwardPass> forward_;
     std::unique_ptr<DisplayEncodePass> display_encode_;
     std::unique_ptr<DistortionPass> distortion_;

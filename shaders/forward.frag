@@ -63,10 +63,7 @@ void main() {
         vec3 incident = light_incidence(frame.lights[i], in_world, l);
         float n_dot_l = dot(n, l);
         if (n_dot_l <= 0.0) continue;
-        if (frame.shadows.params.x > 0.5 && i == uint(frame.shadows.params.y + 0.5)) {
-            // Strength 1 removes the light fully; below 1 only darkens (algorithms digest 2.2).
-            incident *= mix(1.0, shadow_visibility(in_world, n, l), frame.shadows.params.z);
-        }
+        incident *= light_shadow(i, in_world, n, l);  // the shadowed lights' visibility, strength applied
         vec3 h = normalize(l + v);
         float v_dot_h = max(dot(v, h), 0.0);
         vec3 f = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);

@@ -25,6 +25,14 @@ struct Shadows {
     vec4 filtering;       // x depth bias (texels), y normal offset (texels), z PCF radius (texels), w resolution
 };
 
+struct SpotShadow {
+    mat4 view_projection;  // world -> light clip; standard depth, uv = xy * 0.5 + 0.5
+    vec4 position_near;    // xyz light position, w near plane (m along the axis)
+    vec4 direction_far;    // xyz unit axis, w far plane
+    vec4 params;           // x 1 = on (0: none), y shadowed light index, z strength, w texel size per metre of depth
+    vec4 filtering;        // x depth bias (texels), y normal offset (texels), z PCF radius (texels), w resolution
+};
+
 const uint MAX_LIGHTS = 8;
 const float PI = 3.14159265358979;
 
@@ -41,4 +49,5 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     uvec4 counts;
     Light lights[MAX_LIGHTS];
     Shadows shadows;
+    SpotShadow spot_shadow;
 } frame;

@@ -1,31 +1,43 @@
 // Shadow-map lookups of the forward shaders (docs/rendering.md, "Shadows").
 layout(set = 0, binding = 5) uniform sampler2DArray shadow_map;    // one depth layer per cascade
+layout(set = 0, binding = 6) uniform sampler2D spot_shadow_map;    // the shadowed spot light's map
+
+// The square PCF kernel every map uses: (2r + 1)² nearest taps, one texel apart.
+int pcf_taps(int radius) { return (2 * radius + 1) * (2 * radius + 1); }
+vec2 pcf_offset(int tap, int radius) {
+    int width = 2 * radius + 1;
+    return vec2(tap % width - radius, tap / width - radius);
+}
+
+// sin θ and tan θ (capped at 4) of the angle between normal and light: the normal offset
+// grows with sin θ, the slope-scaled depth bias with 1 + tan θ.
+vec2 shadow_slope(vec3 n, vec3 l) {
+    float n_dot_l = clamp(dot(n, l), 0.0, 1.0);
+    float sin_theta = sqrt(1.0 - n_dot_l * n_dot_l);
+    return vec2(sin_theta, min(sin_theta / max(n_dot_l, 1e-3), 4.0));
+}
 
 // Fraction of the shadowed light reaching p through cascade c: normal offset and a
-// slope-scaled depth bias (both in texels of the cascade) against acne, then a square PCF
+// slope-scaled depth bias (both in texels of the cascade) against acne, then the PCF
 // kernel of nearest taps compared by hand (docs/rendering.md, "Shadows").
 float cascade_visibility(int c, int set, vec3 p, vec3 n, vec3 l) {
     int layer = set * int(frame.shadows.params.x + 0.5) + c;
     float texel = frame.shadows.texel[set][c];
-    float n_dot_l = clamp(dot(n, l), 0.0, 1.0);
-    float sin_theta = sqrt(1.0 - n_dot_l * n_dot_l);
-    vec3 offset_p = p + n * (frame.shadows.filtering.y * texel * sin_theta);
+    vec2 slope = shadow_slope(n, l);
+    vec3 offset_p = p + n * (frame.shadows.filtering.y * texel * slope.x);
     vec4 clip = frame.shadows.cascades[layer] * vec4(offset_p, 1.0);
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
-    float tan_theta = min(sin_theta / max(n_dot_l, 1e-3), 4.0);
-    float bias = frame.shadows.filtering.x * texel * (1.0 + tan_theta) * frame.shadows.depth_per_metre[set][c];
+    float bias = frame.shadows.filtering.x * texel * (1.0 + slope.y) * frame.shadows.depth_per_metre[set][c];
     int radius = int(frame.shadows.filtering.z + 0.5);
     vec2 step = vec2(1.0 / frame.shadows.filtering.w);
     float lit = 0.0;
-    for (int dy = -radius; dy <= radius; ++dy)
-        for (int dx = -radius; dx <= radius; ++dx) {
-            float stored = textureLod(shadow_map, vec3(uv + vec2(dx, dy) * step, float(layer)), 0.0).r;
-            lit += ndc.z - bias <= stored ? 1.0 : 0.0;
-        }
-    float taps = float((2 * radius + 1) * (2 * radius + 1));
-    return lit / taps;
+    for (int t = 0; t < pcf_taps(radius); ++t) {
+        float stored = textureLod(shadow_map, vec3(uv + pcf_offset(t, radius) * step, float(layer)), 0.0).r;
+        lit += ndc.z - bias <= stored ? 1.0 : 0.0;
+    }
+    return lit / float(pcf_taps(radius));
 }
 
 // The cascade is picked by view depth along the head's forward axis, which both eyes share
@@ -49,3 +61,39 @@ float shadow_visibility(vec3 p, vec3 n, vec3 l) {
     return 1.0;
 }
 
+// Fraction of the spot light reaching p through its perspective map. A texel's world size
+// grows with the depth d along the light's axis (d · texel_per_metre), so normal offset and
+// bias are scaled by it at p's depth; the bias is applied to the linear depth, then the
+// reference goes back to the map's standard depth f·(1 − n/d)/(f − n) for the comparison.
+float spot_visibility(vec3 p, vec3 n, vec3 l) {
+    float near = frame.spot_shadow.position_near.w, far = frame.spot_shadow.direction_far.w;
+    float depth = dot(p - frame.spot_shadow.position_near.xyz, frame.spot_shadow.direction_far.xyz);
+    if (depth <= near) return 1.0;  // behind the light or nearer than its map starts
+    float texel = depth * frame.spot_shadow.params.w;
+    vec2 slope = shadow_slope(n, l);
+    vec3 offset_p = p + n * (frame.spot_shadow.filtering.y * texel * slope.x);
+    vec4 clip = frame.spot_shadow.view_projection * vec4(offset_p, 1.0);
+    if (clip.w <= near) return 1.0;
+    vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || clip.w > far) return 1.0;
+    float biased = max(clip.w - frame.spot_shadow.filtering.x * texel * (1.0 + slope.y), near);
+    float reference = far * (1.0 - near / biased) / (far - near);
+    int radius = int(frame.spot_shadow.filtering.z + 0.5);
+    vec2 step = vec2(1.0 / frame.spot_shadow.filtering.w);
+    float lit = 0.0;
+    for (int t = 0; t < pcf_taps(radius); ++t) {
+        float stored = textureLod(spot_shadow_map, uv + pcf_offset(t, radius) * step, 0.0).r;
+        lit += reference <= stored ? 1.0 : 0.0;
+    }
+    return lit / float(pcf_taps(radius));
+}
+
+// How much of light i reaches p: 1 unshadowed; in full shadow 0 at strength 1, and
+// 1 − strength below that (a shadowed light may only be darkened, algorithms digest 2.2).
+float light_shadow(uint i, vec3 p, vec3 n, vec3 l) {
+    if (frame.shadows.params.x > 0.5 && i == uint(frame.shadows.params.y + 0.5))
+        return mix(1.0, shadow_visibility(p, n, l), frame.shadows.params.z);
+    if (frame.spot_shadow.params.x > 0.5 && i == uint(frame.spot_shadow.params.y + 0.5))
+        return mix(1.0, spot_visibility(p, n, l), frame.spot_shadow.params.z);
+    return 1.0;
+}

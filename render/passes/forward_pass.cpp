@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "render/passes/shadow_pass.hpp"
+#include "render/passes/spot_shadow_pass.hpp"
 #include "render/vk/check.hpp"
 
 #include "shaders/forward.frag.spv.h"
@@ -51,6 +52,7 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // pre-filtered specular cube
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // split-sum BRDF table
         {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // shadow cascades (depth array)
+        {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // spot-light shadow map (depth 2D)
     };
     frame_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
@@ -63,16 +65,18 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     vk::write_image_descriptor(device, frame_set_, 4, 0, frame.brdf_lut_view(), frame.ibl_sampler());
     shadow_sampler_ = make_shadow_sampler(device);
     shadowed_ = shadowed_light(scene).has_value();
-    if (!shadowed_) make_shadow_standin();
+    spot_shadowed_ = shadowed_spot_light(scene).has_value();
+    if (!shadowed_) shadow_standin_ = make_shadow_standin(5, 2);
+    if (!spot_shadowed_) spot_shadow_standin_ = make_shadow_standin(6, 1);
     const VkDescriptorSetLayout sets[] = {frame_layout_, gpu.set_layout()};
     layout_ = vk::make_pipeline_layout(device, sets, sizeof(ForwardPushConstants));
 }
 
-void ForwardPass::make_shadow_standin() {
-    // Never sampled (the cascade count is 0) but the layout has the binding: a cleared
-    // 2-layer image keeps the descriptor valid without a shadow pass.
-    shadow_standin_ = vk::Image(ctx_, vk::ImageInfo{VK_FORMAT_R16G16B16A16_SFLOAT, {1, 1}, 2, 1,
-                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+vk::Image ForwardPass::make_shadow_standin(uint32_t binding, uint32_t layers) {
+    // Never sampled (that map's light index is unset) but the layout has the binding: a
+    // cleared image with the map's view type keeps the descriptor valid without its pass.
+    vk::Image standin(ctx_, vk::ImageInfo{VK_FORMAT_R16G16B16A16_SFLOAT, {1, 1}, layers, 1,
+                                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
     const vk::ImageBarrier to_dst{VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                   VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                                   VK_ACCESS_2_TRANSFER_WRITE_BIT};
@@ -80,18 +84,20 @@ void ForwardPass::make_shadow_standin() {
                                    VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     const VkClearColorValue far{{1.0f, 1.0f, 1.0f, 1.0f}};
-    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 2};
+    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers};
     ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-        vk::transition(cmd, shadow_standin_, to_dst);
-        vkCmdClearColorImage(cmd, shadow_standin_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
-        vk::transition(cmd, shadow_standin_, to_read);
+        vk::transition(cmd, standin, to_dst);
+        vkCmdClearColorImage(cmd, standin.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
+        vk::transition(cmd, standin, to_read);
     });
-    vk::write_image_descriptor(ctx_.device(), frame_set_, 5, 0, shadow_standin_.view(), shadow_sampler_);
+    vk::write_image_descriptor(ctx_.device(), frame_set_, binding, 0, standin.view(), shadow_sampler_);
+    return standin;
 }
 
 PassIO ForwardPass::declare() const {
     PassIO io;
     if (shadowed_) io.sampled.push_back(kShadowMapImage);
+    if (spot_shadowed_) io.sampled.push_back(kSpotShadowMapImage);
     io.color.push_back({"hdr_color", {kHdrColorFormat, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
     io.depth = DepthWrite{"depth", {kDepthFormat, SizeClass::Render, 2}, 0.0f};  // reverse-Z: far = 0
     return io;
@@ -101,6 +107,9 @@ void ForwardPass::prepare(const PassSetup& setup) {
     // The graph's images are new after every compile (the renderer waits idle first).
     if (shadowed_)
         vk::write_image_descriptor(ctx_.device(), frame_set_, 5, 0, setup.sampled.at(kShadowMapImage), shadow_sampler_);
+    if (spot_shadowed_)
+        vk::write_image_descriptor(ctx_.device(), frame_set_, 6, 0, setup.sampled.at(kSpotShadowMapImage),
+                                   shadow_sampler_);
     if (setup.view_mask == view_mask_) return;
     view_mask_ = setup.view_mask;
     vk::GraphicsPipelineDesc desc;

@@ -1,8 +1,9 @@
 #pragma once
 // Forward shading of the scene into the HDR eye images (both eyes in one multiview
 // scope), then the background where nothing was drawn. Reverse-Z float depth. Reads the
-// cascaded shadow map when the scene has a shadow-casting directional light (only then:
-// otherwise nobody reads the shadow pass and the graph drops it).
+// cascaded shadow map when the scene has a shadow-casting directional light, the spot
+// shadow map when it has a shadow-casting spot light (only then: otherwise nobody reads
+// that shadow pass and the graph drops it).
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
@@ -26,7 +27,7 @@ public:
 
 private:
     void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items);
-    void make_shadow_standin();
+    vk::Image make_shadow_standin(uint32_t binding, uint32_t layers);
 
     vk::VulkanContext& ctx_;
     const Scene& scene_;
@@ -43,6 +44,8 @@ private:
     vk::Handle<VkPipeline> sky_;
     bool shadowed_ = false;            // the scene has a shadow-casting directional light
     vk::Image shadow_standin_;         // 2-layer 1×1 stand-in for the shadow map otherwise
+    bool spot_shadowed_ = false;       // the scene has a shadow-casting spot light
+    vk::Image spot_shadow_standin_;    // 1×1 stand-in for the spot shadow map otherwise
     vk::Handle<VkSampler> shadow_sampler_;
 };
 

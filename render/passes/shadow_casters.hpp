@@ -1,7 +1,7 @@
 #pragma once
-// The depth-only draw of the scene's shadow casters, shared by the shadow passes: one
-// pipeline on shadow.vert/shadow.frag that picks its light matrix from the frame uniforms
-// by index.
+// The depth-only draw of the scene's shadow casters, shared by the shadow passes (the
+// cascades of the directional light, the spot light's map): one pipeline on
+// shadow.vert/shadow.frag that picks its light matrix from the frame uniforms by index.
 // Not a pass itself: each pass owns one and records it into its own attachment.
 #include <vector>
 
@@ -11,6 +11,8 @@
 namespace parallax {
 
 constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
+// Light-matrix index of the spot light's map; 0 … 2·kMaxShadowCascades − 1 are cascade layers.
+constexpr uint32_t kSpotShadowMatrix = 2 * kMaxShadowCascades;
 
 class ShadowCasters {
 public:
