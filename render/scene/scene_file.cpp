@@ -91,11 +91,14 @@ private:
         return env;
     }
 
-    LightShadow shadow(const json& v, const std::string& path) const {
+    // `cascaded`: the cascade knobs are read; a spot light has one map, so for it they are
+    // unknown fields (rejected by finish()).
+    LightShadow shadow(const json& v, const std::string& path, bool cascaded) const {
         strict::Object o(v, source_, path);
         LightShadow s;
         s.enabled = true;
-        if (const json* c = o.optional("cascades")) s.cascades = int(strict::integer_in(*c, source_, o.path("cascades"), 1, 4));
+        if (const json* c = cascaded ? o.optional("cascades") : nullptr)
+            s.cascades = int(strict::integer_in(*c, source_, o.path("cascades"), 1, 4));
         if (const json* r = o.optional("resolution")) {
             s.resolution = int(strict::integer_in(*r, source_, o.path("resolution"), 256, 8192));
             if ((s.resolution & (s.resolution - 1)) != 0) strict::fail(source_, o.path("resolution"), "must be a power of two");
@@ -107,9 +110,11 @@ private:
         };
         number("depth_bias", s.depth_bias, 0.0, 16.0);
         number("normal_offset", s.normal_offset, 0.0, 16.0);
-        number("split_lambda", s.split_lambda, 0.0, 1.0);
-        number("blend_band", s.blend_band, 0.0, 0.5);
-        number("distance", s.distance, 0.01, 1e6);
+        if (cascaded) {
+            number("split_lambda", s.split_lambda, 0.0, 1.0);
+            number("blend_band", s.blend_band, 0.0, 0.5);
+            number("distance", s.distance, 0.01, 1e6);
+        }
         o.finish();
         return s;
     }
@@ -135,7 +140,7 @@ private:
         }
         if (const json* c = o.optional("color")) l.color = color(*c, o.path("color"));
         if (const json* i = o.optional("intensity")) l.intensity = float(strict::number_in(*i, source_, o.path("intensity"), 0.0, 1e9));
-        if (const json* s = o.optional("shadows")) l.shadow = shadow(*s, o.path("shadows"));
+        if (const json* s = o.optional("shadows")) l.shadow = shadow(*s, o.path("shadows"), l.type != Light::Type::Spot);
         o.finish();
         return l;
     }

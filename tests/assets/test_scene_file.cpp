@@ -95,6 +95,25 @@ TEST_F(SceneFile, ShadowFilterKnobs) {
     EXPECT_NE(error_of(j).find("lights[0].shadows.pcf_radius: value 9"), std::string::npos) << error_of(j);
 }
 
+// A spot light has one shadow map: the filter knobs apply, the cascade knobs are unknown fields.
+TEST_F(SceneFile, SpotShadowsTakeTheFilterKnobsAndRejectCascades) {
+    json j = example();
+    j["lights"][2]["shadows"] = json::parse(R"({"resolution": 1024, "strength": 0.5, "pcf_radius": 2,
+                                               "depth_bias": 1.5, "normal_offset": 2})");
+    const LightShadow s = load_scene(write(j)).lights[3].shadow;
+    EXPECT_TRUE(s.enabled);
+    EXPECT_EQ(s.resolution, 1024);
+    EXPECT_FLOAT_EQ(s.strength, 0.5f);
+    EXPECT_EQ(s.pcf_radius, 2);
+    EXPECT_FLOAT_EQ(s.depth_bias, 1.5f);
+    EXPECT_FLOAT_EQ(s.normal_offset, 2.0f);
+    for (const char* key : {"cascades", "split_lambda", "blend_band", "distance"}) {
+        json k = j;
+        k["lights"][2]["shadows"][key] = 1;
+        EXPECT_EQ(error_of(k), std::string("scene.json: lights[2].shadows.") + key + ": unknown field");
+    }
+}
+
 TEST_F(SceneFile, EnvironmentOnlyAndConstant) {
     const Scene s = load_scene(write(json::parse(R"({"environment": {"constant": [0.5, 0.5, 0.5]}})")));
     EXPECT_EQ(s.environment.kind, Environment::Kind::Constant);
