@@ -1,5 +1,5 @@
 # Real renders on the real device (lavapipe) with the Khronos validation layer on.
-add_library(parallax_render_testing STATIC render_testing.cpp)
+add_library(parallax_render_testing STATIC render_testing.cpp shadow_testing.cpp)
 target_link_libraries(parallax_render_testing PUBLIC parallax_render GTest::gtest)
 
 parallax_add_test(render_projection_test projection_test.cpp)
@@ -32,3 +32,6 @@ target_link_libraries(render_shadow_test PRIVATE parallax_render_testing)
 
 parallax_add_test(render_spot_shadow_fit_test spot_shadow_fit_test.cpp)
 target_link_libraries(render_spot_shadow_fit_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_spot_shadow_test spot_shadow_test.cpp)
+target_link_libraries(render_spot_shadow_test PRIVATE parallax_render_testing)

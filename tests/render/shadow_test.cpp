@@ -7,22 +7,17 @@
 #include <optional>
 #include <vector>
 
-#include <glm/gtc/quaternion.hpp>
-
 #include "render/multiview_probe.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/shadow_cascades.hpp"
 #include "tests/render/render_testing.hpp"
+#include "tests/render/shadow_testing.hpp"
 
 namespace parallax::testing {
 namespace {
 
 constexpr uint32_t kSize = 256;
 constexpr float kPlaneHalf = 20.0f;  // the plane's top face is y = 0, x in ±20, z in [-40, 0]
-
-struct Box {
-    glm::vec3 centre, size;
-};
 
 // Near, middle and far casters: view depths ≈ 2, 6 and 15 m fall in cascades 0, 1 and 2.
 const std::vector<Box> kBoxes = {{{-0.3f, 0.35f, -1.4f}, glm::vec3(0.3f)},
@@ -38,10 +33,7 @@ const std::vector<Box> kRod = {{{0.0f, 0.5f, -6.0f}, {0.3f, 0.3f, 10.0f}}};
 Scene shadow_scene(bool shadows, const std::vector<Box>& boxes = kBoxes) {
     Scene scene;
     scene.name = "shadow boxes";
-    Material white;
-    white.base_color_factor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
-    white.metallic_factor = 0.0f;
-    white.roughness_factor = 1.0f;
+    const Material white = matte_white();
     add_box(scene, glm::vec3(0.0f, -0.05f, -kPlaneHalf), glm::vec3(2 * kPlaneHalf, 0.1f, 2 * kPlaneHalf), white);
     for (const Box& b : boxes) add_box(scene, b.centre, b.size, white);
     Light sun;
@@ -54,52 +46,16 @@ Scene shadow_scene(bool shadows, const std::vector<Box>& boxes = kBoxes) {
     return scene;  // no environment: a shadowed plane pixel is black
 }
 
-Pose looking_down() {
-    Pose head;
-    head.position = glm::dvec3(0.0, 1.6, 0.0);
-    head.orientation = glm::angleAxis(-0.5236, glm::dvec3(1, 0, 0));  // 30° down
-    return head;
-}
-
 HmdProfile hmd() {
     const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
     return small_hmd(kSize, kSize, fov, fov);
 }
 
-// Slab test; the entry distance when the ray meets the (grown) box at t > 0.
-std::optional<float> hit_box(const glm::vec3& o, const glm::vec3& d, const Box& b, float grow) {
-    const glm::vec3 lo = b.centre - 0.5f * b.size - grow, hi = b.centre + 0.5f * b.size + grow;
-    float t0 = 0.0f, t1 = 1e30f;
-    for (int a = 0; a < 3; ++a) {
-        if (std::abs(d[a]) < 1e-9f) {
-            if (o[a] < lo[a] || o[a] > hi[a]) return std::nullopt;
-            continue;
-        }
-        float ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
-    }
-    if (t0 > t1) return std::nullopt;
-    return t0;
-}
-
-enum class Predicted { Skip, Lit, Shadowed };
-
-struct PlanePixel {
-    Predicted predicted = Predicted::Skip;
-    glm::vec3 world{0.0f};
-    float view_depth = 0.0f;
-};
-
 // What the eye sees at a pixel: the plane (not hidden by a box), and whether the plane
 // point is certainly lit or certainly shadowed by the boxes, `margin` from any edge.
 PlanePixel classify(const EyeView& eye, uint32_t col, uint32_t row, const std::vector<Box>& boxes = kBoxes,
                     std::optional<float> fixed_margin = std::nullopt) {
-    const glm::mat4 inverse = glm::inverse(eye.projection * eye.view);
-    const glm::vec2 ndc((col + 0.5f) / kSize * 2.0f - 1.0f, (row + 0.5f) / kSize * 2.0f - 1.0f);
-    const glm::vec4 far_point = inverse * glm::vec4(ndc, 0.5f, 1.0f);
-    const glm::vec3 dir = glm::normalize(glm::vec3(far_point) / far_point.w - eye.position);
+    const glm::vec3 dir = pixel_ray(eye, col, row, kSize);
     PlanePixel px;
     if (dir.y >= -1e-4f) return px;
     const float t = -eye.position.y / dir.y;
@@ -205,21 +161,14 @@ TEST_F(PredictedShadowTest, PerEyeCascadeSetsShadowTheSamePoints) {
 TEST_F(ShadowTest, BothEyesAgreeOnShadowedPoints) {
     const auto eyes = eye_views(hmd(), looking_down());
     const StereoImages images = render(shadow_scene(true), StereoMode::TwoPass);
-    int checked = 0;
-    for (uint32_t row = 0; row < kSize; ++row)
-        for (uint32_t col = 0; col < kSize; ++col) {
-            const PlanePixel left = classify(eyes[0], col, row);
-            if (left.predicted != Predicted::Shadowed) continue;
-            const glm::vec4 clip = eyes[1].projection * eyes[1].view * glm::vec4(left.world, 1.0f);
-            const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-            const int rc = int(std::floor((ndc.x * 0.5f + 0.5f) * kSize)), rr = int(std::floor((ndc.y * 0.5f + 0.5f) * kSize));
-            if (rc < 0 || rr < 0 || rc >= int(kSize) || rr >= int(kSize)) continue;
-            if (classify(eyes[1], uint32_t(rc), uint32_t(rr)).predicted != Predicted::Shadowed) continue;
-            ++checked;
-            EXPECT_LT(pixel(images.hdr[0], col, row)[1], 1e-3f);
-            EXPECT_LT(pixel(images.hdr[1], uint32_t(rc), uint32_t(rr))[1], 1e-3f);
-        }
-    EXPECT_GT(checked, 20);
+    const auto pairs = shadowed_in_both_eyes(eyes, kSize, [](const EyeView& eye, uint32_t col, uint32_t row) {
+        return classify(eye, col, row);
+    });
+    for (const auto& [left, right] : pairs) {
+        EXPECT_LT(pixel(images.hdr[0], left.x, left.y)[1], 1e-3f);
+        EXPECT_LT(pixel(images.hdr[1], right.x, right.y)[1], 1e-3f);
+    }
+    EXPECT_GT(pairs.size(), 20u);
 }
 
 // No seam across a cascade boundary: along the rod's shadow, the rendered shadow's width
