@@ -28,10 +28,7 @@ Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
         vec3 l;
         vec3 incident = light_incidence(frame.lights[i], p, l);
         if (dot(n, l) <= 0.0) continue;
-        if (frame.shadows.params.x > 0.5 && i == uint(frame.shadows.params.y + 0.5)) {
-            // Strength 1 removes the light fully; below 1 only darkens (algorithms digest 2.2).
-            incident *= mix(1.0, shadow_visibility(p, n, l), frame.shadows.params.z);
-        }
+        incident *= light_shadow(i, p, n, l);  // the shadowed lights' visibility, strength applied
         Reflected r = direct_reflected(s, n, v, l, incident);
         total.diffuse += r.diffuse;
         total.specular += r.specular;
