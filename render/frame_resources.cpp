@@ -59,23 +59,9 @@ void FrameResources::make_standins(vk::VulkanContext& ctx) {
                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
     standin_lut_ = vk::Image(ctx, vk::ImageInfo{VK_FORMAT_R16G16B16A16_SFLOAT, {1, 1}, 1, 1,
                                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
-    const vk::ImageBarrier to_dst{VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    const vk::ImageBarrier to_read{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                   VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     const VkClearColorValue black{};
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-        const VkImageSubresourceRange cube_range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6};
-        const VkImageSubresourceRange lut_range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vk::transition(cmd, standin_cube_, to_dst);
-        vk::transition(cmd, standin_lut_, to_dst);
-        vkCmdClearColorImage(cmd, standin_cube_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &cube_range);
-        vkCmdClearColorImage(cmd, standin_lut_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &lut_range);
-        vk::transition(cmd, standin_cube_, to_read);
-        vk::transition(cmd, standin_lut_, to_read);
-    });
+    vk::clear_to_readable(ctx, standin_cube_.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6}, black);
+    vk::clear_to_readable(ctx, standin_lut_.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}, black);
 }
 
 VkImageView FrameResources::irradiance_view() const {

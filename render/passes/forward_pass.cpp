@@ -82,19 +82,8 @@ vk::Image ForwardPass::make_shadow_standin(uint32_t binding, uint32_t layers) {
     // cleared image with the map's view type keeps the descriptor valid without its pass.
     vk::Image standin(ctx_, vk::ImageInfo{VK_FORMAT_R16G16B16A16_SFLOAT, {1, 1}, layers, 1,
                                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
-    const vk::ImageBarrier to_dst{VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    const vk::ImageBarrier to_read{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                   VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     const VkClearColorValue far{{1.0f, 1.0f, 1.0f, 1.0f}};
-    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers};
-    ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-        vk::transition(cmd, standin, to_dst);
-        vkCmdClearColorImage(cmd, standin.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
-        vk::transition(cmd, standin, to_read);
-    });
+    vk::clear_to_readable(ctx_, standin.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers}, far);
     vk::write_image_descriptor(ctx_.device(), frame_set_, binding, 0, standin.view(), shadow_sampler_);
     return standin;
 }

@@ -81,6 +81,21 @@ void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& b) 
     transition(cmd, image.get(), {image.aspect(), 0, image.info().mip_levels, 0, image.info().layers}, b);
 }
 
+void clear_to_readable(VulkanContext& ctx, VkImage image, const VkImageSubresourceRange& range,
+                       const VkClearColorValue& value) {
+    const ImageBarrier to_dst{VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                              0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    const ImageBarrier to_read{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                               VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        transition(cmd, image, range, to_dst);
+        vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &value, 1, &range);
+        transition(cmd, image, range, to_read);
+    });
+}
+
 Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
                    const void* pixels, size_t bytes) {
     Image image(ctx, ImageInfo{format, {width, height}, 1, 1,

@@ -50,6 +50,11 @@ void transition(VkCommandBuffer cmd, const Image& image, const ImageBarrier& bar
 // The same for an explicit subresource range (cubemaps, single mips).
 void transition(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, const ImageBarrier& barrier);
 
+// Clears `range` of a freshly created image to `value` and leaves it shader-readable: the
+// stand-ins that keep a descriptor valid when nothing produces its image.
+void clear_to_readable(VulkanContext& ctx, VkImage image, const VkImageSubresourceRange& range,
+                       const VkClearColorValue& value);
+
 // Uploads RGBA8 / RGBA32F pixels into layer 0, mip 0 and leaves the image shader-readable.
 Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
                    const void* pixels, size_t bytes);
