@@ -55,7 +55,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                const RendererOptions& options)
     : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), graph_(ctx), timer_(ctx, kMaxTimedPasses) {
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
-    frame_ = std::make_unique<FrameResources>(ctx, scene);
+    frame_ = std::make_unique<FrameResources>(ctx, scene, options.ibl ? *options.ibl : default_ibl_settings());
     if (const auto light = shadowed_light(scene))
         shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, cascade_settings(scene.lights[*light]),
                                                options.shadow_per_eye ? 2 : 1);

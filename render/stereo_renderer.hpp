@@ -4,12 +4,14 @@
 // GPU time of every pass. read_back() returns the panel images (and HDR eye images).
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "render/graph/gpu_timer.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/hmd/hmd_profile.hpp"
+#include "render/ibl/environment_lighting.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_views.hpp"
 #include "tracking/pose.hpp"
@@ -34,6 +36,9 @@ struct RendererOptions {
     bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
     // One cascade set per eye instead of one shared set: only to measure what sharing saves.
     bool shadow_per_eye = false;
+    // Image-based-lighting precompute settings; empty: default_ibl_settings() (disk cache on).
+    // `parallax tradeoff --knob ibl` sets the sample counts and turns the cache off.
+    std::optional<IblSettings> ibl;
 };
 
 struct FrameStats {
