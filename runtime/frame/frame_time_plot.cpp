@@ -1,57 +1,21 @@
 #include "runtime/frame/frame_time_plot.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
-#include <string>
 
-// Debian's libstb.so carries the implementation; only the declarations are needed here.
-#include <stb_image_write.h>
-
-#include "runtime/atomic_file.hpp"
+#include "runtime/frame/plot_canvas.hpp"
 
 namespace parallax {
 namespace {
 
-using Color = std::array<uint8_t, 4>;
-constexpr Color kAxis{60, 60, 60, 255};
-constexpr Color kGrid{225, 225, 225, 255};
-constexpr Color kFrameTime{30, 90, 200, 255};
-constexpr Color kRefresh{210, 40, 40, 255};
-constexpr Color kBudget{240, 150, 20, 255};
-constexpr Color kScale{40, 160, 60, 255};
-constexpr Color kMiss{210, 40, 40, 255};
-
-struct Canvas {
-    RgbaImage& image;
-
-    void set(int x, int y, const Color& c) {
-        if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-        const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(image.width) +
-                          static_cast<size_t>(x)) * 4;
-        std::copy(c.begin(), c.end(), image.pixels.begin() + static_cast<std::ptrdiff_t>(i));
-    }
-    // Bresenham: exact integer steps, no dependence on anti-aliasing state.
-    void line(int x0, int y0, int x1, int y1, const Color& c) {
-        const int dx = std::abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
-        const int dy = -std::abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
-        int error = dx + dy;
-        for (;;) {
-            set(x0, y0, c);
-            if (x0 == x1 && y0 == y1) return;
-            const int e2 = 2 * error;
-            if (e2 >= dy) { error += dy; x0 += sx; }
-            if (e2 <= dx) { error += dx; y0 += sy; }
-        }
-    }
-    void hline(int x0, int x1, int y, const Color& c, int dash = 0) {
-        for (int x = x0; x <= x1; ++x) {
-            if (dash == 0 || (x / dash) % 2 == 0) set(x, y, c);
-        }
-    }
-};
+constexpr PlotColor kAxis{60, 60, 60, 255};
+constexpr PlotColor kGrid{225, 225, 225, 255};
+constexpr PlotColor kFrameTime{30, 90, 200, 255};
+constexpr PlotColor kRefresh{210, 40, 40, 255};
+constexpr PlotColor kBudget{240, 150, 20, 255};
+constexpr PlotColor kScale{40, 160, 60, 255};
+constexpr PlotColor kMiss{210, 40, 40, 255};
 
 // The plot area inside the image, and the mapping from (frame, value) into it.
 struct PlotArea {
@@ -68,11 +32,6 @@ struct PlotArea {
     }
 };
 
-void append_bytes(void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                               static_cast<size_t>(size));
-}
-
 }  // namespace
 
 RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
@@ -80,14 +39,7 @@ RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
     if (options.width < 64 || options.height < 32) {
         throw std::invalid_argument("frame-time plot: image must be at least 64x32");
     }
-    RgbaImage image;
-    image.width = options.width;
-    image.height = options.height;
-    image.pixels.resize(static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4);
-    for (size_t i = 0; i < image.pixels.size(); i += 4) {
-        std::copy(std::begin(kPlotBackground), std::end(kPlotBackground),
-                  image.pixels.begin() + static_cast<std::ptrdiff_t>(i));
-    }
+    RgbaImage image = blank_plot_image(options.width, options.height);
     Canvas canvas{image};
 
     // Room for twice the refresh period and for the slowest frame short of the worst 2%: a
@@ -135,13 +87,7 @@ RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
 void write_frame_time_plot(const std::filesystem::path& path,
                            const std::vector<FrameRecord>& frames,
                            const FrameTimePlotOptions& options) {
-    const RgbaImage image = draw_frame_time_plot(frames, options);
-    std::string png;
-    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 4,
-                                image.pixels.data(), image.width * 4)) {
-        throw std::runtime_error(path.string() + ": PNG encoding failed");
-    }
-    write_file_atomic(path, png);
+    write_png_atomically(path, draw_frame_time_plot(frames, options));
 }
 
 }  // namespace parallax

@@ -7,14 +7,9 @@
 #include <vector>
 
 #include "runtime/frame/frame_record.hpp"
+#include "runtime/frame/plot_canvas.hpp"
 
 namespace parallax {
-
-struct RgbaImage {
-    int width = 0;
-    int height = 0;
-    std::vector<uint8_t> pixels;  // RGBA8, row-major, top row first
-};
 
 struct FrameTimePlotOptions {
     int width = 1200;
@@ -22,8 +17,6 @@ struct FrameTimePlotOptions {
     double refresh_period_ms = 0.0;  // 0: not drawn
     double budget_ms = 0.0;          // 0: not drawn
 };
-
-inline constexpr uint8_t kPlotBackground[4] = {255, 255, 255, 255};
 
 // Throws std::invalid_argument on a size below 64x32.
 RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
