@@ -1,0 +1,44 @@
+#pragma once
+// How far a rendered HDR image is from a reference rendering of the same view: the error
+// half of `parallax tradeoff` (docs/performance.md, "Speed and accuracy"). Images are
+// linear RGBA floats as StereoRenderer::read_back() returns them; alpha is ignored.
+#include <cstddef>
+#include <span>
+
+namespace parallax {
+
+// PSNR's peak: display white. display_encode clamps the HDR image to [0, 1] before sRGB
+// encoding, so 1 is the largest value a viewer can see; brighter HDR values still count
+// in the RMSE (they are what exposure or bloom would reveal).
+inline constexpr double kPsnrPeak = 1.0;
+// A pixel's error is visible when its luminance differs from the reference's by more than
+// 2% (Weber's law: about one just-noticeable difference at photopic levels). Below 5% of
+// display white the threshold stops shrinking (the eye's threshold is roughly constant
+// in absolute terms there), so noise in near-black pixels does not count as visible.
+inline constexpr double kVisibleRelativeError = 0.02;
+inline constexpr double kVisibleLuminanceFloor = 0.05;
+
+struct ImageError {
+    double rmse = 0.0;              // over R, G and B of every pixel
+    double psnr_db = 0.0;           // 20 log10(kPsnrPeak / rmse); +infinity when rmse is 0
+    double visible_fraction = 0.0;  // share of pixels whose luminance error is visible
+    size_t pixels = 0;
+};
+
+// Sums over several image pairs (both eyes), so the metrics cover all their pixels at once.
+class ImageErrorAccumulator {
+public:
+    // Throws std::invalid_argument when the sizes differ or are not whole RGBA pixels.
+    void add(std::span<const float> reference, std::span<const float> test);
+    ImageError result() const;
+
+private:
+    double squared_sum_ = 0.0;
+    size_t visible_ = 0;
+    size_t pixels_ = 0;
+};
+
+// Rec. 709 / sRGB primaries.
+double relative_luminance(const float* rgb);
+
+}  // namespace parallax
