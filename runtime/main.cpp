@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
     parallax::CommandResult result;
     parallax::register_render_command(app, result);
     parallax::register_bench_command(app, result);
+    parallax::register_tradeoff_command(app, result);
     parallax::register_hmd_command(app, result);
     parallax::register_scene_command(app, result);
     parallax::register_predict_command(app, result);

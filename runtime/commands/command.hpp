@@ -12,6 +12,7 @@ struct CommandResult {
 
 void register_render_command(CLI::App& app, CommandResult& result);
 void register_bench_command(CLI::App& app, CommandResult& result);
+void register_tradeoff_command(CLI::App& app, CommandResult& result);
 void register_hmd_command(CLI::App& app, CommandResult& result);
 void register_scene_command(CLI::App& app, CommandResult& result);
 void register_predict_command(CLI::App& app, CommandResult& result);

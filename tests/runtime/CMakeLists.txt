@@ -24,3 +24,13 @@ parallax_add_test(view_tests view_test.cpp)
 target_link_libraries(view_tests PRIVATE parallax_window nlohmann_json::nlohmann_json)
 target_compile_definitions(view_tests PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(view_tests parallax)
+
+# `parallax tradeoff`: the image metrics on known images, and the command as a user runs
+# it (lavapipe, validation on): tiny runs of each knob, refusals.
+parallax_add_test(image_error_test image_error_test.cpp tradeoff_plot_test.cpp)
+target_link_libraries(image_error_test PRIVATE parallax_commands)
+
+parallax_add_test(tradeoff_cli_test tradeoff_cli_test.cpp)
+target_link_libraries(tradeoff_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
+target_compile_definitions(tradeoff_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+add_dependencies(tradeoff_cli_test parallax)

@@ -1,0 +1,197 @@
+// parallax tradeoff: the cost/error curve of one quality knob (shadow maps or the IBL
+// pre-filter) on one scene: JSON with cost and error per setting, and a PNG of the curve.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "render/multiview_probe.hpp"
+#include "render/vk/vulkan_context.hpp"
+#include "runtime/commands/command.hpp"
+#include "runtime/device_setup.hpp"
+#include "runtime/input_error.hpp"
+#include "runtime/output_files.hpp"
+#include "runtime/scene_setup.hpp"
+#include "runtime/tradeoff.hpp"
+#include "runtime/tradeoff_plot.hpp"
+
+namespace parallax {
+namespace {
+
+struct TradeoffFlags {
+    std::string scene;
+    std::string hmd;
+    std::string knob;
+    std::optional<std::string> pose;
+    int frames = 5;
+    float scale = 0.5f;
+    int settings = 0;  // 0: the whole ladder; N: its N cheapest settings (quick runs, tests)
+    std::string stereo = "auto";
+    std::string json = "out/tradeoff.json";
+    std::string plot;  // default: the JSON's name with .png
+    DeviceFlags device;
+};
+
+struct TradeoffResult {
+    SettingMeasurement reference;
+    std::vector<SettingMeasurement> settings;
+    std::optional<SettingMeasurement> shared, per_eye;  // shadows: the sharing comparison
+};
+
+void check_flags(const TradeoffFlags& flags) {
+    if (flags.frames < 1) throw InputError("--frames: expected at least 1");
+    if (!(flags.scale > 0.0f && flags.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    if (flags.settings < 0) throw InputError("--settings: expected 0 (all) or more");
+    if (flags.json.empty()) throw InputError("--json: expected a file name");
+}
+
+TradeoffResult measure_all(TradeoffMeasurer& measurer, TradeoffKnob knob, const Scene& scene, int count) {
+    std::vector<TradeoffSetting> ladder = tradeoff_ladder(knob, scene);
+    if (count > 0 && size_t(count) < ladder.size()) ladder.resize(size_t(count));
+    TradeoffResult result;
+    result.reference = measurer.reference();
+    for (size_t i = 0; i < ladder.size(); ++i) {
+        std::fprintf(stderr, "tradeoff: setting %zu/%zu\n", i + 1, ladder.size());
+        result.settings.push_back(measurer.measure(ladder[i]));
+    }
+    if (knob == TradeoffKnob::Shadows) {
+        // Back to back on the same setting, so the ratio sees the same machine load.
+        TradeoffSetting shared = sharing_comparison_setting(scene), per_eye = shared;
+        shared.label += " shared";
+        per_eye.label += " per-eye";
+        per_eye.shadow_per_eye = true;
+        std::fprintf(stderr, "tradeoff: shared vs per-eye cascades\n");
+        result.shared = measurer.measure(shared);
+        result.per_eye = measurer.measure(per_eye);
+    }
+    return result;
+}
+
+nlohmann::json sharing_json(const SettingMeasurement& shared, const SettingMeasurement& per_eye) {
+    const double a = shared.pass_gpu_ms.count("shadow") ? shared.pass_gpu_ms.at("shadow") : 0.0;
+    const double b = per_eye.pass_gpu_ms.count("shadow") ? per_eye.pass_gpu_ms.at("shadow") : 0.0;
+    return {{"shared", to_json(shared, TradeoffKnob::Shadows)},
+            {"per_eye", to_json(per_eye, TradeoffKnob::Shadows)},
+            {"shadow_ms_shared_over_per_eye", b > 0.0 ? a / b : 0.0},
+            {"frame_ms_shared_over_per_eye", per_eye.frame_ms > 0.0 ? shared.frame_ms / per_eye.frame_ms : 0.0}};
+}
+
+nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {
+    nlohmann::json report = run;
+    report["error_metric"] = {
+        {"images", "both eyes' HDR images (linear RGB), render resolution"},
+        {"rmse", "over R, G, B of every pixel"},
+        {"psnr_peak", kPsnrPeak},
+        {"visible", {{"relative_luminance_error", kVisibleRelativeError}, {"luminance_floor", kVisibleLuminanceFloor}}}};
+    report["cost_metric"] = knob == TradeoffKnob::Shadows ? "median of shadow + forward GPU ms per frame"
+                                                          : "IBL precompute wall ms (no disk cache)";
+    report["reference"] = to_json(r.reference, knob);
+    report["settings"] = nlohmann::json::array();
+    for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
+    if (r.shared && r.per_eye) report["shadow_sharing"] = sharing_json(*r.shared, *r.per_eye);
+    return report;
+}
+
+std::vector<CurvePoint> curve(const TradeoffResult& r) {
+    std::vector<CurvePoint> points;
+    // The reference's PSNR against itself is infinite: it is the curve's asymptote, not a point.
+    for (const SettingMeasurement& m : r.settings)
+        if (std::isfinite(m.error.psnr_db)) points.push_back({m.setting.label, m.cost_ms, m.error.psnr_db});
+    return points;
+}
+
+CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale) {
+    CurvePlotOptions o;
+    char title[256];
+    std::snprintf(title, sizeof title, "tradeoff %s: %s, scale %.2f (vs %s)", to_string(knob),
+                  scene.name.c_str(), scale, tradeoff_reference(knob, scene).label.c_str());
+    o.title = title;
+    o.x_label = knob == TradeoffKnob::Shadows ? "shadow + forward GPU ms (median)" : "IBL precompute ms";
+    o.y_label = "PSNR dB (peak 1, HDR, both eyes)";
+    return o;
+}
+
+void write_outputs(const TradeoffFlags& flags, const nlohmann::json& report, const std::vector<CurvePoint>& points,
+                   const CurvePlotOptions& options) {
+    const std::filesystem::path json = flags.json;
+    std::filesystem::path plot = flags.plot;
+    if (plot.empty()) plot = std::filesystem::path(json).replace_extension(".png");
+    for (const auto& p : {json, plot})
+        if (p.has_parent_path()) ensure_output_dir(p.parent_path());
+    OutputFiles files;
+    files.add(json, [&](const std::filesystem::path& p) { write_json_file(p, report); });
+    if (!points.empty())
+        files.add(plot, [&](const std::filesystem::path& p) { write_curve_plot(p, points, options); });
+    files.commit();
+    std::printf("  %s\n  %s\n", json.c_str(), points.empty() ? "(no plot: every setting equals the reference)" : plot.c_str());
+}
+
+void print_table(const TradeoffResult& r) {
+    std::printf("%-22s %10s %10s %10s %9s %8s\n", "setting", "cost ms", "frame ms", "rmse", "psnr dB", "visible");
+    auto row = [](const SettingMeasurement& m) {
+        std::printf("%-22s %10.2f %10.2f %10.6f %9.2f %8.4f\n", m.setting.label.c_str(), m.cost_ms, m.frame_ms,
+                    m.error.rmse, m.error.psnr_db, m.error.visible_fraction);
+    };
+    row(r.reference);
+    for (const SettingMeasurement& m : r.settings) row(m);
+    if (r.shared && r.per_eye) {
+        row(*r.shared);
+        row(*r.per_eye);
+    }
+}
+
+void run_tradeoff(const TradeoffFlags& flags) {
+    check_flags(flags);
+    const TradeoffKnob knob = parse_tradeoff_knob(flags.knob);
+    const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
+    const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
+    Scene scene = load_scene_or_default(flags.scene);
+    light_if_unlit(scene, flags.scene);
+    require_knob_target(knob, scene);
+    TradeoffRun run;
+    run.knob = knob;
+    run.pose = initial_pose(scene, hmd, flags.scene, flags.pose);
+    run.scale = flags.scale;
+    run.frames = flags.frames;
+
+    vk::VulkanContext ctx(context_options(flags.device));
+    const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
+    run.stereo = stereo.mode;
+    std::fprintf(stderr, "tradeoff: reference\n");
+    TradeoffMeasurer measurer(ctx, hmd, scene, run, tradeoff_reference(knob, scene));
+    const TradeoffResult result = measure_all(measurer, knob, scene, flags.settings);
+    require_silent_validation(ctx);
+
+    const glm::dvec3& p = run.pose.position;
+    const glm::dquat& q = run.pose.orientation;
+    const nlohmann::json info = {
+        {"knob", to_string(knob)}, {"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
+        {"stereo", to_string(stereo.mode)}, {"resolution_scale", flags.scale}, {"frames_per_setting", flags.frames},
+        {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale), std::lround(hmd.eye_resolution[1] * flags.scale)}},
+        {"pose", {p.x, p.y, p.z, q.x, q.y, q.z, q.w}}};
+    print_table(result);
+    write_outputs(flags, report_json(result, knob, info), curve(result), plot_options(knob, scene, flags.scale));
+}
+
+}  // namespace
+
+void register_tradeoff_command(CLI::App& app, CommandResult& result) {
+    auto flags = std::make_shared<TradeoffFlags>();
+    CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
+    cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
+    cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF) or ibl (pre-filter samples)")->required();
+    cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
+    cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
+    cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();
+    cmd->add_option("--settings", flags->settings, "Only the N cheapest settings of the ladder (0: all)")->capture_default_str();
+    cmd->add_option("--stereo", flags->stereo, "auto, multiview or two-pass")->capture_default_str();
+    cmd->add_option("--json", flags->json, "Output JSON file")->capture_default_str();
+    cmd->add_option("--plot", flags->plot, "Output PNG (default: the JSON file's name with .png)");
+    add_device_flags(*cmd, flags->device);
+    cmd->callback([flags, &result] {
+        run_tradeoff(*flags);
+        result.exit_code = 0;
+    });
+}
+
+}  // namespace parallax

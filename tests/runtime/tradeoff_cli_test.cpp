@@ -1,0 +1,145 @@
+// `parallax tradeoff` run as a user would, with validation on: a tiny run of each knob
+// (a 64x64 headset, two settings, one frame each) writes a JSON with cost and error per
+// setting and a PNG curve; the reference against itself has no error; a scene with nothing
+// for the knob is refused with one line and exit 2, writing nothing. No timing thresholds.
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "render/hmd/hmd_profile.hpp"
+#include "tests/cli_testing.hpp"
+
+namespace parallax {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::CliRun;
+using testing::line_count;
+using testing::run_parallax;
+using testing::slurp;
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = fs::path(PARALLAX_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+fs::path tiny_hmd_file(const fs::path& dir) {
+    HmdProfile hmd;
+    hmd.name = "tiny-64";
+    hmd.refresh_hz = 90.0;
+    hmd.eye_resolution = {64, 64};
+    const fs::path file = dir / "tiny_hmd.json";
+    std::ofstream(file) << to_json(hmd).dump(2);
+    return file;
+}
+
+std::string scene(const char* name) { return (fs::path(PARALLAX_SOURCE_DIR) / "replays/scenes" / name).string(); }
+
+CliRun tiny_run(const fs::path& dir, const std::string& scene_file, const char* knob) {
+    return run_parallax("tradeoff --scene '" + scene_file + "' --hmd '" + tiny_hmd_file(dir).string() +
+                            "' --knob " + knob + " --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --settings 2 --json '" +
+                            (dir / "t.json").string() + "' --plot '" + (dir / "t.png").string() + "'",
+                        dir);
+}
+
+nlohmann::json read_json(const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+bool is_png(const fs::path& file) {
+    const std::string bytes = slurp(file);
+    return bytes.size() > 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+void expect_measurement(const nlohmann::json& m) {
+    for (const char* key : {"label", "cost_ms", "frame_ms", "rmse", "psnr_db", "visible_fraction", "pass_gpu_ms"})
+        EXPECT_TRUE(m.contains(key)) << key << " missing in " << m.dump();
+    EXPECT_GT(m["frame_ms"].get<double>(), 0.0);
+    EXPECT_GE(m["rmse"].get<double>(), 0.0);
+    EXPECT_EQ(m["pixels"].get<int>(), 2 * 64 * 64);
+}
+
+void expect_reference_is_exact(const nlohmann::json& reference) {
+    EXPECT_EQ(reference["rmse"].get<double>(), 0.0);
+    EXPECT_EQ(reference["visible_fraction"].get<double>(), 0.0);
+    EXPECT_TRUE(reference["psnr_db"].is_null());  // infinite
+}
+
+TEST(TradeoffCli, TinyShadowRunWritesCostAndErrorPerSettingAndTheSharingRatio) {
+    const fs::path dir = fresh_dir("tradeoff_cli_shadows");
+    const CliRun run = tiny_run(dir, scene("sun_shadows.json"), "shadows");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "shadows");
+    EXPECT_EQ(json["frames_per_setting"], 1);
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_EQ(json["reference"]["shadow"]["resolution"], 8192);
+    ASSERT_EQ(json["settings"].size(), 2u);
+    for (const nlohmann::json& m : json["settings"]) {
+        expect_measurement(m);
+        EXPECT_TRUE(m["pass_gpu_ms"].contains("shadow"));
+        EXPECT_GT(m["rmse"].get<double>(), 0.0);  // a 512² map is not the 8192² reference
+    }
+    const nlohmann::json& sharing = json["shadow_sharing"];
+    EXPECT_TRUE(sharing["per_eye"]["shadow"]["per_eye"].get<bool>());
+    EXPECT_GT(sharing["shadow_ms_shared_over_per_eye"].get<double>(), 0.0);
+    EXPECT_TRUE(is_png(dir / "t.png"));
+    EXPECT_NE(run.err.find("tradeoff: setting 2/2"), std::string::npos) << run.err;  // progress on stderr
+}
+
+TEST(TradeoffCli, TinyIblRunReportsThePrecomputeAsTheCost) {
+    const fs::path dir = fresh_dir("tradeoff_cli_ibl");
+    const CliRun run = tiny_run(dir, scene("royal_ibl.json"), "ibl");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "ibl");
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_EQ(json["reference"]["ibl"]["prefilter_samples"], 4096);
+    ASSERT_EQ(json["settings"].size(), 2u);
+    for (const nlohmann::json& m : json["settings"]) {
+        expect_measurement(m);
+        EXPECT_GT(m["precompute_ms"].get<double>(), 0.0);
+        EXPECT_EQ(m["cost_ms"], m["precompute_ms"]);
+    }
+    EXPECT_FALSE(json.contains("shadow_sharing"));
+    EXPECT_TRUE(is_png(dir / "t.png"));
+}
+
+void expect_refused(const fs::path& dir, const CliRun& run, const std::string& message) {
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_EQ(line_count(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir / "t.json"));
+    EXPECT_FALSE(fs::exists(dir / "t.png"));
+}
+
+TEST(TradeoffCli, SceneWithoutShadowsIsRefused) {
+    const fs::path dir = fresh_dir("tradeoff_cli_no_shadows");
+    const fs::path file = dir / "unshadowed.json";
+    std::ofstream(file) << R"({"environment": {"constant": [0.2, 0.2, 0.2]},
+        "lights": [{"type": "directional", "direction": [0, -1, 0], "intensity": 3}]})";
+    expect_refused(dir, tiny_run(dir, file.string(), "shadows"), "no shadow-casting directional light");
+}
+
+TEST(TradeoffCli, SceneWithoutEnvironmentIsRefusedForIbl) {
+    const fs::path dir = fresh_dir("tradeoff_cli_no_environment");
+    const fs::path file = dir / "dark.json";
+    std::ofstream(file) << R"({"lights": [{"type": "directional", "direction": [0, -1, 0], "shadows": {}}]})";
+    expect_refused(dir, tiny_run(dir, file.string(), "ibl"), "no environment");
+}
+
+TEST(TradeoffCli, UnknownKnobIsRefused) {
+    const fs::path dir = fresh_dir("tradeoff_cli_bad_knob");
+    expect_refused(dir, tiny_run(dir, scene("sun_shadows.json"), "bloom"), "--knob");
+}
+
+}  // namespace
+}  // namespace parallax
