@@ -45,19 +45,6 @@ TradeoffSetting ibl_setting(uint32_t prefilter_samples) {
     return s;
 }
 
-// The scene as the setting wants it (a copy only when something changes).
-struct SceneForSetting {
-    std::optional<Scene> copy;
-    const Scene& scene;
-};
-
-SceneForSetting scene_for(const Scene& base, TradeoffKnob knob, const TradeoffSetting& setting) {
-    if (knob != TradeoffKnob::Shadows) return {std::nullopt, base};
-    SceneForSetting s{Scene(base), base};
-    s.copy->lights[*shadow_target(base)].shadow = setting.shadow;
-    return s;
-}
-
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -69,10 +56,61 @@ double pass_ms(const FrameStats& stats, const char* name) {
     return 0.0;
 }
 
-void record(const FrameStats& stats, double ms, FrameSamples& samples) {
-    samples.frame_ms.push_back(ms);
-    samples.cost_ms.push_back(pass_ms(stats, "shadow") + pass_ms(stats, "forward"));
-    for (const PassTime& p : stats.passes) samples.pass_ms[p.pass].push_back(p.gpu_ms);
+// One setting's renderer and what it measured. The renderer keeps a reference to the
+// scene, so a slot is created in place and never moves.
+struct Slot {
+    TradeoffSetting setting;
+    std::optional<Scene> scene;  // a copy only when the knob changes the scene
+    std::unique_ptr<StereoRenderer> renderer;
+    FrameSamples samples;
+    SettingMeasurement result;
+};
+
+std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& base,
+                                const TradeoffRun& run, const TradeoffSetting& setting) {
+    auto slot = std::make_unique<Slot>();
+    slot->setting = setting;
+    if (run.knob == TradeoffKnob::Shadows) {
+        slot->scene = base;
+        slot->scene->lights[*shadow_target(base)].shadow = setting.shadow;
+    }
+    RendererOptions options;
+    options.stereo = run.stereo;
+    options.hdr_output = true;
+    options.resolution_scale = run.scale;
+    options.shadow_per_eye = setting.shadow_per_eye;
+    if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
+    slot->renderer = std::make_unique<StereoRenderer>(ctx, hmd, slot->scene ? *slot->scene : base, options);
+    slot->result.setting = setting;
+    for (const SetupStep& step : slot->renderer->setup_steps())
+        if (step.step == "ibl") {
+            slot->result.precompute_ms = step.ms;
+            slot->result.precompute_cached = step.cached;
+        }
+    return slot;
+}
+
+void render_frame(Slot& slot, const Pose& pose, bool measured) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FrameStats stats = slot.renderer->render(pose);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!measured) return;
+    slot.samples.frame_ms.push_back(ms);
+    slot.samples.cost_ms.push_back(pass_ms(stats, "shadow") + pass_ms(stats, "forward"));
+    for (const PassTime& p : stats.passes) slot.samples.pass_ms[p.pass].push_back(p.gpu_ms);
+}
+
+void summarise(Slot& slot, TradeoffKnob knob) {
+    SettingMeasurement& m = slot.result;
+    m.frame_ms = median(slot.samples.frame_ms);
+    for (const auto& [name, ms] : slot.samples.pass_ms) m.pass_gpu_ms[name] = median(ms);
+    m.cost_ms = knob == TradeoffKnob::Ibl ? m.precompute_ms : median(slot.samples.cost_ms);
+}
+
+ImageError error_against(const StereoImages& reference, const StereoImages& test) {
+    ImageErrorAccumulator error;
+    for (int eye = 0; eye < 2; ++eye) error.add(reference.hdr[eye], test.hdr[eye]);
+    return error.result();
 }
 
 }  // namespace
@@ -118,54 +156,31 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
 
 TradeoffSetting sharing_comparison_setting(const Scene& scene) { return shadow_setting(scene, 4, 2048, 1); }
 
-TradeoffMeasurer::TradeoffMeasurer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
-                                   const TradeoffRun& run, const TradeoffSetting& reference)
-    : ctx_(ctx), hmd_(hmd), scene_(scene), run_(run) {
-    reference_ = render(reference, reference_images_);
-    ImageErrorAccumulator self;
-    for (int eye = 0; eye < 2; ++eye) self.add(reference_images_.hdr[eye], reference_images_.hdr[eye]);
-    reference_.error = self.result();
-}
-
-SettingMeasurement TradeoffMeasurer::measure(const TradeoffSetting& setting) {
-    StereoImages images;
-    SettingMeasurement m = render(setting, images);
-    ImageErrorAccumulator error;
-    for (int eye = 0; eye < 2; ++eye) error.add(reference_images_.hdr[eye], images.hdr[eye]);
-    m.error = error.result();
-    std::fprintf(stderr, "  rmse %.5f, psnr %.2f dB, visible %.4f\n", m.error.rmse, m.error.psnr_db,
-                 m.error.visible_fraction);
-    return m;
-}
-
-SettingMeasurement TradeoffMeasurer::render(const TradeoffSetting& setting, StereoImages& images) {
-    const SceneForSetting scene = scene_for(scene_, run_.knob, setting);
-    RendererOptions options;
-    options.stereo = run_.stereo;
-    options.hdr_output = true;
-    options.resolution_scale = run_.scale;
-    options.shadow_per_eye = setting.shadow_per_eye;
-    if (run_.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
-    StereoRenderer renderer(ctx_, hmd_, scene.copy ? *scene.copy : scene.scene, options);
-    SettingMeasurement m;
-    m.setting = setting;
-    for (const SetupStep& step : renderer.setup_steps())
-        if (step.step == "ibl") m.precompute_ms = step.ms;
-    FrameSamples samples;
-    for (int i = -1; i < run_.frames; ++i) {  // one warm-up frame, not counted
+std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                                                 const TradeoffRun& run, const std::vector<TradeoffSetting>& settings) {
+    std::vector<std::unique_ptr<Slot>> slots;
+    for (size_t i = 0; i < settings.size(); ++i) {
+        std::fprintf(stderr, "tradeoff: set-up %zu/%zu %s\n", i + 1, settings.size(), settings[i].label.c_str());
+        slots.push_back(make_slot(ctx, hmd, scene, run, settings[i]));
+        render_frame(*slots.back(), run.pose, false);  // warm-up: first-use costs stay out of the medians
+    }
+    for (int round = 0; round < run.frames; ++round) {
         const auto t0 = std::chrono::steady_clock::now();
-        const FrameStats stats = renderer.render(run_.pose);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        if (i < 0) continue;
-        record(stats, ms, samples);
-        std::fprintf(stderr, "\r%s: frame %d/%d (%.1f ms)   ", setting.label.c_str(), i + 1, run_.frames, ms);
+        for (auto& slot : slots) render_frame(*slot, run.pose, true);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "\rtradeoff: round %d/%d (%zu settings, %.1f s)   ", round + 1, run.frames, slots.size(), s);
     }
     std::fprintf(stderr, "\n");
-    images = renderer.read_back();
-    m.frame_ms = median(samples.frame_ms);
-    for (const auto& [name, ms] : samples.pass_ms) m.pass_gpu_ms[name] = median(ms);
-    m.cost_ms = run_.knob == TradeoffKnob::Ibl ? m.precompute_ms : median(samples.cost_ms);
-    return m;
+    // The pose is fixed, so the last frame's images are every frame's images.
+    const StereoImages reference = slots.front()->renderer->read_back();
+    std::vector<SettingMeasurement> results;
+    for (auto& slot : slots) {
+        summarise(*slot, run.knob);
+        slot->result.error = error_against(reference, slot->renderer->read_back());
+        results.push_back(slot->result);
+        slot.reset();  // frees its images and shadow maps before the next read-back
+    }
+    return results;
 }
 
 nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
@@ -183,6 +198,7 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
                     {"irradiance_size", m.setting.ibl.irradiance_size},
                     {"prefilter_levels", m.setting.ibl.prefilter_levels}};
         j["precompute_ms"] = m.precompute_ms;
+        j["precompute_cached"] = m.precompute_cached;
     }
     return j;
 }

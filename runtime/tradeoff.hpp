@@ -4,6 +4,7 @@
 // setting, from one fixed head pose; each setting's cost (median over frames) and its HDR
 // error against the reference (runtime/image_error.hpp) make one point of the curve.
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,29 +55,17 @@ struct SettingMeasurement {
     double frame_ms = 0.0;       // median wall time of a stereo frame
     double cost_ms = 0.0;        // the knob's cost: shadow + forward GPU ms, or the IBL precompute
     double precompute_ms = 0.0;  // the IBL set-up step (0 without an environment)
+    bool precompute_cached = false;  // never, as the ladder turns the disk cache off
     std::map<std::string, double> pass_gpu_ms;  // medians
     ImageError error;            // against the reference
 };
 
-// Renders settings of one scene on one device and compares them with the reference,
-// which the constructor renders first and keeps (both eyes' HDR images).
-class TradeoffMeasurer {
-public:
-    TradeoffMeasurer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const TradeoffRun& run,
-                     const TradeoffSetting& reference);
-    const SettingMeasurement& reference() const { return reference_; }
-    SettingMeasurement measure(const TradeoffSetting& setting);
-
-private:
-    SettingMeasurement render(const TradeoffSetting& setting, StereoImages& images);
-
-    vk::VulkanContext& ctx_;
-    const HmdProfile& hmd_;
-    const Scene& scene_;
-    TradeoffRun run_;
-    StereoImages reference_images_;
-    SettingMeasurement reference_;
-};
+// Measures settings of one scene on one device. Every setting gets its own renderer, all
+// alive at once, and the frames go round-robin (one frame of each setting per round), so a
+// change of machine load during the run touches every setting alike — this machine is
+// shared. settings[0] is the reference; every error is against its last frame's HDR images.
+std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                                                 const TradeoffRun& run, const std::vector<TradeoffSetting>& settings);
 
 nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob);
 

@@ -44,26 +44,34 @@ void check_flags(const TradeoffFlags& flags) {
     if (flags.json.empty()) throw InputError("--json: expected a file name");
 }
 
-TradeoffResult measure_all(TradeoffMeasurer& measurer, TradeoffKnob knob, const Scene& scene, int count) {
+// Reference first, then the ladder, then (shadows) the sharing comparison: both on the
+// same setting and measured in the same rounds, so their ratio sees the same machine load.
+std::vector<TradeoffSetting> settings_to_measure(TradeoffKnob knob, const Scene& scene, int count) {
     std::vector<TradeoffSetting> ladder = tradeoff_ladder(knob, scene);
     if (count > 0 && size_t(count) < ladder.size()) ladder.resize(size_t(count));
-    TradeoffResult result;
-    result.reference = measurer.reference();
-    for (size_t i = 0; i < ladder.size(); ++i) {
-        std::fprintf(stderr, "tradeoff: setting %zu/%zu\n", i + 1, ladder.size());
-        result.settings.push_back(measurer.measure(ladder[i]));
-    }
+    ladder.insert(ladder.begin(), tradeoff_reference(knob, scene));
     if (knob == TradeoffKnob::Shadows) {
-        // Back to back on the same setting, so the ratio sees the same machine load.
         TradeoffSetting shared = sharing_comparison_setting(scene), per_eye = shared;
         shared.label += " shared";
         per_eye.label += " per-eye";
         per_eye.shadow_per_eye = true;
-        std::fprintf(stderr, "tradeoff: shared vs per-eye cascades\n");
-        result.shared = measurer.measure(shared);
-        result.per_eye = measurer.measure(per_eye);
+        ladder.push_back(shared);
+        ladder.push_back(per_eye);
     }
-    return result;
+    return ladder;
+}
+
+TradeoffResult split(TradeoffKnob knob, std::vector<SettingMeasurement> all) {
+    TradeoffResult r;
+    if (knob == TradeoffKnob::Shadows) {
+        r.per_eye = all.back();
+        all.pop_back();
+        r.shared = all.back();
+        all.pop_back();
+    }
+    r.reference = all.front();
+    r.settings.assign(all.begin() + 1, all.end());
+    return r;
 }
 
 nlohmann::json sharing_json(const SettingMeasurement& shared, const SettingMeasurement& per_eye) {
@@ -156,9 +164,8 @@ void run_tradeoff(const TradeoffFlags& flags) {
     vk::VulkanContext ctx(context_options(flags.device));
     const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
     run.stereo = stereo.mode;
-    std::fprintf(stderr, "tradeoff: reference\n");
-    TradeoffMeasurer measurer(ctx, hmd, scene, run, tradeoff_reference(knob, scene));
-    const TradeoffResult result = measure_all(measurer, knob, scene, flags.settings);
+    const TradeoffResult result =
+        split(knob, measure_settings(ctx, hmd, scene, run, settings_to_measure(knob, scene, flags.settings)));
     require_silent_validation(ctx);
 
     const glm::dvec3& p = run.pose.position;

@@ -92,7 +92,7 @@ TEST(TradeoffCli, TinyShadowRunWritesCostAndErrorPerSettingAndTheSharingRatio) {
     EXPECT_TRUE(sharing["per_eye"]["shadow"]["per_eye"].get<bool>());
     EXPECT_GT(sharing["shadow_ms_shared_over_per_eye"].get<double>(), 0.0);
     EXPECT_TRUE(is_png(dir / "t.png"));
-    EXPECT_NE(run.err.find("tradeoff: setting 2/2"), std::string::npos) << run.err;  // progress on stderr
+    EXPECT_NE(run.err.find("tradeoff: round 1/1"), std::string::npos) << run.err;  // progress on stderr
 }
 
 TEST(TradeoffCli, TinyIblRunReportsThePrecomputeAsTheCost) {
