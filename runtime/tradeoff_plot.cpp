@@ -13,6 +13,7 @@ constexpr PlotColor kGrid{225, 225, 225, 255};
 constexpr PlotColor kCurve{30, 90, 200, 255};
 constexpr PlotColor kPoint{210, 40, 40, 255};
 constexpr PlotColor kText{20, 20, 20, 255};
+constexpr PlotColor kLabelBox{255, 255, 255, 255};
 constexpr int kTextScale = 2;
 
 // A value range padded a little and widened to whole ticks of a 1-2-5 step.
@@ -61,14 +62,16 @@ void draw_axes(Canvas& canvas, const Frame& f) {
 void draw_points(Canvas& canvas, const Frame& f, const std::vector<CurvePoint>& points) {
     for (size_t i = 1; i < points.size(); ++i)
         canvas.line(f.px(points[i - 1].x), f.py(points[i - 1].y), f.px(points[i].x), f.py(points[i].y), kCurve);
+    // Labels on a white box so the curve does not cross their letters; right of the point,
+    // or left of it near the right edge. The markers go on top of everything.
+    const int th = 7 * kTextScale;
     for (const CurvePoint& p : points) {
-        const int x = f.px(p.x), y = f.py(p.y);
-        canvas.fill(x - 3, y - 3, x + 3, y + 3, kPoint);
-        // Labels right of the point, or left of it near the right edge.
-        const int w = text_width(p.label, kTextScale);
+        const int x = f.px(p.x), y = f.py(p.y), w = text_width(p.label, kTextScale);
         const int lx = x + 8 + w < canvas.image.width - 4 ? x + 8 : x - 8 - w;
-        canvas.text(lx, y - 7 * kTextScale - 2, p.label, kText, kTextScale);
+        canvas.fill(lx - 2, y - th - 4, lx + w, y - 2, kLabelBox);
+        canvas.text(lx, y - th - 2, p.label, kText, kTextScale);
     }
+    for (const CurvePoint& p : points) canvas.fill(f.px(p.x) - 3, f.py(p.y) - 3, f.px(p.x) + 3, f.py(p.y) + 3, kPoint);
 }
 
 }  // namespace
