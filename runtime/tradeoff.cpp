@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/passes/shadow_pass.hpp"
 #include "runtime/input_error.hpp"
 
 namespace parallax {
@@ -18,10 +17,11 @@ double median(std::vector<double> values) {
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-// The light the shadows knob changes: the renderer shadows only the first directional one.
+// The light the shadows knob changes: the cascades belong to the first shadow-casting
+// directional light (docs/rendering.md, "Shadows").
 std::optional<size_t> shadow_target(const Scene& scene) {
-    const std::optional<size_t> light = shadowed_light(scene);
-    if (light && scene.lights[*light].type == Light::Type::Directional) return light;
+    for (size_t i = 0; i < scene.lights.size(); ++i)
+        if (scene.lights[i].type == Light::Type::Directional && scene.lights[i].shadow.enabled) return i;
     return std::nullopt;
 }
 

@@ -8,8 +8,6 @@
 namespace parallax {
 namespace {
 
-constexpr PlotColor kAxis{60, 60, 60, 255};
-constexpr PlotColor kGrid{225, 225, 225, 255};
 constexpr PlotColor kCurve{30, 90, 200, 255};
 constexpr PlotColor kPoint{210, 40, 40, 255};
 constexpr PlotColor kText{20, 20, 20, 255};
@@ -46,17 +44,17 @@ std::string tick_text(double v, double step) {
 void draw_axes(Canvas& canvas, const Frame& f) {
     const int th = 7 * kTextScale;
     for (double v = f.x.lo; v <= f.x.hi + f.x.step * 0.5; v += f.x.step) {
-        canvas.vline(f.px(v), f.top, f.bottom, kGrid);
+        canvas.vline(f.px(v), f.top, f.bottom, kPlotGrid);
         const std::string s = tick_text(v, f.x.step);
         canvas.text(f.px(v) - text_width(s, kTextScale) / 2, f.bottom + 6, s, kText, kTextScale);
     }
     for (double v = f.y.lo; v <= f.y.hi + f.y.step * 0.5; v += f.y.step) {
-        canvas.hline(f.left, f.right, f.py(v), kGrid);
+        canvas.hline(f.left, f.right, f.py(v), kPlotGrid);
         const std::string s = tick_text(v, f.y.step);
         canvas.text(f.left - 8 - text_width(s, kTextScale), f.py(v) - th / 2, s, kText, kTextScale);
     }
-    canvas.line(f.left, f.top, f.left, f.bottom, kAxis);
-    canvas.line(f.left, f.bottom, f.right, f.bottom, kAxis);
+    canvas.line(f.left, f.top, f.left, f.bottom, kPlotAxis);
+    canvas.line(f.left, f.bottom, f.right, f.bottom, kPlotAxis);
 }
 
 void draw_points(Canvas& canvas, const Frame& f, const std::vector<CurvePoint>& points) {

@@ -9,8 +9,6 @@
 namespace parallax {
 namespace {
 
-constexpr PlotColor kAxis{60, 60, 60, 255};
-constexpr PlotColor kGrid{225, 225, 225, 255};
 constexpr PlotColor kFrameTime{30, 90, 200, 255};
 constexpr PlotColor kRefresh{210, 40, 40, 255};
 constexpr PlotColor kBudget{240, 150, 20, 255};
@@ -56,7 +54,7 @@ RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
                         static_cast<double>(std::max<size_t>(frames.size(), 1)), max_ms};
     const double grid_ms = max_ms > 200.0 ? 50.0 : 5.0;  // at most ~40 lines
     for (double ms = grid_ms; ms < max_ms; ms += grid_ms) {
-        canvas.hline(area.left, area.right, area.y(ms, max_ms), kGrid);
+        canvas.hline(area.left, area.right, area.y(ms, max_ms), kPlotGrid);
     }
     if (options.budget_ms > 0) {
         canvas.hline(area.left, area.right, area.y(options.budget_ms, max_ms), kBudget, 6);
@@ -79,8 +77,8 @@ RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames,
         canvas.line(px, area.y(p.frame_ms, max_ms), x, area.y(f.frame_ms, max_ms), kFrameTime);
     }
 
-    canvas.line(area.left, area.top, area.left, area.bottom, kAxis);
-    canvas.line(area.left, area.bottom, area.right, area.bottom, kAxis);
+    canvas.line(area.left, area.top, area.left, area.bottom, kPlotAxis);
+    canvas.line(area.left, area.bottom, area.right, area.bottom, kPlotAxis);
     return image;
 }
 

@@ -17,6 +17,8 @@ struct RgbaImage {
 
 using PlotColor = std::array<uint8_t, 4>;
 inline constexpr uint8_t kPlotBackground[4] = {255, 255, 255, 255};
+inline constexpr PlotColor kPlotAxis{60, 60, 60, 255};
+inline constexpr PlotColor kPlotGrid{225, 225, 225, 255};
 
 // A white image of the given size.
 RgbaImage blank_plot_image(int width, int height);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/hmd/hmd_profile.hpp"
+#include "tests/cli_output.hpp"
 #include "tests/cli_testing.hpp"
 
 namespace parallax {
@@ -21,25 +22,10 @@ namespace {
 namespace fs = std::filesystem;
 
 using testing::CliRun;
+using testing::fresh_dir;
+using testing::tiny_hmd_file;
 using testing::run_parallax;
 using testing::slurp;
-
-fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(PARALLAX_TEST_OUTPUT_DIR) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-fs::path tiny_hmd_file(const fs::path& dir) {
-    HmdProfile hmd;
-    hmd.name = "tiny-64";
-    hmd.refresh_hz = 90.0;
-    hmd.eye_resolution = {64, 64};
-    const fs::path file = dir / "tiny_hmd.json";
-    std::ofstream(file) << to_json(hmd).dump(2);
-    return file;
-}
 
 TEST(ReplayCli, ShortOfflineReplayWithValidationWritesReportFramesAndContactSheet) {
     const fs::path dir = fresh_dir("replay_cli_ok");
