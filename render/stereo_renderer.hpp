@@ -5,12 +5,14 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "render/graph/gpu_timer.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/hmd/hmd_profile.hpp"
+#include "render/ibl/environment_lighting.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_views.hpp"
 #include "tracking/pose.hpp"
@@ -39,6 +41,9 @@ struct RendererOptions {
     // Instances entirely farther than this (m) are shaded per vertex (Gouraud); infinity:
     // only materials that ask for it. The governor's "shading rate" knob moves it.
     float per_vertex_beyond = std::numeric_limits<float>::infinity();
+    // Image-based-lighting precompute settings; empty: default_ibl_settings() (disk cache on).
+    // `parallax tradeoff --knob ibl` sets the sample counts and turns the cache off.
+    std::optional<IblSettings> ibl;
 };
 
 struct FrameStats {

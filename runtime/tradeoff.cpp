@@ -1,0 +1,206 @@
+#include "runtime/tradeoff.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "runtime/input_error.hpp"
+
+namespace parallax {
+namespace {
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// The light the shadows knob changes: the cascades belong to the first shadow-casting
+// directional light (docs/rendering.md, "Shadows").
+std::optional<size_t> shadow_target(const Scene& scene) {
+    for (size_t i = 0; i < scene.lights.size(); ++i)
+        if (scene.lights[i].type == Light::Type::Directional && scene.lights[i].shadow.enabled) return i;
+    return std::nullopt;
+}
+
+TradeoffSetting shadow_setting(const Scene& scene, int cascades, int resolution, int pcf_radius) {
+    TradeoffSetting s;
+    s.shadow = scene.lights[*shadow_target(scene)].shadow;
+    s.shadow.cascades = cascades;
+    s.shadow.resolution = resolution;
+    s.shadow.pcf_radius = pcf_radius;
+    s.label = std::to_string(cascades) + "x" + std::to_string(resolution) + " r" + std::to_string(pcf_radius);
+    return s;
+}
+
+TradeoffSetting ibl_setting(uint32_t prefilter_samples) {
+    TradeoffSetting s;
+    s.ibl = default_ibl_settings();
+    s.ibl.cache_dir.clear();  // the precompute is the cost being measured
+    s.ibl.progress = false;   // the command prints its own progress
+    s.ibl.prefilter_samples = prefilter_samples;
+    s.label = std::to_string(prefilter_samples) + " spp";
+    return s;
+}
+
+struct FrameSamples {
+    std::vector<double> frame_ms, cost_ms;
+    std::map<std::string, std::vector<double>> pass_ms;
+};
+
+double pass_ms(const FrameStats& stats, const char* name) {
+    for (const PassTime& p : stats.passes)
+        if (p.pass == name) return p.gpu_ms;
+    return 0.0;
+}
+
+// One setting's renderer and what it measured. The renderer keeps a reference to the
+// scene, so a slot is created in place and never moves.
+struct Slot {
+    TradeoffSetting setting;
+    std::optional<Scene> scene;  // a copy only when the knob changes the scene
+    std::unique_ptr<StereoRenderer> renderer;
+    FrameSamples samples;
+    SettingMeasurement result;
+};
+
+std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& base,
+                                const TradeoffRun& run, const TradeoffSetting& setting) {
+    auto slot = std::make_unique<Slot>();
+    slot->setting = setting;
+    if (run.knob == TradeoffKnob::Shadows) {
+        slot->scene = base;
+        slot->scene->lights[*shadow_target(base)].shadow = setting.shadow;
+    }
+    RendererOptions options;
+    options.stereo = run.stereo;
+    options.hdr_output = true;
+    options.resolution_scale = run.scale;
+    options.shadow_per_eye = setting.shadow_per_eye;
+    if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
+    slot->renderer = std::make_unique<StereoRenderer>(ctx, hmd, slot->scene ? *slot->scene : base, options);
+    slot->result.setting = setting;
+    for (const SetupStep& step : slot->renderer->setup_steps())
+        if (step.step == "ibl") {
+            slot->result.precompute_ms = step.ms;
+            slot->result.precompute_cached = step.cached;
+        }
+    return slot;
+}
+
+void render_frame(Slot& slot, const Pose& pose, bool measured) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FrameStats stats = slot.renderer->render(pose);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!measured) return;
+    slot.samples.frame_ms.push_back(ms);
+    slot.samples.cost_ms.push_back(pass_ms(stats, "shadow") + pass_ms(stats, "forward"));
+    for (const PassTime& p : stats.passes) slot.samples.pass_ms[p.pass].push_back(p.gpu_ms);
+}
+
+void summarise(Slot& slot, TradeoffKnob knob) {
+    SettingMeasurement& m = slot.result;
+    m.frame_ms = median(slot.samples.frame_ms);
+    for (const auto& [name, ms] : slot.samples.pass_ms) m.pass_gpu_ms[name] = median(ms);
+    m.cost_ms = knob == TradeoffKnob::Ibl ? m.precompute_ms : median(slot.samples.cost_ms);
+}
+
+ImageError error_against(const StereoImages& reference, const StereoImages& test) {
+    ImageErrorAccumulator error;
+    for (int eye = 0; eye < 2; ++eye) error.add(reference.hdr[eye], test.hdr[eye]);
+    return error.result();
+}
+
+}  // namespace
+
+TradeoffKnob parse_tradeoff_knob(const std::string& text) {
+    if (text == "shadows") return TradeoffKnob::Shadows;
+    if (text == "ibl") return TradeoffKnob::Ibl;
+    throw InputError("--knob: expected shadows or ibl, got '" + text + "'");
+}
+
+const char* to_string(TradeoffKnob knob) { return knob == TradeoffKnob::Shadows ? "shadows" : "ibl"; }
+
+void require_knob_target(TradeoffKnob knob, const Scene& scene) {
+    if (knob == TradeoffKnob::Shadows && !shadow_target(scene))
+        throw InputError(scene.name + ": --knob shadows: the scene has no shadow-casting directional light");
+    if (knob == TradeoffKnob::Ibl && scene.environment.kind == Environment::Kind::None)
+        throw InputError(scene.name + ": --knob ibl: the scene has no environment");
+}
+
+std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene) {
+    std::vector<TradeoffSetting> ladder;
+    if (knob == TradeoffKnob::Ibl) {
+        for (uint32_t n : {8u, 16u, 32u, 64u, 128u, 256u, 512u, 1024u}) ladder.push_back(ibl_setting(n));
+        return ladder;
+    }
+    // Resolution first (what sharpens the edge), then cascades (what spends it near the
+    // eye), then the kernel (what smooths the steps): {cascades, resolution, PCF radius}.
+    const int steps[][3] = {{1, 512, 0},  {1, 1024, 1}, {1, 2048, 1}, {2, 1024, 1}, {2, 2048, 1},
+                            {4, 1024, 1}, {4, 2048, 1}, {4, 2048, 2}, {4, 4096, 1}, {4, 4096, 2}};
+    for (const auto& s : steps) ladder.push_back(shadow_setting(scene, s[0], s[1], s[2]));
+    return ladder;
+}
+
+TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
+    // Shadows: a point-like sun casts hard shadows, so the converged image is the
+    // highest-resolution map with a kernel just wide enough to anti-alias its edge —
+    // 4 cascades of 8192² (texels 4× smaller than the 2048² default's) and 5×5 PCF.
+    // IBL: 4096 GGX samples per texel, 32× the default.
+    TradeoffSetting s = knob == TradeoffKnob::Shadows ? shadow_setting(scene, 4, 8192, 2) : ibl_setting(4096);
+    s.label = "reference " + s.label;
+    return s;
+}
+
+TradeoffSetting sharing_comparison_setting(const Scene& scene) { return shadow_setting(scene, 4, 2048, 1); }
+
+std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                                                 const TradeoffRun& run, const std::vector<TradeoffSetting>& settings) {
+    std::vector<std::unique_ptr<Slot>> slots;
+    for (size_t i = 0; i < settings.size(); ++i) {
+        std::fprintf(stderr, "tradeoff: set-up %zu/%zu %s\n", i + 1, settings.size(), settings[i].label.c_str());
+        slots.push_back(make_slot(ctx, hmd, scene, run, settings[i]));
+        render_frame(*slots.back(), run.pose, false);  // warm-up: first-use costs stay out of the medians
+    }
+    for (int round = 0; round < run.frames; ++round) {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (auto& slot : slots) render_frame(*slot, run.pose, true);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "\rtradeoff: round %d/%d (%zu settings, %.1f s)   ", round + 1, run.frames, slots.size(), s);
+    }
+    std::fprintf(stderr, "\n");
+    // The pose is fixed, so the last frame's images are every frame's images.
+    const StereoImages reference = slots.front()->renderer->read_back();
+    std::vector<SettingMeasurement> results;
+    for (auto& slot : slots) {
+        summarise(*slot, run.knob);
+        slot->result.error = error_against(reference, slot->renderer->read_back());
+        results.push_back(slot->result);
+        slot.reset();  // frees its images and shadow maps before the next read-back
+    }
+    return results;
+}
+
+nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
+    nlohmann::json j = {{"label", m.setting.label}, {"frame_ms", m.frame_ms}, {"cost_ms", m.cost_ms},
+                        {"pass_gpu_ms", m.pass_gpu_ms}, {"rmse", m.error.rmse},
+                        {"visible_fraction", m.error.visible_fraction}, {"pixels", m.error.pixels}};
+    // JSON has no infinity: an image identical to the reference has "psnr_db": null.
+    j["psnr_db"] = std::isfinite(m.error.psnr_db) ? nlohmann::json(m.error.psnr_db) : nlohmann::json(nullptr);
+    if (knob == TradeoffKnob::Shadows) {
+        const LightShadow& s = m.setting.shadow;
+        j["shadow"] = {{"cascades", s.cascades}, {"resolution", s.resolution}, {"pcf_radius", s.pcf_radius},
+                       {"per_eye", m.setting.shadow_per_eye}};
+    } else {
+        j["ibl"] = {{"prefilter_samples", m.setting.ibl.prefilter_samples},
+                    {"irradiance_size", m.setting.ibl.irradiance_size},
+                    {"prefilter_levels", m.setting.ibl.prefilter_levels}};
+        j["precompute_ms"] = m.precompute_ms;
+        j["precompute_cached"] = m.precompute_cached;
+    }
+    return j;
+}
+
+}  // namespace parallax

@@ -1,0 +1,72 @@
+#pragma once
+// `parallax tradeoff`: what a quality knob buys (docs/performance.md, "Speed and
+// accuracy"). The scene is rendered at each setting of a knob's ladder and at a reference
+// setting, from one fixed head pose; each setting's cost (median over frames) and its HDR
+// error against the reference (runtime/image_error.hpp) make one point of the curve.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/hmd/hmd_profile.hpp"
+#include "render/ibl/environment_lighting.hpp"
+#include "render/scene/scene.hpp"
+#include "render/stereo_renderer.hpp"
+#include "runtime/image_error.hpp"
+#include "tracking/pose.hpp"
+
+namespace parallax {
+
+namespace vk {
+class VulkanContext;
+}
+
+enum class TradeoffKnob { Shadows, Ibl };
+TradeoffKnob parse_tradeoff_knob(const std::string& text);  // "shadows", "ibl"; else InputError
+const char* to_string(TradeoffKnob knob);
+
+struct TradeoffSetting {
+    std::string label;
+    LightShadow shadow;   // Shadows: replaces the first shadow-casting directional light's
+    IblSettings ibl;      // Ibl: the precompute's settings (never the disk cache)
+    bool shadow_per_eye = false;
+};
+
+// InputError (one line) when the scene has nothing the knob changes: no shadow-casting
+// directional light, or no environment.
+void require_knob_target(TradeoffKnob knob, const Scene& scene);
+// Cheapest to dearest; fields the knob does not vary come from the scene.
+std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene);
+TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene);
+// Shadows only: the setting at which shared and per-eye cascade sets are compared.
+TradeoffSetting sharing_comparison_setting(const Scene& scene);
+
+struct TradeoffRun {
+    TradeoffKnob knob = TradeoffKnob::Shadows;
+    Pose pose;
+    StereoMode stereo = StereoMode::TwoPass;
+    float scale = 0.5f;
+    int frames = 5;  // measured, after one warm-up frame
+};
+
+struct SettingMeasurement {
+    TradeoffSetting setting;
+    double frame_ms = 0.0;       // median wall time of a stereo frame
+    double cost_ms = 0.0;        // the knob's cost: shadow + forward GPU ms, or the IBL precompute
+    double precompute_ms = 0.0;  // the IBL set-up step (0 without an environment)
+    bool precompute_cached = false;  // never, as the ladder turns the disk cache off
+    std::map<std::string, double> pass_gpu_ms;  // medians
+    ImageError error;            // against the reference
+};
+
+// Measures settings of one scene on one device. Every setting gets its own renderer, all
+// alive at once, and the frames go round-robin (one frame of each setting per round), so a
+// change of machine load during the run touches every setting alike — this machine is
+// shared. settings[0] is the reference; every error is against its last frame's HDR images.
+std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                                                 const TradeoffRun& run, const std::vector<TradeoffSetting>& settings);
+
+nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob);
+
+}  // namespace parallax
