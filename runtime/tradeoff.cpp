@@ -45,6 +45,16 @@ TradeoffSetting ibl_setting(uint32_t prefilter_samples) {
     return s;
 }
 
+TradeoffSetting shading_rate_setting(float per_vertex_beyond) {
+    TradeoffSetting s;
+    s.per_vertex_beyond = per_vertex_beyond;
+    char label[48];
+    if (std::isinf(per_vertex_beyond)) std::snprintf(label, sizeof label, "per pixel");
+    else std::snprintf(label, sizeof label, "per vertex > %g m", double(per_vertex_beyond));
+    s.label = label;
+    return s;
+}
+
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -80,6 +90,7 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
     options.resolution_scale = run.scale;
     options.shadow_per_eye = setting.shadow_per_eye;
     if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
+    options.per_vertex_beyond = setting.per_vertex_beyond;
     slot->renderer = std::make_unique<StereoRenderer>(ctx, hmd, slot->scene ? *slot->scene : base, options);
     slot->result.setting = setting;
     for (const SetupStep& step : slot->renderer->setup_steps())
@@ -118,22 +129,38 @@ ImageError error_against(const StereoImages& reference, const StereoImages& test
 TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "shadows") return TradeoffKnob::Shadows;
     if (text == "ibl") return TradeoffKnob::Ibl;
-    throw InputError("--knob: expected shadows or ibl, got '" + text + "'");
+    if (text == "shading_rate") return TradeoffKnob::ShadingRate;
+    throw InputError("--knob: expected shadows, ibl or shading_rate, got '" + text + "'");
 }
 
-const char* to_string(TradeoffKnob knob) { return knob == TradeoffKnob::Shadows ? "shadows" : "ibl"; }
+const char* to_string(TradeoffKnob knob) {
+    switch (knob) {
+        case TradeoffKnob::Shadows: return "shadows";
+        case TradeoffKnob::Ibl: return "ibl";
+        case TradeoffKnob::ShadingRate: break;
+    }
+    return "shading_rate";
+}
 
 void require_knob_target(TradeoffKnob knob, const Scene& scene) {
     if (knob == TradeoffKnob::Shadows && !shadow_target(scene))
         throw InputError(scene.name + ": --knob shadows: the scene has no shadow-casting directional light");
     if (knob == TradeoffKnob::Ibl && scene.environment.kind == Environment::Kind::None)
         throw InputError(scene.name + ": --knob ibl: the scene has no environment");
+    if (knob == TradeoffKnob::ShadingRate && scene.instances.empty())
+        throw InputError(scene.name + ": --knob shading_rate: the scene has no geometry");
 }
 
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene) {
     std::vector<TradeoffSetting> ladder;
     if (knob == TradeoffKnob::Ibl) {
         for (uint32_t n : {8u, 16u, 32u, 64u, 128u, 256u, 512u, 1024u}) ladder.push_back(ibl_setting(n));
+        return ladder;
+    }
+    if (knob == TradeoffKnob::ShadingRate) {
+        // Everything per vertex, then the governor's steps (runtime/shading_rate_knob.hpp)
+        // from the cheapest up.
+        for (float m : {0.0f, 2.0f, 6.0f, 16.0f}) ladder.push_back(shading_rate_setting(m));
         return ladder;
     }
     // Resolution first (what sharpens the edge), then cascades (what spends it near the
@@ -149,7 +176,10 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
     // highest-resolution map with a kernel just wide enough to anti-alias its edge —
     // 4 cascades of 8192² (texels 4× smaller than the 2048² default's) and 5×5 PCF.
     // IBL: 4096 GGX samples per texel, 32× the default.
-    TradeoffSetting s = knob == TradeoffKnob::Shadows ? shadow_setting(scene, 4, 8192, 2) : ibl_setting(4096);
+    // Shading rate: every instance per pixel.
+    TradeoffSetting s = knob == TradeoffKnob::Shadows ? shadow_setting(scene, 4, 8192, 2)
+                        : knob == TradeoffKnob::Ibl   ? ibl_setting(4096)
+                                                      : shading_rate_setting(std::numeric_limits<float>::infinity());
     s.label = "reference " + s.label;
     return s;
 }
@@ -193,6 +223,9 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
         const LightShadow& s = m.setting.shadow;
         j["shadow"] = {{"cascades", s.cascades}, {"resolution", s.resolution}, {"pcf_radius", s.pcf_radius},
                        {"per_eye", m.setting.shadow_per_eye}};
+    } else if (knob == TradeoffKnob::ShadingRate) {
+        const float d = m.setting.per_vertex_beyond;
+        j["per_vertex_beyond_m"] = std::isinf(d) ? nlohmann::json(nullptr) : nlohmann::json(d);
     } else {
         j["ibl"] = {{"prefilter_samples", m.setting.ibl.prefilter_samples},
                     {"irradiance_size", m.setting.ibl.irradiance_size},

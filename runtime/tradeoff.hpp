@@ -3,6 +3,7 @@
 // accuracy"). The scene is rendered at each setting of a knob's ladder and at a reference
 // setting, from one fixed head pose; each setting's cost (median over frames) and its HDR
 // error against the reference (runtime/image_error.hpp) make one point of the curve.
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,8 +23,9 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl };
-TradeoffKnob parse_tradeoff_knob(const std::string& text);  // "shadows", "ibl"; else InputError
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate };
+// "shadows", "ibl", "shading_rate"; else InputError
+TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
 struct TradeoffSetting {
@@ -31,10 +33,12 @@ struct TradeoffSetting {
     LightShadow shadow;   // Shadows: replaces the first shadow-casting directional light's
     IblSettings ibl;      // Ibl: the precompute's settings (never the disk cache)
     bool shadow_per_eye = false;
+    // ShadingRate: instances farther than this are shaded per vertex (infinity: none).
+    float per_vertex_beyond = std::numeric_limits<float>::infinity();
 };
 
 // InputError (one line) when the scene has nothing the knob changes: no shadow-casting
-// directional light, or no environment.
+// directional light, no environment, or no geometry.
 void require_knob_target(TradeoffKnob knob, const Scene& scene);
 // Cheapest to dearest; fields the knob does not vary come from the scene.
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene);

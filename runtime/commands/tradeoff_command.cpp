@@ -90,8 +90,8 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
         {"rmse", "over R, G, B of every pixel"},
         {"psnr_peak", kPsnrPeak},
         {"visible", {{"relative_luminance_error", kVisibleRelativeError}, {"luminance_floor", kVisibleLuminanceFloor}}}};
-    report["cost_metric"] = knob == TradeoffKnob::Shadows ? "median of shadow + forward GPU ms per frame"
-                                                          : "IBL precompute wall ms (no disk cache)";
+    report["cost_metric"] = knob == TradeoffKnob::Ibl ? "IBL precompute wall ms (no disk cache)"
+                                                      : "median of shadow + forward GPU ms per frame";
     report["reference"] = to_json(r.reference, knob);
     report["settings"] = nlohmann::json::array();
     for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
@@ -113,7 +113,7 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
     std::snprintf(title, sizeof title, "tradeoff %s: %s, scale %.2f (vs %s)", to_string(knob),
                   scene.name.c_str(), scale, tradeoff_reference(knob, scene).label.c_str());
     o.title = title;
-    o.x_label = knob == TradeoffKnob::Shadows ? "shadow + forward GPU ms (median)" : "IBL precompute ms";
+    o.x_label = knob == TradeoffKnob::Ibl ? "IBL precompute ms" : "shadow + forward GPU ms (median)";
     o.y_label = "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
@@ -186,7 +186,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF) or ibl (pre-filter samples)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples) or shading_rate (per-vertex distance)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

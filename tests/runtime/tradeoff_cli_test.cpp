@@ -98,6 +98,23 @@ TEST(TradeoffCli, TinyIblRunReportsThePrecomputeAsTheCost) {
     EXPECT_TRUE(is_png(dir / "t.png"));
 }
 
+TEST(TradeoffCli, TinyShadingRateRunComparesPerVertexWithPerPixel) {
+    const fs::path dir = fresh_dir("tradeoff_cli_shading_rate");
+    const CliRun run = tiny_run(dir, scene("sun_shadows.json"), "shading_rate");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "shading_rate");
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_TRUE(json["reference"]["per_vertex_beyond_m"].is_null());  // per pixel
+    ASSERT_EQ(json["settings"].size(), 2u);
+    EXPECT_EQ(json["settings"][0]["per_vertex_beyond_m"], 0.0);  // everything per vertex
+    for (const nlohmann::json& m : json["settings"]) {
+        expect_measurement(m);
+        EXPECT_GT(m["rmse"].get<double>(), 0.0) << m["label"];  // Gouraud really changed pixels
+    }
+    EXPECT_TRUE(is_png(dir / "t.png"));
+}
+
 void expect_refused(const fs::path& dir, const CliRun& run, const std::string& message) {
     EXPECT_EQ(run.exit_code, 2) << run.err;
     EXPECT_EQ(line_count(run.err), 1) << run.err;
@@ -119,6 +136,13 @@ TEST(TradeoffCli, SceneWithoutEnvironmentIsRefusedForIbl) {
     const fs::path file = dir / "dark.json";
     std::ofstream(file) << R"({"lights": [{"type": "directional", "direction": [0, -1, 0], "shadows": {}}]})";
     expect_refused(dir, tiny_run(dir, file.string(), "ibl"), "no environment");
+}
+
+TEST(TradeoffCli, SceneWithoutGeometryIsRefusedForShadingRate) {
+    const fs::path dir = fresh_dir("tradeoff_cli_no_geometry");
+    const fs::path file = dir / "empty.json";
+    std::ofstream(file) << R"({"environment": {"constant": [0.2, 0.2, 0.2]}})";
+    expect_refused(dir, tiny_run(dir, file.string(), "shading_rate"), "no geometry");
 }
 
 TEST(TradeoffCli, UnknownKnobIsRefused) {
