@@ -5,6 +5,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfRgbaFile.h>
+#include <ImfStandardAttributes.h>
 
 #include <exception>
 #include <system_error>
@@ -92,6 +93,23 @@ HdrImage read_flat(Imf::InputFile& in, const std::string& source) {
     return image;
 }
 
+// The `envmap` attribute says how the pixels cover the sphere; none means a plain image,
+// which the renderer treats as lat-long. A cube must be six square faces stacked
+// vertically (ImfEnvmap.h): anything else would be sampled across face boundaries, so it
+// is refused before any pixel is decoded.
+MapLayout map_layout(const Imf::Header& header, const std::string& source) {
+    if (!Imf::hasEnvmap(header)) return MapLayout::LatLong;
+    const Imf::Envmap type = Imf::envmap(header);
+    if (type == Imf::ENVMAP_LATLONG) return MapLayout::LatLong;
+    if (type != Imf::ENVMAP_CUBE) throw InputError(source + ": unknown envmap type " + std::to_string(int(type)));
+    const Window w = checked_data_window(header, source);
+    if (w.height != 6 * w.width) {
+        throw InputError(source + ": envmap=cube needs six square faces stacked vertically (N x 6N pixels), " +
+                         "data window is " + std::to_string(w.width) + "x" + std::to_string(w.height));
+    }
+    return MapLayout::Cube;
+}
+
 }  // namespace
 
 HdrImage read_exr_first_part(const std::filesystem::path& file, const std::string& source) {
@@ -103,8 +121,10 @@ HdrImage read_exr_first_part(const std::filesystem::path& file, const std::strin
         const Imf::ChannelList& channels = in.header().channels();
         const bool yca = !channels.findChannel("R") && channels.findChannel("Y") &&
                          (channels.findChannel("RY") || channels.findChannel("BY"));
-        if (yca) return read_yca(file, source);
-        return read_flat(in, source);
+        const MapLayout layout = map_layout(in.header(), source);
+        HdrImage image = yca ? read_yca(file, source) : read_flat(in, source);
+        image.layout = layout;
+        return image;
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {

@@ -17,7 +17,8 @@ void write_png_rgba8(const std::filesystem::path& file, uint32_t width, uint32_t
 void write_exr_rgb(const std::filesystem::path& file, uint32_t width, uint32_t height,
                    const float* rgba);
 // Linear float RGBA of an OpenEXR or Radiance .hdr file, sanitised: NaN -> 0, +Inf and
-// values above 65504 clamped, negatives -> 0 (docs/formats.md says why).
+// values above 65504 clamped, negatives -> 0 (docs/formats.md says why). An OpenEXR file's
+// `envmap` attribute sets the layout (cube: N x 6N, else refused); everything else is lat-long.
 HdrImage load_hdr_image(const std::filesystem::path& file);
 // Any image for tests (EXR read back): unsanitised float RGBA.
 HdrImage read_exr_raw(const std::filesystem::path& file);

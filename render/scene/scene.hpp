@@ -127,10 +127,15 @@ struct Light {
 // (docs/formats.md): longitude atan2(d.x, d.z) runs from +pi at column 0 to -pi at the
 // last column (both edges look down -Z, the centre column looks down +Z, a quarter of
 // the way across is +X); row 0 is the zenith (+Y), the last row the nadir.
+// How an environment map's pixels cover the sphere (OpenEXR's `envmap` attribute,
+// docs/formats.md): one lat-long image, or six square cube faces stacked vertically.
+enum class MapLayout { LatLong, Cube };
+
 struct HdrImage {
     uint32_t width = 0;
     uint32_t height = 0;
     std::vector<float> rgba;  // width*height*4, finite, >= 0 after sanitising
+    MapLayout layout = MapLayout::LatLong;  // Cube: height == 6 * width
 };
 
 struct Environment {

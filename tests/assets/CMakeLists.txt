@@ -3,7 +3,7 @@ parallax_add_test(test_hmd_profile test_hmd_profile.cpp)
 target_link_libraries(test_hmd_profile PRIVATE parallax_hmd)
 
 parallax_add_test(test_image_io test_image_io.cpp)
-target_link_libraries(test_image_io PRIVATE parallax_image)
+target_link_libraries(test_image_io PRIVATE parallax_image OpenEXR::OpenEXR)  # writes envmap test files
 
 parallax_add_test(test_gltf_loader test_gltf_loader.cpp)
 target_link_libraries(test_gltf_loader PRIVATE parallax_scene)

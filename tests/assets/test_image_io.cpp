@@ -1,6 +1,9 @@
 // Image IO: PNG and EXR round trips, the OpenEXR edge-case images, damaged files.
 #include <gtest/gtest.h>
 
+#include <ImfRgbaFile.h>
+#include <ImfStandardAttributes.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -153,6 +156,51 @@ TEST(ImageIo, DamagedFilesAreRejected) {
         ++count;
     }
     EXPECT_GE(count, 3);
+}
+
+TEST(ImageIo, EnvmapAttributeSetsTheLayout) {
+    REQUIRE_SHARED_DATA();
+    const fs::path folder = kHdr / "openexr-images/MultiResolution";
+    for (const char* name : {"OrientationCube.exr", "KernerEnvCube.exr"}) {
+        SCOPED_TRACE(name);
+        const HdrImage img = load_hdr_image(folder / name);
+        EXPECT_EQ(img.layout, MapLayout::Cube);
+        EXPECT_EQ(img.height, 6 * img.width);
+        expect_clean(img);
+    }
+    EXPECT_EQ(load_hdr_image(folder / "OrientationLatLong.exr").layout, MapLayout::LatLong);
+    EXPECT_EQ(load_hdr_image(kHdr / "threejs/spot1Lux.hdr").layout, MapLayout::LatLong);  // no attribute
+}
+
+// An envmap=cube file of width x height pixels, all grey.
+void write_cube_exr(const fs::path& file, int width, int height) {
+    Imf::Header header(width, height);
+    Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
+    Imf::RgbaOutputFile out(file.c_str(), header, Imf::WRITE_RGBA);
+    std::vector<Imf::Rgba> pixels(size_t(width) * size_t(height), Imf::Rgba(0.5f, 0.5f, 0.5f, 1.0f));
+    out.setFrameBuffer(pixels.data(), 1, size_t(width));
+    out.writePixels(height);
+}
+
+TEST(ImageIo, CubeThatIsNotSixStackedSquaresIsOneLineNamingTheFile) {
+    const fs::path good = temp_dir() / "cube_4x24.exr";
+    write_cube_exr(good, 4, 24);
+    EXPECT_EQ(load_hdr_image(good).layout, MapLayout::Cube);
+    for (auto [w, h] : {std::pair{8, 40}, {24, 4}, {8, 8}}) {
+        const fs::path bad = temp_dir() / ("cube_" + std::to_string(w) + "x" + std::to_string(h) + ".exr");
+        write_cube_exr(bad, w, h);
+        try {
+            load_hdr_image(bad);
+            ADD_FAILURE() << "accepted a " << w << "x" << h << " cube";
+        } catch (const InputError& e) {
+            const std::string message = e.what();
+            EXPECT_EQ(message.rfind(bad.string() + ": ", 0), 0u) << message;
+            EXPECT_NE(message.find("envmap=cube"), std::string::npos) << message;
+            EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        }
+        fs::remove(bad);
+    }
+    fs::remove(good);
 }
 
 // A multi-part file whose parts include deep data: the first part is read if it is flat,
