@@ -4,14 +4,30 @@
 #include <cmath>
 
 namespace parallax {
+namespace {
+
+// Relative solid angle of a pixel in row y / column x, up to a constant factor.
+double latlong_weight(const HdrImage& map, uint32_t, uint32_t y) {
+    return std::cos(M_PI * (0.5 - (y + 0.5) / map.height));
+}
+// OpenEXR's cube puts face pixel centres at face coordinates −1 … 1 (docs/formats.md):
+// dω/dA = (1 + a² + b²)^−3/2 there.
+double cube_weight(const HdrImage& map, uint32_t x, uint32_t y) {
+    const uint32_t n = map.width;
+    const double scale = n > 1 ? 2.0 / (n - 1) : 0.0;
+    const double a = x * scale - 1.0, b = (y % n) * scale - 1.0;
+    return std::pow(1.0 + a * a + b * b, -1.5);
+}
+
+}  // namespace
 
 glm::vec3 mean_radiance(const HdrImage& map) {
     glm::dvec3 sum(0.0);
     double weight = 0.0;
+    const auto pixel_weight = map.layout == MapLayout::Cube ? cube_weight : latlong_weight;
     for (uint32_t y = 0; y < map.height; ++y) {
-        double latitude = M_PI * (0.5 - (y + 0.5) / map.height);
-        double w = std::cos(latitude);
         for (uint32_t x = 0; x < map.width; ++x) {
+            const double w = pixel_weight(map, x, y);
             const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
             sum += w * glm::dvec3(p[0], p[1], p[2]);
             weight += w;
@@ -105,7 +121,8 @@ void FrameResources::set_environment(const Scene& scene) {
     }
     data_.ambient = glm::vec4(ambient, 0.0f);
     data_.background = glm::vec4(scene.background, static_cast<float>(env.kind));
-    data_.environment = glm::vec4(env.intensity, 0.0f, 0.0f, 0.0f);
+    const float layout = env.kind == Environment::Kind::Map && env.map.layout == MapLayout::Cube ? 1.0f : 0.0f;
+    data_.environment = glm::vec4(env.intensity, layout, 0.0f, 0.0f);
     data_.sun_direction = glm::vec4(glm::normalize(env.sun_direction), 0.0f);
 }
 

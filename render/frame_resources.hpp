@@ -62,7 +62,7 @@ private:
     vk::Image standin_lut_;
 };
 
-// Mean radiance of an equirectangular map over the sphere (solid-angle weighted).
+// Mean radiance of an environment map (lat-long or cube) over the sphere, solid-angle weighted.
 glm::vec3 mean_radiance(const HdrImage& map);
 
 }  // namespace parallax

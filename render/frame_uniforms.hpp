@@ -52,7 +52,7 @@ struct alignas(16) FrameUniforms {
     GpuEye eyes[2];
     glm::vec4 ambient;         // rgb: mean environment radiance (a constant environment's radiance)
     glm::vec4 background;      // rgb background, w: environment kind (0 none, 1 constant, 2 map, 3 sky)
-    glm::vec4 environment;     // x intensity
+    glm::vec4 environment;     // x intensity, y map layout (0 lat-long, 1 OpenEXR cube)
     glm::vec4 sun_direction;   // xyz toward the sun (analytic sky)
     glm::vec4 render_scale;    // xy: rendered sub-rectangle / full render image (uv scale)
     glm::vec4 distortion;      // x k1, y k2, z 1 = distort

@@ -3,7 +3,8 @@
 // Environment → cube face texels: each texel is the solid-angle-weighted mean of
 // grid×grid radiance samples over its footprint (not one point sample), so a source
 // pixel smaller than a texel keeps its energy (a one-pixel light source stays a light).
-// The radiance is environment.glsl's, so the background and the lighting agree.
+// The radiance is environment.glsl's, so the background and the lighting agree, and a
+// map in either layout (lat-long or OpenEXR cube) goes through this one kernel.
 #include "frame.glsl"
 #include "environment.glsl"
 #include "ibl.glsl"

@@ -126,7 +126,11 @@ IblSettings default_ibl_settings() {
 
 uint32_t source_face_size(const Environment& env) {
     switch (env.kind) {
-        case Environment::Kind::Map: return std::clamp(std::bit_ceil(std::max(env.map.width / 4, 1u)), 32u, 512u);
+        case Environment::Kind::Map: {
+            // A cube map's faces are already faces; a lat-long map's equator spans 4 faces.
+            const uint32_t native = env.map.layout == MapLayout::Cube ? env.map.width : env.map.width / 4;
+            return std::clamp(std::bit_ceil(std::max(native, 1u)), 32u, 512u);
+        }
         case Environment::Kind::AnalyticSky: return 128;
         default: return 32;
     }
@@ -146,6 +150,7 @@ uint64_t environment_key(const Environment& env, const IblSettings& s) {
     if (env.kind == Environment::Kind::Map) {
         add(env.map.width);
         add(env.map.height);
+        add(static_cast<int>(env.map.layout));  // the same pixels as another layout are another sphere
         h = ibl::fnv1a(env.map.rgba.data(), env.map.rgba.size() * sizeof(float), h);
     }
     return h;
