@@ -11,29 +11,13 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "render/frame_resources.hpp"
-#include "render/image/image_io.hpp"
+#include "tests/render/ibl_testing.hpp"
 #include "tests/render/render_testing.hpp"
 
 namespace parallax::testing {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kHdr = fs::path(PARALLAX_SHARED_DATA) / "hdr";
-
-// Mirrors cube_direction() in shaders/ibl.glsl (Vulkan's face order and orientation).
-glm::dvec3 cube_direction(int face, double u, double v) {
-    const double s = 2.0 * u - 1.0, t = 2.0 * v - 1.0;
-    glm::dvec3 d;
-    switch (face) {
-        case 0: d = {1.0, -t, -s}; break;
-        case 1: d = {-1.0, -t, s}; break;
-        case 2: d = {s, 1.0, t}; break;
-        case 3: d = {s, -1.0, -t}; break;
-        case 4: d = {s, -t, 1.0}; break;
-        default: d = {-s, -t, -1.0}; break;
-    }
-    return glm::normalize(d);
-}
 
 // OpenEXR LatLongMap, as shaders/environment.glsl: pixel centre → direction.
 glm::dvec3 latlong_direction(const HdrImage& map, double x, double y) {
@@ -70,25 +54,6 @@ glm::dvec3 cpu_irradiance_over_pi(const HdrImage& map, const glm::dvec3& n) {
         }
     }
     return sum / M_PI;
-}
-
-glm::dvec3 texel(const std::vector<float>& cube, uint32_t size, int face, uint32_t x, uint32_t y) {
-    const float* p = &cube[4 * ((size_t(face) * size + y) * size + x)];
-    return {p[0], p[1], p[2]};
-}
-
-Scene map_scene(const fs::path& file) {
-    Scene scene;
-    scene.environment.kind = Environment::Kind::Map;
-    scene.environment.map = load_hdr_image(file);
-    scene.environment.map_path = file.string();
-    return scene;
-}
-
-IblSettings uncached() {
-    IblSettings s;
-    s.progress = false;
-    return s;
 }
 
 // A fresh, empty cache folder per test.
@@ -265,10 +230,8 @@ TEST_F(IblTest, PhongChainMatchesABruteForceCpuConvolution) {
 
 // The cube made from OpenEXR's labelled lat-long test image: each cube texel must show
 // what the lat-long pixel in its direction shows (OpenEXR's LatLongMap convention, read
-// independently here), on the face Vulkan samples for that direction. The comparison is
-// discriminating: the same faces read mirrored (u → 1 − u) or swapped with the opposite
-// face differ several times more, so a flipped or misplaced face fails. The image is
-// mostly a bright background with the axis labels, so the errors sum over every texel.
+// independently here), on the face Vulkan samples for that direction; mirrored or
+// swapped faces fail (expect_cube_shows()).
 TEST_F(IblTest, LatLongOrientationSurvivesTheCubeConversion) {
     const fs::path file = kHdr / "openexr-images" / "MultiResolution" / "OrientationLatLong.exr";
     if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
@@ -277,35 +240,9 @@ TEST_F(IblTest, LatLongOrientationSurvivesTheCubeConversion) {
     FrameResources frame(ctx(), scene, uncached());
     const vk::Cubemap& source = frame.lighting()->source();
     ASSERT_TRUE(source.valid());
-    const std::vector<float> cube = read_cube_level(ctx(), source, 0);
-    const uint32_t n = source.size();
-    for (int face = 0; face < 6; ++face) {
-        double right = 0.0, mirrored = 0.0, opposite = 0.0, mean = 0.0;
-        for (uint32_t y = 0; y < n; ++y)
-            for (uint32_t x = 0; x < n; ++x) {
-                const glm::dvec3 gpu = texel(cube, n, face, x, y);
-                // The CPU side averages the same 4×4 sub-texel grid as the GPU kernel.
-                auto diff = [&](int f, bool mirror) {
-                    glm::dvec3 sum(0.0);
-                    for (int j = 0; j < 4; ++j)
-                        for (int i = 0; i < 4; ++i) {
-                            const double su = (x + (i + 0.5) / 4.0) / n, sv = (y + (j + 0.5) / 4.0) / n;
-                            sum += latlong_nearest(map, cube_direction(f, mirror ? 1.0 - su : su, sv));
-                        }
-                    const glm::dvec3 e = sum / 16.0 - gpu;
-                    return std::abs(e.r) + std::abs(e.g) + std::abs(e.b);
-                };
-                right += diff(face, false);
-                mirrored += diff(face, true);
-                opposite += diff(face ^ 1, false);
-                const glm::dvec3 g = texel(cube, n, face, x, y);
-                mean += g.r + g.g + g.b;
-            }
-        EXPECT_LT(right, 0.1 * mean) << "face " << face;
-        // Measured: mirrored ≈ 10×, opposite face ≈ 4–5× the right mapping's error.
-        EXPECT_LT(right * 3.0, mirrored) << "face " << face;
-        EXPECT_LT(right * 3.0, opposite) << "face " << face;
-    }
+    // Measured: mirrored ≈ 10×, opposite face ≈ 4–5× the right mapping's error.
+    expect_cube_shows(read_cube_level(ctx(), source, 0), source.size(),
+                      [&](const glm::dvec3& d) { return latlong_nearest(map, d); });
 }
 
 // HDR edge cases (±65504, NaN, Inf, 10^±38) as environments: sanitised at load, they must
