@@ -123,14 +123,15 @@ struct Light {
     LightShadow shadow;
 };
 
-// Linear float RGBA, rows top to bottom. As an environment it is OpenEXR's lat-long map
-// (docs/formats.md): longitude atan2(d.x, d.z) runs from +pi at column 0 to -pi at the
-// last column (both edges look down -Z, the centre column looks down +Z, a quarter of
-// the way across is +X); row 0 is the zenith (+Y), the last row the nadir.
 // How an environment map's pixels cover the sphere (OpenEXR's `envmap` attribute,
 // docs/formats.md): one lat-long image, or six square cube faces stacked vertically.
 enum class MapLayout { LatLong, Cube };
 
+// Linear float RGBA, rows top to bottom. As a lat-long environment it is OpenEXR's lat-long
+// map (docs/formats.md): longitude atan2(d.x, d.z) runs from +pi at column 0 to -pi at the
+// last column (both edges look down -Z, the centre column looks down +Z, a quarter of
+// the way across is +X); row 0 is the zenith (+Y), the last row the nadir. As a cube it is
+// OpenEXR's cube map: faces +X -X +Y -Y +Z -Z top to bottom, each as ImfEnvmap.h draws it.
 struct HdrImage {
     uint32_t width = 0;
     uint32_t height = 0;
