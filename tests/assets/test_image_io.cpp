@@ -1,15 +1,13 @@
 // Image IO: PNG and EXR round trips, the OpenEXR edge-case images, damaged files.
 #include <gtest/gtest.h>
 
-#include <ImfRgbaFile.h>
-#include <ImfStandardAttributes.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "render/image/image_io.hpp"
 #include "runtime/input_error.hpp"
+#include "tests/exr_testing.hpp"
 
 namespace parallax {
 namespace {
@@ -172,23 +170,13 @@ TEST(ImageIo, EnvmapAttributeSetsTheLayout) {
     EXPECT_EQ(load_hdr_image(kHdr / "threejs/spot1Lux.hdr").layout, MapLayout::LatLong);  // no attribute
 }
 
-// An envmap=cube file of width x height pixels, all grey.
-void write_cube_exr(const fs::path& file, int width, int height) {
-    Imf::Header header(width, height);
-    Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
-    Imf::RgbaOutputFile out(file.c_str(), header, Imf::WRITE_RGBA);
-    std::vector<Imf::Rgba> pixels(size_t(width) * size_t(height), Imf::Rgba(0.5f, 0.5f, 0.5f, 1.0f));
-    out.setFrameBuffer(pixels.data(), 1, size_t(width));
-    out.writePixels(height);
-}
-
 TEST(ImageIo, CubeThatIsNotSixStackedSquaresIsOneLineNamingTheFile) {
     const fs::path good = temp_dir() / "cube_4x24.exr";
-    write_cube_exr(good, 4, 24);
+    testing::write_envmap_exr(good, 4, 24, Imf::ENVMAP_CUBE);
     EXPECT_EQ(load_hdr_image(good).layout, MapLayout::Cube);
     for (auto [w, h] : {std::pair{8, 40}, {24, 4}, {8, 8}}) {
         const fs::path bad = temp_dir() / ("cube_" + std::to_string(w) + "x" + std::to_string(h) + ".exr");
-        write_cube_exr(bad, w, h);
+        testing::write_envmap_exr(bad, w, h, Imf::ENVMAP_CUBE);
         try {
             load_hdr_image(bad);
             ADD_FAILURE() << "accepted a " << w << "x" << h << " cube";

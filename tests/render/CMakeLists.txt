@@ -15,7 +15,7 @@ parallax_add_test(render_golden_test golden_test.cpp)
 target_link_libraries(render_golden_test PRIVATE parallax_render_testing parallax_commands)
 
 parallax_add_test(render_cli_test cli_test.cpp)
-target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)  # writes a bad cube map
 add_dependencies(render_cli_test parallax)
 
 parallax_add_test(render_depth_range_test depth_range_test.cpp)

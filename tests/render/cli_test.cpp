@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli_testing.hpp"
+#include "tests/exr_testing.hpp"
 
 namespace {
 
@@ -79,6 +80,17 @@ TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_EQ(lines(run.err), 1) << run.err;
     EXPECT_NE(run.err.find("nope.glb"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+TEST_F(CliTest, MalformedCubeMapExitsTwoWithOneLineNamingIt) {
+    // envmap=cube, but 8 x 40 is not six stacked squares (docs/formats.md).
+    parallax::testing::write_envmap_exr(dir_ / "cube.exr", 8, 40, Imf::ENVMAP_CUBE);
+    std::ofstream(dir_ / "cube.json") << R"({"environment": {"map": "cube.exr"}})";
+    const CliRun run = render((dir_ / "cube.json").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find((dir_ / "cube.exr").string()), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
 }
 
