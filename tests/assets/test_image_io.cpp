@@ -7,6 +7,7 @@
 
 #include "render/image/image_io.hpp"
 #include "runtime/input_error.hpp"
+#include "tests/exr_testing.hpp"
 
 namespace parallax {
 namespace {
@@ -153,6 +154,41 @@ TEST(ImageIo, DamagedFilesAreRejected) {
         ++count;
     }
     EXPECT_GE(count, 3);
+}
+
+TEST(ImageIo, EnvmapAttributeSetsTheLayout) {
+    REQUIRE_SHARED_DATA();
+    const fs::path folder = kHdr / "openexr-images/MultiResolution";
+    for (const char* name : {"OrientationCube.exr", "KernerEnvCube.exr"}) {
+        SCOPED_TRACE(name);
+        const HdrImage img = load_hdr_image(folder / name);
+        EXPECT_EQ(img.layout, MapLayout::Cube);
+        EXPECT_EQ(img.height, 6 * img.width);
+        expect_clean(img);
+    }
+    EXPECT_EQ(load_hdr_image(folder / "OrientationLatLong.exr").layout, MapLayout::LatLong);
+    EXPECT_EQ(load_hdr_image(kHdr / "threejs/spot1Lux.hdr").layout, MapLayout::LatLong);  // no attribute
+}
+
+TEST(ImageIo, CubeThatIsNotSixStackedSquaresIsOneLineNamingTheFile) {
+    const fs::path good = temp_dir() / "cube_4x24.exr";
+    testing::write_envmap_exr(good, 4, 24, Imf::ENVMAP_CUBE);
+    EXPECT_EQ(load_hdr_image(good).layout, MapLayout::Cube);
+    for (auto [w, h] : {std::pair{8, 40}, {24, 4}, {8, 8}}) {
+        const fs::path bad = temp_dir() / ("cube_" + std::to_string(w) + "x" + std::to_string(h) + ".exr");
+        testing::write_envmap_exr(bad, w, h, Imf::ENVMAP_CUBE);
+        try {
+            load_hdr_image(bad);
+            ADD_FAILURE() << "accepted a " << w << "x" << h << " cube";
+        } catch (const InputError& e) {
+            const std::string message = e.what();
+            EXPECT_EQ(message.rfind(bad.string() + ": ", 0), 0u) << message;
+            EXPECT_NE(message.find("envmap=cube"), std::string::npos) << message;
+            EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        }
+        fs::remove(bad);
+    }
+    fs::remove(good);
 }
 
 // A multi-part file whose parts include deep data: the first part is read if it is flat,

@@ -15,7 +15,7 @@ parallax_add_test(render_golden_test golden_test.cpp)
 target_link_libraries(render_golden_test PRIVATE parallax_render_testing parallax_commands)
 
 parallax_add_test(render_cli_test cli_test.cpp)
-target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)  # writes a bad cube map
 add_dependencies(render_cli_test parallax)
 
 parallax_add_test(render_depth_range_test depth_range_test.cpp)
@@ -38,3 +38,7 @@ target_link_libraries(render_spot_shadow_fit_test PRIVATE parallax_render_testin
 
 parallax_add_test(render_spot_shadow_test spot_shadow_test.cpp)
 target_link_libraries(render_spot_shadow_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_ibl_cube_layout_test ibl_cube_layout_test.cpp)
+# OpenEXR's own CubeMap functions are the reference the cube lookup is checked against.
+target_link_libraries(render_ibl_cube_layout_test PRIVATE parallax_render_testing OpenEXR::OpenEXR)
