@@ -25,12 +25,12 @@ struct IblSettings {
     uint32_t irradiance_size = 32;         // face texels
     uint32_t irradiance_source_size = 32;  // source level integrated by brute force (≤ 32)
     uint32_t prefilter_levels = 6;         // roughness 0, 0.2, ... 1
-    uint32_t prefilter_samples = 128;      // GGX samples per texel
+    uint32_t prefilter_samples = 512;      // GGX samples per texel (measured: docs/performance.md)
     // The Phong pre-convolved chain (algorithms digest 2.3), built only when a material uses
     // the Lambert + Phong model: level k holds shininess kPhongTopShininess / 4^k.
     bool phong_chain = false;
     uint32_t phong_levels = 6;      // shininess 1024, 256, 64, 16, 4, 1
-    uint32_t phong_samples = 128;   // Phong-lobe samples per texel
+    uint32_t phong_samples = 512;   // Phong-lobe samples per texel (narrow lobes only)
     uint32_t lut_size = 64;
     uint32_t lut_samples = 256;
     bool progress = true;                  // stderr lines while a large map is built
