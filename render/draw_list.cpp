@@ -31,7 +31,7 @@ DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::
         const Material fallback;
         const Material& m = has_material ? scene.materials[prim.material] : fallback;
         const bool far = std::isfinite(per_vertex_beyond) &&
-                         distance_to_bounds(inst.world, prim.bounds_min, prim.bounds_max, viewer) > per_vertex_beyond;
+                         distance_to_bounds(inst.world, prim.bounds_min, prim.bounds_max, viewer) >= per_vertex_beyond;
         DrawItem item{i, m.double_sided, m.rate == ShadingRate::PerVertex || far};
         if (m.alpha_mode == AlphaMode::Blend) {
             glm::vec3 centre = glm::vec3(inst.world * glm::vec4(0.5f * (prim.bounds_min + prim.bounds_max), 1.0f));

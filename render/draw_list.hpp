@@ -23,8 +23,9 @@ struct DrawList {
     uint32_t culled = 0;
 };
 
-// `per_vertex_beyond`: instances whose world bounds lie entirely farther than this from
-// the viewer are shaded per vertex whatever their material says.
+// `per_vertex_beyond`: instances whose world bounds lie entirely at least this far from
+// the viewer are shaded per vertex whatever their material says; 0 means every instance,
+// including one whose bounds hold the viewer (distance 0).
 DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer,
                          float per_vertex_beyond = std::numeric_limits<float>::infinity());
 

@@ -14,9 +14,11 @@ namespace parallax {
 
 class ShadingRateKnob final : public QualityKnob {
 public:
-    // Metres per level: the far end of a room-scale scene first, then mid-range.
-    static constexpr std::array<float, 4> kPerVertexBeyond = {std::numeric_limits<float>::infinity(), 16.0f, 6.0f,
-                                                              2.0f};
+    // Metres per level: beyond arm's reach first, then everything. Farther thresholds
+    // (6, 16 m) were measured and dropped: they save 1-4% of the frame on the default scene,
+    // inside the noise, because little of a room-scale frame lies that far
+    // (docs/performance.md, "Shading rate").
+    static constexpr std::array<float, 3> kPerVertexBeyond = {std::numeric_limits<float>::infinity(), 2.0f, 0.0f};
 
     explicit ShadingRateKnob(StereoRenderer& renderer) : renderer_(renderer) {}
     std::string name() const override { return "shading_rate"; }
@@ -26,9 +28,9 @@ public:
         level_ = level;
         renderer_.set_per_vertex_beyond(kPerVertexBeyond[size_t(level)]);
     }
-    // Measured on the default scene (docs/performance.md): a step saves a few percent of the
-    // frame at the resolution floor.
-    double cost_factor_per_level() const override { return 0.95; }
+    // Measured on the default scene (docs/performance.md): both steps together take the
+    // frame to 0.91x at scale 0.25 and 0.82x at 0.5; 0.93 per step is their middle.
+    double cost_factor_per_level() const override { return 0.93; }
 
 private:
     StereoRenderer& renderer_;

@@ -255,6 +255,11 @@ TEST_F(ShadingModelsTest, GovernorDistanceShadesFarInstancesPerVertex) {
     EXPECT_NEAR(distance_to_bounds(scene.instances[1].world, scene.primitives[1].bounds_min,
                                    scene.primitives[1].bounds_max, glm::vec3(0.0f)),
                 29.0f, 1e-4f);
+    // The governor's last level, 0 m: every instance, even one whose bounds hold the viewer.
+    add_sphere(scene, glm::vec3(0.0f), 1.0f, near_material);
+    const DrawList everything_per_vertex = build_draw_list(scene, everything, glm::vec3(0.0f), 0.0f);
+    ASSERT_EQ(everything_per_vertex.opaque.size(), 4u);
+    for (const DrawItem& item : everything_per_vertex.opaque) EXPECT_TRUE(item.per_vertex) << item.instance;
 
     // Rendered: a governed far sphere is exactly the sphere whose material asks for per vertex.
     Material glossy = white(ShadingModel::MetallicRoughness);

@@ -125,7 +125,7 @@ TEST_F(ReplayTest, GovernorStepsIntoPerVertexShadingAfterTheResolutionFloor) {
     EXPECT_FLOAT_EQ(renderer.per_vertex_beyond(), ShadingRateKnob::kPerVertexBeyond.back());
     renderer.render(default_head_pose());
     const StereoImages gouraud = renderer.read_back();
-    // Same resolution, the far half of the default scene now shaded per vertex.
+    // Same resolution, every instance of the default scene now shaded per vertex.
     ASSERT_EQ(per_pixel.panel[0].size(), gouraud.panel[0].size());
     EXPECT_GT(testing::max_channel_difference(per_pixel.panel[0], gouraud.panel[0]), 2);
     governor.set_level(2, 0, "full quality");
