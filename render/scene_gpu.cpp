@@ -42,6 +42,12 @@ float gpu_shading_model(const Material& m) {
     return 0.0f;
 }
 
+uint32_t shading_model_mask(const std::vector<Material>& materials) {
+    uint32_t mask = 0;
+    for (const Material& m : materials) mask |= 1u << uint32_t(gpu_shading_model(m));
+    return mask;
+}
+
 SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scene.materials) {
     materials_.push_back(Material{});  // glTF default: white, metallic 1, roughness 1
     materials_.back().name = "default";

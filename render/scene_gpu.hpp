@@ -24,6 +24,9 @@ struct GpuMaterial {
 
 // The shader's model ids (MODEL_* in shaders/material.glsl).
 float gpu_shading_model(const Material& m);
+// Bit k set when some material uses shader model k: the forward shaders are specialised
+// to those models (SCENE_SHADING_MODELS in shaders/material.glsl).
+uint32_t shading_model_mask(const std::vector<Material>& materials);
 
 class SceneGpu {
 public:

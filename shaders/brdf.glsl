@@ -97,24 +97,24 @@ Reflected environment_reflected(Surface s, vec3 n, vec3 v) {
     if (uint(frame.background.w + 0.5) == 0u) return o;  // no environment: no IBL
     vec3 irradiance = textureLod(irradiance_map, n, 0.0).rgb;
     vec3 r = reflect(-v, n);
-    if (s.model == MODEL_METALLIC_ROUGHNESS) {
+    if (scene_uses(MODEL_METALLIC_ROUGHNESS) && s.model == MODEL_METALLIC_ROUGHNESS) {
         vec3 single, multiple, specular;
         ggx_environment(n, v, s.roughness, mix(vec3(0.04), s.albedo, s.metallic), single, multiple, specular);
         o.diffuse = (1.0 - single - multiple) * irradiance;
         o.specular = specular;
-    } else if (s.model == MODEL_PBS) {
+    } else if (scene_uses(MODEL_PBS) && s.model == MODEL_PBS) {
         // Reflected at the surface (all of it: the reflectivity already chose the share) or
         // scattered diffusely: lerp, not a sum (algorithms digest 2.4).
         vec3 single, multiple, specular;
         ggx_environment(n, v, s.roughness, vec3(1.0), single, multiple, specular);
         o.diffuse = (1.0 - s.specular) * irradiance;
         o.specular = s.specular * specular;
-    } else if (s.model == MODEL_LAMBERT_PHONG) {
+    } else if (scene_uses(MODEL_LAMBERT_PHONG) && s.model == MODEL_LAMBERT_PHONG) {
         o.diffuse = irradiance;
         o.specular = s.specular * phong_environment(r, s.shininess);
-    } else if (s.model == MODEL_MIRROR) {
+    } else if (scene_uses(MODEL_MIRROR) && s.model == MODEL_MIRROR) {
         o.specular = s.albedo * textureLod(prefiltered_map, r, 0.0).rgb;
-    } else {
+    } else if (scene_uses(MODEL_REFRACTION) || scene_uses(MODEL_REFRACTION_TWO_INTERFACES)) {
         float f = fresnel_dielectric(max(dot(n, v), 0.0), s.ior);
         vec3 t = refracted_direction(v, n, s.ior, s.model == MODEL_REFRACTION_TWO_INTERFACES);
         o.specular = f * textureLod(prefiltered_map, r, 0.0).rgb +
@@ -132,16 +132,16 @@ Reflected direct_reflected(Surface s, vec3 n, vec3 v, vec3 l, vec3 incident) {
     vec3 h = normalize(l + v);
     float a2 = s.roughness * s.roughness * s.roughness * s.roughness;
     vec3 lit = incident * n_dot_l;
-    if (s.model == MODEL_METALLIC_ROUGHNESS) {
+    if (scene_uses(MODEL_METALLIC_ROUGHNESS) && s.model == MODEL_METALLIC_ROUGHNESS) {
         vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
         vec3 f = f0 + (1.0 - f0) * pow(1.0 - max(dot(v, h), 0.0), 5.0);
         o.diffuse = (1.0 - f) / PI * lit;
         o.specular = f * distribution_ggx(max(dot(n, h), 0.0), a2) * visibility_smith(n_dot_v, n_dot_l, a2) * lit;
-    } else if (s.model == MODEL_PBS) {
+    } else if (scene_uses(MODEL_PBS) && s.model == MODEL_PBS) {
         float specular = distribution_ggx(max(dot(n, h), 0.0), a2) * visibility_smith(n_dot_v, n_dot_l, a2);
         o.diffuse = (1.0 - s.specular) / PI * lit;
         o.specular = s.specular * specular * lit;
-    } else if (s.model == MODEL_LAMBERT_PHONG) {
+    } else if (scene_uses(MODEL_LAMBERT_PHONG) && s.model == MODEL_LAMBERT_PHONG) {
         // The normalised Phong lobe (s + 1)/2π · cos^s α around the mirror direction, the
         // same lobe the pre-convolved maps integrate (so lights and IBL agree).
         float cos_alpha = max(dot(reflect(-v, n), l), 0.0);

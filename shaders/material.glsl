@@ -17,6 +17,12 @@ const uint MODEL_MIRROR = 3u;
 const uint MODEL_REFRACTION = 4u;
 const uint MODEL_REFRACTION_TWO_INTERFACES = 5u;
 
+// Bit k: some material of the scene uses model k (render/scene_gpu.cpp shading_model_mask,
+// set when ForwardPass builds its pipelines). The shaders hold only those models' code:
+// lavapipe pays for the untaken branches of a uniform `if` too.
+layout(constant_id = 2) const uint SCENE_SHADING_MODELS = 63u;
+bool scene_uses(uint model) { return (SCENE_SHADING_MODELS & (1u << model)) != 0u; }
+
 // One descriptor set per material: its factors and its five textures (a 1×1 white
 // stand-in where the material has none; the index < 0 says to ignore it).
 layout(set = 1, binding = 0, std430) readonly buffer Materials { Material materials[]; };

@@ -2,6 +2,13 @@
 layout(set = 0, binding = 5) uniform sampler2DArray shadow_map;    // one depth layer per cascade
 layout(set = 0, binding = 6) uniform sampler2D spot_shadow_map;    // the shadowed spot light's map
 
+// Which shadow maps the scene has, fixed when ForwardPass builds its pipelines: a scene
+// without them gets a shader with no shadow code in it. A uniform branch is not enough on
+// lavapipe: the untaken shadow lookups still cost ~40% of the default scene's forward pass
+// (docs/performance.md, "Shader specialisation").
+layout(constant_id = 0) const bool SCENE_HAS_CASCADES = true;
+layout(constant_id = 1) const bool SCENE_HAS_SPOT_SHADOW = true;
+
 // The square PCF kernel every map uses: (2r + 1)² nearest taps, one texel apart.
 int pcf_taps(int radius) { return (2 * radius + 1) * (2 * radius + 1); }
 vec2 pcf_offset(int tap, int radius) {
@@ -91,9 +98,9 @@ float spot_visibility(vec3 p, vec3 n, vec3 l) {
 // How much of light i reaches p: 1 unshadowed; in full shadow 0 at strength 1, and
 // 1 − strength below that (a shadowed light may only be darkened, algorithms digest 2.2).
 float light_shadow(uint i, vec3 p, vec3 n, vec3 l) {
-    if (frame.shadows.params.x > 0.5 && i == uint(frame.shadows.params.y + 0.5))
+    if (SCENE_HAS_CASCADES && frame.shadows.params.x > 0.5 && i == uint(frame.shadows.params.y + 0.5))
         return mix(1.0, shadow_visibility(p, n, l), frame.shadows.params.z);
-    if (frame.spot_shadow.params.x > 0.5 && i == uint(frame.spot_shadow.params.y + 0.5))
+    if (SCENE_HAS_SPOT_SHADOW && frame.spot_shadow.params.x > 0.5 && i == uint(frame.spot_shadow.params.y + 0.5))
         return mix(1.0, spot_visibility(p, n, l), frame.spot_shadow.params.z);
     return 1.0;
 }

@@ -8,6 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "render/draw_list.hpp"
+#include "render/scene_gpu.hpp"
 #include "tests/render/render_testing.hpp"
 
 namespace parallax::testing {
@@ -231,6 +232,29 @@ TEST_F(ShadingModelsTest, PerVertexDiffuseMatchesPerPixelDiffuse) {
     for (size_t i = 0; i < a.size(); i += 4)
         if (a[i] > 0.3f * peak) worst = std::max(worst, double(std::abs(a[i] - b[i]) / a[i]));
     EXPECT_LT(worst, 0.03);
+}
+
+// The forward shaders are specialised to the models a scene uses; the mask must name each
+// one, two-interface refraction apart from one-interface, or its materials would shade
+// with no model at all (black).
+TEST(ShadingModelMask, NamesEveryModelTheMaterialsUse) {
+    std::vector<Material> materials(1);
+    EXPECT_EQ(shading_model_mask(materials), 1u << 0);
+    Material pbs;
+    pbs.model = ShadingModel::Pbs;
+    Material glass;
+    glass.model = ShadingModel::Refraction;
+    glass.two_interfaces = true;
+    materials.push_back(pbs);
+    materials.push_back(glass);
+    EXPECT_EQ(shading_model_mask(materials), (1u << 0) | (1u << 1) | (1u << 5));
+    materials.back().two_interfaces = false;
+    EXPECT_EQ(shading_model_mask(materials), (1u << 0) | (1u << 1) | (1u << 4));
+    Material phong, mirror;
+    phong.model = ShadingModel::LambertPhong;
+    mirror.model = ShadingModel::Mirror;
+    EXPECT_EQ(shading_model_mask({phong, mirror}), (1u << 2) | (1u << 3));
+    EXPECT_EQ(shading_model_mask({}), 0u);
 }
 
 TEST_F(ShadingModelsTest, GovernorDistanceShadesFarInstancesPerVertex) {
