@@ -15,9 +15,9 @@ namespace parallax {
 class ShadingRateKnob final : public QualityKnob {
 public:
     // Metres per level: beyond arm's reach first, then everything. Farther thresholds
-    // (6, 16 m) were measured and dropped: they save 1-4% of the frame on the default scene,
-    // inside the noise, because little of a room-scale frame lies that far
-    // (docs/performance.md, "Shading rate").
+    // (6, 16 m) were measured and dropped: they save nothing measurable on the default
+    // scene, because little of a room-scale frame lies that far (docs/performance.md,
+    // "Shading rate").
     static constexpr std::array<float, 3> kPerVertexBeyond = {std::numeric_limits<float>::infinity(), 2.0f, 0.0f};
 
     explicit ShadingRateKnob(StereoRenderer& renderer) : renderer_(renderer) {}
@@ -29,8 +29,8 @@ public:
         renderer_.set_per_vertex_beyond(kPerVertexBeyond[size_t(level)]);
     }
     // Measured on the default scene (docs/performance.md): both steps together take the
-    // frame to 0.91x at scale 0.25 and 0.82x at 0.5; 0.93 per step is their middle.
-    double cost_factor_per_level() const override { return 0.93; }
+    // frame to 0.92-0.95x at scales 0.25-1; about 0.97 per step.
+    double cost_factor_per_level() const override { return 0.97; }
 
 private:
     StereoRenderer& renderer_;
