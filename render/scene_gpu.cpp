@@ -70,10 +70,13 @@ SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scen
         if (t.image < 0 || t.image >= static_cast<int>(scene.images.size()))
             throw std::logic_error("scene texture refers to a missing image");
         const TextureImage& img = scene.images[t.image];
+        // Every texture is mipmapped and sampled trilinearly whatever its glTF minFilter
+        // (which picks only the filter within a level): minified textures must not alias.
         images_.push_back(vk::upload_image(ctx, t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
-                                           img.width, img.height, img.rgba8.data(), img.rgba8.size()));
+                                           img.width, img.height, img.rgba8.data(), img.rgba8.size(),
+                                           vk::Mips::Full));
         samplers_.push_back(vk::make_sampler(device, filter(t.mag_filter), filter(t.min_filter),
-                                             address_mode(t.wrap_s), address_mode(t.wrap_t)));
+                                             address_mode(t.wrap_s), address_mode(t.wrap_t), VK_LOD_CLAMP_NONE));
     }
 
     const vk::DescriptorBinding bindings[] = {

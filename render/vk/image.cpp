@@ -1,5 +1,8 @@
 #include "render/vk/image.hpp"
 
+#include <algorithm>
+#include <bit>
+
 #include "render/vk/buffer.hpp"
 #include "render/vk/check.hpp"
 #include "render/vk/memory.hpp"
@@ -96,23 +99,66 @@ void clear_to_readable(VulkanContext& ctx, VkImage image, const VkImageSubresour
     });
 }
 
+namespace {
+
+bool can_blit_linear(VulkanContext& ctx, VkFormat format) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &props);
+    const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                        VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+    return (props.optimalTilingFeatures & needed) == needed;
+}
+
+uint32_t full_mip_count(uint32_t width, uint32_t height) { return std::bit_width(std::max(width, height)); }
+
+// Level k from level k − 1 by a linear blit (for an sRGB format the blit filters in linear
+// light, as the blit rules require). Level 0 arrives TRANSFER_DST; every level leaves
+// TRANSFER_SRC.
+void blit_mip_chain(VkCommandBuffer cmd, const Image& image) {
+    const ImageBarrier dst_to_src{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                  VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+    int32_t w = int32_t(image.info().extent.width), h = int32_t(image.info().extent.height);
+    for (uint32_t level = 1; level < image.info().mip_levels; ++level) {
+        transition(cmd, image.get(), {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 1, 0, 1}, dst_to_src);
+        const int32_t next_w = std::max(1, w / 2), next_h = std::max(1, h / 2);
+        VkImageBlit blit{};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+        blit.srcOffsets[1] = {w, h, 1};
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        blit.dstOffsets[1] = {next_w, next_h, 1};
+        vkCmdBlitImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.get(),
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+        w = next_w;
+        h = next_h;
+    }
+    transition(cmd, image.get(), {VK_IMAGE_ASPECT_COLOR_BIT, image.info().mip_levels - 1, 1, 0, 1}, dst_to_src);
+}
+
+}  // namespace
+
 Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
-                   const void* pixels, size_t bytes) {
-    Image image(ctx, ImageInfo{format, {width, height}, 1, 1,
-                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+                   const void* pixels, size_t bytes, Mips mips) {
+    const bool chain = mips == Mips::Full && full_mip_count(width, height) > 1 && can_blit_linear(ctx, format);
+    const uint32_t levels = chain ? full_mip_count(width, height) : 1;
+    Image image(ctx, ImageInfo{format, {width, height}, 1, levels,
+                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                   (chain ? VkImageUsageFlags(VK_IMAGE_USAGE_TRANSFER_SRC_BIT) : 0)});
     Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
     staging.write(pixels, bytes);
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
         transition(cmd, image, {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                                 VK_ACCESS_2_TRANSFER_WRITE_BIT});
         VkBufferImageCopy copy{};
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         copy.imageExtent = {width, height, 1};
         vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-        transition(cmd, image, {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        if (chain) blit_mip_chain(cmd, image);
+        const VkImageLayout last = chain ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        const VkAccessFlags2 last_access = chain ? VK_ACCESS_2_TRANSFER_READ_BIT : VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        transition(cmd, image, {last, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                last_access, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     });
     return image;
 }

@@ -56,7 +56,11 @@ void clear_to_readable(VulkanContext& ctx, VkImage image, const VkImageSubresour
                        const VkClearColorValue& value);
 
 // Uploads RGBA8 / RGBA32F pixels into layer 0, mip 0 and leaves the image shader-readable.
+// With `Mips::Full` (material textures) the image gets a whole mip chain down to 1×1, each
+// level a linear 2:1 blit of the one above; a format the device cannot blit linearly keeps
+// its one level.
+enum class Mips { None, Full };
 Image upload_image(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height,
-                   const void* pixels, size_t bytes);
+                   const void* pixels, size_t bytes, Mips mips = Mips::None);
 
 }  // namespace parallax::vk

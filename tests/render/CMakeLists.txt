@@ -42,3 +42,6 @@ target_link_libraries(render_spot_shadow_test PRIVATE parallax_render_testing)
 parallax_add_test(render_ibl_cube_layout_test ibl_cube_layout_test.cpp)
 # OpenEXR's own CubeMap functions are the reference the cube lookup is checked against.
 target_link_libraries(render_ibl_cube_layout_test PRIVATE parallax_render_testing OpenEXR::OpenEXR)
+
+parallax_add_test(render_texture_mip_test texture_mip_test.cpp)
+target_link_libraries(render_texture_mip_test PRIVATE parallax_render_testing)
