@@ -68,18 +68,24 @@ vec3 refracted_direction(vec3 v, vec3 n, float ior, bool two_interfaces) {
 
 // Split-sum GGX reflection (Karis 2013) with Fdez-Agüera's multiple-scattering
 // compensation (2019): single + multiple scattering of a Fresnel f0 surface.
-void ggx_environment(vec3 n, vec3 v, float roughness, vec3 f0, out vec3 single, out vec3 multiple, out vec3 specular) {
+// Returns the reflected environment light; `reflectance` is the directional albedo (single
+// + multiple scattering) the diffuse term must leave out. `irradiance` is the caller's
+// fetch at n, shared with its diffuse term.
+vec3 ggx_environment(vec3 n, vec3 v, float roughness, vec3 f0, vec3 irradiance, out vec3 reflectance) {
     float n_dot_v = max(dot(n, v), 1e-4);
     vec2 ab = textureLod(brdf_lut, vec2(n_dot_v, roughness), 0.0).rg;
     float lod = roughness * float(textureQueryLevels(prefiltered_map) - 1);
     vec3 radiance = textureLod(prefiltered_map, reflect(-v, n), lod).rgb;
-    vec3 irradiance = textureLod(irradiance_map, n, 0.0).rgb;
-    single = f0 * ab.x + ab.y;
+    vec3 single = f0 * ab.x + ab.y;
     float lost = 1.0 - (ab.x + ab.y);
     vec3 f_average = f0 + (1.0 - f0) / 21.0;
-    multiple = lost * single * f_average / max(1.0 - f_average * lost, vec3(1e-4));
-    specular = single * radiance + multiple * irradiance;
+    vec3 multiple = lost * single * f_average / max(1.0 - f_average * lost, vec3(1e-4));
+    reflectance = single + multiple;
+    return single * radiance + multiple * irradiance;
 }
+
+// The scene's materials use `model` (so the specialised shader holds its code) and s is one.
+bool shaded_as(Surface s, uint model) { return scene_uses(model) && s.model == model; }
 
 // The Phong pre-convolved chain: the two maps nearest the shininess, linearly interpolated
 // by the trilinear fetch (weight linear in log shininess, the chain's spacing).
@@ -97,22 +103,20 @@ Reflected environment_reflected(Surface s, vec3 n, vec3 v) {
     if (uint(frame.background.w + 0.5) == 0u) return o;  // no environment: no IBL
     vec3 irradiance = textureLod(irradiance_map, n, 0.0).rgb;
     vec3 r = reflect(-v, n);
-    if (scene_uses(MODEL_METALLIC_ROUGHNESS) && s.model == MODEL_METALLIC_ROUGHNESS) {
-        vec3 single, multiple, specular;
-        ggx_environment(n, v, s.roughness, mix(vec3(0.04), s.albedo, s.metallic), single, multiple, specular);
-        o.diffuse = (1.0 - single - multiple) * irradiance;
-        o.specular = specular;
-    } else if (scene_uses(MODEL_PBS) && s.model == MODEL_PBS) {
+    if (shaded_as(s, MODEL_METALLIC_ROUGHNESS)) {
+        vec3 reflectance;
+        o.specular = ggx_environment(n, v, s.roughness, mix(vec3(0.04), s.albedo, s.metallic), irradiance, reflectance);
+        o.diffuse = (1.0 - reflectance) * irradiance;
+    } else if (shaded_as(s, MODEL_PBS)) {
         // Reflected at the surface (all of it: the reflectivity already chose the share) or
         // scattered diffusely: lerp, not a sum (algorithms digest 2.4).
-        vec3 single, multiple, specular;
-        ggx_environment(n, v, s.roughness, vec3(1.0), single, multiple, specular);
+        vec3 reflectance;
+        o.specular = s.specular * ggx_environment(n, v, s.roughness, vec3(1.0), irradiance, reflectance);
         o.diffuse = (1.0 - s.specular) * irradiance;
-        o.specular = s.specular * specular;
-    } else if (scene_uses(MODEL_LAMBERT_PHONG) && s.model == MODEL_LAMBERT_PHONG) {
+    } else if (shaded_as(s, MODEL_LAMBERT_PHONG)) {
         o.diffuse = irradiance;
         o.specular = s.specular * phong_environment(r, s.shininess);
-    } else if (scene_uses(MODEL_MIRROR) && s.model == MODEL_MIRROR) {
+    } else if (shaded_as(s, MODEL_MIRROR)) {
         o.specular = s.albedo * textureLod(prefiltered_map, r, 0.0).rgb;
     } else if (scene_uses(MODEL_REFRACTION) || scene_uses(MODEL_REFRACTION_TWO_INTERFACES)) {
         float f = fresnel_dielectric(max(dot(n, v), 0.0), s.ior);
@@ -132,16 +136,16 @@ Reflected direct_reflected(Surface s, vec3 n, vec3 v, vec3 l, vec3 incident) {
     vec3 h = normalize(l + v);
     float a2 = s.roughness * s.roughness * s.roughness * s.roughness;
     vec3 lit = incident * n_dot_l;
-    if (scene_uses(MODEL_METALLIC_ROUGHNESS) && s.model == MODEL_METALLIC_ROUGHNESS) {
+    if (shaded_as(s, MODEL_METALLIC_ROUGHNESS)) {
         vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
         vec3 f = f0 + (1.0 - f0) * pow(1.0 - max(dot(v, h), 0.0), 5.0);
         o.diffuse = (1.0 - f) / PI * lit;
         o.specular = f * distribution_ggx(max(dot(n, h), 0.0), a2) * visibility_smith(n_dot_v, n_dot_l, a2) * lit;
-    } else if (scene_uses(MODEL_PBS) && s.model == MODEL_PBS) {
+    } else if (shaded_as(s, MODEL_PBS)) {
         float specular = distribution_ggx(max(dot(n, h), 0.0), a2) * visibility_smith(n_dot_v, n_dot_l, a2);
         o.diffuse = (1.0 - s.specular) / PI * lit;
         o.specular = s.specular * specular * lit;
-    } else if (scene_uses(MODEL_LAMBERT_PHONG) && s.model == MODEL_LAMBERT_PHONG) {
+    } else if (shaded_as(s, MODEL_LAMBERT_PHONG)) {
         // The normalised Phong lobe (s + 1)/2π · cos^s α around the mirror direction, the
         // same lobe the pre-convolved maps integrate (so lights and IBL agree).
         float cos_alpha = max(dot(reflect(-v, n), l), 0.0);

@@ -123,8 +123,9 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.depth_write = true;
     desc.depth_compare = VK_COMPARE_OP_GREATER;
     desc.view_mask = setup.view_mask;
-    // No shadow code without the maps (shaders/shadow_sampling.glsl), and only the shading
-    // models the materials use (shaders/material.glsl).
+    // By constant_id: 0 SCENE_HAS_CASCADES and 1 SCENE_HAS_SPOT_SHADOW (no shadow code
+    // without the maps, shaders/shadow_sampling.glsl), 2 SCENE_SHADING_MODELS (only the
+    // models the materials use, shaders/material.glsl).
     desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials())};
     VkDevice device = ctx_.device();
     opaque_ = vk::make_graphics_pipeline(device, desc);
