@@ -9,8 +9,10 @@ export PARALLAX_VALIDATION=1
 bash "$root/scripts/build.sh" release
 ctest --test-dir "$root/build/release" -j 2 --output-on-failure --timeout 600
 
-bash "$root/scripts/build.sh" asan
+# The sanitizer flavour is built with CMake's default generator (Unix Makefiles), the
+# release one with Ninja, so both generators stay working.
+bash "$root/scripts/build.sh" asan make
 # LeakSanitizer is off: Mesa's LLVM JIT (lavapipe) keeps allocations alive on purpose.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$root/build/asan" -j 2 --output-on-failure --timeout 900
+ctest --test-dir "$root/build/asan-make" -j 2 --output-on-failure --timeout 900
