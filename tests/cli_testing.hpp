@@ -23,11 +23,13 @@ inline std::string slurp(const std::filesystem::path& file) {
     return s.str();
 }
 
-// `args` are appended to the binary's path as shell words; output lands in `dir`.
+// `args` are appended to the binary's path as shell words; output lands in `dir`, and so
+// does the IBL cache (`dir`/cache: a test's own fresh folder, never ~/.cache).
 inline CliRun run_parallax(const std::string& args, const std::filesystem::path& dir) {
     const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string command = "PARALLAX_VALIDATION=1 '" + std::string(PARALLAX_BINARY) + "' " + args + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
+    const std::string command = "PARALLAX_VALIDATION=1 PARALLAX_CACHE_DIR='" + (dir / "cache").string() + "' '" +
+                                std::string(PARALLAX_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" +
+                                err.string() + "'";
     const int status = std::system(command.c_str());
     CliRun run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

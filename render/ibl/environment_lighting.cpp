@@ -27,8 +27,6 @@ constexpr VkFormat kCubeFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr size_t kTexelBytes = 8;
 constexpr VkImageUsageFlags kCubeUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-// Bumped whenever a kernel's output changes, so old cache entries stop matching.
-constexpr std::string_view kKernelVersion = "parallax-ibl-1";
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
@@ -136,8 +134,10 @@ uint32_t source_face_size(const Environment& env) {
     }
 }
 
-uint64_t environment_key(const Environment& env, const IblSettings& s) {
-    uint64_t h = ibl::fnv1a(kKernelVersion, 14695981039346656037ull);
+uint64_t environment_key(const Environment& env, const IblSettings& s) { return environment_key(env, s, ibl::kernels_hash()); }
+
+uint64_t environment_key(const Environment& env, const IblSettings& s, uint64_t kernels) {
+    uint64_t h = ibl::fnv1a(&kernels, sizeof(kernels));
     auto add = [&h](const auto& value) { h = ibl::fnv1a(&value, sizeof(value), h); };
     add(static_cast<int>(env.kind));
     add(env.constant);

@@ -98,8 +98,10 @@ private:
     double build_ms_ = 0.0;
 };
 
-// Content key of an environment and the settings: what the cached maps depend on.
+// Content key of an environment and the settings: what the cached maps depend on,
+// including the kernels that compute them (ibl::kernels_hash(), or `kernels` given).
 uint64_t environment_key(const Environment& env, const IblSettings& settings);
+uint64_t environment_key(const Environment& env, const IblSettings& settings, uint64_t kernels);
 
 // Every texel of one mip of a cube as linear RGBA floats (face-major, rows top to bottom),
 // for tests; the cube must be in SHADER_READ_ONLY_OPTIMAL and is left there.

@@ -7,6 +7,11 @@
 #include <system_error>
 
 #include "runtime/atomic_file.hpp"
+#include "shaders/ibl_brdf_lut.comp.spv.h"
+#include "shaders/ibl_downsample.comp.spv.h"
+#include "shaders/ibl_equirect_to_cube.comp.spv.h"
+#include "shaders/ibl_irradiance.comp.spv.h"
+#include "shaders/ibl_prefilter.comp.spv.h"
 
 namespace parallax::ibl {
 namespace {
@@ -34,7 +39,25 @@ uint64_t fnv1a(const void* data, size_t bytes, uint64_t hash) {
     return hash;
 }
 
+uint64_t spirv_hash(std::span<const std::span<const uint32_t>> kernels) {
+    uint64_t h = fnv1a(std::string_view("parallax-ibl-kernels"), 14695981039346656037ull);
+    for (std::span<const uint32_t> words : kernels) {
+        const uint64_t count = words.size();  // so that moving a word across kernels changes it
+        h = fnv1a(&count, sizeof(count), h);
+        h = fnv1a(words.data(), words.size_bytes(), h);
+    }
+    return h;
+}
+
+uint64_t kernels_hash() {
+    const std::span<const uint32_t> kernels[] = {ibl_equirect_to_cube_comp_spv, ibl_downsample_comp_spv,
+                                                 ibl_irradiance_comp_spv, ibl_prefilter_comp_spv,
+                                                 ibl_brdf_lut_comp_spv};
+    return spirv_hash(kernels);
+}
+
 std::filesystem::path default_cache_dir() {
+    if (const char* dir = std::getenv("PARALLAX_CACHE_DIR"); dir && *dir) return std::filesystem::path(dir) / "ibl";
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "parallax" / "ibl";
     if (const char* home = std::getenv("HOME"); home && *home)
         return std::filesystem::path(home) / ".cache" / "parallax" / "ibl";

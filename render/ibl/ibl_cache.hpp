@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -26,7 +27,16 @@ struct CachedMaps {
     std::vector<uint8_t> phong;        // the Phong chain, the same way; empty when not built
 };
 
-// $XDG_CACHE_HOME/parallax/ibl, else $HOME/.cache/parallax/ibl, else empty (no caching).
+// The kernels' output is what an entry holds, so the key covers their code: the hash of
+// each IBL kernel's SPIR-V (the embedded *_comp_spv arrays), in a fixed order. A rebuilt
+// kernel that compiles to other words gets other keys; old entries are never hit again.
+uint64_t spirv_hash(std::span<const std::span<const uint32_t>> kernels);
+// spirv_hash() of the five kernels environment_lighting.cpp dispatches.
+uint64_t kernels_hash();
+
+// Where entries live: $PARALLAX_CACHE_DIR/ibl when that is set (tests point it at a fresh
+// folder; docs/formats.md), else $XDG_CACHE_HOME/parallax/ibl, else
+// $HOME/.cache/parallax/ibl, else empty (no caching).
 std::filesystem::path default_cache_dir();
 std::filesystem::path cache_file(const std::filesystem::path& dir, uint64_t key);
 

@@ -61,7 +61,7 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
     EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
-    EXPECT_GE(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);
+    EXPECT_GT(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);  // the end timestamp is after the begin
     // The default scene's sky is an environment: its lighting was precomputed (or cached).
     ASSERT_EQ(report["setup"].size(), 1u);
     EXPECT_EQ(report["setup"][0]["step"], "ibl");

@@ -6,11 +6,19 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <span>
 #include <tuple>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "render/frame_resources.hpp"
+#include "render/ibl/ibl_cache.hpp"
+#include "shaders/ibl_brdf_lut.comp.spv.h"
+#include "shaders/ibl_downsample.comp.spv.h"
+#include "shaders/ibl_equirect_to_cube.comp.spv.h"
+#include "shaders/ibl_irradiance.comp.spv.h"
+#include "shaders/ibl_prefilter.comp.spv.h"
 #include "tests/render/ibl_testing.hpp"
 #include "tests/render/render_testing.hpp"
 
@@ -18,13 +26,6 @@ namespace parallax::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// OpenEXR LatLongMap, as shaders/environment.glsl: pixel centre → direction.
-glm::dvec3 latlong_direction(const HdrImage& map, double x, double y) {
-    const double lon = (0.5 - (x + 0.5) / map.width) * 2.0 * M_PI;
-    const double lat = (0.5 - (y + 0.5) / map.height) * M_PI;
-    return {std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat)};
-}
 
 // Nearest lat-long pixel in direction d.
 glm::dvec3 latlong_nearest(const HdrImage& map, const glm::dvec3& d) {
@@ -34,11 +35,6 @@ glm::dvec3 latlong_nearest(const HdrImage& map, const glm::dvec3& d) {
     const uint32_t y = std::min(uint32_t(v * map.height), map.height - 1);
     const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
     return {p[0], p[1], p[2]};
-}
-
-double pixel_solid_angle(const HdrImage& map, uint32_t y) {
-    const double lat0 = M_PI * (0.5 - double(y) / map.height), lat1 = M_PI * (0.5 - double(y + 1) / map.height);
-    return 2.0 * M_PI / map.width * (std::sin(lat0) - std::sin(lat1));
 }
 
 // Brute force over every pixel: E(n)/π, what the irradiance cube stores.
@@ -56,21 +52,10 @@ glm::dvec3 cpu_irradiance_over_pi(const HdrImage& map, const glm::dvec3& n) {
     return sum / M_PI;
 }
 
-// A fresh, empty cache folder per test.
+// The cache folder: inside the fresh, empty folder VulkanTest makes for each test.
 class IblTest : public VulkanTest {
 protected:
-    void SetUp() override {
-        VulkanTest::SetUp();
-        cache_ = fs::temp_directory_path() /
-                 ("parallax_ibl_test_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(cache_);
-    }
-    void TearDown() override {
-        fs::remove_all(cache_);
-        VulkanTest::TearDown();
-    }
-    fs::path cache_;
+    fs::path cache() const { return cache_root() / "ibl"; }
 };
 
 TEST_F(IblTest, WhiteFurnaceIsOneAtEveryRoughness) {
@@ -178,21 +163,6 @@ TEST_F(IblTest, IrradianceMatchesABruteForceCpuConvolution) {
         }
 }
 
-// The normalised Phong lobe integrated over every pixel: what Phong chain level k stores.
-glm::dvec3 cpu_phong(const HdrImage& map, const glm::dvec3& r, double shininess) {
-    glm::dvec3 sum(0.0);
-    for (uint32_t y = 0; y < map.height; ++y) {
-        const double omega = pixel_solid_angle(map, y);
-        for (uint32_t x = 0; x < map.width; ++x) {
-            const double c = glm::dot(r, latlong_direction(map, x, y));
-            if (c <= 0.0) continue;
-            const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
-            sum += glm::dvec3(p[0], p[1], p[2]) * (omega * (shininess + 1.0) / (2.0 * M_PI) * std::pow(c, shininess));
-        }
-    }
-    return sum;
-}
-
 TEST_F(IblTest, PhongChainMatchesABruteForceCpuConvolution) {
     const fs::path file = kHdr / "threejs" / "royal_esplanade_1k.hdr";
     if (!fs::exists(file)) GTEST_SKIP() << "skipped: ../shared/data not found";
@@ -283,7 +253,7 @@ TEST_F(IblTest, SecondBuildHitsTheCacheWithIdenticalMaps) {
     Scene scene;
     scene.environment.kind = Environment::Kind::AnalyticSky;
     IblSettings settings = uncached();
-    settings.cache_dir = cache_;
+    settings.cache_dir = cache();
     FrameResources first(ctx(), scene, settings);
     ASSERT_FALSE(first.lighting()->from_cache());
     ASSERT_TRUE(fs::exists(first.lighting()->cache_path()));
@@ -308,7 +278,7 @@ TEST_F(IblTest, CorruptOrTruncatedCacheEntryIsRebuilt) {
     scene.environment.kind = Environment::Kind::Constant;
     scene.environment.constant = glm::vec3(0.5f, 1.0f, 2.0f);
     IblSettings settings = uncached();
-    settings.cache_dir = cache_;
+    settings.cache_dir = cache();
     fs::path file;
     std::vector<float> reference;
     {
@@ -336,14 +306,94 @@ TEST_F(IblTest, CorruptOrTruncatedCacheEntryIsRebuilt) {
     EXPECT_EQ(fs::file_size(file), size);
 }
 
+// The key covers the kernels' code: one changed word in any kernel's SPIR-V changes the
+// hash, and kernels_hash() is the hash of exactly the five embedded kernels, in order.
+TEST(IblCacheKey, AnyChangedKernelWordChangesTheKernelsHash) {
+    const std::vector<std::vector<uint32_t>> kernels = {
+        {std::begin(ibl_equirect_to_cube_comp_spv), std::end(ibl_equirect_to_cube_comp_spv)},
+        {std::begin(ibl_downsample_comp_spv), std::end(ibl_downsample_comp_spv)},
+        {std::begin(ibl_irradiance_comp_spv), std::end(ibl_irradiance_comp_spv)},
+        {std::begin(ibl_prefilter_comp_spv), std::end(ibl_prefilter_comp_spv)},
+        {std::begin(ibl_brdf_lut_comp_spv), std::end(ibl_brdf_lut_comp_spv)}};
+    auto hash = [](const std::vector<std::vector<uint32_t>>& words) {
+        std::vector<std::span<const uint32_t>> spans(words.begin(), words.end());
+        return ibl::spirv_hash(spans);
+    };
+    const uint64_t original = hash(kernels);
+    EXPECT_EQ(ibl::kernels_hash(), original);
+    for (size_t k = 0; k < kernels.size(); ++k) {
+        std::vector<std::vector<uint32_t>> changed = kernels;
+        changed[k][changed[k].size() / 2] ^= 1u;
+        EXPECT_NE(hash(changed), original) << "kernel " << k;
+    }
+    Environment env;
+    env.kind = Environment::Kind::AnalyticSky;
+    EXPECT_EQ(environment_key(env, uncached()), environment_key(env, uncached(), original));
+    EXPECT_NE(environment_key(env, uncached(), original), environment_key(env, uncached(), original ^ 1u));
+}
+
+// An entry written by another build of the kernels (same environment and settings, other
+// SPIR-V hash) is never used: the build misses, rebuilds and writes its own entry.
+TEST_F(IblTest, EntryFromOtherKernelsIsAMiss) {
+    Scene scene;
+    scene.environment.kind = Environment::Kind::Constant;
+    scene.environment.constant = glm::vec3(0.5f, 1.0f, 2.0f);
+    IblSettings settings = uncached();
+    settings.cache_dir = cache();
+    fs::path current;
+    {
+        FrameResources frame(ctx(), scene, settings);
+        ASSERT_FALSE(frame.lighting()->from_cache());
+        current = frame.lighting()->cache_path();
+    }
+    // What an older build left: a valid entry under the key its kernels gave.
+    const uint64_t old_key = environment_key(scene.environment, settings, ibl::kernels_hash() ^ 0x5a5a);
+    const fs::path old_file = ibl::cache_file(cache(), old_key);
+    ASSERT_NE(old_file, current);
+    {
+        std::optional<ibl::CachedMaps> maps = ibl::read_cache(current, environment_key(scene.environment, settings));
+        ASSERT_TRUE(maps.has_value());
+        ASSERT_TRUE(ibl::write_cache(old_file, old_key, *maps));
+        ASSERT_TRUE(ibl::read_cache(old_file, old_key).has_value());
+    }
+    fs::remove(current);
+    FrameResources rebuilt(ctx(), scene, settings);
+    EXPECT_FALSE(rebuilt.lighting()->from_cache());
+    EXPECT_EQ(rebuilt.lighting()->cache_path(), current);
+    EXPECT_TRUE(fs::exists(current));
+}
+
+// Hermetic: the cache folder is a setting. PARALLAX_CACHE_DIR (here the test's own fresh
+// folder, set by VulkanTest) wins over XDG_CACHE_HOME and HOME, and a render with the
+// default settings writes its entry there.
+TEST_F(IblTest, CacheFolderFollowsParallaxCacheDir) {
+    EXPECT_EQ(ibl::default_cache_dir(), cache());
+    const fs::path xdg = cache_root() / "xdg";
+    ::setenv("XDG_CACHE_HOME", xdg.c_str(), 1);
+    EXPECT_EQ(ibl::default_cache_dir(), cache());
+    const std::string own = std::getenv("PARALLAX_CACHE_DIR");
+    ::unsetenv("PARALLAX_CACHE_DIR");
+    EXPECT_EQ(ibl::default_cache_dir(), xdg / "parallax" / "ibl");
+    ::setenv("PARALLAX_CACHE_DIR", own.c_str(), 1);
+    ::unsetenv("XDG_CACHE_HOME");
+
+    Scene scene;
+    scene.environment.kind = Environment::Kind::AnalyticSky;
+    add_box(scene, glm::vec3(0, 0, -2), glm::vec3(1.0f), Material{});
+    const StereoImages images = render_sphere(ctx(), scene);  // default IblSettings
+    const fs::path entry = ibl::cache_file(cache(), environment_key(scene.environment, default_ibl_settings()));
+    EXPECT_TRUE(fs::exists(entry)) << entry;
+    EXPECT_FALSE(fs::exists(xdg));
+}
+
 TEST_F(IblTest, NoEnvironmentDoesNoImageBasedLighting) {
     Scene scene;
     add_box(scene, glm::vec3(0, 0, -2), glm::vec3(1.0f), Material{});
     IblSettings settings = uncached();
-    settings.cache_dir = cache_;
+    settings.cache_dir = cache();
     FrameResources frame(ctx(), scene, settings);
     EXPECT_EQ(frame.lighting(), nullptr);
-    EXPECT_FALSE(fs::exists(cache_));
+    EXPECT_FALSE(fs::exists(cache()));
 }
 
 }  // namespace

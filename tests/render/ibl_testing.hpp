@@ -36,6 +36,50 @@ inline glm::dvec3 texel(const std::vector<float>& cube, uint32_t size, int face,
     return {p[0], p[1], p[2]};
 }
 
+// OpenEXR LatLongMap, as shaders/environment.glsl: pixel centre → direction.
+inline glm::dvec3 latlong_direction(const HdrImage& map, double x, double y) {
+    const double lon = (0.5 - (x + 0.5) / map.width) * 2.0 * M_PI;
+    const double lat = (0.5 - (y + 0.5) / map.height) * M_PI;
+    return {std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat)};
+}
+
+// Solid angle of a pixel of row y of a lat-long map.
+inline double pixel_solid_angle(const HdrImage& map, uint32_t y) {
+    const double lat0 = M_PI * (0.5 - double(y) / map.height), lat1 = M_PI * (0.5 - double(y + 1) / map.height);
+    return 2.0 * M_PI / map.width * (std::sin(lat0) - std::sin(lat1));
+}
+
+// Σ L·Ω·weight(ω) over every pixel of a lat-long map; divided by Σ Ω·weight(ω) when
+// `normalise` (a lobe the pixel grid resolves only roughly still integrates to 1).
+template <class Weight>
+glm::dvec3 latlong_sum(const HdrImage& map, Weight&& weight, bool normalise) {
+    glm::dvec3 sum(0.0);
+    double total = 0.0;
+    for (uint32_t y = 0; y < map.height; ++y) {
+        const double omega = pixel_solid_angle(map, y);
+        for (uint32_t x = 0; x < map.width; ++x) {
+            const double w = weight(latlong_direction(map, x, y));
+            if (w <= 0.0) continue;
+            const float* p = &map.rgba[4 * (size_t(y) * map.width + x)];
+            sum += glm::dvec3(p[0], p[1], p[2]) * (omega * w);
+            total += omega * w;
+        }
+    }
+    return normalise ? sum / total : sum;
+}
+
+// The normalised Phong lobe (s + 1)/2π · max(r·ω, 0)^s integrated over every pixel: what
+// the Phong chain's level of shininess s stores.
+inline glm::dvec3 cpu_phong(const HdrImage& map, const glm::dvec3& r, double shininess, bool normalise = false) {
+    return latlong_sum(
+        map,
+        [&](const glm::dvec3& w) {
+            const double c = glm::dot(r, w);
+            return c > 0.0 ? (shininess + 1.0) / (2.0 * M_PI) * std::pow(c, shininess) : 0.0;
+        },
+        normalise);
+}
+
 inline Scene map_scene(const std::filesystem::path& file) {
     Scene scene;
     scene.environment.kind = Environment::Kind::Map;

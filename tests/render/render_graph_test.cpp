@@ -1,5 +1,10 @@
 // The render graph on the real device: passes nobody reads are dropped, order follows
 // the data, a read before any write is refused, and the renderer reports what ran.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "render/graph/gpu_timer.hpp"
 #include "render/graph/render_graph.hpp"
 #include "tests/render/render_testing.hpp"
 
@@ -138,7 +143,7 @@ TEST_F(RenderGraphTest, RendererRunsForwardEncodeDistortion) {
     FrameStats stats = renderer.render(Pose{});
     ASSERT_EQ(stats.passes.size(), 3u);
     EXPECT_EQ(stats.passes[0].pass, "forward");
-    EXPECT_GE(stats.passes[0].gpu_ms, 0.0);
+    for (const PassTime& p : stats.passes) EXPECT_GT(p.gpu_ms, 0.0) << p.pass << ": end timestamp not after begin";
     EXPECT_EQ(stats.draws, 1u);
 }
 
@@ -174,6 +179,42 @@ TEST_F(ResolutionScaleTest, ScaleShrinksTheRenderAndOptionallyThePanel) {
     int lit = 0;
     for (size_t i = 0; i < images.panel[1].size(); i += 4) lit += images.panel[1][i] > 20;
     EXPECT_GT(lit, 100) << "the scaled panel shows the scene";
+}
+
+// The timer measures: in one command buffer, clearing 16× the texels takes more than 2×
+// as long (a ratio in one run, the median of 5, so a loaded machine cannot fake or break
+// it), and every pass's end timestamp is after its begin (> 0 ms: read() clamps a
+// backwards pair to 0).
+TEST_F(RenderGraphTest, GpuTimerMeasuresKnownWork) {
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    const vk::Image small(ctx(), {VK_FORMAT_R32G32B32A32_SFLOAT, {512, 512}, 1, 1, usage});
+    const vk::Image large(ctx(), {VK_FORMAT_R32G32B32A32_SFLOAT, {2048, 2048}, 1, 1, usage});
+    GpuTimer timer(ctx(), 2);
+    std::vector<double> ratios;
+    for (int round = 0; round < 5; ++round) {
+        ctx().submit_and_wait([&](VkCommandBuffer cmd) {
+            timer.reset(cmd);
+            for (const vk::Image* image : {&small, &large}) {
+                timer.begin(cmd, image == &small ? "small" : "large");
+                vk::transition(cmd, *image,
+                               {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                                0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+                const VkClearColorValue value{{0.25f, 0.5f, 0.75f, 1.0f}};
+                const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                vkCmdClearColorImage(cmd, image->get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &value, 1, &range);
+                timer.end(cmd);
+            }
+        });
+        const std::vector<PassTime> times = timer.read();
+        ASSERT_EQ(times.size(), 2u);
+        EXPECT_EQ(times[0].pass, "small");
+        EXPECT_GT(times[0].gpu_ms, 0.0);
+        EXPECT_GT(times[1].gpu_ms, 0.0);
+        ratios.push_back(times[1].gpu_ms / std::max(times[0].gpu_ms, 1e-9));
+    }
+    std::sort(ratios.begin(), ratios.end());
+    EXPECT_GT(ratios[2], 2.0) << "16x the texels cleared should take > 2x the time (median ratio)";
+    RecordProperty("median_ratio", std::to_string(ratios[2]));
 }
 
 }  // namespace

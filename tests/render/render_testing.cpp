@@ -1,5 +1,7 @@
 #include "tests/render/render_testing.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -11,6 +13,12 @@
 namespace parallax::testing {
 
 void VulkanTest::SetUp() {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    cache_root_ = std::filesystem::temp_directory_path() /
+                  ("parallax_cache_" + std::to_string(::getpid()) + "_" + test->test_suite_name() + "." + test->name());
+    std::filesystem::remove_all(cache_root_);
+    if (const char* previous = std::getenv("PARALLAX_CACHE_DIR")) previous_cache_root_ = previous;
+    ::setenv("PARALLAX_CACHE_DIR", cache_root_.c_str(), 1);
     vk::ContextOptions options;
     options.validation = true;
     ctx_ = std::make_unique<vk::VulkanContext>(options);
@@ -20,6 +28,10 @@ void VulkanTest::TearDown() {
     const auto messages = ctx_->validation_messages();
     for (const auto& m : messages) ADD_FAILURE() << "validation: " << m;
     ctx_.reset();
+    std::error_code ec;
+    std::filesystem::remove_all(cache_root_, ec);
+    if (previous_cache_root_) ::setenv("PARALLAX_CACHE_DIR", previous_cache_root_->c_str(), 1);
+    else ::unsetenv("PARALLAX_CACHE_DIR");
 }
 
 HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd) {

@@ -2,7 +2,9 @@
 // Shared by the render tests: a validated device, small headsets, hand-built scenes,
 // and pixel measurements.
 #include <array>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,15 +17,20 @@
 
 namespace parallax::testing {
 
-// Every render test owns a device with validation on; any message fails the test.
+// Every render test owns a device with validation on; any message fails the test. It
+// also owns a fresh, empty IBL cache folder: PARALLAX_CACHE_DIR points there for the test
+// (renders with default settings cache under it, never in ~/.cache) and it is removed after.
 class VulkanTest : public ::testing::Test {
 protected:
     void SetUp() override;
     void TearDown() override;
     vk::VulkanContext& ctx() { return *ctx_; }
+    const std::filesystem::path& cache_root() const { return cache_root_; }
 
 private:
     std::unique_ptr<vk::VulkanContext> ctx_;
+    std::filesystem::path cache_root_;
+    std::optional<std::string> previous_cache_root_;
 };
 
 // A small headset: `width`×`height` per eye, the given per-eye fovs, no distortion.

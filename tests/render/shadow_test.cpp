@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "render/multiview_probe.hpp"
@@ -220,6 +221,80 @@ TEST_F(ShadowTest, StrengthBelowOneOnlyDarkens) {
             EXPECT_NEAR(pixel(images.hdr[0], col, row)[1], 0.5f * pixel(reference.hdr[0], col, row)[1], 0.01f);
         }
     EXPECT_GT(checked, 50);
+}
+
+// Plane pixels (on the plane, not hidden, nearer than 30 m) whose value is strictly between
+// shadow and light: 5–95 % of the unshadowed render.
+int intermediate_pixels(const StereoImages& images, const StereoImages& reference) {
+    const auto eyes = eye_views(hmd(), looking_down());
+    int count = 0;
+    for (uint32_t row = 0; row < kSize; ++row)
+        for (uint32_t col = 0; col < kSize; ++col) {
+            const float depth = classify(eyes[0], col, row).view_depth;
+            if (depth <= 0.0f || depth > 30.0f) continue;
+            const float ratio = pixel(images.hdr[0], col, row)[1] / pixel(reference.hdr[0], col, row)[1];
+            count += ratio > 0.05f && ratio < 0.95f;
+        }
+    return count;
+}
+
+// PCF radius: r = 0 is one nearest tap, so every plane pixel is either shadowed or lit;
+// r = 1 averages 9 taps and leaves intermediate values along every shadow edge, r = 3 more
+// of them. A renderer that ignored the setting fails one side. No blend band here: blending
+// two cascades that disagree at an edge would make intermediates of its own.
+TEST_F(ShadowTest, PcfRadiusZeroIsHardAndLargerRadiiSoftenTheEdges) {
+    const StereoImages reference = render(shadow_scene(false), StereoMode::TwoPass);
+    int counts[3] = {0, 0, 0};
+    const int radii[3] = {0, 1, 3};
+    for (int i = 0; i < 3; ++i) {
+        Scene scene = shadow_scene(true);
+        scene.lights[0].shadow.pcf_radius = radii[i];
+        scene.lights[0].shadow.blend_band = 0.0f;
+        counts[i] = intermediate_pixels(render(scene, StereoMode::TwoPass), reference);
+    }
+    EXPECT_EQ(counts[0], 0) << "r = 0: one tap per pixel, nothing between shadow and light";
+    EXPECT_GT(counts[1], 30) << "r = 1: a 3x3 kernel softens the edges";
+    EXPECT_GT(counts[2], 2 * counts[1]) << "r = 3: a 7x7 kernel softens them over a wider band";
+    RecordProperty("intermediate_pixels", std::to_string(counts[0]) + " / " + std::to_string(counts[1]) + " / " +
+                                              std::to_string(counts[2]));
+}
+
+// The blend band: across the last `band` of a cascade's range the result blends into the
+// next one; the last cascade fades to unshadowed. One cascade to 10 m with band 0.5 under a
+// roof: a shadowed plane point at view depth d keeps t = clamp((d − 5)/5, 0, 1) of the
+// light. With band 0 the same points are dark up to 10 m.
+TEST_F(ShadowTest, BlendBandFadesTheLastCascadeAndZeroDoesNot) {
+    const std::vector<Box> roof = {{{-1.0f, 3.0f, -9.0f}, {4.0f, 0.2f, 14.0f}}};
+    const auto eyes = eye_views(hmd(), looking_down());
+    const StereoImages reference = render(shadow_scene(false, roof), StereoMode::TwoPass);
+    for (float band : {0.5f, 0.0f}) {
+        Scene scene = shadow_scene(true, roof);
+        LightShadow& shadow = scene.lights[0].shadow;
+        shadow.cascades = 1;
+        shadow.resolution = 2048;
+        shadow.distance = 10.0f;
+        shadow.blend_band = band;
+        const auto cascades = fit_cascades(eyes, kLightDirection, cascade_settings(scene.lights[0]));
+        ASSERT_EQ(cascades.size(), 1u);
+        const float far = cascades[0].split_far;
+        ASSERT_NEAR(far, 10.0f, 1e-3f);
+        const StereoImages images = render(scene, StereoMode::TwoPass);
+        int judged = 0, wrong = 0;
+        float worst = 0.0f;
+        for (uint32_t row = 0; row < kSize; ++row)
+            for (uint32_t col = 0; col < kSize; ++col) {
+                const PlanePixel px = classify(eyes[0], col, row, roof);
+                if (px.predicted != Predicted::Shadowed || px.view_depth < 5.5f || px.view_depth > 9.5f) continue;
+                ++judged;
+                const float ratio = pixel(images.hdr[0], col, row)[1] / pixel(reference.hdr[0], col, row)[1];
+                const float expected = std::clamp((px.view_depth - (far - band * far)) / (band * far + 1e-9f), 0.0f, 1.0f);
+                const float error = std::abs(ratio - (band > 0.0f ? expected : 0.0f));
+                worst = std::max(worst, error);
+                wrong += error > 0.03f;
+            }
+        EXPECT_GT(judged, 100) << "band " << band;
+        EXPECT_EQ(wrong, 0) << "band " << band << ": shadowed pixels off the expected fade by > 0.03; worst " << worst;
+    }
 }
 
 TEST_F(ShadowTest, NoShadowCastingLightMeansNoShadowPass) {

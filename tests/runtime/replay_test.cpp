@@ -175,7 +175,7 @@ TEST_F(ReplayTest, ShortRealtimeReplayWritesAReportConsistentWithItsPerFrameReco
         mtp_ms.push_back(1e-6 * double(shown - sample));
         prediction.push_back(f["prediction_error_deg"]);
         display.push_back(f["display_error_deg"]);
-        EXPECT_GE(f["gpu_ms"].get<double>(), 0.0);
+        EXPECT_GT(f["gpu_ms"].get<double>(), 0.0) << "frame " << i;  // timestamps measured (read() clamps backwards to 0)
     }
     EXPECT_EQ(json["missed_frames"].get<int64_t>(), missed);
     EXPECT_NEAR(json["missed_frame_pct"].get<double>(), 100.0 * double(missed) / double(per_frame.size()), 1e-9);

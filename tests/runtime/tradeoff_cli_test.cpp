@@ -52,6 +52,15 @@ void expect_measurement(const nlohmann::json& m) {
     EXPECT_EQ(m["pixels"].get<int>(), 2 * 64 * 64);
 }
 
+// The ladder runs from the cheapest setting toward the reference: on these scenes each step
+// is certain to be no worse (a finer map, more samples, more pixels shaded per pixel), so
+// the error does not grow from one setting to the next (1 % slack for float noise).
+void expect_error_falls_toward_the_reference(const nlohmann::json& settings) {
+    for (size_t i = 1; i < settings.size(); ++i)
+        EXPECT_LE(settings[i]["rmse"].get<double>(), 1.01 * settings[i - 1]["rmse"].get<double>())
+            << settings[i]["label"] << " vs " << settings[i - 1]["label"];
+}
+
 void expect_reference_is_exact(const nlohmann::json& reference) {
     EXPECT_EQ(reference["rmse"].get<double>(), 0.0);
     EXPECT_EQ(reference["visible_fraction"].get<double>(), 0.0);
@@ -73,6 +82,9 @@ TEST(TradeoffCli, TinyShadowRunWritesCostAndErrorPerSettingAndTheSharingRatio) {
         EXPECT_TRUE(m["pass_gpu_ms"].contains("shadow"));
         EXPECT_GT(m["rmse"].get<double>(), 0.0);  // a 512² map is not the 8192² reference
     }
+    // Toward the reference the error does not grow: 1×1024² with 3×3 PCF is nearer the
+    // 4×8192² reference than 1×512² with one tap (sun_shadows.json's edges are all in view).
+    expect_error_falls_toward_the_reference(json["settings"]);
     const nlohmann::json& sharing = json["shadow_sharing"];
     EXPECT_TRUE(sharing["per_eye"]["shadow"]["per_eye"].get<bool>());
     EXPECT_GT(sharing["shadow_ms_shared_over_per_eye"].get<double>(), 0.0);
@@ -94,6 +106,11 @@ TEST(TradeoffCli, TinyIblRunReportsThePrecomputeAsTheCost) {
         EXPECT_GT(m["precompute_ms"].get<double>(), 0.0);
         EXPECT_EQ(m["cost_ms"], m["precompute_ms"]);
     }
+    // 16 GGX samples per texel are nearer the 4096-sample reference than 8; and the
+    // reference's 512× the samples of the cheapest costs more than twice its precompute
+    // (a loose ratio in one run: the prefilter is only part of the precompute).
+    expect_error_falls_toward_the_reference(json["settings"]);
+    EXPECT_GT(json["reference"]["cost_ms"].get<double>(), 2.0 * json["settings"][0]["cost_ms"].get<double>());
     EXPECT_FALSE(json.contains("shadow_sharing"));
     EXPECT_TRUE(is_png(dir / "t.png"));
 }
@@ -112,6 +129,8 @@ TEST(TradeoffCli, TinyShadingRateRunComparesPerVertexWithPerPixel) {
         expect_measurement(m);
         EXPECT_GT(m["rmse"].get<double>(), 0.0) << m["label"];  // Gouraud really changed pixels
     }
+    // Per vertex beyond 2 m is nearer the per-pixel reference than everything per vertex.
+    expect_error_falls_toward_the_reference(json["settings"]);
     EXPECT_TRUE(is_png(dir / "t.png"));
 }
 
