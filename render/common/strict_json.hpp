@@ -3,6 +3,7 @@
 // checked for its type, every object for unknown and missing keys, and every failure
 // throws InputError("<source>: <json path>: <problem>") so the user sees exactly which
 // field is wrong. Header-only so that each asset library can use it without a new target.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -83,10 +84,39 @@ inline const json& array(const json& value, const std::string& source, const std
     return value;
 }
 
-// Reads the keys of one JSON object; `finish()` rejects whatever key nobody asked for,
-// so a typo ("intensty") is an error instead of a silently ignored setting.
+// Deeper nesting than any glTF, scene file or headset profile needs (glTF's schema nests
+// about 8 levels; free-form `extras` get the rest). nlohmann parses iteratively, but
+// dump() and tinygltf's value conversion recurse, so a file of 100k '[' would overflow
+// the stack further on: it is refused here, before anything is built.
+inline constexpr size_t kMaxJsonDepth = 64;
+
+// Nesting depth of JSON text, brackets inside strings not counted; invalid text is left to
+// the parser (an unbalanced file may report less than its real depth, never more).
+inline size_t json_nesting_depth(const std::string& text) {
+    size_t depth = 0, deepest = 0;
+    bool in_string = false, escaped = false;
+    for (const char c : text) {
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
 // Parses JSON text; a syntax error names the source and nlohmann's byte position.
 inline json parse(const std::string& text, const std::string& source) {
+    if (const size_t depth = json_nesting_depth(text); depth > kMaxJsonDepth) {
+        fail(source, "", "invalid JSON: nested " + std::to_string(depth) + " levels deep (limit " +
+                             std::to_string(kMaxJsonDepth) + ")");
+    }
     try {
         return json::parse(text);
     } catch (const json::parse_error& e) {
@@ -97,6 +127,8 @@ inline json parse(const std::string& text, const std::string& source) {
     }
 }
 
+// Reads the keys of one JSON object; `finish()` rejects whatever key nobody asked for,
+// so a typo ("intensty") is an error instead of a silently ignored setting.
 class Object {
 public:
     Object(const json& value, std::string source, std::string path)

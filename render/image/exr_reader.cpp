@@ -8,7 +8,9 @@
 #include <ImfStandardAttributes.h>
 
 #include <exception>
+#include <fstream>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "render/image/image_limits.hpp"
@@ -110,17 +112,123 @@ MapLayout map_layout(const Imf::Header& header, const std::string& source) {
     return MapLayout::Cube;
 }
 
+// Size in the file of an attribute type OpenEXR reads at a fixed size whatever the file
+// declares; 0 for the types whose size the declaration gives.
+uint32_t fixed_attribute_size(const std::string& type) {
+    static const std::pair<const char*, uint32_t> kSizes[] = {
+        {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1},
+        {"double", 8}, {"envmap", 1}, {"float", 4}, {"int", 4}, {"keycode", 28}, {"lineOrder", 1},
+        {"m33f", 36}, {"m33d", 72}, {"m44f", 64}, {"m44d", 128}, {"rational", 8}, {"tiledesc", 9},
+        {"timecode", 8}, {"v2i", 8}, {"v2f", 8}, {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24}};
+    for (const auto& [name, size] : kSizes)
+        if (type == name) return size;
+    return 0;
+}
+
+uint32_t read_u32_le(const std::vector<char>& data, size_t at) {
+    return uint32_t(uint8_t(data[at])) | uint32_t(uint8_t(data[at + 1])) << 8 |
+           uint32_t(uint8_t(data[at + 2])) << 16 | uint32_t(uint8_t(data[at + 3])) << 24;
+}
+
+// The attributes whose reading OpenEXR does not bound by their declared size: a channel
+// list (read up to its terminating empty name) must end inside it, a preview image
+// (width, height, RGBA8 pixels) must be exactly as large as its pixels.
+std::string attribute_content_problem(const std::string& type, const std::vector<char>& data) {
+    if (type == "chlist") {
+        size_t at = 0;
+        while (at < data.size() && data[at] != '\0') {
+            while (at < data.size() && data[at] != '\0') ++at;  // channel name
+            at += 1 + 16;  // its terminator, pixel type, pLinear + reserved, x and y sampling
+        }
+        if (at + 1 != data.size()) return "channel list does not end where its size says";
+    } else if (type == "preview") {
+        if (data.size() < 8) return "preview shorter than its header";
+        const uint64_t w = read_u32_le(data, 0), h = read_u32_le(data, 4);
+        if (8 + w * h * 4 != data.size()) return "preview size does not match its pixels";
+    }
+    return "";
+}
+
+// OpenEXR allocates each header attribute at the size the file declares (an unknown type),
+// or at a size its content declares (a preview's width x height), before reading it; and
+// reads fixed-size types at their own size whatever the file says, so a lying size makes
+// it parse the rest of the header from the wrong place. A 300-byte file thereby made it
+// allocate 1.2 GB (found by fuzzing). The headers are walked here first, from the file
+// itself: every attribute must fit in the file, fixed-size ones must declare their size,
+// and channel lists and previews must match theirs. Layout (OpenEXR file layout,
+// "Header"): magic, version (bit 10: long names, bit 12: multi-part), then per part
+// attributes of name\0 type\0 int32 size, data, ended by an empty name; a multi-part
+// file ends its list of headers with one more empty name.
+void check_exr_header(const std::filesystem::path& file, const std::string& source) {
+    std::ifstream in(file, std::ios::binary);
+    const uint64_t file_size = std::filesystem::file_size(file);
+    const auto fail = [&](const std::string& problem) {
+        throw InputError(source + ": cannot read OpenEXR image: " + problem);
+    };
+    uint8_t head[8];
+    if (!in.read(reinterpret_cast<char*>(head), 8)) fail("file ends inside the version field");
+    const bool long_names = head[5] & 0x04, multi_part = head[5] & 0x10;
+    const size_t max_name = long_names ? 255 : 31;
+    const auto read_name = [&](std::string& name) {
+        name.clear();
+        for (char c; in.get(c) && c != '\0';) {
+            if (name.size() == max_name) fail("attribute name or type longer than " + std::to_string(max_name) + " bytes");
+            name += c;
+        }
+        if (!in) fail("file ends inside the header");
+    };
+    std::string name, type;
+    std::vector<char> data;
+    for (int part = 0;; ++part) {
+        read_name(name);
+        if (name.empty()) {
+            if (!multi_part || part == 0) fail("empty header");
+            return;  // the empty header that ends a multi-part file's list
+        }
+        for (; !name.empty(); read_name(name)) {
+            read_name(type);
+            int32_t size = 0;
+            if (!in.read(reinterpret_cast<char*>(&size), 4)) fail("file ends inside attribute " + name);
+            const uint64_t left = file_size - uint64_t(in.tellg());
+            if (size < 0 || uint64_t(size) > left) {
+                fail("attribute " + name + " declares " + std::to_string(size) + " bytes, the file has " +
+                     std::to_string(left) + " left");
+            }
+            const uint32_t fixed = fixed_attribute_size(type);
+            if (fixed != 0 && uint32_t(size) != fixed) {
+                fail("attribute " + name + " of type " + type + " declares " + std::to_string(size) +
+                     " bytes, the type has " + std::to_string(fixed));
+            }
+            if (type == "chlist" || type == "preview") {
+                data.resize(size_t(size));
+                in.read(data.data(), size);
+                if (const std::string problem = attribute_content_problem(type, data); !problem.empty())
+                    fail("attribute " + name + ": " + problem);
+            } else {
+                in.seekg(size, std::ios::cur);
+            }
+        }
+        if (!multi_part) return;
+    }
+}
+
 }  // namespace
 
 HdrImage read_exr_first_part(const std::filesystem::path& file, const std::string& source) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) throw InputError(source + ": file not found");
+    check_exr_header(file, source);
     try {
         // InputFile reads part 0 of a multi-part file and the base level of a tiled one.
         Imf::InputFile in(file.c_str());
         const Imf::ChannelList& channels = in.header().channels();
         const bool yca = !channels.findChannel("R") && channels.findChannel("Y") &&
                          (channels.findChannel("RY") || channels.findChannel("BY"));
+        // Before any pixel buffer exists: a truncated file (offset table with holes) or a
+        // header claiming more pixels than the file can hold is refused.
+        if (!in.isComplete()) throw InputError(source + ": incomplete OpenEXR file (truncated or damaged)");
+        const Window w = checked_data_window(in.header(), source);
+        check_image_data_size(w.width, w.height, std::filesystem::file_size(file), kMaxExrPixelsPerByte, source);
         const MapLayout layout = map_layout(in.header(), source);
         HdrImage image = yca ? read_yca(file, source) : read_flat(in, source);
         image.layout = layout;

@@ -29,6 +29,7 @@ TextureImage decode_image_rgba8(const uint8_t* bytes, size_t size, const std::st
         throw InputError(source + ": cannot decode image: " + stbi_failure_reason());
     }
     check_image_size(width, height, source);
+    check_image_data_size(width, height, size, kMaxTexturePixelsPerByte, source);
     std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
         stbi_load_from_memory(bytes, int(size), &width, &height, &channels, 4), stbi_image_free);
     if (!pixels) throw InputError(source + ": cannot decode image: " + stbi_failure_reason());

@@ -12,6 +12,9 @@ namespace {
 using nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
+// Values (count x components) of an accessor without bufferView, which holds no data of its
+// own: 2^24 values are 128 MiB as the loader's doubles, 5.6 M vec3 vertices.
+constexpr int64_t kMaxZeroFilledValues = int64_t(1) << 24;
 
 size_t component_size(int64_t component_type) {
     switch (component_type) {
@@ -226,6 +229,12 @@ private:
             check_range(view, offset, n, csize * ncomp, csize, p, true);
         } else if (a.contains("byteOffset")) {
             fail(p + "/byteOffset", "byteOffset without bufferView");
+        } else if (n * int64_t(ncomp) > kMaxZeroFilledValues) {
+            // No bufferView: the loader materialises count zeros before the sparse
+            // substitution, so count alone would size the allocation (a memory bomb).
+            fail(p + "/count", "accessor without bufferView has " + std::to_string(n) + " elements of " +
+                                   std::to_string(ncomp) + " components (limit " +
+                                   std::to_string(kMaxZeroFilledValues) + " values)");
         }
         if (const json* sparse = object(a, "sparse", p, false)) check_sparse(*sparse, p + "/sparse", n, csize * ncomp, csize);
     }

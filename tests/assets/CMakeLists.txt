@@ -13,3 +13,6 @@ target_link_libraries(test_scene_file PRIVATE parallax_scene)
 
 parallax_add_test(test_default_scene test_default_scene.cpp)
 target_link_libraries(test_default_scene PRIVATE parallax_scene)
+
+parallax_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
+target_link_libraries(test_fuzz_regressions PRIVATE parallax_scene parallax_image)
