@@ -10,6 +10,7 @@ packages=(
   libopenexr-dev libimath-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb
+  clang libclang-rt-14-dev   # libFuzzer + sanitizer runtimes: the fuzz flavour (tests/fuzz)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds the release and the sanitizer
-# flavours, and runs every test in both with the Vulkan validation layer on.
+# flavours, and runs every test in both with the Vulkan validation layer on; then builds the
+# libFuzzer targets (clang) and runs each for 2000 executions (docs/testing.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
@@ -14,3 +15,6 @@ bash "$root/scripts/build.sh" asan
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir "$root/build/asan" -j 2 --output-on-failure --timeout 900
+
+bash "$root/scripts/build.sh" fuzz
+bash "$root/scripts/fuzz.sh" --ci
