@@ -4,6 +4,7 @@
 # FLAVOUR:
 #   release: RelWithDebInfo, the binary the README runs
 #   asan:    Debug with AddressSanitizer + UndefinedBehaviorSanitizer
+#   fuzz:    clang, the libFuzzer targets of tests/fuzz only (ASan + UBSan; docs/fuzzing.md)
 # GENERATOR:
 #   ninja (default): Ninja, into build/<flavour>
 #   make:            CMake's default generator (Unix Makefiles), into build/<flavour>-make:
@@ -16,7 +17,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 case "$flavour" in
   release) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo) ;;
   asan)    flags=(-DCMAKE_BUILD_TYPE=Debug -DPARALLAX_SANITIZE=ON) ;;
-  *) echo "build.sh: unknown flavour '$flavour' (release or asan)" >&2; exit 2 ;;
+  fuzz)    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPARALLAX_FUZZ=ON -DPARALLAX_TESTS=OFF
+                 -DPARALLAX_BENCHMARKS=OFF -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++) ;;
+  *) echo "build.sh: unknown flavour '$flavour' (release, asan or fuzz)" >&2; exit 2 ;;
 esac
 case "$generator" in
   ninja) dir="$root/build/$flavour"; flags+=(-G Ninja) ;;
@@ -24,4 +27,8 @@ case "$generator" in
   *) echo "build.sh: unknown generator '$generator' (ninja or make)" >&2; exit 2 ;;
 esac
 cmake -S "$root" -B "$dir" "${flags[@]}" >/dev/null
-cmake --build "$dir" -j "$(nproc)"
+if [ "$flavour" = fuzz ]; then
+  cmake --build "$dir" -j "$(nproc)" --target parallax_fuzzers
+else
+  cmake --build "$dir" -j "$(nproc)"
+fi
