@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -102,6 +103,85 @@ int Canvas::text(int x, int y, const std::string& text, const PlotColor& c, int 
 int text_width(const std::string& text, int scale) {
     std::string copy = text;
     return stb_easy_font_width(copy.data()) * scale;
+}
+
+int draw_text_vertical(Canvas& canvas, int x, int y, const std::string& text, const PlotColor& c, int scale) {
+    // Font space (u right, v down) turned a quarter counter-clockwise: u goes up from y,
+    // v goes right from x.
+    const std::vector<FontVertex> quads = text_quads(text);
+    for (size_t q = 0; q + 3 < quads.size(); q += 4) {
+        const int u0 = static_cast<int>(std::lround(quads[q].x * scale));
+        const int v0 = static_cast<int>(std::lround(quads[q].y * scale));
+        const int u1 = static_cast<int>(std::lround(quads[q + 2].x * scale));
+        const int v1 = static_cast<int>(std::lround(quads[q + 2].y * scale));
+        canvas.fill(x + v0, y - u0, x + v1 - 1, y - u1 + 1, c);
+    }
+    return text_width(text, scale);
+}
+
+PlotTicks PlotTicks::around(double lo, double hi, int target) {
+    if (!std::isfinite(lo) || !std::isfinite(hi)) lo = 0.0, hi = 1.0;
+    if (hi < lo) std::swap(lo, hi);
+    if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
+    const double raw = (hi - lo) / std::max(target, 1);
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    const double step = raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade : 10 * decade;
+    return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step, step};
+}
+
+std::vector<double> PlotTicks::values() const {
+    std::vector<double> v;
+    const long n = std::lround((hi - lo) / step);
+    for (long i = 0; i <= n; ++i) v.push_back(lo + double(i) * step);
+    return v;
+}
+
+std::string PlotTicks::label(double v) const {
+    // Enough decimals that neighbouring ticks differ: 0 for steps >= 1, 1 for 0.5, 2 for 0.25.
+    int decimals = 0;
+    for (double s = step; decimals < 6 && std::abs(s - std::round(s)) > 1e-6; s *= 10.0) ++decimals;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v) < step * 1e-6 ? 0.0 : v);
+    return buf;
+}
+
+PlotRect draw_legend(Canvas& canvas, int right, int top, const std::vector<LegendEntry>& entries, int scale) {
+    const int pad = 3 * scale, swatch = 12 * scale, row = text_height(scale) + 4 * scale;
+    int widest = 0;
+    for (const LegendEntry& e : entries) widest = std::max(widest, text_width(e.label, scale));
+    const PlotRect box{right - (pad + swatch + pad + widest + pad), top, right,
+                       top + pad + row * static_cast<int>(entries.size())};
+    canvas.fill(box.left, box.top, box.right, box.bottom, {255, 255, 255, 255});
+    canvas.hline(box.left, box.right, box.top, kPlotAxis);
+    canvas.hline(box.left, box.right, box.bottom, kPlotAxis);
+    canvas.vline(box.left, box.top, box.bottom, kPlotAxis);
+    canvas.vline(box.right, box.top, box.bottom, kPlotAxis);
+    for (size_t i = 0; i < entries.size(); ++i) {
+        const LegendEntry& e = entries[i];
+        const int y0 = box.top + pad + row * static_cast<int>(i);
+        const int mid = y0 + text_height(scale) / 2;
+        const int x0 = box.left + pad, x1 = x0 + swatch;
+        switch (e.mark) {
+            case LegendMark::line: canvas.fill(x0, mid - scale / 2, x1, mid + scale / 2, e.color); break;
+            case LegendMark::dashed:
+                for (int d = 0; d < scale; ++d) canvas.hline(x0, x1, mid + d - scale / 2, e.color, 3 * scale);
+                break;
+            case LegendMark::tick: canvas.fill(x0 + swatch / 2 - scale / 2, y0, x0 + swatch / 2 + scale / 2, y0 + text_height(scale), e.color); break;
+            case LegendMark::box: canvas.fill(x0, y0, x1, y0 + text_height(scale), e.color); break;
+        }
+        canvas.text(x1 + pad, y0, e.label, kPlotAxis, scale);
+    }
+    return box;
+}
+
+size_t inked_pixels(const RgbaImage& image, const PlotRect& r) {
+    size_t n = 0;
+    for (int y = std::max(r.top, 0); y <= std::min(r.bottom, image.height - 1); ++y)
+        for (int x = std::max(r.left, 0); x <= std::min(r.right, image.width - 1); ++x) {
+            const uint8_t* p = &image.pixels[(static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4];
+            n += !std::equal(p, p + 4, std::begin(kPlotBackground));
+        }
+    return n;
 }
 
 void write_png_atomically(const std::filesystem::path& path, const RgbaImage& image) {

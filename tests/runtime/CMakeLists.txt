@@ -4,7 +4,8 @@ parallax_add_test(frame_timing_tests
   frame_pacer_test.cpp
   budget_governor_test.cpp
   frame_loop_test.cpp
-  replay_report_test.cpp)
+  replay_report_test.cpp
+  plot_canvas_test.cpp)
 target_link_libraries(frame_timing_tests PRIVATE parallax_frame PkgConfig::STB)
 
 # Replay with the real renderer (lavapipe, validation on): report, determinism, timewarp.
