@@ -11,6 +11,7 @@
 #include "render/passes/display_encode_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
 #include "render/passes/forward_pass.hpp"
+#include "render/passes/lens_mesh_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "render/scene/scene_bounds.hpp"
@@ -20,6 +21,7 @@
 #include "render/vk/buffer.hpp"
 #include "render/vk/check.hpp"
 #include "render/vk/vulkan_context.hpp"
+#include "runtime/input_error.hpp"
 
 namespace parallax {
 namespace {
@@ -51,7 +53,26 @@ std::vector<float> halves_to_floats(const std::vector<uint8_t>& bytes) {
     return out;
 }
 
+std::unique_ptr<RenderPass> make_panel_pass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd,
+                                            const RendererOptions& options) {
+    if (options.distortion && options.distortion_path == DistortionPath::Mesh)
+        return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells);
+    return std::make_unique<DistortionPass>(ctx, frame, options.distortion);
+}
+
 }  // namespace
+
+const char* to_string(DistortionPath path) { return path == DistortionPath::Mesh ? "mesh" : "per-pixel"; }
+
+DistortionPath parse_distortion_path(const std::string& text) {
+    if (text == "mesh") return DistortionPath::Mesh;
+    if (text == "per-pixel") return DistortionPath::PerPixel;
+    throw InputError("--distortion: expected mesh or per-pixel, got '" + text + "'");
+}
+
+const char* distortion_label(const RendererOptions& options) {
+    return options.distortion ? to_string(options.distortion_path) : "off";
+}
 
 StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
                                const RendererOptions& options)
@@ -66,12 +87,12 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                                         spot_shadow_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
     display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
-    distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
+    panel_ = make_panel_pass(ctx, *frame_, hmd, options);
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
     graph_.add_pass(display_encode_.get());
-    graph_.add_pass(distortion_.get());
+    graph_.add_pass(panel_.get());
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output("hdr_color");
 

@@ -12,6 +12,7 @@
 #include "render/graph/gpu_timer.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/hmd/hmd_profile.hpp"
+#include "render/lens_mesh.hpp"
 #include "render/ibl/environment_lighting.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_views.hpp"
@@ -28,11 +29,19 @@ class ForwardPass;
 class ShadowPass;
 class SpotShadowPass;
 class DisplayEncodePass;
-class DistortionPass;
+
+// How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
+// (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
+enum class DistortionPath { Mesh, PerPixel };
+// "mesh", "per-pixel"; parse throws InputError naming `--distortion` for anything else.
+const char* to_string(DistortionPath path);
+DistortionPath parse_distortion_path(const std::string& text);
 
 struct RendererOptions {
     StereoMode stereo = StereoMode::Multiview;
-    bool distortion = true;
+    bool distortion = true;  // false: the undistorted `panel_resample` pass
+    DistortionPath distortion_path = DistortionPath::Mesh;
+    uint32_t lens_mesh_cells = kDefaultLensMeshCells;  // per axis per eye (lens_mesh.hpp)
     bool hdr_output = false;        // keep the HDR eye images for read_back()
     float resolution_scale = 1.0f;  // of the eye resolution; the governor's first knob
     bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
@@ -45,6 +54,9 @@ struct RendererOptions {
     // `parallax tradeoff --knob ibl` sets the sample counts and turns the cache off.
     std::optional<IblSettings> ibl;
 };
+
+// What the report's "distortion" field says: "mesh", "per-pixel" or "off".
+const char* distortion_label(const RendererOptions& options);
 
 struct FrameStats {
     std::vector<PassTime> passes;  // in execution order
@@ -116,7 +128,7 @@ private:
     std::unique_ptr<SpotShadowPass> spot_shadow_;  // only with a shadow-casting spot light
     std::unique_ptr<ForwardPass> forward_;
     std::unique_ptr<DisplayEncodePass> display_encode_;
-    std::unique_ptr<DistortionPass> distortion_;
+    std::unique_ptr<RenderPass> panel_;  // lens_mesh, distortion or panel_resample
     RenderGraph graph_;
     GpuTimer timer_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;

@@ -8,13 +8,15 @@ namespace parallax {
 DistortionPass::DistortionPass(vk::VulkanContext& ctx, const FrameResources& frame, bool distort)
     : FullscreenPass(ctx, frame, "display_color", distortion_frag_spv, distortion_vert_spv), distort_(distort) {}
 
-PassIO DistortionPass::declare() const {
+PassIO panel_pass_io(const std::string& input) {
     PassIO io;
-    io.sampled = {input()};
+    io.sampled = {input};
     io.color.push_back({"panel", {kPanelFormat, SizeClass::Panel, 2}, std::array<float, 4>{0, 0, 0, 1}});
     io.extent = SizeClass::Panel;
     io.late = true;
     return io;
 }
+
+PassIO DistortionPass::declare() const { return panel_pass_io(input()); }
 
 }  // namespace parallax

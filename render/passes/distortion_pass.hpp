@@ -1,5 +1,6 @@
 #pragma once
-// The last pass: the panel image of each eye from its display-encoded render — rotational
+// The per-pixel panel pass (`--distortion per-pixel`, the reference for the lens mesh,
+// lens_mesh_pass.hpp): the panel image of each eye from its display-encoded render — rotational
 // timewarp to the newest pose, lens distortion and chromatic-aberration pre-compensation
 // (or a plain resample when distortion is off), into the panel's sRGB image.
 #include "render/passes/fullscreen_pass.hpp"
@@ -7,6 +8,10 @@
 namespace parallax {
 
 constexpr VkFormat kPanelFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+// What a panel pass declares (this one and the lens mesh, lens_mesh_pass.hpp): reads
+// `input`, clears and writes `panel` at panel size, in the late (composite) phase.
+PassIO panel_pass_io(const std::string& input);
 
 class DistortionPass final : public FullscreenPass {
 public:

@@ -35,6 +35,7 @@ void FullscreenPass::prepare(const PassSetup& setup) {
     desc.layout = layout_;
     desc.color_formats = setup.color_formats;
     desc.view_mask = setup.view_mask;
+    describe(desc);
     pipeline_ = vk::make_graphics_pipeline(ctx_.device(), desc);
 }
 
@@ -44,7 +45,9 @@ void FullscreenPass::record(const PassContext& ctx) {
     vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);
     vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(uint32_t), &ctx.eye_base);
-    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    draw(ctx);
 }
+
+void FullscreenPass::draw(const PassContext& ctx) { vkCmdDraw(ctx.cmd, 3, 1, 0, 0); }
 
 }  // namespace parallax

@@ -1,7 +1,8 @@
 #pragma once
 // The shared mechanism of image-to-image passes: one fullscreen triangle per view, the
 // frame uniforms at set 0 binding 0, one sampled input array at binding 1, the eye in a
-// push constant. A subclass names itself, declares its IO and brings its shader.
+// push constant. A subclass names itself, declares its IO and brings its shader; one that
+// draws geometry of its own (the lens mesh) adds its vertex input and replaces the draw.
 #include <span>
 
 #include "render/frame_resources.hpp"
@@ -19,6 +20,11 @@ public:
 
 protected:
     const std::string& input() const { return input_; }
+    // Called before the pipeline is built: vertex input, specialisation constants.
+    virtual void describe(vk::GraphicsPipelineDesc& desc) const { (void)desc; }
+    // After the pipeline, set and eye are bound: one triangle covering the viewport.
+    virtual void draw(const PassContext& ctx);
+    bool multiview() const { return view_mask_ != 0; }
 
 private:
     vk::VulkanContext& ctx_;

@@ -15,6 +15,7 @@
 #include "runtime/frame/frame_time_plot.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
+#include "runtime/distortion_flag.hpp"
 #include "runtime/input_error.hpp"
 #include "runtime/output_files.hpp"
 #include "runtime/scene_setup.hpp"
@@ -31,6 +32,7 @@ struct BenchFlags {
     std::string json = "out/bench.json";
     bool shadow_per_eye = false;  // the comparison variant: one cascade set per eye
     float per_vertex_beyond = -1.0f;  // < 0: off (every material as it asks)
+    std::string distortion = "mesh";  // or per-pixel, or both (adds distortion_comparison)
     DeviceFlags device;
 };
 
@@ -87,6 +89,42 @@ std::vector<FrameRecord> plot_records(const ModeResult& multiview, const ModeRes
     return records;
 }
 
+// The two panel passes side by side: one renderer each, frames interleaved so that both
+// see the same machine load, in the stereo mode `mode`.
+nlohmann::json compare_distortion(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                                  RendererOptions options, StereoMode mode, const Pose& start, int frames) {
+    options.stereo = mode;
+    options.distortion_path = DistortionPath::Mesh;
+    StereoRenderer mesh(ctx, hmd, scene, options);
+    options.distortion_path = DistortionPath::PerPixel;
+    StereoRenderer per_pixel(ctx, hmd, scene, options);
+    std::vector<double> mesh_ms, per_pixel_ms;
+    auto panel_ms = [](const FrameStats& stats, const std::string& pass) {
+        for (const PassTime& p : stats.passes)
+            if (p.pass == pass) return p.gpu_ms;
+        throw std::logic_error("bench: no " + pass + " pass in the frame");
+    };
+    for (int i = -2; i < frames; ++i) {
+        const Pose pose = frame_pose(start, i);
+        const double m = panel_ms(mesh.render(pose), "lens_mesh");
+        const double p = panel_ms(per_pixel.render(pose), "distortion");
+        if (i < 0) continue;
+        mesh_ms.push_back(m);
+        per_pixel_ms.push_back(p);
+        if ((i + 1) % 10 == 0 || i + 1 == frames)
+            std::fprintf(stderr, "\rdistortion comparison: frame %d/%d   ", i + 1, frames);
+    }
+    std::fprintf(stderr, "\n");
+    const double m50 = percentile(mesh_ms, 0.5), p50 = percentile(per_pixel_ms, 0.5);
+    return {{"stereo", to_string(mode)},
+            {"frames", frames},
+            {"panel", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
+            {"lens_mesh_cells", options.lens_mesh_cells},
+            {"lens_mesh_gpu_ms", {{"median", m50}, {"p99", percentile(mesh_ms, 0.99)}}},
+            {"distortion_gpu_ms", {{"median", p50}, {"p99", percentile(per_pixel_ms, 0.99)}}},
+            {"lens_mesh_over_distortion", m50 / std::max(1e-9, p50)}};
+}
+
 nlohmann::json summary(const ModeResult& r) {
     nlohmann::json passes = nlohmann::json::object();
     for (const auto& [name, ms] : r.pass_ms) passes[name] = percentile(ms, 0.5);
@@ -102,23 +140,31 @@ void run_bench(const BenchFlags& flags) {
     light_if_unlit(scene, flags.scene);
     const Pose start = initial_pose(scene, hmd, flags.scene, flags.pose);
 
-    vk::VulkanContext ctx(context_options(flags.device));
+    const bool compare = flags.distortion == "both";
     RendererOptions options;
+    apply_distortion_option(compare ? "mesh" : flags.distortion, options);
+    vk::VulkanContext ctx(context_options(flags.device));
     options.resolution_scale = flags.scale;
     options.shadow_per_eye = flags.shadow_per_eye;
     if (flags.per_vertex_beyond >= 0.0f) options.per_vertex_beyond = flags.per_vertex_beyond;
     StereoRenderer renderer(ctx, hmd, scene, options);
     const ModeResult multiview = run_mode(renderer, StereoMode::Multiview, start, flags.frames);
     const ModeResult two_pass = run_mode(renderer, StereoMode::TwoPass, start, flags.frames);
+    nlohmann::json comparison = nullptr;
+    if (compare)
+        comparison = compare_distortion(ctx, hmd, scene, options, decide_stereo_mode(ctx, StereoChoice::Auto).mode,
+                                        start, flags.frames);
     require_silent_validation(ctx);
 
     nlohmann::json report = {{"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
                              {"resolution_scale", flags.scale}, {"shadow_per_eye", flags.shadow_per_eye},
+                             {"distortion", distortion_label(options)},
                              {"per_vertex_beyond_m", flags.per_vertex_beyond >= 0.0f ? nlohmann::json(flags.per_vertex_beyond) : nlohmann::json(nullptr)},
                              {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale),
                                                     std::lround(hmd.eye_resolution[1] * flags.scale)}},
                              {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
     report["pass_gpu_ms"] = report["multiview"]["pass_gpu_ms"];
+    if (compare) report["distortion_comparison"] = comparison;
     const MultiviewProbe probe = probe_multiview(ctx);
     report["multiview_correct_on_device"] = probe.multiview_correct;
     report["multiview_probe_max_difference"] = probe.max_difference;
@@ -140,6 +186,11 @@ void run_bench(const BenchFlags& flags) {
                 report["two_pass"]["median_ms"].get<double>(), report["two_pass"]["p99_ms"].get<double>(),
                 report["two_pass_over_multiview"].get<double>(), out.c_str());
     std::printf("  %s (frame times: multiview, then two-pass)\n", plot.c_str());
+    if (compare)
+        std::printf("lens_mesh %.2f ms | distortion (per-pixel) %.2f ms | ratio %.3f (%s, median GPU)\n",
+                    comparison["lens_mesh_gpu_ms"]["median"].get<double>(),
+                    comparison["distortion_gpu_ms"]["median"].get<double>(),
+                    comparison["lens_mesh_over_distortion"].get<double>(), comparison["stereo"].get<std::string>().c_str());
 }
 
 }  // namespace
@@ -158,6 +209,8 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--shadow-per-eye", flags->shadow_per_eye,
                   "One shadow cascade set per eye instead of one shared set (to measure what sharing saves)");
+    add_distortion_option(*cmd, flags->distortion,
+                          "both: also time lens_mesh against distortion, interleaved (distortion_comparison)");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_bench(*flags);

@@ -1,10 +1,12 @@
 // `parallax hmd list` and `parallax hmd show NAME|FILE`: what headsets the renderer knows,
-// and the exact profile (after validation) it would use.
+// and the exact profile (after validation) it would use; `--lens-mesh` measures the lens
+// mesh's geometric error against the per-pixel formula at each density (render/lens_mesh.hpp).
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "render/hmd/hmd_profile.hpp"
+#include "render/lens_mesh.hpp"
 #include "runtime/commands/command.hpp"
 
 namespace parallax {
@@ -17,6 +19,27 @@ void print_list() {
                     p.eye_resolution[0], p.eye_resolution[1],
                     name == default_hmd_name() ? "  (default)" : "");
     }
+}
+
+nlohmann::json lens_mesh_report(const HmdProfile& hmd) {
+    nlohmann::json densities = nlohmann::json::array();
+    for (uint32_t cells : lens_mesh_density_ladder()) {
+        const LensMeshError e = measure_lens_mesh_error(hmd, build_lens_mesh(hmd, cells));
+        densities.push_back({{"cells", cells},
+                             {"triangles", e.triangles},
+                             {"max_px", {e.max_px[0], e.max_px[1], e.max_px[2]}},
+                             {"p99_px", {e.p99_px[0], e.p99_px[1], e.p99_px[2]}},
+                             {"within_limit", e.worst_px() <= kLensMeshMaxErrorPx},
+                             {"lit_pixels", e.lit_pixels},
+                             {"uncovered_lit_pixels", e.uncovered_lit_pixels},
+                             {"panel_pixels", e.panel_pixels}});
+    }
+    return {{"hmd", hmd.name},
+            {"default_cells", kDefaultLensMeshCells},
+            {"max_error_px", kLensMeshMaxErrorPx},
+            {"error", "panel pixels between where the mesh and the per-pixel formula put the same image point, "
+                      "per channel (R, G, B), over the panel pixels that channel lights"},
+            {"densities", densities}};
 }
 
 }  // namespace
@@ -33,10 +56,14 @@ void register_hmd_command(CLI::App& app, CommandResult& result) {
 
     // Owned by the callback so the option's storage lives as long as the command tree.
     auto profile = std::make_shared<std::string>();
+    auto lens_mesh = std::make_shared<bool>(false);
     CLI::App* show = hmd->add_subcommand("show", "Print a built-in or a profile file as validated JSON");
     show->add_option("profile", *profile, "Built-in name or path to a profile .json")->required();
-    show->callback([profile, &result] {
-        std::printf("%s\n", to_json(resolve_hmd(*profile)).dump(2).c_str());
+    show->add_flag("--lens-mesh", *lens_mesh,
+                   "Instead: the lens mesh's error against the per-pixel formula (max, p99 panel pixels per channel) per density");
+    show->callback([profile, lens_mesh, &result] {
+        const HmdProfile hmd = resolve_hmd(*profile);
+        std::printf("%s\n", (*lens_mesh ? lens_mesh_report(hmd) : to_json(hmd)).dump(2).c_str());
         result.exit_code = 0;
     });
 }

@@ -10,6 +10,7 @@
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
+#include "runtime/distortion_flag.hpp"
 #include "runtime/input_error.hpp"
 #include "runtime/output_files.hpp"
 #include "runtime/scene_setup.hpp"
@@ -25,6 +26,7 @@ struct RenderFlags {
     std::string report;
     bool hdr = false;
     bool no_distortion = false;
+    std::string distortion = "mesh";
     float scale = 1.0f;
     std::string stereo = "auto";
     DeviceFlags device;
@@ -53,7 +55,10 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
             {"hmd", hmd.name},
             {"stereo", to_string(renderer.options().stereo)},
             {"stereo_reason", stereo.reason},
-            {"distortion", renderer.options().distortion},
+            {"distortion", distortion_label(renderer.options())},
+            {"lens_mesh_cells", renderer.options().distortion && renderer.options().distortion_path == DistortionPath::Mesh
+                                    ? nlohmann::json(renderer.options().lens_mesh_cells)
+                                    : nlohmann::json(nullptr)},
             {"resolution_scale", renderer.options().resolution_scale},
             {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
             {"device", ctx.device_name()}};
@@ -62,6 +67,8 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
 void run_render(const RenderFlags& flags) {
     if (!(flags.scale > 0.0f && flags.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
     const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
+    RendererOptions options;
+    apply_distortion_option(flags.distortion, options);
     HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -70,7 +77,6 @@ void run_render(const RenderFlags& flags) {
 
     vk::VulkanContext ctx(context_options(flags.device));
     const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
-    RendererOptions options;
     options.stereo = stereo.mode;
     options.distortion = !flags.no_distortion;
     options.hdr_output = flags.hdr;
@@ -116,6 +122,7 @@ void register_render_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--report", flags->report, "Write a JSON report of the passes and their GPU times");
     cmd->add_flag("--hdr", flags->hdr, "Also write left.exr/right.exr: linear radiance before tone mapping and distortion");
     cmd->add_flag("--no-distortion", flags->no_distortion, "Write undistorted panel images");
+    add_distortion_option(*cmd, flags->distortion);
     cmd->add_option("--scale", flags->scale, "Render-resolution scale of the eye resolution, (0, 1]")->capture_default_str();
     cmd->add_option("--stereo", flags->stereo, "auto (multiview where the device renders it correctly), multiview or two-pass")->capture_default_str();
     add_device_flags(*cmd, flags->device);

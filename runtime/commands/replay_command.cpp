@@ -18,6 +18,7 @@
 #include "runtime/commands/command.hpp"
 #include "runtime/contact_sheet.hpp"
 #include "runtime/device_setup.hpp"
+#include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
@@ -70,6 +71,7 @@ struct ReplayFlags {
     float scale = 1.0f;
     std::string predictor;
     std::string stereo = "auto";
+    std::string distortion = "mesh";
     std::string report;
     std::string plot;
     std::string timeline;
@@ -230,6 +232,8 @@ double settled_scale(const std::vector<FrameRecord>& frames) {
 ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     check_flags(flags);
     const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
+    RendererOptions options;
+    apply_distortion_option(flags.distortion, options);
     const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -244,7 +248,6 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
 
     vk::VulkanContext ctx(context_options(flags.device));
     const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
-    RendererOptions options;
     options.stereo = stereo.mode;
     options.resolution_scale = flags.scale;
     // The display is simulated: nothing scans the panel out, so the governor's scale may
@@ -381,6 +384,7 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
     cmd->add_option("--predictor", flags->predictor, "Pose predictor model (default: parallax predict's default)");
     cmd->add_option("--stereo", flags->stereo, "auto, multiview or two-pass")->capture_default_str();
+    add_distortion_option(*cmd, flags->distortion);
     cmd->add_option("--report", flags->report, "Report JSON file")->required();
     cmd->add_option("--plot", flags->plot, "Also write a frame-time plot PNG");
     cmd->add_option("--timeline", flags->timeline, "Also write a Chrome trace-event timeline JSON (Perfetto, chrome://tracing)");

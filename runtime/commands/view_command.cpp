@@ -13,6 +13,7 @@
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
+#include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
@@ -47,6 +48,7 @@ struct ViewFlags {
     std::string trace;
     double seconds = 0.0;  // 0: until the window closes (or the trace ends)
     float scale = 1.0f;
+    std::string distortion = "mesh";
     std::string report;
     DeviceFlags device;
 };
@@ -149,6 +151,8 @@ nlohmann::json percentile_json(const Percentiles& p) { return {{"p50", p.p50}, {
 
 int run_view(const ViewFlags& flags) {
     check_flags(flags);
+    RendererOptions renderer_options;
+    apply_distortion_option(flags.distortion, renderer_options);
     const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -172,7 +176,6 @@ int run_view(const ViewFlags& flags) {
     Swapchain swapchain(ctx, surface);
 
     const StereoDecision stereo = decide_stereo_mode(ctx, StereoChoice::Auto);
-    RendererOptions renderer_options;
     renderer_options.stereo = stereo.mode;
     renderer_options.resolution_scale = flags.scale;
     // A window smaller than the panel shows it downscaled anyway, so the governor's scale
@@ -238,6 +241,7 @@ int run_view(const ViewFlags& flags) {
                     {"window", {window_size.width, window_size.height}},
                     {"swapchain", {swapchain.extent().width, swapchain.extent().height}},
                     {"panel_follows_scale", renderer_options.panel_follows_scale},
+                    {"distortion", distortion_label(renderer_options)},
                     {"present_call_ms", percentile_json(present_call)},
                     {"phase_relocks", display.phase_relocks()},
                     {"timewarp_rotation_deg", percentile_json(percentiles(*feed.timewarp_deg))},
@@ -264,6 +268,7 @@ void register_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--trace", flags->trace, "Trace CSV for --source trace (default: the embedded 10 s look-around)");
     cmd->add_option("--seconds", flags->seconds, "Stop after this long (default: when the window closes or the trace ends)");
     cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
+    add_distortion_option(*cmd, flags->distortion);
     cmd->add_option("--report", flags->report, "Also write the replay report JSON");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] { result.exit_code = run_view(*flags); });

@@ -45,3 +45,6 @@ target_link_libraries(render_ibl_cube_layout_test PRIVATE parallax_render_testin
 
 parallax_add_test(render_texture_mip_test texture_mip_test.cpp)
 target_link_libraries(render_texture_mip_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_lens_mesh_test lens_mesh_test.cpp)
+target_link_libraries(render_lens_mesh_test PRIVATE parallax_render_testing)

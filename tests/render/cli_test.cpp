@@ -1,6 +1,7 @@
 // `parallax render` end to end, as a user runs it: the real binary with validation on
 // (PARALLAX_VALIDATION=1: any message makes it exit 1). Bad input exits 2 with one line
 // naming the file; nothing is left half-written.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -51,7 +52,7 @@ TEST_F(CliTest, SceneWithoutEnvironmentDoesNoImageBasedLighting) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["setup"], nlohmann::json::array());
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "lens_mesh"}));
 }
 
 TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
@@ -59,7 +60,9 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     for (const char* f : {"left.png", "right.png", "left.exr", "right.exr"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "lens_mesh"}));
+    EXPECT_EQ(report["distortion"], "mesh");
+    EXPECT_EQ(report["lens_mesh_cells"], 64);
     EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
     EXPECT_GE(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);
     // The default scene's sky is an environment: its lighting was precomputed (or cached).
@@ -73,6 +76,40 @@ TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "panel_resample"}));
+    EXPECT_EQ(report["distortion"], "off");
+}
+
+TEST_F(CliTest, DistortionPerPixelRunsTheReferencePass) {
+    const CliRun run = render("", "--distortion per-pixel --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(report["distortion"], "per-pixel");
+    EXPECT_TRUE(report["lens_mesh_cells"].is_null());
+}
+
+TEST_F(CliTest, UnknownDistortionExitsTwoWithOneLineAndWritesNothing) {
+    const CliRun run = render("", "--distortion barrel --report " + (dir_ / "report.json").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find("--distortion"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+TEST_F(CliTest, HmdShowLensMeshPrintsTheErrorPerDensity) {
+    const CliRun run = parallax("hmd show vive-90 --lens-mesh");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(report["default_cells"], 64);
+    ASSERT_GE(report["densities"].size(), 4u);
+    for (const auto& d : report["densities"]) {
+        ASSERT_EQ(d["max_px"].size(), 3u);
+        const double worst = std::max({d["max_px"][0].get<double>(), d["max_px"][1].get<double>(),
+                                       d["max_px"][2].get<double>()});
+        EXPECT_EQ(d["within_limit"].get<bool>(), worst <= 0.1) << d.dump();
+        EXPECT_EQ(d["uncovered_lit_pixels"], 0) << d.dump();
+    }
 }
 
 TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {

@@ -1,0 +1,36 @@
+#pragma once
+// The default panel pass (`--distortion mesh`): lens distortion, chromatic-aberration
+// pre-compensation and rotational timewarp by a static per-eye grid mesh
+// (render/lens_mesh.hpp), the way headset compositors do it. The mesh is uploaded once;
+// per frame only the timewarp rotation in the uniforms changes. Panel pixels outside the
+// lens's view of the eye image are covered by no triangle: cleared black, never shaded.
+// The per-pixel formula it approximates stays as DistortionPass (`--distortion per-pixel`).
+#include "render/hmd/hmd_profile.hpp"
+#include "render/passes/fullscreen_pass.hpp"
+#include "render/vk/buffer.hpp"
+
+namespace parallax {
+
+class LensMeshPass final : public FullscreenPass {
+public:
+    LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells);
+
+    std::string name() const override { return "lens_mesh"; }
+    PassIO declare() const override;
+    uint32_t cells() const { return cells_; }
+    uint32_t triangles() const { return triangles_; }
+
+protected:
+    void describe(vk::GraphicsPipelineDesc& desc) const override;
+    void draw(const PassContext& ctx) override;
+
+private:
+    uint32_t cells_;
+    uint32_t triangles_ = 0;
+    bool one_fetch_;  // no chromatic aberration: every channel samples the same point
+    std::array<uint32_t, 2> first_index_{}, index_count_{};
+    vk::Buffer vertices_;
+    vk::Buffer indices_;
+};
+
+}  // namespace parallax

@@ -1,0 +1,30 @@
+#version 460
+// Per fragment: the interpolated, already timewarped direction of each channel, divided
+// onto the render's image plane, then one fetch per channel (one in all when the lens has
+// no chromatic aberration). Black where a channel's direction leaves the rendered image,
+// exactly as distortion.frag does.
+layout(constant_id = 0) const bool kOneFetch = false;
+
+layout(set = 0, binding = 1) uniform sampler2DArray display_color;
+layout(location = 0) noperspective in vec3 in_dir_r;
+layout(location = 1) noperspective in vec3 in_dir_g;
+layout(location = 2) noperspective in vec3 in_dir_b;
+layout(location = 3) flat in vec4 in_uv_map;
+layout(location = 4) flat in vec3 in_scale_layer;
+layout(location = 0) out vec4 out_color;
+
+vec4 fetch(vec3 d) {
+    vec2 uv = d.xy / max(-d.z, 1e-6) * in_uv_map.xy + in_uv_map.zw;
+    float inside = float(d.z < 0.0 && uv == clamp(uv, 0.0, 1.0));
+    return textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+}
+
+void main() {
+    vec3 color;
+    if (kOneFetch) {
+        color = fetch(in_dir_g).rgb;
+    } else {
+        color = vec3(fetch(in_dir_r).r, fetch(in_dir_g).g, fetch(in_dir_b).b);
+    }
+    out_color = vec4(color, 1.0);
+}

@@ -1,0 +1,38 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_multiview : require
+// The lens mesh (render/lens_mesh.hpp): each vertex carries, per colour channel, the
+// direction in the display pose that the lens model samples there. Timewarp rotates those
+// directions into the render pose here, per vertex; a rotation is linear, so the
+// interpolated rotated direction is the rotation of the interpolated one and the fragment
+// stage's divide stays exact. The per-eye constants go to the fragment stage as flat
+// varyings (a uniform read per fragment is costly on lavapipe, distortion.vert).
+#include "frame.glsl"
+
+layout(push_constant) uniform Draw { uint eye_base; } draw;
+layout(location = 0) in vec2 in_panel;    // panel uv, (0, 0) top-left
+layout(location = 1) in vec2 in_tangent;  // the panel point's tangent position
+layout(location = 2) in vec3 in_depth;    // per channel: the direction's z
+layout(location = 3) in float in_eye;
+layout(location = 0) noperspective out vec3 out_dir_r;
+layout(location = 1) noperspective out vec3 out_dir_g;
+layout(location = 2) noperspective out vec3 out_dir_b;
+layout(location = 3) flat out vec4 out_uv_map;   // uv = s·xy + zw, s on the plane z = -1
+layout(location = 4) flat out vec3 out_scale_layer;  // xy render scale, z layer
+
+void main() {
+    uint eye = gl_ViewIndex + draw.eye_base;
+    mat3 warp = mat3(frame.timewarp[eye]);
+    vec3 planar = warp * vec3(in_tangent, 0.0);
+    out_dir_r = planar + warp[2] * in_depth.r;
+    out_dir_g = planar + warp[2] * in_depth.g;
+    out_dir_b = planar + warp[2] * in_depth.b;
+    // The render's uv of s as distortion.frag's source_uv has it, folded into s·a + b.
+    vec4 tf = frame.eyes[eye].tan_fov;
+    vec2 a = vec2(1.0 / (tf.y - tf.x), -1.0 / (tf.z - tf.w));
+    out_uv_map = vec4(a, -tf.x * a.x, -tf.z * a.y);
+    out_scale_layer = vec3(frame.render_scale.xy, float(eye));
+    // Multiview draws both eyes' triangles in each view: the other eye's collapse to a point.
+    bool own = uint(in_eye) == eye;
+    gl_Position = own ? vec4(in_panel * 2.0 - 1.0, 0.0, 1.0) : vec4(-2.0, -2.0, 0.0, 1.0);
+}
