@@ -48,3 +48,5 @@ target_link_libraries(render_texture_mip_test PRIVATE parallax_render_testing)
 
 parallax_add_test(render_ibl_reference_test ibl_reference_test.cpp)
 target_link_libraries(render_ibl_reference_test PRIVATE parallax_render_testing)
+parallax_add_test(render_lens_mesh_test lens_mesh_test.cpp)
+target_link_libraries(render_lens_mesh_test PRIVATE parallax_render_testing)
