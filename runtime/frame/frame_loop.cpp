@@ -71,6 +71,7 @@ FrameLoopResult FrameLoop::run() {
 
 FrameLoopResult FrameLoop::run_realtime() {
     FramePacer pacer(display_, clock_, config_.pacer);
+    CadenceLock cadence(config_.cadence);
     FrameLoopResult result;
     result.start_ns = clock_.now_ns();
     result.refresh_period_ns = display_.refresh_period_ns();
@@ -94,7 +95,7 @@ FrameLoopResult FrameLoop::run_realtime() {
         const FrameOutcome outcome = pacer.end_frame({times.cpu_ns(), gpu_ns});
 
         DisplayedFrame shown{index, times.pose_sample_ns, timing.predicted_display_ns,
-                             outcome.present.display_ns, outcome.missed};
+                             outcome.display_ns, outcome.missed};
         const FrameErrors errors = work_.present(shown);
 
         FrameRecord record;
@@ -104,8 +105,10 @@ FrameLoopResult FrameLoop::run_realtime() {
         record.render_begin_ns = times.render_begin_ns;
         record.ready_ns = outcome.ready_ns;
         record.predicted_display_ns = timing.predicted_display_ns;
-        record.display_ns = outcome.present.display_ns;
+        record.display_ns = outcome.display_ns;
         record.vsync_ns = outcome.present.vsync_ns;
+        record.divisor = timing.divisor;
+        record.gpu_passes = work_.gpu_passes();
         record.cpu_ms = ns_to_ms(times.cpu_ns());
         record.gpu_ms = times.gpu_ms;
         record.frame_ms = ns_to_ms(outcome.frame_ns);
@@ -118,12 +121,20 @@ FrameLoopResult FrameLoop::run_realtime() {
         result.frames.push_back(record);
         if (config_.on_frame) config_.on_frame(record);
 
+        // The floor: the cheapest level there is (fixed quality is its own floor). Judged
+        // by the level this frame ran at, before the governor moves it.
+        const bool at_floor = !governor_ || frame.quality.level >= governor_->level_count() - 1;
         if (governor_) {
             governor_->observe(index, outcome.ready_ns, outcome.frame_ns, frame_budget_ns());
+        }
+        if (cadence.observe(index, outcome.ready_ns, outcome.frame_ns, at_floor, frame_budget_ns(),
+                            display_.refresh_period_ns())) {
+            pacer.set_divisor(cadence.divisor());
         }
     }
     result.end_ns = clock_.now_ns();
     if (governor_) result.governor = governor_->changes();
+    result.cadence = cadence.changes();
     return result;
 }
 
@@ -176,6 +187,13 @@ FrameLoopResult FrameLoop::run_offline() {
         record.resolution_scale = frame.quality.resolution_scale;
         record.prediction_error_deg = errors.prediction_error_deg;
         record.display_error_deg = errors.display_error_deg;
+        // The schedule's times are virtual: the measured passes keep their offsets from the
+        // real render call, moved onto the frame's scheduled render start.
+        record.gpu_passes = work_.gpu_passes();
+        for (GpuPassSlice& pass : record.gpu_passes) {
+            pass.begin_ns += record.render_begin_ns - times.render_begin_ns;
+            pass.end_ns += record.render_begin_ns - times.render_begin_ns;
+        }
         result.frames.push_back(record);
         if (config_.on_frame) config_.on_frame(record);
     }

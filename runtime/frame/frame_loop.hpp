@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/frame/cadence_lock.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/display_clock.hpp"
 #include "runtime/frame/frame_pacer.hpp"
@@ -31,6 +32,9 @@ struct FrameLoopConfig {
     // Asked before every frame; true ends the loop (a window that was closed).
     std::function<bool()> should_stop;
     FramePacerConfig pacer;
+    // Realtime: lock to a divisor of the refresh when the quality floor cannot make every
+    // refresh (cadence_lock.hpp); `cadence.enabled = false` keeps the irregular rate.
+    CadenceLockConfig cadence;
     // Offline: pose sample to display time. Negative: one refresh period plus the latch
     // lead plus the vsync-to-display offset, the latency of a frame whose work took one
     // full period.
@@ -42,6 +46,7 @@ struct FrameLoopConfig {
 struct FrameLoopResult {
     std::vector<FrameRecord> frames;
     std::vector<GovernorChange> governor;
+    std::vector<CadenceChange> cadence;  // realtime only
     int64_t start_ns = 0;
     int64_t end_ns = 0;
     int64_t refresh_period_ns = 0;

@@ -5,6 +5,13 @@
 #include <stdexcept>
 
 namespace parallax {
+namespace {
+
+// From the mid-point of a frame's first refresh to the mid-point of the `divisor` refreshes
+// a lock shows it for (0 unlocked), in whole ns of the same rounding as N * period / 2.
+int64_t locked_display_offset(int divisor, int64_t period) { return divisor * period / 2 - period / 2; }
+
+}  // namespace
 
 FramePacer::FramePacer(DisplayClock& display, Clock& clock, const FramePacerConfig& config)
     : display_(display), clock_(clock), config_(config) {}
@@ -39,6 +46,13 @@ FrameTiming FramePacer::predict(int64_t now_ns) const {
     // the previous frame (a late frame moved that one on): nothing stale is queued.
     if (has_latched_) {
         while (vsync <= last_latched_vsync_ns_) vsync += period;
+        // Locked: only every divisor-th refresh after the last one shown. The frame is then
+        // shown for exactly `divisor` refreshes, each one repeating it at the same phase.
+        if (divisor_ > 1) {
+            const int64_t step = divisor_ * period;
+            const int64_t after = vsync - last_latched_vsync_ns_;
+            vsync = last_latched_vsync_ns_ + ((after + step - 1) / step) * step;
+        }
     }
 
     FrameTiming timing;
@@ -48,8 +62,11 @@ FrameTiming FramePacer::predict(int64_t now_ns) const {
     timing.wake_ns = std::max(now_ns, timing.deadline_ns - frame - margin);
     timing.called_ns = now_ns;
     timing.woke_ns = timing.wake_ns;
-    timing.predicted_display_ns = display_.display_time(vsync);
-    const int64_t multiple = std::max<int64_t>(1, (frame + period - 1) / period);
+    // The mid-point of the refreshes the frame is shown for: with a lock of N, N periods
+    // from its vsync, so the pose error is balanced over all of them.
+    timing.predicted_display_ns = display_.display_time(vsync) + locked_display_offset(divisor_, period);
+    timing.divisor = divisor_;
+    const int64_t multiple = std::max<int64_t>(divisor_, (frame + period - 1) / period);
     timing.predicted_display_period_ns = multiple * period;
     timing.predicted_frame_ns = frame;
     timing.margin_ns = margin;
@@ -66,6 +83,11 @@ FrameTiming FramePacer::wait_frame() {
     return current_;
 }
 
+void FramePacer::set_divisor(int divisor) {
+    if (divisor < 1) throw std::invalid_argument("set_divisor: divisor must be at least 1");
+    divisor_ = divisor;
+}
+
 void FramePacer::begin_frame() {
     if (state_ != State::waited) throw std::logic_error("begin_frame: wait_frame not called");
     begin_ns_ = clock_.now_ns();
@@ -80,6 +102,8 @@ FrameOutcome FramePacer::end_frame(const FrameCosts& costs) {
     outcome.ready_ns = clock_.now_ns();
     outcome.present = display_.present(current_.target_vsync_ns);
     outcome.missed = outcome.present.missed;
+    outcome.display_ns =
+        outcome.present.display_ns + locked_display_offset(current_.divisor, display_.refresh_period_ns());
     // When the pacer slept, the frame started at the planned wake-up: oversleeping is part
     // of what the schedule has to cover. When it did not sleep, it started on return.
     const bool slept = current_.called_ns < current_.wake_ns;

@@ -55,6 +55,8 @@ struct FrameTiming {
     int64_t woke_ns = 0;             // when wait_frame() returned
     int64_t predicted_frame_ns = 0;  // frame-time estimate used for the schedule
     int64_t margin_ns = 0;           // safety margin used for the schedule
+    // Refreshes each frame is shown for under a divisor lock (set_divisor); 1: unlocked.
+    int divisor = 1;
 };
 
 // Measured by the app: CPU time of the frame's own work, GPU time from timestamp queries.
@@ -69,6 +71,9 @@ struct FrameOutcome {
     int64_t begin_ns = 0;
     int64_t ready_ns = 0;  // the frame was complete (end_frame entered)
     int64_t frame_ns = 0;  // measured start-to-complete time, what the schedule predicted
+    // Mid-point of the interval the frame is shown: present.display_ns, moved by half the
+    // further refreshes a divisor lock shows it for.
+    int64_t display_ns = 0;
     bool missed = false;
 };
 
@@ -82,6 +87,12 @@ public:
     // The schedule wait_frame() would choose at `now_ns`, without sleeping or side effects.
     FrameTiming predict(int64_t now_ns) const;
     void begin_frame();
+    // Divisor lock (cadence_lock.hpp): from the next wait_frame, frames target every N-th
+    // refresh counted from the last one that latched a frame, are predicted for the
+    // mid-point of their N refreshes, and the app is woken for that refresh. 1 unlocks.
+    // Throws std::invalid_argument below 1.
+    void set_divisor(int divisor);
+    int divisor() const { return divisor_; }
     // The frame is complete now: presents it and learns from it.
     FrameOutcome end_frame(const FrameCosts& costs);
 
@@ -117,6 +128,7 @@ private:
     int64_t last_learn_ns_ = 0;
     bool has_latched_ = false;
     int64_t last_latched_vsync_ns_ = 0;
+    int divisor_ = 1;
 };
 
 }  // namespace parallax

@@ -3,8 +3,20 @@
 // timestamps the timeline needs. Times in ns on the loop's monotonic clock; durations in ms.
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace parallax {
+
+// One pass of a frame on the GPU, placed on the loop's clock from the device's timestamps
+// (calibrated against CLOCK_MONOTONIC, gpu_timer.hpp). `submit` counts the frame's queue
+// submissions from 0 (the scene, then the composite).
+struct GpuPassSlice {
+    std::string pass;
+    int submit = 0;
+    int64_t begin_ns = 0;
+    int64_t end_ns = 0;
+};
 
 struct FrameRecord {
     int64_t index = 0;
@@ -20,12 +32,16 @@ struct FrameRecord {
     double frame_ms = 0.0;        // start to complete: what has to fit the budget
     double margin_ms = 0.0;       // pacer safety margin the frame was scheduled with
     bool missed = false;
+    // Refreshes the frame was scheduled to be shown for: 1 unlocked, N under a divisor lock.
+    int divisor = 1;
     int quality_level = 0;
     double resolution_scale = 1.0;
     // Angle between the shown pose and the true pose at display_ns, before and after
     // timewarp; NaN when the work cannot tell (no ground truth).
     double prediction_error_deg = std::numeric_limits<double>::quiet_NaN();
     double display_error_deg = std::numeric_limits<double>::quiet_NaN();
+    // Empty when the work has no device timestamps on the host clock.
+    std::vector<GpuPassSlice> gpu_passes;
 };
 
 }  // namespace parallax

@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/frame/frame_record.hpp"
 
 namespace parallax {
 
@@ -48,6 +49,9 @@ public:
     // Returns GPU milliseconds.
     virtual double render(double resolution_scale) = 0;
     virtual FrameErrors present(const DisplayedFrame& frame) = 0;
+    // The last render()'s passes on the loop's clock, when the work can place them (device
+    // timestamps calibrated to the host clock); empty otherwise.
+    virtual std::vector<GpuPassSlice> gpu_passes() const { return {}; }
 };
 
 }  // namespace parallax

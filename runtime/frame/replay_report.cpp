@@ -52,8 +52,40 @@ Percentiles percentiles(std::vector<double> values) {
     return {quantile(values, 0.50), quantile(values, 0.95), quantile(values, 0.99), values.back()};
 }
 
-ReplaySummary summarize(const std::vector<FrameRecord>& frames) {
+namespace {
+
+void summarize_cadence(const std::vector<FrameRecord>& frames, int64_t period, ReplaySummary& summary) {
+    for (const FrameRecord& f : frames) ++summary.frames_per_divisor[f.divisor];
+    if (period <= 0 || frames.empty()) return;
+    // Refreshes are counted on the grid of the frames' own vsyncs; rounding absorbs a
+    // display whose grid was re-locked (parallax view) by a fraction of a period.
+    auto refreshes_between = [period](int64_t a, int64_t b) {
+        return std::max<int64_t>(0, std::llround(static_cast<double>(b - a) / static_cast<double>(period)));
+    };
+    summary.refreshes = refreshes_between(frames.front().vsync_ns, frames.back().vsync_ns) + 1;
+    int64_t previous_interval = 0;
+    for (size_t i = 1; i < frames.size(); ++i) {
+        const int64_t interval = refreshes_between(frames[i - 1].vsync_ns, frames[i].vsync_ns);
+        summary.refreshes_without_new_frame += std::max<int64_t>(0, interval - 1);
+        summary.irregular_repeats += std::max<int64_t>(0, interval - std::max(frames[i - 1].divisor, 1));
+        if (i > 1 && interval != previous_interval) ++summary.cadence_changes;
+        previous_interval = interval;
+    }
+    const double refreshes = static_cast<double>(summary.refreshes);
+    summary.refreshes_without_new_frame_pct = 100.0 * static_cast<double>(summary.refreshes_without_new_frame) / refreshes;
+    summary.irregular_repeat_pct = 100.0 * static_cast<double>(summary.irregular_repeats) / refreshes;
+}
+
+}  // namespace
+
+int64_t refresh_period_ns(const ReplayReport& report) {
+    if (report.refresh_period_ns > 0) return report.refresh_period_ns;
+    return report.refresh_hz > 0.0 && std::isfinite(report.refresh_hz) ? std::llround(1e9 / report.refresh_hz) : 0;
+}
+
+ReplaySummary summarize(const std::vector<FrameRecord>& frames, int64_t refresh_period_ns) {
     ReplaySummary summary;
+    summarize_cadence(frames, refresh_period_ns, summary);
     summary.frame_time_ms = percentiles_of(frames, [](const FrameRecord& f) { return f.frame_ms; });
     summary.missed_frames = std::count_if(frames.begin(), frames.end(),
                                           [](const FrameRecord& f) { return f.missed; });
@@ -80,6 +112,7 @@ nlohmann::json to_json(const FrameRecord& f) {
             {"cpu_ms", f.cpu_ms},
             {"gpu_ms", f.gpu_ms},
             {"missed", f.missed},
+            {"divisor", f.divisor},
             {"quality_level", f.quality_level},
             {"resolution_scale", f.resolution_scale},
             {"frame_ms", f.frame_ms},
@@ -91,7 +124,7 @@ nlohmann::json to_json(const FrameRecord& f) {
 }
 
 nlohmann::json to_json(const ReplayReport& report) {
-    const ReplaySummary summary = summarize(report.frames);
+    const ReplaySummary summary = summarize(report.frames, refresh_period_ns(report));
     nlohmann::json json = nlohmann::json::object();
     json["mode"] = report.mode;
     json["refresh_hz"] = report.refresh_hz;
@@ -103,6 +136,15 @@ nlohmann::json to_json(const ReplayReport& report) {
     json["frame_time_ms"] = to_json(summary.frame_time_ms, true);
     json["missed_frames"] = summary.missed_frames;
     json["missed_frame_pct"] = summary.missed_frame_pct;
+    json["refreshes"] = summary.refreshes;
+    json["refreshes_without_new_frame"] = summary.refreshes_without_new_frame;
+    json["refreshes_without_new_frame_pct"] = summary.refreshes_without_new_frame_pct;
+    json["irregular_repeats"] = summary.irregular_repeats;
+    json["irregular_repeat_pct"] = summary.irregular_repeat_pct;
+    json["cadence_changes"] = summary.cadence_changes;
+    nlohmann::json per_divisor = nlohmann::json::object();
+    for (const auto& [divisor, count] : summary.frames_per_divisor) per_divisor[std::to_string(divisor)] = count;
+    json["frames_per_divisor"] = std::move(per_divisor);
     json["motion_to_photon_ms"] = to_json(summary.motion_to_photon_ms, false);
     json["prediction_error_deg"] = to_json(summary.prediction_error_deg, false);
     json["display_error_deg"] = to_json(summary.display_error_deg, false);
@@ -115,6 +157,10 @@ nlohmann::json to_json(const ReplayReport& report) {
                             {"reason", change.reason}});
     }
     json["governor"] = std::move(governor);
+    nlohmann::json cadence = nlohmann::json::array();
+    for (const CadenceChange& change : report.cadence)
+        cadence.push_back({{"frame", change.frame}, {"divisor", change.divisor}, {"reason", change.reason}});
+    json["cadence_lock"] = std::move(cadence);
     nlohmann::json per_frame = nlohmann::json::array();
     for (const FrameRecord& frame : report.frames) per_frame.push_back(to_json(frame));
     json["per_frame"] = std::move(per_frame);

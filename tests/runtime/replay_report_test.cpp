@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -213,7 +214,35 @@ TEST(TraceEventTimeline, ParsesAsChromeTraceEvents) {
     }
     EXPECT_EQ(phases, (std::set<std::string>{"M", "X", "i", "C"}));
     EXPECT_EQ(tracks, (std::set<std::string>{"CPU", "GPU", "Display"}));
-    EXPECT_EQ(slices, run.frames.size() * 5);  // cpu, predict, render, gpu, display
+    // cpu, predict, render, gpu (scripted: no device timestamps, one synthesised slice) per
+    // frame, and one display slice per refresh from the first frame's until the last
+    // frame's run out: repeats of a frame are on the panel too.
+    const int64_t shown_refreshes =
+        (run.frames.back().vsync_ns - run.frames.front().vsync_ns) / run.refresh_period_ns + run.frames.back().divisor;
+    EXPECT_EQ(slices, run.frames.size() * 4 + size_t(shown_refreshes));
+}
+
+TEST(TraceEventTimeline, GpuSlicesComeFromThePassesTimestampsNestedInTheirSubmit) {
+    std::vector<FrameRecord> frames(1);
+    FrameRecord& f = frames[0];
+    f.wake_ns = 1000'000;
+    f.pose_sample_ns = 1100'000;
+    f.render_begin_ns = 1200'000;
+    f.ready_ns = 9000'000;
+    f.vsync_ns = 11'000'000;
+    f.display_ns = 18'000'000;
+    f.gpu_passes = {{"forward", 0, 2000'000, 5000'000}, {"distortion", 1, 6000'000, 7000'000},
+                    {"display_encode", 1, 7000'000, 8000'000}};
+    const nlohmann::json json = trace_timeline_json(frames, 0, 11'111'111, {{"panel", "native"}});
+    EXPECT_EQ(json["otherData"]["panel"], "native");
+    std::map<std::string, std::pair<double, double>> gpu;
+    for (const auto& e : json["traceEvents"])
+        if (e["ph"] == "X" && e["tid"] == 2) gpu[e["name"]] = {e["ts"].get<double>(), e["dur"].get<double>()};
+    ASSERT_EQ(gpu.size(), 5u);  // two submits, three passes
+    EXPECT_EQ(gpu.at("forward 0"), std::make_pair(2000.0, 3000.0));
+    EXPECT_EQ(gpu.at("submit 0 frame 0"), std::make_pair(2000.0, 3000.0));
+    EXPECT_EQ(gpu.at("submit 1 frame 0"), std::make_pair(6000.0, 2000.0));
+    EXPECT_EQ(gpu.at("display_encode 0"), std::make_pair(7000.0, 1000.0));
 }
 
 TEST(FrameTimePlot, WritesAPngOfTheRequestedSizeWithTheCurvesOnIt) {
@@ -222,7 +251,7 @@ TEST(FrameTimePlot, WritesAPngOfTheRequestedSizeWithTheCurvesOnIt) {
     const fs::path path = dir.path() / "frame_time.png";
     FrameTimePlotOptions options;
     options.width = 640;
-    options.height = 240;
+    options.height = 480;
     options.refresh_period_ms = 1e3 / 90.0;
     options.budget_ms = 1e3 / 90.0 - 2.0;
     write_frame_time_plot(path, run.frames, options);
@@ -232,19 +261,64 @@ TEST(FrameTimePlot, WritesAPngOfTheRequestedSizeWithTheCurvesOnIt) {
     unsigned char* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
     ASSERT_NE(pixels, nullptr) << stbi_failure_reason();
     EXPECT_EQ(width, 640);
-    EXPECT_EQ(height, 240);
+    EXPECT_EQ(height, 480);
     size_t drawn = 0, blue = 0, red = 0;
     for (int i = 0; i < width * height; ++i) {
         const unsigned char* p = pixels + 4 * i;
         if (p[0] != kPlotBackground[0] || p[1] != kPlotBackground[1] || p[2] != kPlotBackground[2]) ++drawn;
         if (p[0] == 30 && p[1] == 90 && p[2] == 200) ++blue;   // frame time
-        if (p[0] == 210 && p[1] == 40 && p[2] == 40) ++red;    // refresh line and misses
+        if (p[0] == 210 && p[1] == 40 && p[2] == 40) ++red;    // refresh line
     }
     stbi_image_free(pixels);
     EXPECT_GT(drawn, 2'000u);
     EXPECT_GT(blue, 500u);  // a line across 600 columns
     EXPECT_GT(red, 100u);
     EXPECT_LT(drawn, static_cast<size_t>(width * height) / 2);  // a chart, not a fill
+}
+
+// Text is what makes a plot readable; each label is looked for where it is drawn, and the
+// image without it (the same plot, label text empty) must have less ink there.
+TEST(FrameTimePlot, HasATitleAxisNamesTickValuesAndALegend) {
+    const FrameLoopResult run = eventful_run();
+    FrameTimePlotOptions options;
+    options.refresh_period_ms = 1e3 / 90.0;
+    options.budget_ms = 1e3 / 90.0 - 2.0;
+    options.subtitle = "subtitle";
+    const FrameTimePlotLayout layout = frame_time_plot_layout(options);
+    const RgbaImage with_title = draw_frame_time_plot(run.frames, options);
+    options.title.clear();
+    const RgbaImage without_title = draw_frame_time_plot(run.frames, options);
+    EXPECT_GT(inked_pixels(with_title, layout.title), 150u) << "title pixels in the title row";
+    EXPECT_EQ(inked_pixels(without_title, layout.title), 0u);
+    // Tick values and the vertical axis names left of each panel; the frame axis's name
+    // under the last; legends right of the panels; no panel overlaps the next.
+    for (const PlotRect& panel : {layout.frame_time, layout.scale, layout.cadence}) {
+        EXPECT_GT(inked_pixels(with_title, {0, panel.top, panel.left - 2, panel.bottom}), 100u);
+        EXPECT_GT(inked_pixels(with_title, {panel.right + 20, panel.top, options.width - 1, panel.top + 30}), 100u);
+    }
+    EXPECT_LT(layout.frame_time.bottom, layout.scale.top);
+    EXPECT_LT(layout.scale.bottom, layout.cadence.top);
+    EXPECT_GT(inked_pixels(with_title, layout.x_axis_label), 100u);
+}
+
+TEST(FrameTimePlot, MarksAModeSwitch) {
+    const FrameLoopResult run = eventful_run();
+    FrameTimePlotOptions options;
+    options.cadence_panel = false;
+    options.scale_panel = false;
+    const FrameTimePlotLayout layout = frame_time_plot_layout(options);
+    const RgbaImage plain = draw_frame_time_plot(run.frames, options);
+    options.markers = {{225.0, "two-pass from here"}};
+    const RgbaImage marked = draw_frame_time_plot(run.frames, options);
+    const int x = (layout.frame_time.left + layout.frame_time.right) / 2;  // frame 225 of 450
+    const PlotRect label{x, layout.frame_time.top, x + 250, layout.frame_time.top + 22};
+    EXPECT_GT(inked_pixels(marked, label), inked_pixels(plain, label) + 100);
+    size_t dark = 0;
+    for (int y = layout.frame_time.top; y <= layout.frame_time.bottom; ++y) {
+        const uint8_t* p = &marked.pixels[(size_t(y) * size_t(marked.width) + size_t(x)) * 4];
+        dark += p[0] == 20 && p[1] == 20 && p[2] == 20;
+    }
+    EXPECT_GT(dark, size_t(layout.frame_time.bottom - layout.frame_time.top) / 3) << "a dashed line across the panel";
 }
 
 TEST(FrameTimePlot, RejectsATinyImage) {

@@ -97,6 +97,9 @@ struct LoopRig {
         FrameLoopConfig config;
         config.mode = mode;
         config.max_frames = frames;
+        return run(config, governor);
+    }
+    FrameLoopResult run(const FrameLoopConfig& config, BudgetGovernor* governor = nullptr) {
         FrameLoop loop(clock, display, work, governor, config);
         return loop.run();
     }

@@ -1,0 +1,195 @@
+// Divisor lock (cadence_lock.hpp) on the fake clock with scripted costs: when the quality
+// floor cannot make every refresh the loop shows each frame for exactly N refreshes, with
+// display times predicted for the mid-point of those N; it unlocks with hysteresis; and the
+// report's cadence figures count what the panel showed. Deterministic: no real time.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "runtime/frame/cadence_lock.hpp"
+#include "runtime/frame/replay_report.hpp"
+#include "tests/runtime/scripted_work.hpp"
+
+namespace parallax {
+namespace {
+
+using test::constant_cost;
+using test::CostScript;
+using test::kMs;
+using test::LoopRig;
+using test::ScriptedCost;
+
+// 9 to 17 ms, spread evenly and in a fixed pseudo-random order (the same every run): a mean
+// of 13 ms against a 9.1 ms budget and an 11.1 ms refresh at 90 Hz; at fixed quality (its
+// own floor) nothing can make every refresh, and the pacer alone lands frames on one
+// refresh or two as each happens to fit.
+CostScript noisy_9_to_17_ms() {
+    return [](int64_t index, double) {
+        uint64_t x = static_cast<uint64_t>(index) * 6364136223846793005ull + 1442695040888963407ull;
+        x ^= x >> 33;
+        x *= 0xff51afd7ed558ccdull;
+        x ^= x >> 33;
+        return ScriptedCost{0, 9 * kMs + static_cast<int64_t>(x % static_cast<uint64_t>(8 * kMs))};
+    };
+}
+
+FrameLoopConfig frames(int64_t n, bool lock = true) {
+    FrameLoopConfig config;
+    config.max_frames = n;
+    config.cadence.enabled = lock;
+    return config;
+}
+
+// The first frame scheduled with the divisor the lock ended at.
+size_t first_locked(const FrameLoopResult& r) {
+    for (size_t i = 0; i < r.frames.size(); ++i)
+        if (r.frames[i].divisor > 1) return i;
+    return r.frames.size();
+}
+
+std::vector<FrameRecord> from(const FrameLoopResult& r, size_t first) {
+    return {r.frames.begin() + static_cast<std::ptrdiff_t>(first), r.frames.end()};
+}
+
+TEST(CadenceLock, LocksToHalfTheRefreshWhenTheFloorCannotMakeEveryRefresh) {
+    LoopRig rig(90.0, noisy_9_to_17_ms());
+    const FrameLoopResult r = rig.run(frames(300));  // no governor: fixed quality is the floor
+    ASSERT_EQ(r.cadence.size(), 2u) << "one lock, never released";
+    EXPECT_EQ(r.cadence[1].divisor, 2);
+    // The lock waits for 100 ms of measured frames over the line (about 10 frames), no more.
+    EXPECT_GE(r.cadence[1].frame, 5);
+    EXPECT_LE(r.cadence[1].frame, 20);
+
+    const size_t locked = first_locked(r);
+    ASSERT_EQ(locked, static_cast<size_t>(r.cadence[1].frame) + 1);
+    const int64_t period = rig.period();
+    for (size_t i = locked; i < r.frames.size(); ++i) {
+        const FrameRecord& f = r.frames[i];
+        EXPECT_EQ(f.divisor, 2) << "frame " << i;
+        EXPECT_FALSE(f.missed) << "frame " << i;
+        // Shown for refreshes v and v + P: predicted for the middle of both, 2 ms latency.
+        EXPECT_EQ(f.predicted_display_ns, f.vsync_ns + 2 * kMs + period) << "frame " << i;
+        EXPECT_EQ(f.display_ns, f.predicted_display_ns) << "frame " << i;
+        if (i > locked) {
+            EXPECT_EQ(f.vsync_ns - r.frames[i - 1].vsync_ns, 2 * period) << "frame " << i;
+        }
+        // The pacer wakes for the locked refresh: the frame completes before its vsync
+        // with the margin (and does not start as soon as the last one was done).
+        EXPECT_LE(f.ready_ns, f.vsync_ns) << "frame " << i;
+        EXPECT_GT(f.wake_ns, r.frames[i - 1].ready_ns) << "frame " << i;
+    }
+    const ReplaySummary s = summarize(from(r, locked), period);
+    EXPECT_EQ(s.irregular_repeats, 0);
+    EXPECT_EQ(s.cadence_changes, 0);
+    EXPECT_NEAR(s.refreshes_without_new_frame_pct, 100.0 * double(s.refreshes - int64_t(s.frames_per_divisor.at(2))) /
+                                                       double(s.refreshes), 1e-9);
+    EXPECT_NEAR(s.refreshes_without_new_frame_pct, 50.0, 100.0 / double(s.refreshes));
+}
+
+TEST(CadenceLock, WithoutItTheSameLoadLandsOnIrregularRefreshes) {
+    LoopRig rig(90.0, noisy_9_to_17_ms());
+    const FrameLoopResult r = rig.run(frames(300, /*lock=*/false));
+    EXPECT_EQ(r.cadence.size(), 1u);
+    EXPECT_EQ(first_locked(r), r.frames.size());
+    const ReplaySummary s = summarize(from(r, 20), rig.period());
+    // Some frames get one refresh, others two: repeats a lock would not have, every one a
+    // change of cadence the eye sees as judder.
+    EXPECT_GE(s.irregular_repeats, 10) << s.refreshes << " refreshes";
+    EXPECT_GE(s.cadence_changes, 10);
+    std::printf("unlocked: %lld irregular repeats, %lld cadence changes in %lld refreshes\n",
+                static_cast<long long>(s.irregular_repeats), static_cast<long long>(s.cadence_changes),
+                static_cast<long long>(s.refreshes));
+    EXPECT_EQ(s.irregular_repeats, s.refreshes_without_new_frame);
+}
+
+TEST(CadenceLock, NeverLocksWhileTheGovernorCanStillLowerQuality) {
+    // 20 ms at full resolution, cost with the pixels: the governor's scale fixes it.
+    LoopRig rig(90.0, test::pixel_cost(0, 1 * kMs, 19 * kMs));
+    BudgetGovernor governor;
+    const FrameLoopResult r = rig.run(frames(600), &governor);
+    EXPECT_GT(r.governor.size(), 1u);
+    EXPECT_EQ(r.cadence.size(), 1u) << r.cadence.back().reason;
+}
+
+TEST(CadenceLock, LocksOnceTheGovernorsFloorIsStillTooSlow) {
+    // 12 ms of fixed cost that no resolution removes, plus pixels.
+    LoopRig rig(90.0, test::pixel_cost(0, 12 * kMs, 19 * kMs));
+    BudgetGovernor governor;
+    const FrameLoopResult r = rig.run(frames(600), &governor);
+    ASSERT_GE(r.cadence.size(), 2u);
+    const int floor = governor.level_count() - 1;
+    // Every frame before the lock's decision that could still be lowered was not at the floor.
+    const int64_t decided = r.cadence[1].frame;
+    EXPECT_EQ(r.frames[static_cast<size_t>(decided)].quality_level, floor);
+    EXPECT_EQ(r.cadence[1].divisor, 2);
+    EXPECT_FALSE(r.frames.back().missed);
+}
+
+TEST(CadenceLock, UnlocksOnlyAfterASustainedSecondOfHeadroom) {
+    // 14 ms (locked to 1/2), then 7.5 ms: 82% of the 9.1 ms budget, inside the hysteresis
+    // band (above the 78% unlock line, below the 92% lock line), then 5 ms.
+    const int64_t drop_to_band = 100, drop_to_fast = 500;
+    LoopRig rig(90.0, [&](int64_t i, double) {
+        return ScriptedCost{0, i < drop_to_band ? 14 * kMs : i < drop_to_fast ? 7'500'000 : 5 * kMs};
+    });
+    const FrameLoopResult r = rig.run(frames(800));
+    ASSERT_EQ(r.cadence.size(), 3u);
+    EXPECT_EQ(r.cadence[1].divisor, 2);
+    EXPECT_LT(r.cadence[1].frame, drop_to_band);
+    EXPECT_EQ(r.cadence[2].divisor, 1);
+    EXPECT_GT(r.cadence[2].frame, drop_to_fast) << "stayed locked through the band";
+    const int64_t held = r.frames[size_t(r.cadence[2].frame)].ready_ns - r.frames[size_t(drop_to_fast)].ready_ns;
+    EXPECT_GE(held, 1'000'000'000);
+    EXPECT_LT(held, 1'300'000'000);
+    // Unlocked: every refresh gets a new frame again.
+    const ReplaySummary s = summarize(from(r, size_t(r.cadence[2].frame) + 2), rig.period());
+    EXPECT_EQ(s.refreshes_without_new_frame, 0);
+}
+
+TEST(CadenceLock, AOneOffSpikeDoesNotLock) {
+    LoopRig rig(90.0, [](int64_t i, double) { return ScriptedCost{0, i == 50 ? 30 * kMs : 5 * kMs}; });
+    const FrameLoopResult r = rig.run(frames(200));
+    EXPECT_EQ(r.cadence.size(), 1u);
+}
+
+TEST(CadenceLock, LocksToAThirdWhenHalfIsNotEnough) {
+    LoopRig rig(90.0, constant_cost(0, 21 * kMs));  // over the 20.2 ms 1/2 budget, in the 31.3 ms 1/3 one
+    const FrameLoopResult r = rig.run(frames(200));
+    ASSERT_EQ(r.cadence.size(), 2u);
+    EXPECT_EQ(r.cadence[1].divisor, 3);
+    const size_t locked = first_locked(r);
+    for (size_t i = locked + 1; i < r.frames.size(); ++i) {
+        EXPECT_EQ(r.frames[i].vsync_ns - r.frames[i - 1].vsync_ns, 3 * rig.period());
+        EXPECT_EQ(r.frames[i].predicted_display_ns, r.frames[i].vsync_ns + 2 * kMs + 3 * rig.period() / 2);
+    }
+}
+
+TEST(CadenceLock, BudgetGrowsByOnePeriodPerDivisorStep) {
+    EXPECT_EQ(CadenceLock::budget_ns(1, 9 * kMs, 11 * kMs), 9 * kMs);
+    EXPECT_EQ(CadenceLock::budget_ns(3, 9 * kMs, 11 * kMs), 31 * kMs);
+    EXPECT_THROW(CadenceLock(CadenceLockConfig{.max_divisor = 0}), std::invalid_argument);
+}
+
+TEST(CadenceSummary, CountsRefreshesWithoutANewFrameAndThoseNoLockExplains) {
+    const int64_t p = 11'111'111;
+    std::vector<FrameRecord> frames(5);
+    const int64_t vsync[] = {0, 1, 3, 5, 6};
+    const int divisor[] = {1, 1, 2, 1, 1};
+    for (size_t i = 0; i < frames.size(); ++i) {
+        frames[i].index = int64_t(i);
+        frames[i].vsync_ns = 1'000'000'000 + vsync[i] * p;
+        frames[i].divisor = divisor[i];
+    }
+    const ReplaySummary s = summarize(frames, p);
+    EXPECT_EQ(s.refreshes, 7);                     // refreshes 0..6
+    EXPECT_EQ(s.refreshes_without_new_frame, 2);   // refreshes 2 and 4
+    EXPECT_NEAR(s.refreshes_without_new_frame_pct, 100.0 * 2 / 7, 1e-9);
+    EXPECT_EQ(s.irregular_repeats, 1);             // refresh 2: frame 1 was meant for one
+    EXPECT_EQ(s.cadence_changes, 2);               // intervals 1, 2, 2, 1
+    EXPECT_EQ(s.frames_per_divisor.at(1), 4);
+    EXPECT_EQ(s.frames_per_divisor.at(2), 1);
+    EXPECT_EQ(summarize(frames).refreshes, 0) << "no period, no cadence figures";
+}
+
+}  // namespace
+}  // namespace parallax
