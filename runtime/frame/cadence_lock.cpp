@@ -59,8 +59,12 @@ bool CadenceLock::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns,
     if (over_ && now_ns - over_since_ns_ >= config_.lock_hold_ns) {
         int n = divisor_ + 1;
         while (n < config_.max_divisor && cost > budget(n)) ++n;
-        apply(frame_index, n, describe("lock", cost * 1e-6, n, budget(n) * 1e-6));
-        return true;
+        // No divisor up to the limit holds the frame: a lock would only add a late frame
+        // to every cycle; the pacer's own integer fraction is then the better cadence.
+        if (cost <= budget(n)) {
+            apply(frame_index, n, describe("lock", cost * 1e-6, n, budget(n) * 1e-6));
+            return true;
+        }
     }
 
     // Faster cadence: the fastest that is predicted under the unlock line, held for a while

@@ -17,7 +17,9 @@ namespace parallax {
 
 struct CadenceLockConfig {
     bool enabled = true;
-    int max_divisor = 4;  // below 1/4 of the refresh (22 fps at 90 Hz) a lock is no help
+    // Below 1/4 of the refresh (22 fps at 90 Hz) a lock is no help; a frame that fits no
+    // divisor up to this one is not locked at all.
+    int max_divisor = 4;
     // Lock once the smoothed frame time has been over the current cadence's budget for
     // lock_hold (the governor's lowering hold: a one-off spike or a step the pacer absorbs
     // does not lock), to the smallest divisor that fits: whose budget holds the smoothed

@@ -164,6 +164,12 @@ TEST(CadenceLock, LocksToAThirdWhenHalfIsNotEnough) {
     }
 }
 
+TEST(CadenceLock, DoesNotLockWhenNoDivisorUpToTheLimitHoldsTheFrame) {
+    LoopRig rig(90.0, constant_cost(0, 60 * kMs));  // over the 1/4 budget (42.4 ms)
+    const FrameLoopResult r = rig.run(frames(100));
+    EXPECT_EQ(r.cadence.size(), 1u) << r.cadence.back().reason;
+}
+
 TEST(CadenceLock, BudgetGrowsByOnePeriodPerDivisorStep) {
     EXPECT_EQ(CadenceLock::budget_ns(1, 9 * kMs, 11 * kMs), 9 * kMs);
     EXPECT_EQ(CadenceLock::budget_ns(3, 9 * kMs, 11 * kMs), 31 * kMs);
