@@ -7,6 +7,7 @@
 #include <ImfRgbaFile.h>
 #include <ImfStandardAttributes.h>
 
+#include <cstdio>
 #include <exception>
 #include <fstream>
 #include <system_error>
@@ -125,6 +126,22 @@ uint32_t fixed_attribute_size(const std::string& type) {
     return 0;
 }
 
+// Attribute names and types as text for a one-line message: bytes outside printable ASCII
+// (a damaged header has any) as \xNN.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (const unsigned char c : text) {
+        if (c >= 0x20 && c < 0x7f) {
+            out += char(c);
+        } else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02X", c);
+            out += hex;
+        }
+    }
+    return out;
+}
+
 uint32_t read_u32_le(const std::vector<char>& data, size_t at) {
     return uint32_t(uint8_t(data[at])) | uint32_t(uint8_t(data[at + 1])) << 8 |
            uint32_t(uint8_t(data[at + 2])) << 16 | uint32_t(uint8_t(data[at + 3])) << 24;
@@ -188,6 +205,7 @@ void check_exr_header(const std::filesystem::path& file, const std::string& sour
         for (; !name.empty(); read_name(name)) {
             read_name(type);
             int32_t size = 0;
+            name = printable(name), type = printable(type);
             if (!in.read(reinterpret_cast<char*>(&size), 4)) fail("file ends inside attribute " + name);
             const uint64_t left = file_size - uint64_t(in.tellg());
             if (size < 0 || uint64_t(size) > left) {

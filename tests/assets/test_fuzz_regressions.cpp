@@ -36,7 +36,9 @@ void expect_clean_error(const fs::path& file, const std::function<void(const fs:
                         const std::string& fragment) {
     SCOPED_TRACE(file.filename().string());
     const std::string message = input_error_of([&] { load(file); });
-    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+    // Scene files name themselves by file name, the other loaders by the path as given.
+    const bool named = message.rfind(file.string() + ": ", 0) == 0 || message.rfind(file.filename().string() + ": ", 0) == 0;
+    EXPECT_TRUE(named) << message;
     EXPECT_NE(message.find(fragment), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
