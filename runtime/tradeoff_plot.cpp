@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace parallax {
@@ -11,88 +10,153 @@ namespace {
 constexpr PlotColor kCurve{30, 90, 200, 255};
 constexpr PlotColor kPoint{210, 40, 40, 255};
 constexpr PlotColor kText{20, 20, 20, 255};
-constexpr PlotColor kLabelBox{255, 255, 255, 255};
 constexpr int kTextScale = 2;
+constexpr int kMarkerHalf = 3;
+// Glyph box at kTextScale: capitals and digits are 7 units, descenders add 2.
+constexpr int kLineHeight = 9 * kTextScale;
 
-// A value range padded a little and widened to whole ticks of a 1-2-5 step.
-struct Axis {
-    double lo = 0.0, hi = 1.0, step = 1.0;
+bool overlaps(const PlotRect& a, const PlotRect& b) {
+    return a.left <= b.right && b.left <= a.right && a.top <= b.bottom && b.top <= a.bottom;
+}
 
-    static Axis around(double lo, double hi) {
-        if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
-        const double raw = (hi - lo) / 5.0;
-        const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-        const double step = raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade : 10 * decade;
-        return {std::floor(lo / step) * step, std::ceil(hi / step) * step, step};
-    }
-    double t(double v) const { return (v - lo) / (hi - lo); }
-};
+bool inside(const PlotRect& r, const PlotRect& frame) {
+    return r.left >= frame.left && r.right <= frame.right && r.top >= frame.top && r.bottom <= frame.bottom;
+}
 
 struct Frame {
-    int left, top, right, bottom;
-    Axis x, y;
-    int px(double v) const { return left + static_cast<int>(std::lround(x.t(v) * (right - left))); }
-    int py(double v) const { return bottom - static_cast<int>(std::lround(y.t(v) * (bottom - top))); }
+    PlotRect r;
+    PlotTicks x, y;
+    int px(double v) const { return r.left + static_cast<int>(std::lround(x.t(v) * (r.right - r.left))); }
+    int py(double v) const { return r.bottom - static_cast<int>(std::lround(y.t(v) * (r.bottom - r.top))); }
 };
 
-std::string tick_text(double v, double step) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, step < 1.0 ? "%.1f" : "%.0f", v);
-    return buf;
+std::string point_number(size_t i) { return std::to_string(i + 1); }
+
+std::vector<LegendEntry> legend_entries(const std::vector<CurvePoint>& points) {
+    std::vector<LegendEntry> entries{{"ladder order", kCurve, LegendMark::line}};
+    for (size_t i = 0; i < points.size(); ++i)
+        entries.push_back({point_number(i) + ": " + points[i].label, kPoint, LegendMark::box});
+    return entries;
+}
+
+// The legend's size, measured by drawing it on a scratch image (draw_legend owns its metrics).
+PlotRect legend_size(const std::vector<LegendEntry>& entries) {
+    RgbaImage scratch = blank_plot_image(1, 1);
+    Canvas canvas{scratch};
+    return draw_legend(canvas, 0, 0, entries, kTextScale);
+}
+
+// A box for a point's number: the first spot, in rings of growing distance around the
+// marker, that stays inside the plot frame and touches no marker and no number placed
+// before it. Crowded points thereby get their numbers pushed outward instead of stacked.
+PlotRect place_number(int x, int y, int w, const PlotRect& frame, const std::vector<PlotRect>& taken) {
+    const int h = kLineHeight;
+    PlotRect first{};
+    bool have_first = false;
+    for (int ring = 0; ring < 12; ++ring) {
+        const int d = kMarkerHalf + 3 + ring * (h / 2);
+        const PlotRect candidates[] = {
+            {x + d, y - d - h, x + d + w, y - d},      // above right
+            {x + d, y + d, x + d + w, y + d + h},      // below right
+            {x - d - w, y - d - h, x - d, y - d},      // above left
+            {x - d - w, y + d, x - d, y + d + h},      // below left
+            {x + d, y - h / 2, x + d + w, y + h / 2},  // right
+            {x - d - w, y - h / 2, x - d, y + h / 2},  // left
+            {x - w / 2, y - d - h, x + w / 2, y - d},  // above
+            {x - w / 2, y + d, x + w / 2, y + d + h},  // below
+        };
+        for (const PlotRect& c : candidates) {
+            if (!inside(c, frame)) continue;
+            if (!have_first) first = c, have_first = true;
+            if (std::none_of(taken.begin(), taken.end(), [&](const PlotRect& t) { return overlaps(c, t); })) return c;
+        }
+    }
+    return have_first ? first : PlotRect{x + 6, y - h, x + 6 + w, y};
+}
+
+Frame plot_frame(const std::vector<CurvePoint>& points, const PlotRect& r) {
+    double x1 = points[0].x, y0 = points[0].y, y1 = y0;
+    for (const CurvePoint& p : points) x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    // Cost from 0, so that ratios between settings read off the axis; error padded to whole ticks.
+    return {r, PlotTicks::around(0.0, x1 * 1.04, 6), PlotTicks::around(y0, y1, 5)};
+}
+
+void check_points(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
+    if (points.empty()) throw std::invalid_argument("curve plot: no points");
+    if (options.width < 400 || options.height < 200) throw std::invalid_argument("curve plot: image too small");
+    for (const CurvePoint& p : points) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+            throw std::invalid_argument("curve plot: " + p.label + ": coordinate is not finite");
+    }
 }
 
 void draw_axes(Canvas& canvas, const Frame& f) {
-    const int th = 7 * kTextScale;
-    for (double v = f.x.lo; v <= f.x.hi + f.x.step * 0.5; v += f.x.step) {
-        canvas.vline(f.px(v), f.top, f.bottom, kPlotGrid);
-        const std::string s = tick_text(v, f.x.step);
-        canvas.text(f.px(v) - text_width(s, kTextScale) / 2, f.bottom + 6, s, kText, kTextScale);
+    for (double v : f.x.values()) {
+        canvas.vline(f.px(v), f.r.top, f.r.bottom, kPlotGrid);
+        canvas.vline(f.px(v), f.r.bottom, f.r.bottom + 4, kPlotAxis);
+        const std::string s = f.x.label(v);
+        canvas.text(f.px(v) - text_width(s, kTextScale) / 2, f.r.bottom + 8, s, kText, kTextScale);
     }
-    for (double v = f.y.lo; v <= f.y.hi + f.y.step * 0.5; v += f.y.step) {
-        canvas.hline(f.left, f.right, f.py(v), kPlotGrid);
-        const std::string s = tick_text(v, f.y.step);
-        canvas.text(f.left - 8 - text_width(s, kTextScale), f.py(v) - th / 2, s, kText, kTextScale);
+    for (double v : f.y.values()) {
+        canvas.hline(f.r.left, f.r.right, f.py(v), kPlotGrid);
+        canvas.hline(f.r.left - 4, f.r.left, f.py(v), kPlotAxis);
+        const std::string s = f.y.label(v);
+        canvas.text(f.r.left - 8 - text_width(s, kTextScale), f.py(v) - text_height(kTextScale) / 2, s, kText,
+                    kTextScale);
     }
-    canvas.line(f.left, f.top, f.left, f.bottom, kPlotAxis);
-    canvas.line(f.left, f.bottom, f.right, f.bottom, kPlotAxis);
-}
-
-void draw_points(Canvas& canvas, const Frame& f, const std::vector<CurvePoint>& points) {
-    for (size_t i = 1; i < points.size(); ++i)
-        canvas.line(f.px(points[i - 1].x), f.py(points[i - 1].y), f.px(points[i].x), f.py(points[i].y), kCurve);
-    // Labels on a white box so the curve does not cross their letters; right of the point,
-    // or left of it near the right edge. The markers go on top of everything.
-    const int th = 7 * kTextScale;
-    for (const CurvePoint& p : points) {
-        const int x = f.px(p.x), y = f.py(p.y), w = text_width(p.label, kTextScale);
-        const int lx = x + 8 + w < canvas.image.width - 4 ? x + 8 : x - 8 - w;
-        canvas.fill(lx - 2, y - th - 4, lx + w, y - 2, kLabelBox);
-        canvas.text(lx, y - th - 2, p.label, kText, kTextScale);
-    }
-    for (const CurvePoint& p : points) canvas.fill(f.px(p.x) - 3, f.py(p.y) - 3, f.px(p.x) + 3, f.py(p.y) + 3, kPoint);
+    canvas.line(f.r.left, f.r.top, f.r.left, f.r.bottom, kPlotAxis);
+    canvas.line(f.r.left, f.r.bottom, f.r.right, f.r.bottom, kPlotAxis);
 }
 
 }  // namespace
 
-RgbaImage draw_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
-    if (points.empty()) throw std::invalid_argument("curve plot: no points");
-    if (options.width < 200 || options.height < 150) throw std::invalid_argument("curve plot: image too small");
-    double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
+CurvePlotLayout layout_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
+    check_points(points, options);
+    CurvePlotLayout l;
+    const int w = options.width, h = options.height;
+    l.title = {8, 6, 8 + text_width(options.title, kTextScale), 6 + kLineHeight};
+    // The legend has its own column right of the axes, so it never covers a point.
+    const PlotRect legend = legend_size(legend_entries(points));
+    const int legend_w = legend.right - legend.left;
+    l.legend = {w - 10 - legend_w, 40, w - 10, 40 + (legend.bottom - legend.top)};
+    l.plot = {100, 40, l.legend.left - 30, h - 70};
+    const int xl = text_width(options.x_label, kTextScale);
+    l.x_label = {(l.plot.left + l.plot.right - xl) / 2, h - 30, (l.plot.left + l.plot.right + xl) / 2, h - 30 + kLineHeight};
+    const int yl = text_width(options.y_label, kTextScale);
+    const int y_mid = (l.plot.top + l.plot.bottom) / 2;
+    l.y_label = {10, y_mid - yl / 2, 10 + kLineHeight, y_mid + yl / 2};
+    const Frame f = plot_frame(points, l.plot);
     for (const CurvePoint& p : points) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y))
-            throw std::invalid_argument("curve plot: " + p.label + ": coordinate is not finite");
-        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+        const int x = f.px(p.x), y = f.py(p.y);
+        l.markers.push_back({x - kMarkerHalf, y - kMarkerHalf, x + kMarkerHalf, y + kMarkerHalf});
     }
+    std::vector<PlotRect> taken = l.markers;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const int x = (l.markers[i].left + l.markers[i].right) / 2, y = (l.markers[i].top + l.markers[i].bottom) / 2;
+        l.numbers.push_back(place_number(x, y, text_width(point_number(i), kTextScale) + 2, l.plot, taken));
+        taken.push_back(l.numbers.back());
+    }
+    return l;
+}
+
+RgbaImage draw_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
+    const CurvePlotLayout l = layout_curve_plot(points, options);
     RgbaImage image = blank_plot_image(options.width, options.height);
     Canvas canvas{image};
-    const Frame frame{110, 60, options.width - 40, options.height - 70, Axis::around(std::min(0.0, x0), x1),
-                      Axis::around(y0, y1)};
-    draw_axes(canvas, frame);
-    draw_points(canvas, frame, points);
-    canvas.text(8, 4, options.title, kText, kTextScale);
-    canvas.text((frame.left + frame.right - text_width(options.x_label, kTextScale)) / 2, options.height - 30,
-                options.x_label, kText, kTextScale);
-    canvas.text(8, frame.top - 30, options.y_label, kText, kTextScale);
+    const Frame f = plot_frame(points, l.plot);
+    draw_axes(canvas, f);
+    for (size_t i = 1; i < points.size(); ++i)
+        canvas.line(f.px(points[i - 1].x), f.py(points[i - 1].y), f.px(points[i].x), f.py(points[i].y), kCurve);
+    for (const PlotRect& m : l.markers) canvas.fill(m.left, m.top, m.right, m.bottom, kPoint);
+    for (size_t i = 0; i < points.size(); ++i) {
+        const PlotRect& n = l.numbers[i];
+        canvas.fill(n.left, n.top, n.right, n.bottom, {255, 255, 255, 255});  // the curve must not cross digits
+        canvas.text(n.left + 1, n.top + 2, point_number(i), kText, kTextScale);
+    }
+    draw_legend(canvas, l.legend.right, l.legend.top, legend_entries(points), kTextScale);
+    canvas.text(l.title.left, l.title.top, options.title, kText, kTextScale);
+    canvas.text(l.x_label.left, l.x_label.top, options.x_label, kText, kTextScale);
+    draw_text_vertical(canvas, l.y_label.left, l.y_label.bottom, options.y_label, kText, kTextScale);
     return image;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
-// The cost/error curve of `parallax tradeoff` as a PNG: one labelled point per setting,
-// joined in ladder order (cheapest to dearest), cost in ms on x, error on y.
+// The cost/error curve of `parallax tradeoff` as a PNG: one numbered point per setting,
+// joined in ladder order (cheapest to dearest), cost in ms on x, error on y, and a legend
+// that maps each number to its setting. Numbers are placed so that none covers another
+// number or a point's marker (settings of nearly equal cost and error sit side by side).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,11 +21,22 @@ struct CurvePlotOptions {
     int width = 1000;
     int height = 640;
     std::string title;
-    std::string x_label;
+    std::string x_label;  // with its unit, e.g. "shadow + forward GPU ms (median)"
     std::string y_label;
 };
 
+// Where draw_curve_plot puts things (inclusive pixel rectangles), for tests.
+struct CurvePlotLayout {
+    PlotRect title;
+    PlotRect plot;           // the axes' frame
+    PlotRect x_label, y_label;
+    PlotRect legend;
+    std::vector<PlotRect> markers;  // per point, in input order
+    std::vector<PlotRect> numbers;  // per point: its number's box beside the marker
+};
+
 // Throws std::invalid_argument without points or with a non-finite coordinate.
+CurvePlotLayout layout_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options);
 RgbaImage draw_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options);
 void write_curve_plot(const std::filesystem::path& path, const std::vector<CurvePoint>& points,
                       const CurvePlotOptions& options);
