@@ -12,7 +12,7 @@ endif()
 option(PARALLAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PARALLAX_TESTS "Build the test suite" ON)
 option(PARALLAX_BENCHMARKS "Build Google Benchmark targets" ON)
-# libFuzzer targets for every parser of user files (tests/fuzz, docs/fuzzing.md). Clang only;
+# libFuzzer targets for every parser of user files (tests/fuzz, docs/testing.md). Clang only;
 # instruments everything with ASan + UBSan. scripts/build.sh fuzz configures it.
 option(PARALLAX_FUZZ "Build the libFuzzer targets in tests/fuzz (clang, ASan + UBSan)" OFF)
 

@@ -4,7 +4,7 @@
 # FLAVOUR:
 #   release: RelWithDebInfo, the binary the README runs
 #   asan:    Debug with AddressSanitizer + UndefinedBehaviorSanitizer
-#   fuzz:    clang, the libFuzzer targets of tests/fuzz only (ASan + UBSan; docs/fuzzing.md)
+#   fuzz:    clang, the libFuzzer targets of tests/fuzz only (ASan + UBSan; docs/testing.md)
 # GENERATOR:
 #   ninja (default): Ninja, into build/<flavour>
 #   make:            CMake's default generator (Unix Makefiles), into build/<flavour>-make:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets of tests/fuzz (docs/fuzzing.md), built by `scripts/build.sh fuzz`.
+# Runs the libFuzzer targets of tests/fuzz (docs/testing.md), built by `scripts/build.sh fuzz`.
 #   scripts/fuzz.sh [--ci | --long | --runs N] [target...]
 #     --ci    (default) 2000 executions per target from a fresh corpus, fixed seed: what CI runs
 #     --long  1,000,000 executions per target, one target at a time, at nice 19, corpus kept

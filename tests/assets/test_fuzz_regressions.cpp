@@ -1,4 +1,4 @@
-// Inputs the fuzzers (tests/fuzz, docs/fuzzing.md) found that crashed, hung or allocated
+// Inputs the fuzzers (tests/fuzz, docs/testing.md) found that crashed, hung or allocated
 // without bound, and the memory bombs the loaders refuse before allocating. Each must end in
 // one clean InputError naming the file, from the check that guards it (the message says
 // which), not from whatever a library happens to throw after the damage.

@@ -1,4 +1,4 @@
-# libFuzzer targets, one per parser of user input (docs/fuzzing.md). Built only with
+# libFuzzer targets, one per parser of user input (docs/testing.md). Built only with
 # -DPARALLAX_FUZZ=ON (clang); scripts/fuzz.sh runs them with their seed corpora.
 add_custom_target(parallax_fuzzers)
 
