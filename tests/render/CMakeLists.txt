@@ -11,8 +11,16 @@ target_link_libraries(render_graph_test PRIVATE parallax_render_testing)
 parallax_add_test(render_stereo_modes_test stereo_modes_test.cpp)
 target_link_libraries(render_stereo_modes_test PRIVATE parallax_render_testing)
 
+# The golden cases, shared by the test (compares only) and the tool that rewrites the
+# images (render_golden_update, run by scripts/update-goldens.sh; not a test).
+add_library(parallax_golden_cases STATIC golden_cases.cpp)
+target_link_libraries(parallax_golden_cases PUBLIC parallax_render parallax_commands)
+
 parallax_add_test(render_golden_test golden_test.cpp)
-target_link_libraries(render_golden_test PRIVATE parallax_render_testing parallax_commands)
+target_link_libraries(render_golden_test PRIVATE parallax_render_testing parallax_golden_cases)
+
+add_executable(render_golden_update golden_update.cpp)
+target_link_libraries(render_golden_update PRIVATE parallax_render_testing parallax_golden_cases)
 
 parallax_add_test(render_cli_test cli_test.cpp)
 target_link_libraries(render_cli_test PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)  # writes a bad cube map
