@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "render/image/image_io.hpp"
+#include "render/multiview_probe.hpp"
 #include "render/scene/procedural_mesh.hpp"
 
 namespace parallax::testing {
@@ -183,6 +184,13 @@ Centroid bright_centroid(const std::vector<float>& rgba, uint32_t width, uint32_
         c.row /= c.weight;
     }
     return c;
+}
+
+std::optional<std::string> multiview_view1_skip_reason(vk::VulkanContext& ctx) {
+    const MultiviewProbe probe = probe_multiview(ctx);
+    if (probe.multiview_correct) return std::nullopt;
+    return "skipped: this device (" + ctx.device_name() + ") renders multiview view 1 wrongly (probe max difference " +
+           std::to_string(probe.max_difference) + "); --stereo auto uses two-pass here (docs/rendering.md)";
 }
 
 StereoImages render_once(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const Pose& head,

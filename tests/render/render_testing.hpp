@@ -3,6 +3,7 @@
 // and pixel measurements.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,11 @@ struct Centroid {
 };
 // Luminance-weighted centroid (pixel centres at +0.5) of pixels brighter than `threshold`.
 Centroid bright_centroid(const std::vector<float>& rgba, uint32_t width, uint32_t height, float threshold);
+
+// Why multiview's right eye (view 1) cannot be judged on this device, when the multiview
+// probe finds it renders view 1 wrongly (docs/rendering.md, "Multiview on lavapipe"); for
+// GTEST_SKIP. nullopt where multiview agrees with two-pass.
+std::optional<std::string> multiview_view1_skip_reason(vk::VulkanContext& ctx);
 
 StereoImages render_once(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const Pose& head,
                          RendererOptions options);

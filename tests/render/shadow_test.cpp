@@ -7,7 +7,6 @@
 #include <optional>
 #include <vector>
 
-#include "render/multiview_probe.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/shadow_cascades.hpp"
 #include "tests/render/render_testing.hpp"
@@ -130,20 +129,27 @@ protected:
     }
 };
 
-// In each cascade and in both eyes, in both stereo modes.
+// In each cascade and in both eyes, in both stereo modes: one test per mode, and
+// multiview's right eye on its own, reported as skipped on a driver that renders
+// multiview's view 1 wrongly (multiview_view1_skip_reason).
 TEST_F(PredictedShadowTest, PredictedShadowIsDarkAndTheRestLitInEveryCascade) {
-    // Some drivers (lavapipe) render multiview's view 1 wrongly (stereo_modes_test): there
-    // only the left eye of the multiview render is judged.
-    const bool multiview_right_ok = probe_multiview(ctx()).multiview_correct;
-    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
-        const StereoImages images = render(shadow_scene(true), mode);
-        const StereoImages reference = render(shadow_scene(false), mode);
-        for (int e = 0; e < 2; ++e) {
-            if (mode == StereoMode::Multiview && e == 1 && !multiview_right_ok) continue;
-            SCOPED_TRACE(std::string(to_string(mode)) + (e == 0 ? " left" : " right"));
-            expect_predicted(images, reference, e);
-        }
+    const StereoImages images = render(shadow_scene(true), StereoMode::TwoPass);
+    const StereoImages reference = render(shadow_scene(false), StereoMode::TwoPass);
+    for (int e = 0; e < 2; ++e) {
+        SCOPED_TRACE(e == 0 ? "left" : "right");
+        expect_predicted(images, reference, e);
     }
+}
+
+TEST_F(PredictedShadowTest, MultiviewLeftEyeShadowIsDarkAndTheRestLitInEveryCascade) {
+    expect_predicted(render(shadow_scene(true), StereoMode::Multiview),
+                     render(shadow_scene(false), StereoMode::Multiview), 0);
+}
+
+TEST_F(PredictedShadowTest, MultiviewRightEyeShadowIsDarkAndTheRestLitInEveryCascade) {
+    if (const auto reason = multiview_view1_skip_reason(ctx())) GTEST_SKIP() << *reason;
+    expect_predicted(render(shadow_scene(true), StereoMode::Multiview),
+                     render(shadow_scene(false), StereoMode::Multiview), 1);
 }
 
 // The comparison variant (one cascade set per eye) shadows the same points.

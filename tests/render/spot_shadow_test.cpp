@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "render/multiview_probe.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "tests/render/render_testing.hpp"
 #include "tests/render/shadow_testing.hpp"
@@ -111,19 +110,24 @@ protected:
     }
 };
 
+// Both eyes, both stereo modes: multiview's right eye is its own test, reported as skipped
+// on a driver that renders multiview's view 1 wrongly (multiview_view1_skip_reason).
 TEST_F(SpotShadowTest, PredictedShadowIsDarkAndTheRestLit) {
-    // Some drivers (lavapipe) render multiview's view 1 wrongly (stereo_modes_test): there
-    // only the left eye of the multiview render is judged.
-    const bool multiview_right_ok = probe_multiview(ctx()).multiview_correct;
-    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
-        const StereoImages images = render(spot_scene(true), mode);
-        const StereoImages reference = render(spot_scene(false), mode);
-        for (int e = 0; e < 2; ++e) {
-            if (mode == StereoMode::Multiview && e == 1 && !multiview_right_ok) continue;
-            SCOPED_TRACE(std::string(to_string(mode)) + (e == 0 ? " left" : " right"));
-            expect_predicted(images, reference, e);
-        }
+    const StereoImages images = render(spot_scene(true), StereoMode::TwoPass);
+    const StereoImages reference = render(spot_scene(false), StereoMode::TwoPass);
+    for (int e = 0; e < 2; ++e) {
+        SCOPED_TRACE(e == 0 ? "left" : "right");
+        expect_predicted(images, reference, e);
     }
+}
+
+TEST_F(SpotShadowTest, MultiviewLeftEyeShadowIsDarkAndTheRestLit) {
+    expect_predicted(render(spot_scene(true), StereoMode::Multiview), render(spot_scene(false), StereoMode::Multiview), 0);
+}
+
+TEST_F(SpotShadowTest, MultiviewRightEyeShadowIsDarkAndTheRestLit) {
+    if (const auto reason = multiview_view1_skip_reason(ctx())) GTEST_SKIP() << *reason;
+    expect_predicted(render(spot_scene(true), StereoMode::Multiview), render(spot_scene(false), StereoMode::Multiview), 1);
 }
 
 // A point the left eye sees in shadow is dark where the right eye sees it too: one map,

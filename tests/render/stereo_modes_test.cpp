@@ -13,11 +13,7 @@ protected:
 };
 
 TEST_F(StereoModesTest, MultiviewAndTwoPassMatch) {
-    const MultiviewProbe probe = probe_multiview(ctx());
-    if (!probe.multiview_correct)
-        GTEST_SKIP() << "skipped: this device (" << ctx().device_name() << ") renders multiview view 1 wrongly "
-                     << "(probe max difference " << probe.max_difference
-                     << "); --stereo auto uses two-pass here (docs/rendering.md)";
+    if (const auto reason = multiview_view1_skip_reason(ctx())) GTEST_SKIP() << *reason;
     expect_modes_match(lit_boxes_scene());
 }
 
