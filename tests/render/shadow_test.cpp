@@ -3,6 +3,7 @@
 // by casting its ray onto the plane and a ray from there toward the light; pixels within a
 // margin of a predicted shadow edge are not judged.
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -255,8 +256,7 @@ TEST_F(ShadowTest, PcfRadiusZeroIsHardAndLargerRadiiSoftenTheEdges) {
     EXPECT_EQ(counts[0], 0) << "r = 0: one tap per pixel, nothing between shadow and light";
     EXPECT_GT(counts[1], 30) << "r = 1: a 3x3 kernel softens the edges";
     EXPECT_GT(counts[2], 2 * counts[1]) << "r = 3: a 7x7 kernel softens them over a wider band";
-    RecordProperty("intermediate_pixels", std::to_string(counts[0]) + " / " + std::to_string(counts[1]) + " / " +
-                                              std::to_string(counts[2]));
+    std::printf("intermediate plane pixels, PCF r = 0 / 1 / 3: %d / %d / %d\n", counts[0], counts[1], counts[2]);
 }
 
 // The blend band: across the last `band` of a cascade's range the result blends into the
