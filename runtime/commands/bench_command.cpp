@@ -33,6 +33,7 @@ struct BenchFlags {
     bool shadow_per_eye = false;  // the comparison variant: one cascade set per eye
     float per_vertex_beyond = -1.0f;  // < 0: off (every material as it asks)
     std::string distortion = "mesh";  // or per-pixel, or both (adds distortion_comparison)
+    uint32_t lens_mesh_cells = kDefaultLensMeshCells;
     DeviceFlags device;
 };
 
@@ -143,6 +144,9 @@ void run_bench(const BenchFlags& flags) {
     const bool compare = flags.distortion == "both";
     RendererOptions options;
     apply_distortion_option(compare ? "mesh" : flags.distortion, options);
+    if (flags.lens_mesh_cells < 1 || flags.lens_mesh_cells > 1024)
+        throw InputError("--lens-mesh-cells: expected 1 to 1024 cells per axis");
+    options.lens_mesh_cells = flags.lens_mesh_cells;
     vk::VulkanContext ctx(context_options(flags.device));
     options.resolution_scale = flags.scale;
     options.shadow_per_eye = flags.shadow_per_eye;
@@ -211,6 +215,9 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
                   "One shadow cascade set per eye instead of one shared set (to measure what sharing saves)");
     add_distortion_option(*cmd, flags->distortion,
                           "both: also time lens_mesh against distortion, interleaved (distortion_comparison)");
+    cmd->add_option("--lens-mesh-cells", flags->lens_mesh_cells,
+                    "Lens-mesh cells per axis per eye (to measure cost against density)")
+        ->capture_default_str();
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_bench(*flags);
