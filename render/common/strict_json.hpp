@@ -119,8 +119,10 @@ inline json parse(const std::string& text, const std::string& source) {
     }
     try {
         return json::parse(text);
-    } catch (const json::parse_error& e) {
-        // e.what() is "[json.exception.parse_error.101] parse error at line 1, ...".
+    } catch (const json::exception& e) {
+        // parse_error, and out_of_range for a number too large for a double ("6e6666", found
+        // by fuzzing: it escaped as an uncaught exception). e.what() is
+        // "[json.exception.parse_error.101] parse error at line 1, ...".
         std::string what = e.what();
         const auto pos = what.find("] ");
         fail(source, "", "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));

@@ -15,4 +15,4 @@ parallax_add_test(test_default_scene test_default_scene.cpp)
 target_link_libraries(test_default_scene PRIVATE parallax_scene)
 
 parallax_add_test(test_fuzz_regressions test_fuzz_regressions.cpp)
-target_link_libraries(test_fuzz_regressions PRIVATE parallax_scene parallax_image)
+target_link_libraries(test_fuzz_regressions PRIVATE parallax_scene parallax_image parallax_hmd)

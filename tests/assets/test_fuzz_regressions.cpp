@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "render/hmd/hmd_profile.hpp"
 #include "render/image/image_io.hpp"
 #include "render/scene/scene_loader.hpp"
 #include "runtime/input_error.hpp"
@@ -63,9 +64,22 @@ TEST(FuzzRegressions, EveryFoundInputIsOneCleanErrorFromItsCheck) {
     for (const Regression& r : kHdrRegressions) expect_clean_error(kRegressions / r.file, load_hdr_image, r.fragment);
 }
 
+// fuzz_hmd_profile finds (load_hmd_profile; strict::parse serves scene files and glTF too).
+const Regression kJsonRegressions[] = {
+    // "6e6666": nlohmann throws out_of_range (not parse_error) for a number beyond double.
+    {"hmd_number_overflow.json", "invalid JSON: number overflow parsing '6e6666'"},
+};
+
+TEST(FuzzRegressions, NumberOverflowInJsonIsAnInputError) {
+    for (const Regression& r : kJsonRegressions) {
+        expect_clean_error(kRegressions / r.file, [](const fs::path& f) { load_hmd_profile(f); }, r.fragment);
+    }
+}
+
 TEST(FuzzRegressions, EveryCommittedInputIsListedHere) {
     std::set<std::string> listed;
     for (const Regression& r : kHdrRegressions) listed.insert(r.file);
+    for (const Regression& r : kJsonRegressions) listed.insert(r.file);
     for (const auto& entry : fs::directory_iterator(kRegressions))
         EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path() << " has no test";
 }
