@@ -217,11 +217,19 @@ void check_exr_header(const std::filesystem::path& file, const std::string& sour
                 fail("attribute " + name + " of type " + type + " declares " + std::to_string(size) +
                      " bytes, the type has " + std::to_string(fixed));
             }
-            if (type == "chlist" || type == "preview") {
+            if (type == "chlist" || type == "preview" || name == "dataWindow") {
                 data.resize(size_t(size));
                 in.read(data.data(), size);
                 if (const std::string problem = attribute_content_problem(type, data); !problem.empty())
                     fail("attribute " + name + ": " + problem);
+                // OpenEXR sizes its line buffers from the data window when the file is opened
+                // (a 2^28-pixel-wide window took 1.6 GB, found by fuzzing): check it first.
+                if (name == "dataWindow" && type == "box2i") {
+                    const auto coord = [&](size_t i) { return int64_t(int32_t(read_u32_le(data, i * 4))); };
+                    const int64_t width = coord(2) - coord(0) + 1, height = coord(3) - coord(1) + 1;
+                    check_image_size(width, height, source);
+                    check_image_data_size(width, height, file_size, kMaxExrPixelsPerByte, source);
+                }
             } else {
                 in.seekg(size, std::ios::cur);
             }

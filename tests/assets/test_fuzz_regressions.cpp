@@ -58,6 +58,8 @@ const Regression kHdrRegressions[] = {
     // A float attribute declared 0 bytes; OpenEXR read 4 and parsed the rest of the header
     // from the wrong place, into a 1.2 GB allocation.
     {"exr_fixed_attribute_wrong_size.exr", "of type float declares 0 bytes, the type has 4"},
+    // OpenEXR sized its line buffer from a data window 2^28 pixels wide: 1.6 GB on opening.
+    {"exr_wide_data_window.exr", "image too large"},
 };
 
 TEST(FuzzRegressions, EveryFoundInputIsOneCleanErrorFromItsCheck) {
