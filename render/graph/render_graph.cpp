@@ -1,10 +1,13 @@
 #include "render/graph/render_graph.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 #include <utility>
+
+#include "render/vk/check.hpp"
 
 namespace parallax {
 
@@ -17,7 +20,38 @@ VkExtent2D scaled(VkExtent2D full, float scale) {
     return {s(full.width), s(full.height)};
 }
 
+bool same_desc(const GraphImageDesc& a, const GraphImageDesc& b) {
+    const auto fixed = [](const GraphImageDesc& d) {
+        return d.fixed_extent ? std::pair{d.fixed_extent->width, d.fixed_extent->height} : std::pair{0u, 0u};
+    };
+    return a.format == b.format && a.layers == b.layers && a.size == b.size && fixed(a) == fixed(b) &&
+           a.divisor == b.divisor && a.mips == b.mips && a.history == b.history;
+}
+
+size_t bytes_per_texel(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R8G8B8A8_UNORM:
+        case VK_FORMAT_R8G8B8A8_SRGB:
+        case VK_FORMAT_R32_SFLOAT:
+        case VK_FORMAT_R16G16_SFLOAT: return 4;
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+        case VK_FORMAT_R32G32_SFLOAT: return 8;
+        case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+        default: throw std::logic_error("render graph: no read-back for this image format");
+    }
+}
+
+// Where an access happens: compute passes read and write in the compute stage.
+VkPipelineStageFlags2 shader_stage(const PassIO& io) {
+    return io.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+}
+
 }  // namespace
+
+VkExtent2D fraction_of(VkExtent2D extent, uint32_t divisor) {
+    auto f = [divisor](uint32_t v) { return std::max(1u, (v + divisor - 1) / divisor); };
+    return {f(extent.width), f(extent.height)};
+}
 
 VkExtent2D FrameExtents::render() const { return scaled(render_full, resolution_scale); }
 
@@ -31,37 +65,81 @@ void RenderGraph::add_pass(RenderPass* pass) { passes_.push_back(pass); }
 
 void RenderGraph::add_output(const std::string& image) { outputs_.push_back(image); }
 
+void RenderGraph::add_readback(const std::string& image) { readback_names_.push_back(image); }
+
+void RenderGraph::set_resolution_scale(float scale) {
+    if (scale != extents_.resolution_scale) reset_render_history_ = true;
+    extents_.resolution_scale = scale;
+}
+
+std::vector<uint8_t> RenderGraph::readback(const std::string& image, uint32_t layer) const {
+    for (const Readback& r : readbacks_)
+        if (r.image == image) {
+            const auto* bytes = static_cast<const uint8_t*>(r.buffer.mapped()) + layer * r.layer_bytes;
+            return {bytes, bytes + r.layer_bytes};
+        }
+    throw std::logic_error("render graph: '" + image + "' is not read back");
+}
+
 std::vector<RenderGraph::Node> RenderGraph::sort_and_cull() const {
     std::vector<Node> nodes;
     for (RenderPass* pass : passes_) nodes.push_back({pass, pass->declare()});
+    std::set<std::string> history;
+    for (const Node& node : nodes) {
+        for (const auto& c : node.io.color)
+            if (c.desc.history) history.insert(c.image);
+        for (const auto& w : node.io.storage)
+            if (w.desc.history) history.insert(w.image);
+    }
 
     // Walk back from the outputs: a pass lives if it writes an image someone needs.
     // Passes were added in submission order; the last writer before a reader feeds it.
-    std::vector<bool> live(nodes.size(), false);
+    // A history image read early in the frame is written later (for the next frame), so
+    // the walk repeats until the set of needed images stops growing.
+    std::vector<bool> live;
     std::set<std::string> needed(outputs_.begin(), outputs_.end());
-    for (size_t i = nodes.size(); i-- > 0;) {
-        const PassIO& io = nodes[i].io;
-        bool writes_needed = false;
-        for (const auto& c : io.color) writes_needed |= needed.count(c.image) > 0;
-        if (io.depth) writes_needed |= needed.count(io.depth->image) > 0;
-        if (!writes_needed) continue;
-        live[i] = true;
-        for (const auto& s : io.sampled) needed.insert(s);
-        // A pass that loads (does not clear) an attachment depends on its earlier writer.
-        for (const auto& c : io.color)
-            if (!c.clear) needed.insert(c.image);
-        if (io.depth && !io.depth->clear) needed.insert(io.depth->image);
+    needed.insert(readback_names_.begin(), readback_names_.end());
+    for (size_t before = ~size_t(0); before != needed.size();) {
+        before = needed.size();
+        live.assign(nodes.size(), false);
+        std::set<std::string> wanted = needed;
+        for (size_t i = nodes.size(); i-- > 0;) {
+            const PassIO& io = nodes[i].io;
+            bool writes_needed = false;
+            for (const auto& c : io.color) writes_needed |= wanted.count(c.image) > 0;
+            for (const auto& w : io.storage) writes_needed |= wanted.count(w.image) > 0;
+            if (io.depth) writes_needed |= wanted.count(io.depth->image) > 0;
+            if (!writes_needed) continue;
+            live[i] = true;
+            for (const auto& r : io.sampled) wanted.insert(r);
+            for (const auto& r : io.sampled_mips) wanted.insert(r.image);
+            // A pass that loads (does not clear) an attachment depends on its earlier writer.
+            for (const auto& c : io.color)
+                if (!c.clear) wanted.insert(c.image);
+            for (const auto& w : io.storage)
+                if (w.keep) wanted.insert(w.image);
+            if (io.depth && !io.depth->clear) wanted.insert(io.depth->image);
+        }
+        for (const auto& name : wanted)
+            if (history.count(name)) needed.insert(name);
     }
     std::vector<Node> schedule;
-    std::set<std::string> written;
+    std::set<std::string> written(history);  // a history image holds the previous frame
     for (size_t i = 0; i < nodes.size(); ++i) {
         if (!live[i]) continue;
-        for (const auto& s : nodes[i].io.sampled)
-            if (!written.count(s))
-                throw std::logic_error("render graph: pass '" + nodes[i].pass->name() + "' reads '" + s +
+        const PassIO& io = nodes[i].io;
+        auto check_read = [&](const std::string& image) {
+            if (!written.count(image))
+                throw std::logic_error("render graph: pass '" + nodes[i].pass->name() + "' reads '" + image +
                                        "' before any pass writes it");
-        for (const auto& c : nodes[i].io.color) written.insert(c.image);
-        if (nodes[i].io.depth) written.insert(nodes[i].io.depth->image);
+        };
+        for (const auto& r : io.sampled) check_read(r);
+        for (const auto& r : io.sampled_mips) check_read(r.image);
+        if (io.compute && (!io.color.empty() || io.depth))
+            throw std::logic_error("render graph: compute pass '" + nodes[i].pass->name() + "' has attachments");
+        for (const auto& c : io.color) written.insert(c.image);
+        for (const auto& w : io.storage) written.insert(w.image);
+        if (io.depth) written.insert(io.depth->image);
         schedule.push_back(nodes[i]);
     }
     for (const auto& out : outputs_)
@@ -71,16 +149,23 @@ std::vector<RenderGraph::Node> RenderGraph::sort_and_cull() const {
 
 VkExtent2D RenderGraph::extent_of(const GraphImageDesc& desc) const {
     if (desc.fixed_extent) return *desc.fixed_extent;
-    return desc.size == SizeClass::Panel ? extents_.panel : extents_.render_full;
+    return fraction_of(desc.size == SizeClass::Panel ? extents_.panel : extents_.render_full, desc.divisor);
 }
 
 VkExtent2D RenderGraph::viewport_of(const Node& node) const {
     if (!node.io.per_view) {
         // Not an eye pass: it renders its whole attachment, whatever the governor's scale.
         if (node.io.depth) return extent_of(node.io.depth->desc);
-        if (!node.io.color.empty()) return extent_of(node.io.color.front().desc);
+        if (!node.io.color.empty()) {
+            const ColorWrite& c = node.io.color.front();
+            return fraction_of(extent_of(c.desc), 1u << c.mip);
+        }
     }
-    return node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
+    const VkExtent2D base = node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
+    if (node.io.color.empty()) return base;
+    // A fraction image (or one level of a chain) renders the same fraction of the scaled size.
+    const ColorWrite& c = node.io.color.front();
+    return fraction_of(base, c.desc.divisor << c.mip);
 }
 
 void RenderGraph::create_images() {
@@ -88,42 +173,89 @@ void RenderGraph::create_images() {
     usage_.clear();
     auto declare = [this](const std::string& name, const GraphImageDesc& desc, VkImageUsageFlags usage) {
         auto [it, inserted] = descs_.emplace(name, desc);
-        const auto fixed = [](const GraphImageDesc& d) {
-            return d.fixed_extent ? std::pair{d.fixed_extent->width, d.fixed_extent->height} : std::pair{0u, 0u};
-        };
-        if (!inserted && (it->second.format != desc.format || it->second.layers != desc.layers ||
-                          it->second.size != desc.size || fixed(it->second) != fixed(desc)))
+        if (!inserted && !same_desc(it->second, desc))
             throw std::logic_error("render graph: image '" + name + "' declared twice differently");
         usage_[name] |= usage;
+        // History images are cleared by the graph after a reset.
+        if (desc.history) usage_[name] |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     };
     for (const Node& node : schedule_) {
         for (const auto& c : node.io.color) declare(c.image, c.desc, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
+        for (const auto& w : node.io.storage) declare(w.image, w.desc, VK_IMAGE_USAGE_STORAGE_BIT);
         if (node.io.depth) declare(node.io.depth->image, node.io.depth->desc, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
     }
-    for (const Node& node : schedule_)
-        for (const auto& s : node.io.sampled) usage_[s] |= VK_IMAGE_USAGE_SAMPLED_BIT;
+    for (const Node& node : schedule_) {
+        for (const auto& r : node.io.sampled) usage_[r] |= VK_IMAGE_USAGE_SAMPLED_BIT;
+        for (const auto& r : node.io.sampled_mips) usage_[r.image] |= VK_IMAGE_USAGE_SAMPLED_BIT;
+    }
     for (const auto& out : outputs_) usage_[out] |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    for (const auto& out : readback_names_) usage_[out] |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
     images_.clear();
     states_.clear();
+    mip_array_views_.clear();
+    mip_layer_views_.clear();
     for (const auto& [name, desc] : descs_) {
-        images_.emplace(name, vk::Image(ctx_, vk::ImageInfo{desc.format, extent_of(desc), desc.layers, 1,
-                                                            usage_[name]}));
-        states_[name] = {};
+        const vk::Image& image =
+            images_.emplace(name, vk::Image(ctx_, vk::ImageInfo{desc.format, extent_of(desc), desc.layers, desc.mips,
+                                                                usage_[name]}))
+                .first->second;
+        states_[name].assign(desc.mips, ImageState{});
+        if (desc.mips > 1) make_mip_views(name, image);
+    }
+    readbacks_.clear();
+    for (const auto& name : readback_names_) {
+        const GraphImageDesc& desc = descs_.at(name);
+        const VkExtent2D e = extent_of(desc);
+        const size_t layer_bytes = size_t(e.width) * e.height * bytes_per_texel(desc.format);
+        readbacks_.push_back({name, vk::Buffer(ctx_, layer_bytes * desc.layers, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                               vk::MemoryUse::HostVisible),
+                              layer_bytes});
+        std::memset(readbacks_.back().buffer.mapped(), 0, layer_bytes * desc.layers);
+    }
+    reset_all_history_ = true;
+}
+
+void RenderGraph::make_mip_views(const std::string& name, const vk::Image& image) {
+    VkDevice device = ctx_.device();
+    const vk::ImageInfo& info = image.info();
+    auto view = [&](uint32_t mip, uint32_t first_layer, uint32_t layers) {
+        VkImageViewCreateInfo create{};
+        create.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+        create.image = image.get();
+        create.viewType = layers > 1 || info.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+        create.format = info.format;
+        create.subresourceRange = {image.aspect(), mip, 1, first_layer, layers};
+        VkImageView handle;
+        PX_VK(vkCreateImageView(device, &create, nullptr, &handle));
+        return vk::Handle<VkImageView>(handle, [device](VkImageView v) { vkDestroyImageView(device, v, nullptr); });
+    };
+    auto& arrays = mip_array_views_[name];
+    auto& layers = mip_layer_views_[name];
+    layers.resize(info.mip_levels);
+    for (uint32_t mip = 0; mip < info.mip_levels; ++mip) {
+        arrays.push_back(view(mip, 0, info.layers));
+        for (uint32_t layer = 0; layer < info.layers; ++layer) layers[mip].push_back(view(mip, layer, 1));
     }
 }
 
 void RenderGraph::compile(const FrameExtents& extents, StereoMode mode) {
     extents_ = extents;
     mode_ = mode;
+    reset_render_history_ = false;
     schedule_ = sort_and_cull();
     create_images();
     for (const Node& node : schedule_) {
         PassSetup setup;
-        setup.view_mask = mode == StereoMode::Multiview && node.io.per_view ? 0b11u : 0u;
+        setup.view_mask = mode == StereoMode::Multiview && node.io.per_view && !node.io.compute ? 0b11u : 0u;
         for (const auto& c : node.io.color) setup.color_formats.push_back(c.desc.format);
         if (node.io.depth) setup.depth_format = node.io.depth->desc.format;
-        for (const auto& s : node.io.sampled) setup.sampled[s] = images_.at(s).view();
+        for (const auto& r : node.io.sampled) setup.sampled[r] = images_.at(r).view();
+        for (const auto& w : node.io.storage) setup.storage[w.image] = attachment_view(w.image, w.mip, std::nullopt);
+        for (const auto& r : node.io.sampled_mips)
+            if (!setup.mip_views.count(r.image))
+                for (uint32_t mip = 0; mip < descs_.at(r.image).mips; ++mip)
+                    setup.mip_views[r.image].push_back(attachment_view(r.image, mip, std::nullopt));
         node.pass->prepare(setup);
     }
 }
@@ -140,36 +272,115 @@ std::vector<std::string> RenderGraph::pass_names() const {
     return names;
 }
 
+VkImageView RenderGraph::attachment_view(const std::string& name, uint32_t mip, std::optional<uint32_t> layer) const {
+    if (descs_.at(name).mips == 1) {
+        const vk::Image& image = images_.at(name);
+        return layer ? image.layer_view(*layer) : image.view();
+    }
+    return layer ? mip_layer_views_.at(name)[mip][*layer].get() : mip_array_views_.at(name)[mip].get();
+}
+
 void RenderGraph::barrier(VkCommandBuffer cmd, const std::string& name, VkImageLayout layout,
-                          VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool discard) {
-    ImageState& state = states_.at(name);
-    vk::transition(cmd, images_.at(name),
-                   {discard ? VK_IMAGE_LAYOUT_UNDEFINED : state.layout, layout, state.stage, state.access, stage, access});
-    state = {layout, stage, access};
+                          VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool discard, uint32_t mip,
+                          uint32_t count) {
+    std::vector<ImageState>& states = states_.at(name);
+    const vk::Image& image = images_.at(name);
+    const uint32_t end = count == ~0u ? uint32_t(states.size()) : mip + count;
+    for (uint32_t level = mip; level < end; ++level) {
+        ImageState& state = states[level];
+        vk::transition(cmd, image.get(), {image.aspect(), level, 1, 0, image.info().layers},
+                       {discard ? VK_IMAGE_LAYOUT_UNDEFINED : state.layout, layout, state.stage, state.access, stage,
+                        access});
+        state = {layout, stage, access};
+    }
+}
+
+void RenderGraph::barriers_for(VkCommandBuffer cmd, const Node& node) {
+    const PassIO& io = node.io;
+    const VkPipelineStageFlags2 stage = shader_stage(io);
+    for (const auto& r : io.sampled)
+        barrier(cmd, r, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false);
+    for (const auto& r : io.sampled_mips)
+        barrier(cmd, r.image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, stage, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                false, r.mip, 1);
+    for (const auto& w : io.storage)
+        barrier(cmd, w.image, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                !w.keep && !w.desc.history, w.mip, 1);
+    for (const auto& c : io.color)
+        barrier(cmd, c.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+                c.clear.has_value(), c.mip, 1);
+    if (io.depth)
+        barrier(cmd, io.depth->image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                io.depth->clear.has_value());
+}
+
+void RenderGraph::clear_history(VkCommandBuffer cmd) {
+    for (const auto& [name, desc] : descs_) {
+        if (!desc.history) continue;
+        const bool follows_scale = !desc.fixed_extent;
+        if (!reset_all_history_ && !(reset_render_history_ && follows_scale)) continue;
+        barrier(cmd, name, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT, true);
+        const vk::Image& image = images_.at(name);
+        const VkImageSubresourceRange range{image.aspect(), 0, desc.mips, 0, desc.layers};
+        if (vk::is_depth_format(desc.format)) {
+            const VkClearDepthStencilValue zero{0.0f, 0};
+            vkCmdClearDepthStencilImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+        } else {
+            const VkClearColorValue zero{};
+            vkCmdClearColorImage(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+        }
+    }
+    reset_all_history_ = reset_render_history_ = false;
+}
+
+void RenderGraph::copy_readbacks(VkCommandBuffer cmd, const Node& node) {
+    for (Readback& r : readbacks_) {
+        bool written = false;
+        for (const auto& c : node.io.color) written |= c.image == r.image;
+        for (const auto& w : node.io.storage) written |= w.image == r.image;
+        if (!written) continue;
+        barrier(cmd, r.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                VK_ACCESS_2_TRANSFER_READ_BIT, false, 0, 1);
+        const vk::Image& image = images_.at(r.image);
+        VkBufferImageCopy copy{};
+        copy.imageSubresource = {image.aspect(), 0, 0, image.info().layers};
+        copy.imageExtent = {image.info().extent.width, image.info().extent.height, 1};
+        vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, r.buffer.get(), 1, &copy);
+        // The host reads it after the fence; a memory barrier makes the copy visible there.
+        VkMemoryBarrier2 host{};
+        host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+        host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        VkDependencyInfo dep{};
+        dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &host;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    }
 }
 
 void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase) {
-    // Every frame rewrites its images; nothing carries over, so the first use discards.
-    if (phase != FramePhase::Composite)
-        for (auto& [name, state] : states_) state = {};
+    if (phase != FramePhase::Composite) {
+        // Every frame rewrites its images, so their first use discards, except the history
+        // images, which carry the previous frame (or are cleared after a reset).
+        for (auto& [name, states] : states_)
+            if (!descs_.at(name).history) std::fill(states.begin(), states.end(), ImageState{});
+        clear_history(cmd);
+    }
     for (const Node& node : schedule_) {
         if ((phase == FramePhase::Scene && node.io.late) || (phase == FramePhase::Composite && !node.io.late)) continue;
-        for (const auto& s : node.io.sampled)
-            barrier(cmd, s, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false);
-        for (const auto& c : node.io.color)
-            barrier(cmd, c.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
-                    c.clear.has_value());
-        if (node.io.depth)
-            barrier(cmd, node.io.depth->image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-                    node.io.depth->clear.has_value());
+        barriers_for(cmd, node);
         timer.begin(cmd, node.pass->name());
         record_node(cmd, node);
         timer.end(cmd);
+        copy_readbacks(cmd, node);
     }
     if (phase == FramePhase::Scene) return;
     for (const auto& out : outputs_)
@@ -179,13 +390,17 @@ void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase)
 
 void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
     const VkExtent2D extent = viewport_of(node);
+    if (node.io.compute) {
+        node.pass->record({cmd, extent, 0, extents_.render()});
+        return;
+    }
     VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, extent};
     auto run = [&](std::optional<uint32_t> layer) {
         begin_rendering(cmd, node, extent, layer);
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        node.pass->record({cmd, extent, layer.value_or(0)});
+        node.pass->record({cmd, extent, layer.value_or(0), extents_.render()});
         vkCmdEndRendering(cmd);
     };
     if (!node.io.per_view) {
@@ -203,15 +418,11 @@ void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
 
 void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent,
                                   std::optional<uint32_t> layer) {
-    auto view_of = [&](const std::string& name) {
-        const vk::Image& image = images_.at(name);
-        return layer ? image.layer_view(*layer) : image.view();
-    };
     std::vector<VkRenderingAttachmentInfo> colors;
     for (const auto& c : node.io.color) {
         VkRenderingAttachmentInfo info{};
         info.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-        info.imageView = view_of(c.image);
+        info.imageView = attachment_view(c.image, c.mip, layer);
         info.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         info.loadOp = c.clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
         info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -221,7 +432,7 @@ void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, VkExten
     VkRenderingAttachmentInfo depth{};
     depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
     if (node.io.depth) {
-        depth.imageView = view_of(node.io.depth->image);
+        depth.imageView = attachment_view(node.io.depth->image, 0, layer);
         depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
         depth.loadOp = node.io.depth->clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
         depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;

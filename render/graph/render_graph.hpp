@@ -5,6 +5,20 @@
 // dependencies, drops passes whose outputs nobody uses, places synchronization2 barriers,
 // and opens the dynamic-rendering scope — multiview (one scope, view mask 0b11) or the
 // two-pass fallback (one scope per eye on a single layer).
+//
+// What the post-processing chain needs (docs/rendering.md, "HDR chain"):
+// - fractions of the render size: GraphImageDesc::divisor (½, ¼, … per axis); the
+//   rendered part follows the governor's scale like the full-size images do;
+// - mip chains: GraphImageDesc::mips; a write or a read may name one level
+//   (ColorWrite::mip, StorageWrite::mip, PassIO::sampled_mips), barriers are per level;
+// - compute passes: PassIO::compute, with storage images (PassIO::storage) and sampled
+//   images; the pass records its dispatches, the graph places the barriers;
+// - history images (GraphImageDesc::history) keep their contents from one frame to the
+//   next: a pass that reads one before this frame's writer sees the previous frame. They
+//   read as zero after compile(), after reset_history() (a time jump) and, for images
+//   in render pixels, after a change of the resolution scale;
+// - read-backs (add_readback): small images copied to host-visible memory right after
+//   their writer, readable after the frame's fence (the exposure for the report).
 #include <array>
 #include <map>
 #include <memory>
@@ -13,6 +27,7 @@
 #include <vector>
 
 #include "render/graph/gpu_timer.hpp"
+#include "render/vk/buffer.hpp"
 #include "render/vk/image.hpp"
 
 namespace parallax {
@@ -24,6 +39,9 @@ const char* to_string(StereoMode mode);
 // panel-class images follow the headset panel. Images are allocated at full size and the
 // scale picks the rendered sub-rectangle, so a resolution change costs no reallocation.
 enum class SizeClass { Render, Panel };
+
+// ceil(extent / divisor) per axis, at least 1: the size of a fraction image.
+VkExtent2D fraction_of(VkExtent2D extent, uint32_t divisor);
 
 struct GraphImageDesc {
     // A constructor rather than an aggregate: the passes' {format, size, layers} stay
@@ -38,12 +56,33 @@ struct GraphImageDesc {
     // An absolute size instead of the size class (a shadow map's resolution does not
     // follow the eyes or the governor's scale).
     std::optional<VkExtent2D> fixed_extent;
+    // Render- or panel-class size divided by this per axis (2: ½, 4: ¼, …).
+    uint32_t divisor = 1;
+    uint32_t mips = 1;     // level l is fraction_of(size, 2^l)
+    bool history = false;  // persists across frames (see the top of this file)
 };
 
 struct ColorWrite {
     std::string image;
     GraphImageDesc desc;
     std::optional<std::array<float, 4>> clear;  // nullopt: keep contents (load)
+    uint32_t mip = 0;
+};
+
+// A storage image a compute pass writes (GENERAL layout, imageLoad/imageStore).
+struct StorageWrite {
+    std::string image;
+    GraphImageDesc desc;
+    // true: the pass also reads what was there (an earlier pass's output, or the previous
+    // frame's for a history image); false: it overwrites every texel it owns.
+    bool keep = false;
+    uint32_t mip = 0;
+};
+
+// One level of a mip-chain image, sampled.
+struct SampledMip {
+    std::string image;
+    uint32_t mip = 0;
 };
 
 struct DepthWrite {
@@ -54,7 +93,8 @@ struct DepthWrite {
 
 // What one pass declares.
 struct PassIO {
-    std::vector<std::string> sampled;  // read in shaders, whole array
+    std::vector<std::string> sampled;  // read in shaders, whole array (every mip)
+    std::vector<SampledMip> sampled_mips;
     std::vector<ColorWrite> color;
     std::optional<DepthWrite> depth;
     SizeClass extent = SizeClass::Render;  // the viewport it renders
@@ -66,6 +106,10 @@ struct PassIO {
     // layer, and PassContext::eye_base carries the layer index. The viewport is then the
     // attachment's fixed extent (or its size class).
     bool per_view = true;
+    // A compute pass: no rendering scope, no attachments; it declares `storage` and
+    // `sampled` images and records its own dispatches once per frame (both eyes: layers).
+    bool compute = false;
+    std::vector<StorageWrite> storage;
 };
 
 // A frame is recorded as one submit (All) or as Scene then Composite, so that the late
@@ -78,6 +122,10 @@ struct PassSetup {
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     // Sampled inputs by name (array views), valid until the next compile.
     std::map<std::string, VkImageView> sampled;
+    // Storage images by name (array view of the declared mip), GENERAL layout.
+    std::map<std::string, VkImageView> storage;
+    // Array views of single levels, for the images named in sampled_mips (index = mip).
+    std::map<std::string, std::vector<VkImageView>> mip_views;
 };
 
 struct PassContext {
@@ -85,6 +133,7 @@ struct PassContext {
     VkExtent2D extent{};    // the viewport in pixels
     uint32_t eye_base = 0;  // added to gl_ViewIndex: 0 in multiview, the eye in two-pass;
                             // the layer for a pass that is not per view
+    VkExtent2D render{};    // the rendered part of full-size render-class images (any pass)
 };
 
 class RenderPass {
@@ -115,9 +164,17 @@ public:
     void add_pass(RenderPass* pass);  // not owned; kept alive by the renderer
     // An image the caller reads after the frame (left in TRANSFER_SRC layout).
     void add_output(const std::string& image);
+    // A small image (a 1×1 exposure) copied to host memory after its writer each frame.
+    void add_readback(const std::string& image);
+    // Layer `layer`, mip 0 of a read-back image as of the last recorded frame (after its
+    // fence), tightly packed.
+    std::vector<uint8_t> readback(const std::string& image, uint32_t layer = 0) const;
 
     void compile(const FrameExtents& extents, StereoMode mode);
-    void set_resolution_scale(float scale) { extents_.resolution_scale = scale; }
+    // A new scale invalidates the history images measured in render pixels.
+    void set_resolution_scale(float scale);
+    // History images read as zero in the next frame (a time jump, a discontinuity).
+    void reset_history() { reset_all_history_ = true; }
     void record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase = FramePhase::All);
 
     const vk::Image& image(const std::string& name) const;
@@ -135,13 +192,25 @@ private:
         RenderPass* pass;
         PassIO io;
     };
+    struct Readback {
+        std::string image;
+        vk::Buffer buffer;
+        size_t layer_bytes = 0;
+    };
 
     std::vector<Node> sort_and_cull() const;
     void create_images();
     VkExtent2D extent_of(const GraphImageDesc& desc) const;
     VkExtent2D viewport_of(const Node& node) const;
+    // Every level from `mip` (count levels; ~0u: all) to `layout`.
     void barrier(VkCommandBuffer cmd, const std::string& image, VkImageLayout layout,
-                 VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool discard);
+                 VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool discard, uint32_t mip = 0,
+                 uint32_t count = ~0u);
+    void barriers_for(VkCommandBuffer cmd, const Node& node);
+    void clear_history(VkCommandBuffer cmd);
+    void make_mip_views(const std::string& name, const vk::Image& image);
+    void copy_readbacks(VkCommandBuffer cmd, const Node& node);
+    VkImageView attachment_view(const std::string& name, uint32_t mip, std::optional<uint32_t> layer) const;
     void record_node(VkCommandBuffer cmd, const Node& node);
     void begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent, std::optional<uint32_t> layer);
 
@@ -152,7 +221,14 @@ private:
     std::map<std::string, GraphImageDesc> descs_;
     std::map<std::string, VkImageUsageFlags> usage_;
     std::map<std::string, vk::Image> images_;
-    std::map<std::string, ImageState> states_;
+    std::map<std::string, std::vector<ImageState>> states_;  // per mip
+    // Per image with mips > 1: [mip] array view, [mip][layer] layer views.
+    std::map<std::string, std::vector<vk::Handle<VkImageView>>> mip_array_views_;
+    std::map<std::string, std::vector<std::vector<vk::Handle<VkImageView>>>> mip_layer_views_;
+    std::vector<std::string> readback_names_;
+    std::vector<Readback> readbacks_;
+    bool reset_all_history_ = true;
+    bool reset_render_history_ = false;
     FrameExtents extents_;
     StereoMode mode_ = StereoMode::Multiview;
 };

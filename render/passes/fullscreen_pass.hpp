@@ -1,36 +1,56 @@
 #pragma once
 // The shared mechanism of image-to-image passes: one fullscreen triangle per view, the
-// frame uniforms at set 0 binding 0, one sampled input array at binding 1, the eye in a
-// push constant. A subclass names itself, declares its IO and brings its shader.
+// frame uniforms at set 0 binding 0, the sampled input arrays at bindings 1, 2, …, the
+// eye (and whatever a subclass adds) in push constants. A subclass names itself, declares
+// its IO and brings its shader.
 #include <span>
+#include <vector>
 
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
 
 namespace parallax {
 
+struct FullscreenInput {
+    std::string image;
+    // Bound when the pass does not declare the image this frame (an optional input whose
+    // effect is off), so the descriptor stays valid; null: the input is always declared.
+    VkImageView standin = VK_NULL_HANDLE;
+};
+
+struct FullscreenConfig {
+    std::vector<FullscreenInput> inputs;     // binding 1 + index
+    uint32_t push_bytes = sizeof(uint32_t);  // starts with the eye_base uint
+    std::vector<uint32_t> specialization;    // constant_id i = specialization[i]
+    std::span<const uint32_t> vertex_spirv;  // empty: shaders/fullscreen.vert
+};
+
 class FullscreenPass : public RenderPass {
 public:
     FullscreenPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
                    std::span<const uint32_t> fragment_spirv, std::span<const uint32_t> vertex_spirv = {});
+    FullscreenPass(vk::VulkanContext& ctx, const FrameResources& frame, std::span<const uint32_t> fragment_spirv,
+                   FullscreenConfig config);
 
     void prepare(const PassSetup& setup) override;
     void record(const PassContext& ctx) override;
 
 protected:
-    const std::string& input() const { return input_; }
+    const std::string& input() const { return config_.inputs.front().image; }
+    // The push-constant bytes for one recording; the first 4 are the eye_base.
+    virtual std::vector<uint8_t> push_constants(const PassContext& ctx) const;
 
 private:
     vk::VulkanContext& ctx_;
     const FrameResources& frame_;
-    std::string input_;
     std::span<const uint32_t> fragment_spirv_;
-    std::span<const uint32_t> vertex_spirv_;
+    FullscreenConfig config_;
     vk::Handle<VkDescriptorSetLayout> set_layout_;
     vk::Handle<VkDescriptorPool> pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
     vk::Handle<VkPipelineLayout> layout_;
     uint32_t view_mask_ = ~0u;
+    std::vector<VkFormat> color_formats_;
     vk::Handle<VkPipeline> pipeline_;
 };
 

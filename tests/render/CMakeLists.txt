@@ -45,3 +45,8 @@ target_link_libraries(render_ibl_cube_layout_test PRIVATE parallax_render_testin
 
 parallax_add_test(render_texture_mip_test texture_mip_test.cpp)
 target_link_libraries(render_texture_mip_test PRIVATE parallax_render_testing)
+
+# Test-only kernels (the graph's compute passes and history images), not in the binary.
+file(GLOB PARALLAX_TEST_SHADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} shaders/*.comp shaders/*.frag)
+parallax_add_shaders(parallax_test_shaders ${PARALLAX_TEST_SHADERS})
+add_dependencies(render_graph_test parallax_test_shaders)

@@ -1,6 +1,10 @@
 // The render graph on the real device: passes nobody reads are dropped, order follows
 // the data, a read before any write is refused, and the renderer reports what ran.
+#include <cstring>
+
 #include "render/graph/render_graph.hpp"
+#include "render/ibl/compute_kernel.hpp"
+#include "shaders/test_history_counter.comp.spv.h"
 #include "tests/render/render_testing.hpp"
 
 namespace parallax::testing {
@@ -46,6 +50,70 @@ public:
     std::vector<uint32_t> layers;
     VkExtent2D extent{};
 };
+
+// Clears one level of a fraction image (or a mip chain) and keeps the viewport it got.
+class FractionPass final : public RenderPass {
+public:
+    FractionPass(std::string name, std::string target, GraphImageDesc desc, uint32_t mip, float value,
+                 std::string input = {})
+        : name_(std::move(name)), target_(std::move(target)), input_(std::move(input)), desc_(desc), mip_(mip),
+          value_(value) {}
+    std::string name() const override { return name_; }
+    PassIO declare() const override {
+        PassIO io;
+        if (!input_.empty()) io.sampled_mips.push_back({input_, mip_ - 1});
+        io.color.push_back({target_, desc_, std::array<float, 4>{value_, 0, 0, 1}, mip_});
+        return io;
+    }
+    void prepare(const PassSetup& setup) override { mip_views = setup.mip_views; }
+    void record(const PassContext& ctx) override { extent = ctx.extent; }
+    VkExtent2D extent{};
+    std::map<std::string, std::vector<VkImageView>> mip_views;
+
+private:
+    std::string name_, target_, input_;
+    GraphImageDesc desc_;
+    uint32_t mip_;
+    float value_;
+};
+
+// A compute pass on a 1×1 history image: adds 1 per frame (tests/render/shaders/).
+class CounterPass final : public RenderPass {
+public:
+    explicit CounterPass(vk::VulkanContext& ctx)
+        : kernel_(ctx.device(), test_history_counter_comp_spv, kBindings, 0, 4) {}
+    std::string name() const override { return "counter"; }
+    PassIO declare() const override {
+        PassIO io;
+        io.compute = true;
+        GraphImageDesc desc{VK_FORMAT_R32_SFLOAT, SizeClass::Render, 1, VkExtent2D{1, 1}};
+        desc.history = true;
+        io.storage.push_back({"counter", desc, true});
+        return io;
+    }
+    void prepare(const PassSetup& setup) override {
+        view_mask = setup.view_mask;
+        set_ = kernel_.new_set();
+        kernel_.write_storage(set_, 0, setup.storage.at("counter"));
+    }
+    void record(const PassContext& ctx) override {
+        kernel_.dispatch(ctx.cmd, set_, nullptr, 1, 1, 1);
+        ++recorded;
+    }
+    uint32_t view_mask = 99;
+    int recorded = 0;
+
+private:
+    static constexpr VkDescriptorType kBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+    ibl::ComputeKernel kernel_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+float first_float(const std::vector<uint8_t>& bytes) {
+    float value;
+    std::memcpy(&value, bytes.data(), sizeof value);
+    return value;
+}
 
 class RenderGraphTest : public VulkanTest {
 protected:
@@ -127,6 +195,92 @@ TEST_F(RenderGraphTest, RefusesAnOutputNobodyWrites) {
     graph.add_pass(&a);
     graph.add_output("missing");
     EXPECT_THROW(graph.compile(extents(), StereoMode::Multiview), std::logic_error);
+}
+
+// ½ and ¼ images are allocated at fractions of the full render size and rendered at the
+// same fraction of the governor's scaled size; a mip chain's levels are attachments.
+TEST_F(RenderGraphTest, FractionImagesAndMipLevelsFollowTheRenderScale) {
+    GraphImageDesc quarter{VK_FORMAT_R8G8B8A8_UNORM, SizeClass::Render, 2};
+    quarter.divisor = 4;
+    GraphImageDesc chain{VK_FORMAT_R8G8B8A8_UNORM, SizeClass::Render, 2};
+    chain.divisor = 2;
+    chain.mips = 3;
+    FractionPass q("quarter", "q", quarter, 0, 1.0f);
+    FractionPass level0("level0", "chain", chain, 0, 1.0f), level1("level1", "chain", chain, 1, 0.5f, "chain"),
+        level2("level2", "chain", chain, 2, 0.25f, "chain");
+    for (StereoMode mode : {StereoMode::Multiview, StereoMode::TwoPass}) {
+        RenderGraph graph(ctx());
+        for (RenderPass* pass : std::initializer_list<RenderPass*>{&q, &level0, &level1, &level2}) graph.add_pass(pass);
+        graph.add_output("q");
+        graph.add_output("chain");
+        FrameExtents e = extents();  // 32 × 16
+        e.render_full = {30, 18};
+        graph.compile(e, mode);
+        EXPECT_EQ(graph.image("q").info().extent.width, 8u);  // ceil(30 / 4)
+        EXPECT_EQ(graph.image("q").info().extent.height, 5u);
+        EXPECT_EQ(graph.image("chain").info().mip_levels, 3u);
+        run(graph);
+        EXPECT_EQ(q.extent.width, 8u);
+        EXPECT_EQ(level1.extent.width, 8u);  // 30 / 2 / 2, rounded up
+        EXPECT_EQ(level2.extent.width, 4u);
+        EXPECT_EQ(level2.extent.height, 3u);
+        ASSERT_EQ(level2.mip_views.at("chain").size(), 3u);
+        EXPECT_NE(level2.mip_views.at("chain")[1], VK_NULL_HANDLE);
+        graph.set_resolution_scale(0.5f);  // render 15 × 9
+        run(graph);
+        EXPECT_EQ(q.extent.width, 4u);
+        EXPECT_EQ(q.extent.height, 3u);
+        EXPECT_EQ(level0.extent.width, 8u);
+        EXPECT_EQ(level2.extent.width, 2u);
+    }
+}
+
+// A compute pass reads and writes a history image: it counts frames, is recorded once in
+// either stereo mode with view mask 0, and starts again from zero after a reset; a scale
+// change does not reset a fixed-size history image. The count is read back from host memory.
+TEST_F(RenderGraphTest, HistoryImagesPersistAcrossFramesUntilReset) {
+    for (StereoMode mode : {StereoMode::Multiview, StereoMode::TwoPass}) {
+        CounterPass counter(ctx());
+        RenderGraph graph(ctx());
+        graph.add_pass(&counter);
+        graph.add_readback("counter");
+        graph.compile(extents(), mode);
+        EXPECT_EQ(graph.pass_names(), (std::vector<std::string>{"counter"}));
+        run(graph);
+        EXPECT_EQ(first_float(graph.readback("counter")), 1.0f);
+        run(graph);
+        run(graph);
+        EXPECT_EQ(first_float(graph.readback("counter")), 3.0f);
+        EXPECT_EQ(counter.recorded, 3);
+        EXPECT_EQ(counter.view_mask, 0u);
+        graph.reset_history();
+        run(graph);
+        EXPECT_EQ(first_float(graph.readback("counter")), 1.0f);
+        graph.set_resolution_scale(0.5f);
+        run(graph);
+        EXPECT_EQ(first_float(graph.readback("counter")), 2.0f) << "a 1×1 history image survives a scale change";
+        graph.compile(extents(), mode);
+        run(graph);
+        EXPECT_EQ(first_float(graph.readback("counter")), 1.0f) << "recompiling starts the history again";
+    }
+}
+
+// A history image read early in the frame keeps its (later) writer alive, and the read
+// before this frame's write is the previous frame's, not an error.
+TEST_F(RenderGraphTest, AHistoryReaderKeepsTheLaterWriterAlive) {
+    GraphImageDesc history{VK_FORMAT_R8G8B8A8_UNORM, SizeClass::Render, 2};
+    history.history = true;
+    ClearPass reader("reader", "image_r", "previous");
+    FractionPass writer("writer", "previous", history, 0, 1.0f);
+    RenderGraph graph(ctx());
+    graph.add_pass(&reader);
+    graph.add_pass(&writer);
+    graph.add_output("image_r");
+    graph.compile(extents(), StereoMode::Multiview);
+    EXPECT_EQ(graph.pass_names(), (std::vector<std::string>{"reader", "writer"}));
+    run(graph);
+    run(graph);
+    EXPECT_EQ(reader.recorded, 2);
 }
 
 TEST_F(RenderGraphTest, RendererRunsForwardEncodeDistortion) {
