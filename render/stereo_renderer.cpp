@@ -8,9 +8,11 @@
 
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
-#include "render/passes/display_encode_pass.hpp"
+#include "render/passes/composite_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
+#include "render/passes/exposure_pass.hpp"
 #include "render/passes/forward_pass.hpp"
+#include "render/passes/luminance_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "render/scene/scene_bounds.hpp"
@@ -25,6 +27,10 @@ namespace parallax {
 namespace {
 
 constexpr uint32_t kMaxTimedPasses = 32;
+// The image that enters tone mapping (and `--hdr` writes): the forward pass's output.
+constexpr const char* kToneMapInput = "hdr_color";
+// Without adaptation, a pause this long still resets the history images.
+constexpr double kDefaultTimeJumpS = 0.5;
 
 std::vector<uint8_t> read_layer(vk::VulkanContext& ctx, const vk::Image& image, uint32_t layer, VkExtent2D extent,
                                 size_t bytes_per_pixel) {
@@ -65,15 +71,22 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
         spot_shadow_ = std::make_unique<SpotShadowPass>(ctx, scene, *scene_gpu_, *frame_,
                                                         spot_shadow_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
-    display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
+    if (const auto& tonemap = scene.effects.tonemap) {
+        luminance_ = std::make_unique<LuminancePass>(ctx, *frame_, kToneMapInput, tonemap->center_weight);
+        exposure_ = std::make_unique<ExposurePass>(ctx, *tonemap);
+    }
+    composite_ = std::make_unique<CompositePass>(ctx, *frame_, kToneMapInput, scene.effects.tonemap);
     distortion_ = std::make_unique<DistortionPass>(ctx, *frame_, options.distortion);
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
-    graph_.add_pass(display_encode_.get());
+    if (luminance_) graph_.add_pass(luminance_.get());
+    if (exposure_) graph_.add_pass(exposure_.get());
+    graph_.add_pass(composite_.get());
     graph_.add_pass(distortion_.get());
     graph_.add_output("panel");
-    if (options.hdr_output) graph_.add_output("hdr_color");
+    if (options.hdr_output) graph_.add_output(kToneMapInput);
+    if (exposure_) graph_.add_readback("exposure");
 
     VkCommandBufferAllocateInfo alloc{};
 
@@ -108,7 +121,8 @@ void StereoRenderer::compile() {
     extents.resolution_scale = options_.resolution_scale;
     extents.panel_follows_scale = options_.panel_follows_scale;
     vkDeviceWaitIdle(ctx_.device());
-    graph_.compile(extents, options_.stereo);
+    graph_.compile(extents, options_.stereo);  // history images restart
+    last_display_time_ns_.reset();
 }
 
 void StereoRenderer::set_resolution_scale(float scale) {
@@ -190,6 +204,32 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
         stats.passes.push_back(p);
         stats.gpu_ms += p.gpu_ms;
     }
+    if (exposure_ && phase != FramePhase::Composite) {
+        const std::vector<uint8_t> texel = graph_.readback("exposure");
+        float values[2];
+        std::memcpy(values, texel.data(), sizeof values);
+        stats.exposure = Exposure{values[0], values[1]};
+    }
+}
+
+double StereoRenderer::time_jump_s() const {
+    const auto& tonemap = scene_.effects.tonemap;
+    if (!tonemap) return kDefaultTimeJumpS;
+    return 5.0 * std::max(tonemap->adaptation.dark_to_bright_s, tonemap->adaptation.bright_to_dark_s);
+}
+
+void StereoRenderer::advance_time(std::optional<int64_t> display_time_ns) {
+    FrameTime time;
+    const bool first = !display_time_ns || !last_display_time_ns_;
+    if (!first) time.dt_s = double(*display_time_ns - *last_display_time_ns_) * 1e-9;
+    // A jump back or a long pause: what the history images hold no longer leads to this
+    // frame, so they restart (the eye adapts at once, as on the first frame).
+    if (first || time.dt_s < 0.0 || time.dt_s > time_jump_s()) {
+        graph_.reset_history();
+        time.dt_s = 0.0;
+    }
+    last_display_time_ns_ = display_time_ns;
+    if (exposure_) exposure_->set_frame_time(time);
 }
 
 FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
@@ -201,9 +241,15 @@ FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
     return stats;
 }
 
-FrameStats StereoRenderer::render(const Pose& head) { return draw(head, FramePhase::All); }
+FrameStats StereoRenderer::render(const Pose& head, std::optional<int64_t> display_time_ns) {
+    advance_time(display_time_ns);
+    return draw(head, FramePhase::All);
+}
 
-FrameStats StereoRenderer::render_scene(const Pose& render_pose) { return draw(render_pose, FramePhase::Scene); }
+FrameStats StereoRenderer::render_scene(const Pose& render_pose, std::optional<int64_t> display_time_ns) {
+    advance_time(display_time_ns);
+    return draw(render_pose, FramePhase::Scene);
+}
 
 FrameStats StereoRenderer::composite(const Pose& display_pose) {
     FrameStats stats;
@@ -224,7 +270,7 @@ StereoImages StereoRenderer::read_back() {
         images.hdr_width = render.width;
         images.hdr_height = render.height;
         for (uint32_t eye = 0; eye < 2; ++eye)
-            images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image("hdr_color"), eye, render, 8));
+            images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image(kToneMapInput), eye, render, 8));
     }
     return images;
 }

@@ -27,7 +27,9 @@ class FrameResources;
 class ForwardPass;
 class ShadowPass;
 class SpotShadowPass;
-class DisplayEncodePass;
+class LuminancePass;
+class ExposurePass;
+class CompositePass;
 class DistortionPass;
 
 struct RendererOptions {
@@ -46,8 +48,16 @@ struct RendererOptions {
     std::optional<IblSettings> ibl;
 };
 
+// The tone mapper's meter (section 4.1), one for both eyes: this frame's geometric-mean
+// luminance Y' (the digest's XYZ Y) and the adapted luminance the frame was mapped with.
+struct Exposure {
+    double frame_luminance = 0.0;
+    double adapted_luminance = 0.0;
+};
+
 struct FrameStats {
     std::vector<PassTime> passes;  // in execution order
+    std::optional<Exposure> exposure;  // only when the scene asks for tone mapping
     double gpu_ms = 0.0;           // sum over passes
     double cpu_record_ms = 0.0;    // culling, uniforms, command recording
     uint32_t draws = 0;
@@ -75,11 +85,14 @@ public:
     StereoRenderer(const StereoRenderer&) = delete;
     StereoRenderer& operator=(const StereoRenderer&) = delete;
 
-    // One submit: scene and panel passes for `head`, no timewarp.
-    FrameStats render(const Pose& head);
+    // One submit: scene and panel passes for `head`, no timewarp. `display_time_ns` is the
+    // frame's predicted display time: time-dependent effects (adaptation, blur) step by
+    // the difference to the previous frame's (docs/frame-loop.md, "Δt"); without one, or
+    // after a jump back or a pause longer than time_jump_s(), the frame is a first frame.
+    FrameStats render(const Pose& head, std::optional<int64_t> display_time_ns = std::nullopt);
     // Two submits for late latching: the scene for the predicted pose, then — with a
     // newer pose — the panel passes, which timewarp (rotation only) to it.
-    FrameStats render_scene(const Pose& render_pose);
+    FrameStats render_scene(const Pose& render_pose, std::optional<int64_t> display_time_ns = std::nullopt);
     FrameStats composite(const Pose& display_pose);
     StereoImages read_back();
 
@@ -88,6 +101,8 @@ public:
     void set_per_vertex_beyond(float metres) { options_.per_vertex_beyond = metres; }
     float per_vertex_beyond() const { return options_.per_vertex_beyond; }
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
+    // A pause longer than this resets the history images (5 τ of the slower adaptation).
+    double time_jump_s() const;
     // Empty for a scene without an environment: it does no image-based-lighting work.
     std::vector<SetupStep> setup_steps() const;
     // For presentation: the panel image (2 layers, RGBA8 holding sRGB-encoded bytes, in
@@ -105,6 +120,7 @@ private:
     void update_shadows(const std::array<EyeView, 2>& eyes);
     void update_spot_shadow();
     void submit(FramePhase phase, FrameStats& stats);
+    void advance_time(std::optional<int64_t> display_time_ns);
 
     vk::VulkanContext& ctx_;
     HmdProfile hmd_;
@@ -115,13 +131,16 @@ private:
     std::unique_ptr<ShadowPass> shadow_;  // only with a shadow-casting directional light
     std::unique_ptr<SpotShadowPass> spot_shadow_;  // only with a shadow-casting spot light
     std::unique_ptr<ForwardPass> forward_;
-    std::unique_ptr<DisplayEncodePass> display_encode_;
+    std::unique_ptr<LuminancePass> luminance_;  // these two only with tone mapping
+    std::unique_ptr<ExposurePass> exposure_;
+    std::unique_ptr<CompositePass> composite_;
     std::unique_ptr<DistortionPass> distortion_;
     RenderGraph graph_;
     GpuTimer timer_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     Pose rendered_pose_;
+    std::optional<int64_t> last_display_time_ns_;
 };
 
 }  // namespace parallax

@@ -84,7 +84,9 @@ double ReplayWork::render(double resolution_scale) {
         renderer_.set_resolution_scale(static_cast<float>(resolution_scale));
         scale_ = resolution_scale;
     }
-    const FrameStats scene = renderer_.render_scene(to_scene(anchor_, predicted_));
+    // Δt of adaptation and blur: the difference of predicted display times (what the eye sees).
+    const FrameStats scene = renderer_.render_scene(to_scene(anchor_, predicted_), frame_.predicted_display_ns);
+    if (scene.exposure) exposure_ = FrameExposure{scene.exposure->frame_luminance, scene.exposure->adapted_luminance};
     if (config_.timewarp) {
         // Late latch: the newest samples, predicted to the same display time over the
         // (shorter) remaining horizon.
@@ -111,6 +113,7 @@ FrameErrors ReplayWork::present(const DisplayedFrame& frame) {
     FrameErrors errors;
     errors.prediction_error_deg = degrees(rotation_angle_between(predicted_.orientation, truth.orientation));
     errors.display_error_deg = degrees(rotation_angle_between(warp_target_.orientation, truth.orientation));
+    errors.exposure = exposure_;
     if (capture_ && config_.capture_interval_ns > 0 &&
         frame.display_ns - frame_.run_start_ns >= next_capture_ns_) {
         capture_(frame.index, renderer_.read_back());

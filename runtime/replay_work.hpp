@@ -101,6 +101,7 @@ private:
     FrameContext frame_;
     size_t next_sample_ = 0;
     int64_t newest_sample_ns_ = 0;
+    std::optional<FrameExposure> exposure_;  // of the last rendered frame
     size_t truth_hint_ = 0;
     Pose predicted_;     // rendered with
     Pose warp_target_;   // composited to (== predicted_ without timewarp)

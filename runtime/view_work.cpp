@@ -69,7 +69,7 @@ double LivePoseWork::render(double resolution_scale) {
         renderer_.set_resolution_scale(static_cast<float>(resolution_scale));
         scale_ = resolution_scale;
     }
-    const FrameStats scene = renderer_.render_scene(predicted_);
+    const FrameStats scene = renderer_.render_scene(predicted_, display_ns_);  // Δt from display times
     if (timewarp_) {
         sample_pose(clock_.now_ns());  // late latch, as ReplayWork does
         warp_target_ = predicted_at(display_ns_);

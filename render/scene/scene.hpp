@@ -7,7 +7,10 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+
 #include <nlohmann/json.hpp>
+
+#include "render/scene/effects.hpp"
 
 namespace parallax {
 
@@ -161,7 +164,7 @@ struct Scene {
     std::vector<Light> lights;
     Environment environment;
     glm::vec3 background{0.0f};
-    nlohmann::json effects = nlohmann::json::object();  // later issues read their knobs here
+    Effects effects;  // post-processing the scene asks for (scene files only)
 };
 
 }  // namespace parallax

@@ -1,5 +1,5 @@
 // Scene files (docs/formats.md): a glTF, an environment, a background, extra lights and
-// the effects later issues read. Strict: unknown fields, wrong types and paths that
+// the post-processing effects. Strict: unknown fields, wrong types and paths that
 // leave the file's folder are errors naming the file and the JSON path.
 #include <cmath>
 
@@ -38,10 +38,7 @@ public:
             for (size_t i = 0; i < l->size(); ++i) scene.lights.push_back(light((*l)[i], strict::element_path("lights", i)));
         }
         if (const json* m = o.optional("materials")) override_materials(*m, scene);
-        if (const json* fx = o.optional("effects")) {
-            strict::Object(*fx, source_, "effects");  // must be an object; its keys belong to later issues
-            scene.effects = *fx;
-        }
+        if (const json* fx = o.optional("effects")) scene.effects = effects(*fx);
         o.finish();
         return scene;
     }
@@ -90,6 +87,93 @@ private:
         }
         o.finish();
         return env;
+    }
+
+    // Reads the optional number `key` of `o` into `out`, range-checked.
+    void number(strict::Object& o, const char* key, float& out, double lo, double hi) const {
+        if (const json* n = o.optional(key)) out = float(strict::number_in(*n, source_, o.path(key), lo, hi));
+    }
+    void integer(strict::Object& o, const char* key, int& out, int64_t lo, int64_t hi) const {
+        if (const json* n = o.optional(key)) out = int(strict::integer_in(*n, source_, o.path(key), lo, hi));
+    }
+    void boolean(strict::Object& o, const char* key, bool& out) const {
+        if (const json* b = o.optional(key)) out = strict::boolean(*b, source_, o.path(key));
+    }
+
+    Effects effects(const json& v) const {
+        strict::Object o(v, source_, "effects");
+        Effects fx;
+        if (const json* t = o.optional("tonemap")) fx.tonemap = tonemap(*t, o.path("tonemap"));
+        if (const json* b = o.optional("bloom")) {
+            strict::Object e(*b, source_, o.path("bloom"));
+            BloomEffect bloom;
+            number(e, "threshold", bloom.threshold, 0.0, 1e6);
+            number(e, "sigma_deg", bloom.sigma_deg, 1e-3, 90.0);
+            integer(e, "taps", bloom.taps, 1, 255);
+            boolean(e, "importance_sampled", bloom.importance_sampled);
+            number(e, "strength", bloom.strength, 0.0, 1e3);
+            e.finish();
+            fx.bloom = bloom;
+        }
+        if (const json* f = o.optional("flare")) {
+            strict::Object e(*f, source_, o.path("flare"));
+            FlareEffect flare;
+            number(e, "intensity", flare.intensity, 0.0, 1e3);
+            e.finish();
+            fx.flare = flare;
+        }
+        if (const json* d = o.optional("dof")) {
+            strict::Object e(*d, source_, o.path("dof"));
+            DofEffect dof;
+            if (const json* f = e.optional("focus_m")) {
+                if (f->is_string()) {
+                    if (f->get<std::string>() != "auto") strict::fail(source_, e.path("focus_m"), "expected a number or \"auto\"");
+                    dof.focus_auto = true;
+                } else {
+                    dof.focus_m = float(strict::number_in(*f, source_, e.path("focus_m"), 0.01, 1e4));
+                }
+            }
+            number(e, "aperture_m", dof.aperture_m, 0.0, 0.1);
+            integer(e, "samples", dof.samples, 1, 256);
+            e.finish();
+            fx.dof = dof;
+        }
+        if (const json* m = o.optional("motion_blur")) {
+            strict::Object e(*m, source_, o.path("motion_blur"));
+            MotionBlurEffect blur;
+            number(e, "exposure_s", blur.exposure_s, 0.0, 1.0);
+            integer(e, "samples", blur.samples, 1, 64);
+            boolean(e, "head_motion", blur.head_motion);
+            e.finish();
+            fx.motion_blur = blur;
+        }
+        o.finish();
+        return fx;
+    }
+
+    TonemapEffect tonemap(const json& v, const std::string& path) const {
+        strict::Object o(v, source_, path);
+        TonemapEffect t;
+        number(o, "key", t.key, 1e-4, 1e3);
+        number(o, "white", t.white, 1e-3, 1e6);
+        number(o, "center_weight", t.center_weight, 0.0, 1.0);
+        if (const json* a = o.optional("adaptation")) {
+            strict::Object e(*a, source_, o.path("adaptation"));
+            number(e, "dark_to_bright_s", t.adaptation.dark_to_bright_s, 0.0, 1e4);
+            number(e, "bright_to_dark_s", t.adaptation.bright_to_dark_s, 0.0, 1e4);
+            e.finish();
+        }
+        if (const json* c = o.optional("clip_percentiles")) {
+            strict::array(*c, source_, o.path("clip_percentiles"), 2);
+            std::array<float, 2> clip{};
+            for (size_t i = 0; i < 2; ++i)
+                clip[i] = float(strict::number_in((*c)[i], source_, strict::element_path(o.path("clip_percentiles"), i),
+                                                  0.0, 100.0));
+            if (!(clip[0] < clip[1])) strict::fail(source_, o.path("clip_percentiles"), "low must be less than high");
+            t.clip_percentiles = clip;
+        }
+        o.finish();
+        return t;
     }
 
     // "materials": {"<glTF material name>": {"model": ..., model parameters}}: replaces how

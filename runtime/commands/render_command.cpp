@@ -42,7 +42,7 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
     for (const SetupStep& step : renderer.setup_steps())
         setup.push_back({{"step", step.step}, {"ms", step.ms}, {"cached", step.cached}});
     const HmdProfile& hmd = renderer.hmd();
-    return {{"passes", passes},
+    nlohmann::json report = {{"passes", passes},
             {"setup", setup},
             {"pass_gpu_ms", pass_ms},
             {"gpu_ms", stats.gpu_ms},
@@ -57,6 +57,11 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
             {"resolution_scale", renderer.options().resolution_scale},
             {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
             {"device", ctx.device_name()}};
+    // A single image is a first frame: the adapted luminance equals the frame's.
+    if (stats.exposure)
+        report["exposure"] = {{"frame_luminance", stats.exposure->frame_luminance},
+                              {"adapted_luminance", stats.exposure->adapted_luminance}};
+    return report;
 }
 
 void run_render(const RenderFlags& flags) {

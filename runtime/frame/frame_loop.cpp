@@ -115,6 +115,7 @@ FrameLoopResult FrameLoop::run_realtime() {
         record.resolution_scale = frame.quality.resolution_scale;
         record.prediction_error_deg = errors.prediction_error_deg;
         record.display_error_deg = errors.display_error_deg;
+        record.exposure = errors.exposure;
         result.frames.push_back(record);
         if (config_.on_frame) config_.on_frame(record);
 
@@ -176,6 +177,7 @@ FrameLoopResult FrameLoop::run_offline() {
         record.resolution_scale = frame.quality.resolution_scale;
         record.prediction_error_deg = errors.prediction_error_deg;
         record.display_error_deg = errors.display_error_deg;
+        record.exposure = errors.exposure;
         result.frames.push_back(record);
         if (config_.on_frame) config_.on_frame(record);
     }

@@ -3,8 +3,16 @@
 // timestamps the timeline needs. Times in ns on the loop's monotonic clock; durations in ms.
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 namespace parallax {
+
+// The tone mapper's meter for the frame (render/stereo_renderer.hpp Exposure), when the
+// scene asks for tone mapping: geometric-mean luminance of both eyes and the adapted one.
+struct FrameExposure {
+    double frame_luminance = 0.0;
+    double adapted_luminance = 0.0;
+};
 
 struct FrameRecord {
     int64_t index = 0;
@@ -26,6 +34,7 @@ struct FrameRecord {
     // timewarp; NaN when the work cannot tell (no ground truth).
     double prediction_error_deg = std::numeric_limits<double>::quiet_NaN();
     double display_error_deg = std::numeric_limits<double>::quiet_NaN();
+    std::optional<FrameExposure> exposure;
 };
 
 }  // namespace parallax

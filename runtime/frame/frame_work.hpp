@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/frame/frame_record.hpp"
 
 namespace parallax {
 
@@ -34,9 +35,12 @@ struct DisplayedFrame {
     bool missed = false;
 };
 
+// What present() learns about the shown frame: its pose errors, and the exposure it was
+// tone mapped with (nothing without tone mapping).
 struct FrameErrors {
     double prediction_error_deg = std::numeric_limits<double>::quiet_NaN();
     double display_error_deg = std::numeric_limits<double>::quiet_NaN();
+    std::optional<FrameExposure> exposure;
 };
 
 class FrameWork {

@@ -72,7 +72,7 @@ ReplaySummary summarize(const std::vector<FrameRecord>& frames) {
 }
 
 nlohmann::json to_json(const FrameRecord& f) {
-    return {{"index", f.index},
+    nlohmann::json json{{"index", f.index},
             {"wake_ns", f.wake_ns},
             {"pose_sample_ns", f.pose_sample_ns},
             {"predicted_display_ns", f.predicted_display_ns},
@@ -88,6 +88,10 @@ nlohmann::json to_json(const FrameRecord& f) {
             {"vsync_ns", f.vsync_ns},
             {"prediction_error_deg", number_or_null(f.prediction_error_deg)},
             {"display_error_deg", number_or_null(f.display_error_deg)}};
+    if (f.exposure)
+        json["exposure"] = {{"frame_luminance", f.exposure->frame_luminance},
+                            {"adapted_luminance", f.exposure->adapted_luminance}};
+    return json;
 }
 
 nlohmann::json to_json(const ReplayReport& report) {

@@ -73,7 +73,10 @@ TEST_F(SceneFile, IssueExampleLoads) {
     EXPECT_FLOAT_EQ(s.lights[1].shadow.strength, 0.6f);
     EXPECT_FALSE(s.lights[2].shadow.enabled);
     EXPECT_NEAR(glm::length(s.lights[1].direction), 1.0f, 1e-6f);
-    EXPECT_EQ(s.effects["bloom"]["strength"], 0.1);
+    ASSERT_TRUE(s.effects.bloom);
+    EXPECT_FLOAT_EQ(s.effects.bloom->strength, 0.1f);
+    EXPECT_FLOAT_EQ(s.effects.bloom->threshold, 1.5f);  // the issue's defaults for the rest
+    EXPECT_FALSE(s.effects.tonemap);
     EXPECT_FALSE(s.primitives.empty());
 }
 
@@ -187,6 +190,95 @@ TEST_F(SceneFile, EachFieldWrongType) {
     json j = example();
     j["lights"][0]["intensity"] = "3";
     EXPECT_EQ(error_of(j), "scene.json: lights[0].intensity: expected a number");
+}
+
+TEST_F(SceneFile, EveryEffectParsesWithTheIssuesNamesAndDefaults) {
+    json j = example();
+    j["effects"] = json::parse(R"({
+      "tonemap": {"key": 0.25, "white": 3.0, "center_weight": 0.5,
+                  "adaptation": {"dark_to_bright_s": 0.2, "bright_to_dark_s": 1.5}, "clip_percentiles": [5, 95]},
+      "bloom":   {"threshold": 2.0, "sigma_deg": 1.2, "taps": 7, "importance_sampled": false, "strength": 0.5},
+      "flare":   {"intensity": 2.0},
+      "dof":     {"focus_m": "auto", "aperture_m": 0.006, "samples": 24},
+      "motion_blur": {"exposure_s": 0.01, "samples": 12, "head_motion": true}
+    })");
+    const Effects fx = load_scene(write(j)).effects;
+    ASSERT_TRUE(fx.tonemap && fx.bloom && fx.flare && fx.dof && fx.motion_blur);
+    EXPECT_FLOAT_EQ(fx.tonemap->key, 0.25f);
+    EXPECT_FLOAT_EQ(fx.tonemap->white, 3.0f);
+    EXPECT_FLOAT_EQ(fx.tonemap->center_weight, 0.5f);
+    EXPECT_FLOAT_EQ(fx.tonemap->adaptation.dark_to_bright_s, 0.2f);
+    EXPECT_FLOAT_EQ(fx.tonemap->adaptation.bright_to_dark_s, 1.5f);
+    ASSERT_TRUE(fx.tonemap->clip_percentiles);
+    EXPECT_FLOAT_EQ((*fx.tonemap->clip_percentiles)[1], 95.0f);
+    EXPECT_FLOAT_EQ(fx.bloom->threshold, 2.0f);
+    EXPECT_FLOAT_EQ(fx.bloom->sigma_deg, 1.2f);
+    EXPECT_EQ(fx.bloom->taps, 7);
+    EXPECT_FALSE(fx.bloom->importance_sampled);
+    EXPECT_FLOAT_EQ(fx.bloom->strength, 0.5f);
+    EXPECT_FLOAT_EQ(fx.flare->intensity, 2.0f);
+    EXPECT_TRUE(fx.dof->focus_auto);
+    EXPECT_FLOAT_EQ(fx.dof->aperture_m, 0.006f);
+    EXPECT_EQ(fx.dof->samples, 24);
+    EXPECT_FLOAT_EQ(fx.motion_blur->exposure_s, 0.01f);
+    EXPECT_EQ(fx.motion_blur->samples, 12);
+    EXPECT_TRUE(fx.motion_blur->head_motion);
+
+    // Empty objects switch the effects on with the issue's defaults.
+    j["effects"] = json::parse(R"({"tonemap": {}, "bloom": {}, "flare": {}, "dof": {"focus_m": 3}, "motion_blur": {}})");
+    const Effects d = load_scene(write(j)).effects;
+    EXPECT_FLOAT_EQ(d.tonemap->key, 0.18f);
+    EXPECT_FLOAT_EQ(d.tonemap->white, 4.0f);
+    EXPECT_FLOAT_EQ(d.tonemap->center_weight, 0.0f);
+    EXPECT_FLOAT_EQ(d.tonemap->adaptation.dark_to_bright_s, 0.1f);
+    EXPECT_FLOAT_EQ(d.tonemap->adaptation.bright_to_dark_s, 0.8f);
+    EXPECT_FALSE(d.tonemap->clip_percentiles) << "percentile clipping is off by default";
+    EXPECT_FLOAT_EQ(d.bloom->sigma_deg, 0.8f);
+    EXPECT_EQ(d.bloom->taps, 9);
+    EXPECT_TRUE(d.bloom->importance_sampled);
+    EXPECT_FLOAT_EQ(d.bloom->strength, 1.0f);
+    EXPECT_FLOAT_EQ(d.flare->intensity, 1.0f);
+    EXPECT_FALSE(d.dof->focus_auto);
+    EXPECT_FLOAT_EQ(d.dof->focus_m, 3.0f);
+    EXPECT_FLOAT_EQ(d.dof->aperture_m, 0.004f);
+    EXPECT_EQ(d.dof->samples, 16);
+    EXPECT_FLOAT_EQ(d.motion_blur->exposure_s, 0.008f);
+    EXPECT_EQ(d.motion_blur->samples, 8);
+    EXPECT_FALSE(d.motion_blur->head_motion);
+}
+
+TEST_F(SceneFile, EffectsAreStrict) {
+    const std::vector<std::pair<std::string, std::string>> unknown = {
+        {"/effects/glow", "effects.glow"},
+        {"/effects/tonemap/kee", "effects.tonemap.kee"},
+        {"/effects/tonemap/adaptation/tau", "effects.tonemap.adaptation.tau"},
+        {"/effects/bloom/radius", "effects.bloom.radius"},
+        {"/effects/flare/size", "effects.flare.size"},
+        {"/effects/dof/focus", "effects.dof.focus"},
+        {"/effects/motion_blur/shutter", "effects.motion_blur.shutter"},
+    };
+    for (const auto& [pointer, path] : unknown) {
+        json j = example();
+        j["effects"] = json::parse(R"({"tonemap": {"adaptation": {}}, "bloom": {}, "flare": {}, "dof": {}, "motion_blur": {}})");
+        j[json::json_pointer(pointer)] = 1;
+        EXPECT_EQ(error_of(j), "scene.json: " + path + ": unknown field");
+    }
+    const std::vector<std::pair<std::string, json>> wrong = {
+        {"/effects/tonemap", 1}, {"/effects/tonemap/key", "0.18"}, {"/effects/tonemap/white", true},
+        {"/effects/tonemap/center_weight", 2.0}, {"/effects/tonemap/adaptation", 0.1},
+        {"/effects/tonemap/adaptation/dark_to_bright_s", -1}, {"/effects/tonemap/clip_percentiles", {95, 5}},
+        {"/effects/tonemap/clip_percentiles", {5}}, {"/effects/bloom/taps", 2.5}, {"/effects/bloom/importance_sampled", 1},
+        {"/effects/bloom/sigma_deg", 0}, {"/effects/flare/intensity", "1"}, {"/effects/dof/focus_m", "near"},
+        {"/effects/dof/samples", 0}, {"/effects/motion_blur/head_motion", "no"}, {"/effects/motion_blur/exposure_s", 2},
+    };
+    for (const auto& [pointer, value] : wrong) {
+        json j = example();
+        j["effects"] = json::parse(R"({"tonemap": {"adaptation": {}}, "bloom": {}, "flare": {}, "dof": {}, "motion_blur": {}})");
+        j[json::json_pointer(pointer)] = value;
+        const std::string e = error_of(j);
+        EXPECT_EQ(e.rfind("scene.json: effects.", 0), 0u) << pointer << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << pointer << ": " << e;
+    }
 }
 
 TEST_F(SceneFile, UnknownFieldsAndMissingRequired) {

@@ -50,3 +50,10 @@ target_link_libraries(render_texture_mip_test PRIVATE parallax_render_testing)
 file(GLOB PARALLAX_TEST_SHADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} shaders/*.comp shaders/*.frag)
 parallax_add_shaders(parallax_test_shaders ${PARALLAX_TEST_SHADERS})
 add_dependencies(render_graph_test parallax_test_shaders)
+
+parallax_add_test(render_tonemap_test tonemap_test.cpp)
+target_link_libraries(render_tonemap_test PRIVATE parallax_render_testing)
+add_dependencies(render_tonemap_test parallax_test_shaders)
+
+parallax_add_test(render_adaptation_test adaptation_test.cpp)
+target_link_libraries(render_adaptation_test PRIVATE parallax_render_testing)

@@ -51,7 +51,7 @@ TEST_F(CliTest, SceneWithoutEnvironmentDoesNoImageBasedLighting) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["setup"], nlohmann::json::array());
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "distortion"}));
 }
 
 TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
@@ -59,7 +59,7 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     for (const char* f : {"left.png", "right.png", "left.exr", "right.exr"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "distortion"}));
     EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
     EXPECT_GE(report["pass_gpu_ms"]["forward"].get<double>(), 0.0);
     // The default scene's sky is an environment: its lighting was precomputed (or cached).
@@ -72,7 +72,7 @@ TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
     const CliRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "panel_resample"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "panel_resample"}));
 }
 
 TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {
@@ -92,6 +92,29 @@ TEST_F(CliTest, MalformedCubeMapExitsTwoWithOneLineNamingIt) {
     EXPECT_EQ(lines(run.err), 1) << run.err;
     EXPECT_NE(run.err.find((dir_ / "cube.exr").string()), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+TEST_F(CliTest, UnknownEffectFieldExitsTwoWithOneLineNamingFileAndField) {
+    std::ofstream(dir_ / "fx.json") << R"({"background": [0.2, 0.2, 0.2], "effects": {"tonemap": {"kee": 0.18}}})";
+    const CliRun run = render((dir_ / "fx.json").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find("fx.json: effects.tonemap.kee: unknown field"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+// With tone mapping the report carries the one exposure of both eyes (a first frame:
+// adapted = metered), and --hdr writes the linear image that enters tone mapping.
+TEST_F(CliTest, ToneMappedRenderReportsTheExposure) {
+    std::ofstream(dir_ / "fx.json") << R"({"background": [0.5, 0.5, 0.5], "effects": {"tonemap": {}}})";
+    const CliRun run = render((dir_ / "fx.json").string(), "--hdr --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "luminance", "exposure", "composite", "distortion"}));
+    const double metered = report["exposure"]["frame_luminance"].get<double>();
+    EXPECT_NEAR(metered, 0.5 * 0.998 / 0.176, 1e-3);  // the grey background's XYZ Y
+    EXPECT_EQ(report["exposure"]["adapted_luminance"].get<double>(), metered);
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "left.exr"));
 }
 
 TEST_F(CliTest, BadPoseAndScaleExitTwo) {

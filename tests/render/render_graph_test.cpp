@@ -283,12 +283,12 @@ TEST_F(RenderGraphTest, AHistoryReaderKeepsTheLaterWriterAlive) {
     EXPECT_EQ(reader.recorded, 2);
 }
 
-TEST_F(RenderGraphTest, RendererRunsForwardEncodeDistortion) {
+TEST_F(RenderGraphTest, RendererRunsForwardCompositeDistortion) {
     const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
     Scene scene;
     add_emissive_square(scene, glm::vec3(0, 0, -1), 0.1f, glm::vec3(1.0f));
     StereoRenderer renderer(ctx(), small_hmd(64, 64, fov, fov), scene, RendererOptions{});
-    EXPECT_EQ(renderer.pass_names(), (std::vector<std::string>{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(renderer.pass_names(), (std::vector<std::string>{"forward", "composite", "distortion"}));
     FrameStats stats = renderer.render(Pose{});
     ASSERT_EQ(stats.passes.size(), 3u);
     EXPECT_EQ(stats.passes[0].pass, "forward");

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "render/image/image_io.hpp"
+#include "render/multiview_probe.hpp"
 #include "render/scene/procedural_mesh.hpp"
 
 namespace parallax::testing {
@@ -21,6 +22,8 @@ void VulkanTest::TearDown() {
     for (const auto& m : messages) ADD_FAILURE() << "validation: " << m;
     ctx_.reset();
 }
+
+bool multiview_renders_correctly(vk::VulkanContext& ctx) { return probe_multiview(ctx).multiview_correct; }
 
 HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd) {
     HmdProfile hmd;

@@ -26,6 +26,11 @@ private:
     std::unique_ptr<vk::VulkanContext> ctx_;
 };
 
+// Whether this device renders multiview view 1 correctly (render/multiview_probe.hpp;
+// lavapipe does not: docs/rendering.md). Pixel assertions in multiview need it; the
+// passes still run there with validation on.
+bool multiview_renders_correctly(vk::VulkanContext& ctx);
+
 // A small headset: `width`×`height` per eye, the given per-eye fovs, no distortion.
 HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd = 0.064f);
 

@@ -1,0 +1,57 @@
+#pragma once
+// The scene file's "effects" block (docs/formats.md): what post-processing a scene asks
+// for. An absent effect is std::nullopt and costs nothing (its passes are not added).
+// Defaults are the issue's; sizes are in degrees of visual angle or metres, never pixels.
+#include <array>
+#include <optional>
+
+namespace parallax {
+
+// Section 4.1 of the algorithms digest: global tone mapping with time-averaged adaptation.
+struct TonemapEffect {
+    float key = 0.18f;           // α: the relative luminance the metered average maps to
+    float white = 4.0f;          // Y_w: relative luminance mapped to display white
+    float center_weight = 0.0f;  // 0: meter the whole image; 1: only the gaze area
+    struct Adaptation {
+        float dark_to_bright_s = 0.1f;  // τ when the scene gets brighter (the eye is faster)
+        float bright_to_dark_s = 0.8f;  // τ when it gets darker
+    } adaptation;
+    // Percentile clipping of the metered luminance (histogram metering): the darkest
+    // `low` % and brightest (100 − `high`) % of the metered area are left out. Off by default.
+    std::optional<std::array<float, 2>> clip_percentiles;
+};
+
+struct BloomEffect {
+    float threshold = 1.5f;  // relative luminance (4.1's Y_r) above which pixels glow
+    float sigma_deg = 0.8f;  // Gaussian spread, degrees of visual angle
+    int taps = 9;
+    bool importance_sampled = true;
+    float strength = 1.0f;
+};
+
+struct FlareEffect {
+    float intensity = 1.0f;
+};
+
+struct DofEffect {
+    bool focus_auto = false;  // "focus_m": "auto": the vergence distance of the eyes' centre rays
+    float focus_m = 2.0f;
+    float aperture_m = 0.004f;
+    int samples = 16;
+};
+
+struct MotionBlurEffect {
+    float exposure_s = 0.008f;
+    int samples = 8;
+    bool head_motion = false;  // blur from head rotation too (off: timewarp and comfort)
+};
+
+struct Effects {
+    std::optional<TonemapEffect> tonemap;
+    std::optional<BloomEffect> bloom;
+    std::optional<FlareEffect> flare;
+    std::optional<DofEffect> dof;
+    std::optional<MotionBlurEffect> motion_blur;
+};
+
+}  // namespace parallax
