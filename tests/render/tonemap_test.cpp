@@ -4,8 +4,6 @@
 // pass (tests/render/shaders/test_hdr_source.frag), so 1e-9 and 1e6 reach the chain; the
 // composite writes its sRGB-encoded values in float so they can be compared to 1e-3.
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include "render/frame_resources.hpp"
@@ -136,14 +134,6 @@ struct ToneMapChain {
         const std::vector<float> texel = as_floats(graph.readback("exposure"));
         out.frame_luminance = texel[0];
         out.adapted_luminance = texel[1];
-        if (std::getenv("TONEMAP_DEBUG")) {
-            for (uint32_t eye = 0; eye < 2; ++eye)
-                for (size_t i = 0; i < out.input[eye].size(); i += 4 * 7)
-                    std::printf("eye %u px %zu in %g %g %g out %g %g %g\n", eye, i / 4, out.input[eye][i],
-                                out.input[eye][i + 1], out.input[eye][i + 2], out.display[eye][i], out.display[eye][i + 1],
-                                out.display[eye][i + 2]);
-            std::printf("exposure %g %g\n", out.frame_luminance, out.adapted_luminance);
-        }
         return out;
     }
 
