@@ -118,6 +118,7 @@ FrameLoopResult FrameLoop::run_realtime() {
         record.resolution_scale = frame.quality.resolution_scale;
         record.prediction_error_deg = errors.prediction_error_deg;
         record.display_error_deg = errors.display_error_deg;
+        record.exposure = errors.exposure;
         result.frames.push_back(record);
         if (config_.on_frame) config_.on_frame(record);
 
@@ -194,6 +195,7 @@ FrameLoopResult FrameLoop::run_offline() {
             pass.begin_ns += record.render_begin_ns - times.render_begin_ns;
             pass.end_ns += record.render_begin_ns - times.render_begin_ns;
         }
+        record.exposure = errors.exposure;
         result.frames.push_back(record);
         if (config_.on_frame) config_.on_frame(record);
     }

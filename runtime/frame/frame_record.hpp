@@ -3,6 +3,7 @@
 // timestamps the timeline needs. Times in ns on the loop's monotonic clock; durations in ms.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,13 @@ struct GpuPassSlice {
     int submit = 0;
     int64_t begin_ns = 0;
     int64_t end_ns = 0;
+};
+
+// The tone mapper's meter for the frame (render/stereo_renderer.hpp Exposure), when the
+// scene asks for tone mapping: geometric-mean luminance of both eyes and the adapted one.
+struct FrameExposure {
+    double frame_luminance = 0.0;
+    double adapted_luminance = 0.0;
 };
 
 struct FrameRecord {
@@ -42,6 +50,7 @@ struct FrameRecord {
     double display_error_deg = std::numeric_limits<double>::quiet_NaN();
     // Empty when the work has no device timestamps on the host clock.
     std::vector<GpuPassSlice> gpu_passes;
+    std::optional<FrameExposure> exposure;
 };
 
 }  // namespace parallax

@@ -52,7 +52,7 @@ TEST_F(CliTest, SceneWithoutEnvironmentDoesNoImageBasedLighting) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["setup"], nlohmann::json::array());
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "lens_mesh"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "lens_mesh"}));
 }
 
 TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
@@ -60,7 +60,7 @@ TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     for (const char* f : {"left.png", "right.png", "left.exr", "right.exr"}) EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "lens_mesh"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "lens_mesh"}));
     EXPECT_EQ(report["distortion"], "mesh");
     EXPECT_EQ(report["lens_mesh_cells"], 64);
     EXPECT_TRUE(report["pass_gpu_ms"].contains("forward"));
@@ -75,7 +75,7 @@ TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
     const CliRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "panel_resample"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "panel_resample"}));
     EXPECT_EQ(report["distortion"], "off");
 }
 
@@ -83,7 +83,7 @@ TEST_F(CliTest, DistortionPerPixelRunsTheReferencePass) {
     const CliRun run = render("", "--distortion per-pixel --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "display_encode", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "distortion"}));
     EXPECT_EQ(report["distortion"], "per-pixel");
     EXPECT_TRUE(report["lens_mesh_cells"].is_null());
 }
@@ -129,6 +129,29 @@ TEST_F(CliTest, MalformedCubeMapExitsTwoWithOneLineNamingIt) {
     EXPECT_EQ(lines(run.err), 1) << run.err;
     EXPECT_NE(run.err.find((dir_ / "cube.exr").string()), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+TEST_F(CliTest, UnknownEffectFieldExitsTwoWithOneLineNamingFileAndField) {
+    std::ofstream(dir_ / "fx.json") << R"({"background": [0.2, 0.2, 0.2], "effects": {"tonemap": {"kee": 0.18}}})";
+    const CliRun run = render((dir_ / "fx.json").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find("fx.json: effects.tonemap.kee: unknown field"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}
+
+// With tone mapping the report carries the one exposure of both eyes (a first frame:
+// adapted = metered), and --hdr writes the linear image that enters tone mapping.
+TEST_F(CliTest, ToneMappedRenderReportsTheExposure) {
+    std::ofstream(dir_ / "fx.json") << R"({"background": [0.5, 0.5, 0.5], "effects": {"tonemap": {}}})";
+    const CliRun run = render((dir_ / "fx.json").string(), "--hdr --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "luminance", "exposure", "composite", "lens_mesh"}));
+    const double metered = report["exposure"]["frame_luminance"].get<double>();
+    EXPECT_NEAR(metered, 0.5 * 0.998 / 0.176, 1e-3);  // the grey background's XYZ Y
+    EXPECT_EQ(report["exposure"]["adapted_luminance"].get<double>(), metered);
+    EXPECT_TRUE(fs::exists(dir_ / "out" / "left.exr"));
 }
 
 TEST_F(CliTest, BadPoseAndScaleExitTwo) {

@@ -35,6 +35,8 @@ void VulkanTest::TearDown() {
     else ::unsetenv("PARALLAX_CACHE_DIR");
 }
 
+bool multiview_renders_correctly(vk::VulkanContext& ctx) { return probe_multiview(ctx).multiview_correct; }
+
 HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd) {
     HmdProfile hmd;
     hmd.name = "test";

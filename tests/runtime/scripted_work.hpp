@@ -64,7 +64,7 @@ public:
         shown.push_back(frame);
         // Errors that grow with latency, so reports have something to summarise.
         const double latency_ms = static_cast<double>(frame.display_ns - frame.pose_sample_ns) * 1e-6;
-        return {0.05 * latency_ms, 0.01 * latency_ms};
+        return {0.05 * latency_ms, 0.01 * latency_ms, std::nullopt};
     }
 
     std::vector<const char*> calls;
