@@ -41,12 +41,18 @@ public:
 
     void run() {
         if (!root_.is_object()) fail("", "the root is not a JSON object");
+        check_property(root_, "", false);
         check_asset();
         check_extensions_required();
+        strings(root_, "extensionsUsed", "");
         for (const char* name : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images",
                                  "materials", "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
             check_array_of_objects(root_, name, "");
+            each(name, [&](const json& o, const std::string& p) { check_property(o, p, true); });
         }
+        each("cameras", [&](const json& c, const std::string& p) { check_camera(c, p); });
+        each("skins", [&](const json& s, const std::string& p) { check_skin(s, p); });
+        each("animations", [&](const json& a, const std::string& p) { check_animation(a, p); });
         each("buffers", [&](const json& b, const std::string& p) { check_buffer(b, p); });
         each("bufferViews", [&](const json& v, const std::string& p) { check_buffer_view(v, p); });
         each("accessors", [&](const json& a, const std::string& p) { check_accessor(a, p); });
@@ -160,8 +166,54 @@ private:
         return &*it;
     }
 
+    // What every glTF object may carry (glTFProperty, glTFChildOfRootProperty in the
+    // schema): `extensions` is an object whose every value is an object; a child of the
+    // root (an element of a top-level array, or a light) may have a string `name`.
+    // `extras` may be any JSON value (glTF-Validator only notes a non-object one).
+    void check_property(const json& o, const std::string& p, bool named) const {
+        if (named) string(o, "name", p, false);
+        if (const json* ext = object(o, "extensions", p, false)) {
+            for (auto it = ext->begin(); it != ext->end(); ++it)
+                if (!it->is_object()) fail(p + "/extensions/" + it.key(), "expected an object");
+        }
+    }
+
+    // An optional (or required) object that is itself a glTFProperty.
+    const json* sub_object(const json& o, const char* key, const std::string& path, bool required) const {
+        const json* sub = object(o, key, path, required);
+        if (sub) check_property(*sub, path + "/" + key, false);
+        return sub;
+    }
+
+    // An optional array of strings.
+    void strings(const json& o, const char* key, const std::string& path) const {
+        const auto it = o.find(key);
+        if (it == o.end()) return;
+        const std::string p = path + "/" + key;
+        if (!it->is_array()) fail(p, "expected an array");
+        for (size_t i = 0; i < it->size(); ++i)
+            if (!(*it)[i].is_string()) fail(p + "/" + std::to_string(i), "expected a string");
+    }
+
+    // An optional array of any length of finite numbers (morph target weights).
+    void number_array(const json& o, const char* key, const std::string& path) const {
+        const auto it = o.find(key);
+        if (it == o.end()) return;
+        const std::string p = path + "/" + key;
+        if (!it->is_array() || it->empty()) fail(p, "expected a non-empty array of numbers");
+        for (size_t i = 0; i < it->size(); ++i)
+            if (!(*it)[i].is_number()) fail(p + "/" + std::to_string(i), "expected a number");
+    }
+
+    // A number that must be present.
+    double required_number(const json& o, const char* key, const std::string& path, double lo, double hi) const {
+        if (!o.contains(key)) fail(path, "property '" + std::string(key) + "' must be defined");
+        return number(o, key, path, lo, hi, 0.0);
+    }
+
     void check_asset() {
-        const json* asset = object(root_, "asset", "", true);
+        const json* asset = sub_object(root_, "asset", "", true);
+        for (const char* key : {"copyright", "generator", "minVersion"}) string(*asset, key, "/asset", false);
         const std::string* version = string(*asset, "version", "/asset", true);
         if (version->rfind("2.", 0) != 0) fail("/asset/version", "unsupported glTF version '" + *version + "'");
     }
@@ -236,20 +288,20 @@ private:
                                    std::to_string(ncomp) + " components (limit " +
                                    std::to_string(kMaxZeroFilledValues) + " values)");
         }
-        if (const json* sparse = object(a, "sparse", p, false)) check_sparse(*sparse, p + "/sparse", n, csize * ncomp, csize);
+        if (const json* sparse = sub_object(a, "sparse", p, false)) check_sparse(*sparse, p + "/sparse", n, csize * ncomp, csize);
     }
 
     void check_sparse(const json& s, const std::string& p, int64_t accessor_count, size_t element, size_t csize) {
         const int64_t n = integer(s, "count", p, 1, int64_t(1) << 32, true);
         if (n > accessor_count) fail(p + "/count", "sparse accessor overrides more elements than the accessor has");
-        const json* indices = object(s, "indices", p, true);
+        const json* indices = sub_object(s, "indices", p, true);
         const std::string ip = p + "/indices";
         const int64_t iview = index(*indices, "bufferView", ip, "bufferViews", true);
         const int64_t ict = integer(*indices, "componentType", ip, 0, 1 << 20, true);
         if (ict != 5121 && ict != 5123 && ict != 5125) fail(ip + "/componentType", "invalid sparse index type");
         check_range(iview, integer(*indices, "byteOffset", ip, 0, int64_t(1) << 40, false, 0), n,
                     component_size(ict), component_size(ict), ip, false);
-        const json* values = object(s, "values", p, true);
+        const json* values = sub_object(s, "values", p, true);
         const std::string vp = p + "/values";
         const int64_t vview = index(*values, "bufferView", vp, "bufferViews", true);
         check_range(vview, integer(*values, "byteOffset", vp, 0, int64_t(1) << 40, false, 0), n, element, csize, vp, false);
@@ -283,7 +335,7 @@ private:
     }
 
     void check_texture_info(const json& m, const char* key, const std::string& p) {
-        const json* info = object(m, key, p, false);
+        const json* info = sub_object(m, key, p, false);
         if (!info) return;
         const std::string ip = p + "/" + key;
         index(*info, "index", ip, "textures", true);
@@ -293,7 +345,7 @@ private:
     }
 
     void check_material(const json& m, const std::string& p) {
-        if (const json* pbr = object(m, "pbrMetallicRoughness", p, false)) {
+        if (const json* pbr = sub_object(m, "pbrMetallicRoughness", p, false)) {
             const std::string pp = p + "/pbrMetallicRoughness";
             numbers(*pbr, "baseColorFactor", pp, 4, 0.0, 1.0);
             number(*pbr, "metallicFactor", pp, 0.0, 1.0, 1.0);
@@ -327,6 +379,7 @@ private:
     }
 
     void check_primitive(const json& prim, const std::string& p) {
+        check_property(prim, p, false);
         const json* attributes = object(prim, "attributes", p, true);
         if (attributes->empty()) fail(p + "/attributes", "must not be empty");
         int64_t vertex_count = -1;
@@ -357,6 +410,7 @@ private:
     void check_mesh(const json& m, const std::string& p) {
         check_array_of_objects(m, "primitives", p);
         if (!m.contains("primitives")) fail(p, "property 'primitives' must be defined");
+        number_array(m, "weights", p);
         for (size_t i = 0; i < m["primitives"].size(); ++i) check_primitive(m["primitives"][i], p + "/primitives/" + std::to_string(i));
     }
 
@@ -372,12 +426,13 @@ private:
         for (size_t i = 0; i < light_count_; ++i) {
             const json& l = (*punctual)["lights"][i];
             const std::string p = base + "/lights/" + std::to_string(i);
+            check_property(l, p, true);
             const std::string* type = string(l, "type", p, true);
             if (*type != "directional" && *type != "point" && *type != "spot") fail(p + "/type", "invalid light type '" + *type + "'");
             numbers(l, "color", p, 3, 0.0, 1.0);
             number(l, "intensity", p, 0.0, INFINITY, 1.0);
             number(l, "range", p, 1e-30, INFINITY, 1.0);
-            const json* spot = object(l, "spot", p, *type == "spot");
+            const json* spot = sub_object(l, "spot", p, *type == "spot");
             if (spot) {
                 const double inner = number(*spot, "innerConeAngle", p + "/spot", 0.0, kPi / 2, 0.0);
                 const double outer = number(*spot, "outerConeAngle", p + "/spot", 0.0, kPi / 2, kPi / 4);
@@ -394,6 +449,7 @@ private:
         numbers(n, "translation", p, 3, -INFINITY, INFINITY);
         numbers(n, "rotation", p, 4, -1.0, 1.0);
         numbers(n, "scale", p, 3, -INFINITY, INFINITY);
+        number_array(n, "weights", p);
         if (n.contains("matrix") && (n.contains("translation") || n.contains("rotation") || n.contains("scale"))) {
             fail(p, "a node cannot have both a matrix and TRS properties");
         }
@@ -412,9 +468,72 @@ private:
             }
         }
         if (const json* ext = object(n, "extensions", p, false)) {
-            if (const json* light = object(*ext, "KHR_lights_punctual", p + "/extensions", false)) {
+            if (const json* light = sub_object(*ext, "KHR_lights_punctual", p + "/extensions", false)) {
                 const std::string lp = p + "/extensions/KHR_lights_punctual";
                 integer(*light, "light", lp, 0, int64_t(light_count_) - 1, true);
+            }
+        }
+    }
+
+    // Cameras are not rendered (the head pose comes from --pose or the trace) but are
+    // typed by the schema like everything else.
+    void check_camera(const json& c, const std::string& p) {
+        const std::string* type = string(c, "type", p, true);
+        if (*type != "perspective" && *type != "orthographic") fail(p + "/type", "invalid camera type '" + *type + "'");
+        if (const json* persp = sub_object(c, "perspective", p, *type == "perspective")) {
+            const std::string pp = p + "/perspective";
+            required_number(*persp, "yfov", pp, 1e-30, INFINITY);
+            const double znear = required_number(*persp, "znear", pp, 1e-30, INFINITY);
+            number(*persp, "aspectRatio", pp, 1e-30, INFINITY, 1.0);
+            if (number(*persp, "zfar", pp, 1e-30, INFINITY, INFINITY) <= znear) fail(pp + "/zfar", "must be greater than znear");
+        }
+        if (const json* ortho = sub_object(c, "orthographic", p, *type == "orthographic")) {
+            const std::string op = p + "/orthographic";
+            for (const char* key : {"xmag", "ymag"}) required_number(*ortho, key, op, -INFINITY, INFINITY);
+            const double znear = required_number(*ortho, "znear", op, 0.0, INFINITY);
+            if (required_number(*ortho, "zfar", op, 1e-30, INFINITY) <= znear) fail(op + "/zfar", "must be greater than znear");
+        }
+    }
+
+    // Skins are not applied (docs/scene.md) but their references are checked.
+    void check_skin(const json& s, const std::string& p) {
+        index(s, "inverseBindMatrices", p, "accessors", false);
+        index(s, "skeleton", p, "nodes", false);
+        const auto joints = s.find("joints");
+        if (joints == s.end()) fail(p, "property 'joints' must be defined");
+        if (!joints->is_array() || joints->empty()) fail(p + "/joints", "expected a non-empty array");
+        for (size_t i = 0; i < joints->size(); ++i) {
+            const json& j = (*joints)[i];
+            if (!j.is_number_integer() || j.get<int64_t>() < 0 || j.get<size_t>() >= count("nodes"))
+                fail(p + "/joints/" + std::to_string(i), "invalid node index");
+        }
+    }
+
+    // Animations are not played (docs/scene.md) but are typed and their references checked.
+    void check_animation(const json& a, const std::string& p) {
+        for (const char* key : {"channels", "samplers"}) {
+            check_array_of_objects(a, key, p);
+            if (!a.contains(key)) fail(p, "property '" + std::string(key) + "' must be defined");
+        }
+        const json& channels = a["channels"];
+        for (size_t i = 0; i < channels.size(); ++i) {
+            const std::string cp = p + "/channels/" + std::to_string(i);
+            check_property(channels[i], cp, false);
+            integer(channels[i], "sampler", cp, 0, int64_t(a["samplers"].size()) - 1, true);
+            const json* target = sub_object(channels[i], "target", cp, true);
+            index(*target, "node", cp + "/target", "nodes", false);
+            const std::string* path = string(*target, "path", cp + "/target", true);
+            if (*path != "translation" && *path != "rotation" && *path != "scale" && *path != "weights")
+                fail(cp + "/target/path", "invalid animation path '" + *path + "'");
+        }
+        const json& samplers = a["samplers"];
+        for (size_t i = 0; i < samplers.size(); ++i) {
+            const std::string sp = p + "/samplers/" + std::to_string(i);
+            check_property(samplers[i], sp, false);
+            index(samplers[i], "input", sp, "accessors", true);
+            index(samplers[i], "output", sp, "accessors", true);
+            if (const std::string* mode = string(samplers[i], "interpolation", sp, false)) {
+                if (*mode != "LINEAR" && *mode != "STEP" && *mode != "CUBICSPLINE") fail(sp + "/interpolation", "invalid interpolation '" + *mode + "'");
             }
         }
     }

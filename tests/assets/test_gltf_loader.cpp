@@ -1,13 +1,18 @@
 // glTF loading: every file of glTF-Validator's malformed set is accepted exactly when the
-// validator reports no errors; the Khronos sample models load with sane contents.
+// validator reports no errors (and a TYPE_MISMATCH is rejected at the validator's JSON
+// pointer); minimal documents with one mistyped property each are rejected at that
+// property, as glTF-Validator does; the Khronos sample models load with sane contents.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
+#include "render/scene/gltf_json_check.hpp"
 #include "render/scene/mesh_tangents.hpp"
 #include "render/scene/scene_loader.hpp"
 #include "runtime/input_error.hpp"
@@ -40,7 +45,16 @@ TEST_P(Malformed, RejectedExactlyWhenTheValidatorFindsErrors) {
     const fs::path file = GetParam();
     std::ifstream report(file.string() + ".report.json");
     ASSERT_TRUE(report) << "no report for " << file;
-    const int errors = nlohmann::json::parse(report)["issues"]["numErrors"];
+    const nlohmann::json issues = nlohmann::json::parse(report)["issues"];
+    const int errors = issues["numErrors"];
+    // Where the validator finds a mistyped property, the rejection names one of the
+    // pointers it reports as an error (not merely some other problem of the file).
+    std::vector<std::string> type_mismatches, error_pointers;
+    for (const auto& m : issues["messages"]) {
+        if (m["severity"] != 0) continue;
+        error_pointers.push_back(m.value("pointer", ""));
+        if (m["code"] == "TYPE_MISMATCH" || m["code"] == "ARRAY_TYPE_MISMATCH") type_mismatches.push_back(m["pointer"]);
+    }
     try {
         load_gltf(file);
         EXPECT_EQ(errors, 0) << file << " loaded, but the validator reports errors";
@@ -49,6 +63,12 @@ TEST_P(Malformed, RejectedExactlyWhenTheValidatorFindsErrors) {
         const std::string message = e.what();
         EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        if (!type_mismatches.empty()) {
+            const std::string rest = message.substr(file.string().size() + 2);
+            const std::string pointer = rest.substr(0, rest.find(": "));
+            EXPECT_NE(std::find(error_pointers.begin(), error_pointers.end(), pointer), error_pointers.end())
+                << message << " (validator: TYPE_MISMATCH at " << type_mismatches.front() << ")";
+        }
     }
 }
 
@@ -60,6 +80,107 @@ std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Validator, Malformed, ::testing::ValuesIn(malformed_files()), test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Malformed);
+
+// One mistyped property per document; the pointer is where glTF-Validator reports
+// TYPE_MISMATCH (or ARRAY_TYPE_MISMATCH for an element) and nothing else as an error
+// before it in our check order. ValidatorAgrees below re-checks each verdict.
+struct MistypedProperty {
+    const char* json;
+    const char* pointer;
+};
+const MistypedProperty kMistyped[] = {
+    {R"({"asset":{"version":"2.0","generator":5}})", "/asset/generator"},
+    {R"({"asset":{"version":"2.0","copyright":[]}})", "/asset/copyright"},
+    {R"({"asset":{"version":"2.0","minVersion":2}})", "/asset/minVersion"},
+    {R"({"asset":{"version":"2.0","extensions":{"EXT_a":1}}})", "/asset/extensions/EXT_a"},
+    {R"({"asset":{"version":"2.0"},"extensions":5})", "/extensions"},
+    {R"({"asset":{"version":"2.0"},"extensionsUsed":"KHR_lights_punctual"})", "/extensionsUsed"},
+    {R"({"asset":{"version":"2.0"},"extensionsUsed":[5]})", "/extensionsUsed/0"},
+    {R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4,"name":5}]})", "/buffers/0/name"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{"name":[1]}]})", "/nodes/0/name"},
+    {R"({"asset":{"version":"2.0"},"scenes":[{"name":{}}]})", "/scenes/0/name"},
+    {R"({"asset":{"version":"2.0"},"materials":[{"name":true}]})", "/materials/0/name"},
+    {R"({"asset":{"version":"2.0"},"samplers":[{"name":1}]})", "/samplers/0/name"},
+    {R"({"asset":{"version":"2.0"},"textures":[{"name":1}]})", "/textures/0/name"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{"extensions":{"EXT_a":"x"}}]})", "/nodes/0/extensions/EXT_a"},
+    {R"({"asset":{"version":"2.0"},"materials":[{"extensions":[]}]})", "/materials/0/extensions"},
+    {R"({"asset":{"version":"2.0"},"materials":[{"pbrMetallicRoughness":{"extensions":{"EXT_a":2}}}]})",
+     "/materials/0/pbrMetallicRoughness/extensions/EXT_a"},
+    {R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":0},"extensions":5}]}]})",
+     "/meshes/0/primitives/0/extensions"},
+    {R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_lights_punctual"],)"
+     R"("extensions":{"KHR_lights_punctual":{"lights":[{"type":"point","name":1}]}}})",
+     "/extensions/KHR_lights_punctual/lights/0/name"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{"weights":3}]})", "/nodes/0/weights"},
+    {R"({"asset":{"version":"2.0"},"meshes":[{"weights":{},"primitives":[{"attributes":{"POSITION":0}}]}]})",
+     "/meshes/0/weights"},
+    {R"({"asset":{"version":"2.0"},"cameras":[{"type":5}]})", "/cameras/0/type"},
+    {R"({"asset":{"version":"2.0"},"cameras":[{"type":"perspective","perspective":5}]})", "/cameras/0/perspective"},
+    {R"({"asset":{"version":"2.0"},"cameras":[{"type":"perspective","perspective":{"yfov":"a","znear":0.1}}]})",
+     "/cameras/0/perspective/yfov"},
+    {R"({"asset":{"version":"2.0"},"cameras":[{"type":"orthographic","orthographic":{"xmag":1,"ymag":1,"zfar":2,"znear":"b"}}]})",
+     "/cameras/0/orthographic/znear"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{}],"skins":[{"joints":"a"}]})", "/skins/0/joints"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{}],"skins":[{"joints":[0],"skeleton":"a"}]})", "/skins/0/skeleton"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{}],"skins":[{"joints":[0],"name":3}]})", "/skins/0/name"},
+    {R"({"asset":{"version":"2.0"},"animations":[{"channels":5,"samplers":[]}]})", "/animations/0/channels"},
+    {R"({"asset":{"version":"2.0"},"nodes":[{}],"animations":[{"channels":[{"sampler":0,"target":{"node":0,"path":5}}],)"
+     R"("samplers":[{"input":0,"output":0}]}]})",
+     "/animations/0/channels/0/target/path"},
+};
+
+TEST(GltfTypeChecks, EachMistypedPropertyIsRejectedAtItsPointer) {
+    for (const MistypedProperty& c : kMistyped) {
+        SCOPED_TRACE(c.json);
+        try {
+            check_gltf_json(nlohmann::json::parse(c.json), "case.gltf");
+            ADD_FAILURE() << "accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("case.gltf: " + std::string(c.pointer) + ": ", 0), 0u) << e.what();
+        }
+    }
+}
+
+// The same documents with the property well typed (or absent) pass the JSON check, so
+// the rejections above are about the types and nothing else in the documents.
+TEST(GltfTypeChecks, WellTypedPropertiesAreAccepted) {
+    const char* ok[] = {
+        R"({"asset":{"version":"2.0","generator":"g","copyright":"c","minVersion":"2.0","extensions":{"EXT_a":{}}},)"
+        R"("extensionsUsed":["EXT_a"],"extras":5,"nodes":[{"name":"n","weights":[0.5],"extras":"x","extensions":{"EXT_a":{}}}],)"
+        R"("scenes":[{"name":"s","nodes":[0]}],"skins":[{"joints":[0],"skeleton":0,"name":"k"}],)"
+        R"("cameras":[{"type":"perspective","perspective":{"yfov":1,"znear":0.1}},)"
+        R"({"type":"orthographic","orthographic":{"xmag":1,"ymag":1,"zfar":2,"znear":0}}]})",
+    };
+    for (const char* json : ok) {
+        SCOPED_TRACE(json);
+        EXPECT_NO_THROW(check_gltf_json(nlohmann::json::parse(json), "case.gltf"));
+    }
+}
+
+// glTF-Validator itself reports TYPE_MISMATCH (or ARRAY_TYPE_MISMATCH) at each case's
+// pointer: the table above is its verdict, not ours.
+TEST(GltfTypeChecks, ValidatorAgrees) {
+    const fs::path tools = fs::path(PARALLAX_SOURCE_DIR) / "tools";
+    if (!fs::exists(tools / "node_modules/gltf-validator"))
+        GTEST_SKIP() << "skipped: glTF-Validator not installed (run: cd tools && npm install)";
+    const fs::path file = fs::temp_directory_path() / "parallax_type_case.gltf";
+    const fs::path report = fs::temp_directory_path() / "parallax_type_case.report.json";
+    for (const MistypedProperty& c : kMistyped) {
+        SCOPED_TRACE(c.json);
+        std::ofstream(file) << c.json;
+        const std::string cmd = "node '" + (tools / "validate-gltf.js").string() + "' '" + file.string() + "' > '" +
+                                report.string() + "'";
+        EXPECT_NE(std::system(cmd.c_str()), 0) << "the validator accepts it";
+        std::ifstream in(report);
+        const nlohmann::json verdict = nlohmann::json::parse(in);  // kept: the loop refers into it
+        bool found = false;
+        for (const auto& m : verdict["issues"]["messages"])
+            found |= (m["code"] == "TYPE_MISMATCH" || m["code"] == "ARRAY_TYPE_MISMATCH") && m["pointer"] == c.pointer;
+        EXPECT_TRUE(found) << "no TYPE_MISMATCH at " << c.pointer;
+    }
+    fs::remove(file);
+    fs::remove(report);
+}
 
 TEST(GltfLoader, MalformedFolderPresent) {
     REQUIRE_SHARED_DATA();
