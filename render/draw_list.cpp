@@ -16,9 +16,9 @@ float distance_to_bounds(const glm::mat4& world, const glm::vec3& bounds_min, co
 }
 
 DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer,
-                         float per_vertex_beyond) {
+                         float per_vertex_beyond, OpaqueOrder order) {
     DrawList list;
-    std::vector<std::pair<float, DrawItem>> blended;
+    std::vector<std::pair<float, DrawItem>> blended, opaque;
     for (int i = 0; i < static_cast<int>(scene.instances.size()); ++i) {
         const Instance& inst = scene.instances[i];
         const Primitive& prim = scene.primitives[inst.primitive];
@@ -33,14 +33,14 @@ DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::
         const bool far = std::isfinite(per_vertex_beyond) &&
                          distance_to_bounds(inst.world, prim.bounds_min, prim.bounds_max, viewer) >= per_vertex_beyond;
         DrawItem item{i, m.double_sided, m.rate == ShadingRate::PerVertex || far};
-        if (m.alpha_mode == AlphaMode::Blend) {
-            glm::vec3 centre = glm::vec3(inst.world * glm::vec4(0.5f * (prim.bounds_min + prim.bounds_max), 1.0f));
-            blended.emplace_back(glm::dot(centre - viewer, centre - viewer), item);
-        } else {
-            list.opaque.push_back(item);
-        }
+        const glm::vec3 centre = glm::vec3(inst.world * glm::vec4(0.5f * (prim.bounds_min + prim.bounds_max), 1.0f));
+        const float distance2 = glm::dot(centre - viewer, centre - viewer);
+        (m.alpha_mode == AlphaMode::Blend ? blended : opaque).emplace_back(distance2, item);
     }
     std::stable_sort(blended.begin(), blended.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    if (order == OpaqueOrder::FrontToBack)
+        std::stable_sort(opaque.begin(), opaque.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [distance, item] : opaque) list.opaque.push_back(item);
     for (const auto& [distance, item] : blended) list.blended.push_back(item);
     return list;
 }

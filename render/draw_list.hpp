@@ -23,11 +23,16 @@ struct DrawList {
     uint32_t culled = 0;
 };
 
+// Opaque draws nearest first (by the centre of their bounds), so that the depth test
+// rejects what they hide before it is shaded; or in scene order (only to measure that).
+enum class OpaqueOrder { FrontToBack, Scene };
+
 // `per_vertex_beyond`: instances whose world bounds lie entirely at least this far from
 // the viewer are shaded per vertex whatever their material says; 0 means every instance,
 // including one whose bounds hold the viewer (distance 0).
 DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::vec3& viewer,
-                         float per_vertex_beyond = std::numeric_limits<float>::infinity());
+                         float per_vertex_beyond = std::numeric_limits<float>::infinity(),
+                         OpaqueOrder order = OpaqueOrder::FrontToBack);
 
 // Distance from `point` to the world-space box around an instance's local bounds (0 inside).
 float distance_to_bounds(const glm::mat4& world, const glm::vec3& bounds_min, const glm::vec3& bounds_max,

@@ -85,7 +85,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     if (const auto light = shadowed_spot_light(scene))
         spot_shadow_ = std::make_unique<SpotShadowPass>(ctx, scene, *scene_gpu_, *frame_,
                                                         spot_shadow_settings(scene.lights[*light]));
-    forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_);
+    forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_, options.forward_ablation);
     display_encode_ = std::make_unique<DisplayEncodePass>(ctx, *frame_);
     panel_ = make_panel_pass(ctx, *frame_, hmd, options);
     if (shadow_) graph_.add_pass(shadow_.get());
@@ -146,7 +146,7 @@ void StereoRenderer::set_stereo_mode(StereoMode mode) {
 void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     const auto eyes = eye_views(hmd_, head);
     DrawList draws = build_draw_list(scene_, stereo_cull_frustum(eyes, head), glm::vec3(head.position),
-                                     options_.per_vertex_beyond);
+                                     options_.per_vertex_beyond, opaque_order(options_.forward_ablation));
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
     forward_->set_draws(std::move(draws));
@@ -219,6 +219,8 @@ FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
     prepare_frame(head, stats);
     stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     submit(phase, stats);
+    stats.draw_calls = forward_->recorded().draw_calls;
+    stats.descriptor_binds = forward_->recorded().descriptor_binds;
     return stats;
 }
 
@@ -231,6 +233,51 @@ FrameStats StereoRenderer::composite(const Pose& display_pose) {
     frame_->set_timewarp(rendered_pose_.orientation, display_pose.orientation);
     submit(FramePhase::Composite, stats);
     return stats;
+}
+
+RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
+    RooflineWork work;
+    const auto eyes = eye_views(hmd_, head);
+    const DrawList draws = build_draw_list(scene_, stereo_cull_frustum(eyes, head), glm::vec3(head.position),
+                                           options_.per_vertex_beyond);
+    for (const auto* items : {&draws.opaque, &draws.blended})
+        for (const DrawItem& item : *items) {
+            const Instance& inst = scene_.instances[item.instance];
+            const Primitive& prim = scene_.primitives[inst.primitive];
+            for (uint32_t i = 0; i + 2 < prim.index_count; i += 3) {
+                std::array<glm::vec3, 3> corner;
+                for (uint32_t c = 0; c < 3; ++c) {
+                    const Vertex& v = scene_.vertices[prim.vertex_offset + scene_.indices[prim.first_index + i + c]];
+                    corner[c] = glm::vec3(inst.world * glm::vec4(v.position, 1.0f));
+                }
+                work.triangles.positions.insert(work.triangles.positions.end(), corner.begin(), corner.end());
+                // Drawn without culling: in the probe (which culls back faces) both windings.
+                if (item.double_sided) work.triangles.positions.insert(work.triangles.positions.end(), corner.rbegin(), corner.rend());
+            }
+        }
+    for (size_t e = 0; e < 2; ++e) work.view_projection[e] = eyes[e].projection * eyes[e].view;
+    const FrameExtents& ext = graph_.extents();
+    work.render = ext.render();
+    const std::vector<std::string> names = graph_.pass_names();
+    auto runs = [&](const char* pass) { return std::find(names.begin(), names.end(), pass) != names.end(); };
+    if (runs("forward")) work.passes.push_back({"forward", work.render, kHdrColorFormat, forward_->fetches_per_pixel(draws), true});
+    if (runs("display_encode")) {
+        FetchMix one;
+        add_fetches(one, kHdrColorFormat, 1);
+        work.passes.push_back({"display_encode", work.render, kDisplayColorFormat, one, false});
+    }
+    // The panel pass, per-pixel (`distortion`) or lens mesh (`lens_mesh`), against the same
+    // bound: a fullscreen pass at panel size with one fetch per pixel, three (one per
+    // channel) when the lens has chromatic aberration to undo (the mesh shades fewer pixels).
+    for (const char* panel_pass : {"distortion", "lens_mesh"}) {
+        if (!runs(panel_pass)) continue;
+        const auto& chroma = hmd_.distortion.chroma;
+        const bool per_channel = options_.distortion && !(chroma[0] == chroma[1] && chroma[1] == chroma[2]);
+        FetchMix fetches;
+        add_fetches(fetches, kDisplayColorFormat, per_channel ? 3 : 1);
+        work.passes.push_back({panel_pass, ext.panel_rendered(), kPanelFormat, fetches, false});
+    }
+    return work;
 }
 
 StereoImages StereoRenderer::read_back() {

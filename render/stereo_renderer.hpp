@@ -14,6 +14,7 @@
 #include "render/hmd/hmd_profile.hpp"
 #include "render/lens_mesh.hpp"
 #include "render/ibl/environment_lighting.hpp"
+#include "render/roofline.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_views.hpp"
 #include "tracking/pose.hpp"
@@ -53,6 +54,9 @@ struct RendererOptions {
     // Image-based-lighting precompute settings; empty: default_ibl_settings() (disk cache on).
     // `parallax tradeoff --knob ibl` sets the sample counts and turns the cache off.
     std::optional<IblSettings> ibl;
+    // Measurement only (`parallax bench --forward-ablation`): ForwardAblation bits, each
+    // dropping or undoing one part of the forward pass's work. 0 in every real frame.
+    uint32_t forward_ablation = 0;
 };
 
 // What the report's "distortion" field says: "mesh", "per-pixel" or "off".
@@ -62,8 +66,10 @@ struct FrameStats {
     std::vector<PassTime> passes;  // in execution order
     double gpu_ms = 0.0;           // sum over passes
     double cpu_record_ms = 0.0;    // culling, uniforms, command recording
-    uint32_t draws = 0;
+    uint32_t draws = 0;             // instances in the draw list
     uint32_t culled = 0;
+    uint32_t draw_calls = 0;        // vkCmdDraw* the forward pass recorded (every view scope)
+    uint32_t descriptor_binds = 0;  // vkCmdBindDescriptorSets the forward pass recorded
 };
 
 struct StereoImages {
@@ -108,6 +114,9 @@ public:
     const vk::Image& panel_image() const { return graph_.image("panel"); }
     VkExtent2D panel_extent() const { return graph_.extents().panel_rendered(); }
     const HmdProfile& hmd() const { return hmd_; }
+    // What the frame for `head` does, pass by pass, for `parallax bench --roofline`: its
+    // sizes, its visible triangles and each pass's fetches per pixel (render/roofline.hpp).
+    RooflineWork roofline_work(const Pose& head) const;
     const RendererOptions& options() const { return options_; }
 
 private:

@@ -37,11 +37,21 @@ vec3 shading_normal(Material m, bool front) {
     return normalize(mat3(t, b, n) * tn);
 }
 
+// ABLATE_MATERIAL's stand-in: a grey rough dielectric without textures.
+const Material kConstantMaterial = Material(vec4(0.6, 0.6, 0.6, 1.0), vec4(0.0, 0.0, 0.0, 0.5), vec4(0.0, 0.8, 1.0, 1.0),
+                                            ivec4(-1), ivec4(-1, 0, 0, 0), vec4(0.0), vec4(0.0));
+
 void main() {
-    Material m = materials[draw.material];
+    // An if, not ?: (glslang's select of the table's and the constant's struct types is invalid SPIR-V).
+    Material m = kConstantMaterial;
+    if (!ablated(ABLATE_MATERIAL)) m = materials[draw.material];
     vec4 base = m.base_color * fetch(m.textures0.x, base_color_texture, vec4(1.0));
     int alpha_mode = m.textures1.y;
-    if (alpha_mode == 1 && base.a < m.emissive_alpha_cutoff.a) discard;
+    if ((SCENE_HAS_ALPHA_MASK || ablated(UNDO_NO_DISCARD)) && alpha_mode == 1 && base.a < m.emissive_alpha_cutoff.a) discard;
+    if (ablated(ABLATE_SHADING)) {
+        out_color = vec4(base.rgb, 1.0);
+        return;
+    }
 
     vec2 roughness_metallic = fetch(m.textures0.y, metallic_roughness_texture, vec4(1.0)).gb;
     Surface s = material_surface(m, base.rgb, roughness_metallic);

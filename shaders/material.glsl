@@ -23,6 +23,23 @@ const uint MODEL_REFRACTION_TWO_INTERFACES = 5u;
 layout(constant_id = 2) const uint SCENE_SHADING_MODELS = 63u;
 bool scene_uses(uint model) { return (SCENE_SHADING_MODELS & (1u << model)) != 0u; }
 
+// Some material of the scene is alpha-masked (render/passes/forward_pass.cpp). Without one
+// the fragment shader holds no `discard`, so the device may test depth before shading.
+layout(constant_id = 3) const bool SCENE_HAS_ALPHA_MASK = true;
+
+// Measurement only (`parallax bench --forward-ablation`, docs/performance.md): each bit
+// drops one part of the forward shaders' work to see what it costs. 0 in every real frame.
+layout(constant_id = 5) const uint FORWARD_ABLATION = 0u;
+const uint ABLATE_IBL = 1u;        // no environment lighting (no IBL fetches)
+const uint ABLATE_LIGHTS = 2u;     // no punctual lights
+const uint ABLATE_MATERIAL = 4u;   // the material from a constant, not the table (no per-fragment read)
+const uint ABLATE_SHADING = 8u;    // base colour only: raster, interpolation and store
+// The state before an optimisation, to measure it: the light loop bounded by the uniform
+// count, and the alpha-mask `discard` kept although no material masks.
+const uint UNDO_CONSTANT_LIGHT_LOOP = 16u;
+const uint UNDO_NO_DISCARD = 32u;
+bool ablated(uint part) { return (FORWARD_ABLATION & part) != 0u; }
+
 // One descriptor set per material: its factors and its five textures (a 1×1 white
 // stand-in where the material has none; the index < 0 says to ignore it).
 layout(set = 1, binding = 0, std430) readonly buffer Materials { Material materials[]; };

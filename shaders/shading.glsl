@@ -19,12 +19,17 @@ Surface material_surface(Material m, vec3 base, vec2 roughness_metallic) {
     return s;
 }
 
+// The scene's punctual lights (render/passes/forward_pass.cpp, ≤ MAX_LIGHTS): a constant
+// loop bound, so the loop unrolls and each light's uniform reads have a constant index.
+layout(constant_id = 4) const uint SCENE_LIGHT_COUNT = MAX_LIGHTS;
+
 Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
-    Reflected total = environment_reflected(s, n, v);
+    Reflected total = ablated(ABLATE_IBL) ? Reflected(vec3(0.0), vec3(0.0)) : environment_reflected(s, n, v);
     total.diffuse *= occlusion;
     total.specular *= occlusion;
-    if (s.model >= MODEL_MIRROR) return total;
-    for (uint i = 0u; i < frame.counts.x; ++i) {
+    if (s.model >= MODEL_MIRROR || ablated(ABLATE_LIGHTS)) return total;
+    uint count = ablated(UNDO_CONSTANT_LIGHT_LOOP) ? frame.counts.x : SCENE_LIGHT_COUNT;
+    for (uint i = 0u; i < count; ++i) {
         vec3 l;
         vec3 incident = light_incidence(frame.lights[i], p, l);
         if (dot(n, l) <= 0.0) continue;

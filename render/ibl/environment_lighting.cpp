@@ -23,7 +23,7 @@
 namespace parallax {
 namespace {
 
-constexpr VkFormat kCubeFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr VkFormat kCubeFormat = kIblCubeFormat;
 constexpr size_t kTexelBytes = 8;
 constexpr VkImageUsageFlags kCubeUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
@@ -320,7 +320,7 @@ void EnvironmentLighting::record_phong_chain(VkCommandBuffer cmd, ibl::ComputeKe
 
 void EnvironmentLighting::build_brdf_lut(vk::VulkanContext& ctx) {
     const uint32_t size = settings_.lut_size;
-    brdf_lut_ = vk::Image(ctx, vk::ImageInfo{kCubeFormat, {size, size}, 1, 1,
+    brdf_lut_ = vk::Image(ctx, vk::ImageInfo{kIblLutFormat, {size, size}, 1, 1,
                                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     const VkDescriptorType types[] = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};

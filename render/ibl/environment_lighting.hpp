@@ -37,6 +37,11 @@ struct IblSettings {
 };
 // Shininess of the Phong chain's level 0 (mirrored as PHONG_TOP_SHININESS in shaders/brdf.glsl).
 constexpr float kPhongTopShininess = 1024.0f;
+
+// The texel formats the forward pass fetches per pixel (the roofline counts them).
+constexpr VkFormat kIblCubeFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // irradiance, pre-filtered, Phong cubes
+constexpr VkFormat kIblLutFormat = VK_FORMAT_R16G16B16A16_SFLOAT;   // split-sum BRDF table
+
 // The shininess level `level` of the Phong chain holds.
 float phong_level_shininess(uint32_t level);
 

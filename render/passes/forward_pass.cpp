@@ -1,7 +1,9 @@
 #include "render/passes/forward_pass.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
+#include "render/ibl/environment_lighting.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "render/vk/check.hpp"
@@ -45,8 +47,9 @@ vk::Handle<VkSampler> make_shadow_sampler(VkDevice device) {
 
 }  // namespace
 
-ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame)
-    : ctx_(ctx), scene_(scene), gpu_(gpu), frame_(frame) {
+ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
+                         uint32_t ablation)
+    : ctx_(ctx), scene_(scene), gpu_(gpu), frame_(frame), ablation_(ablation) {
     VkDevice device = ctx.device();
     const vk::DescriptorBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
@@ -125,8 +128,15 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.view_mask = setup.view_mask;
     // By constant_id: 0 SCENE_HAS_CASCADES and 1 SCENE_HAS_SPOT_SHADOW (no shadow code
     // without the maps, shaders/shadow_sampling.glsl), 2 SCENE_SHADING_MODELS (only the
-    // models the materials use, shaders/material.glsl).
-    desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials())};
+    // models the materials use), 3 SCENE_HAS_ALPHA_MASK (no discard without a masked
+    // material: depth can be tested before shading), 5 FORWARD_ABLATION (measurement
+    // only; all in shaders/material.glsl), 4 SCENE_LIGHT_COUNT (shaders/shading.glsl: a
+    // constant light loop, the count FrameResources::set_lights writes).
+    const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
+                                        [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
+    const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
+    desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials()),
+                           uint32_t(alpha_mask), light_count, ablation_};
     VkDevice device = ctx_.device();
     opaque_ = vk::make_graphics_pipeline(device, desc);
 
@@ -141,6 +151,43 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.alpha_blend = false;
     desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // only where depth is still the cleared far value
     sky_ = vk::make_graphics_pipeline(device, desc);
+}
+
+FetchMix ForwardPass::fetches_per_pixel(const DrawList& draws) const {
+    // Mirrors forward.frag, brdf.glsl environment_reflected and shadow_sampling.glsl.
+    constexpr VkFormat kMaterialTexture = VK_FORMAT_R8G8B8A8_UNORM;  // RGBA8 / sRGB, trilinear
+    const bool environment = scene_.environment.kind != Environment::Kind::None;
+    auto pcf_taps = [](int radius) { return uint32_t((2 * radius + 1) * (2 * radius + 1)); };
+    FetchMix most;
+    for (const auto* items : {&draws.opaque, &draws.blended})
+        for (const DrawItem& item : *items) {
+            const Material& m = gpu_.materials()[gpu_.material_index(scene_.primitives[scene_.instances[item.instance].primitive].material)];
+            FetchMix mix;
+            for (int texture : {m.base_color_texture, m.metallic_roughness_texture, m.normal_texture,
+                                m.occlusion_texture, m.emissive_texture})
+                if (texture >= 0) add_fetches(mix, kMaterialTexture, 2);
+            if (!item.per_vertex) {
+                if (environment) {
+                    switch (m.model) {
+                        case ShadingModel::MetallicRoughness:
+                        case ShadingModel::Pbs:  // irradiance, BRDF table, pre-filtered (trilinear)
+                            add_fetches(mix, kIblCubeFormat, 1);
+                            add_fetches(mix, kIblLutFormat, 1);
+                            add_fetches(mix, kIblCubeFormat, 2);
+                            break;
+                        case ShadingModel::LambertPhong: add_fetches(mix, kIblCubeFormat, 3); break;  // irradiance, Phong (trilinear)
+                        case ShadingModel::Mirror: add_fetches(mix, kIblCubeFormat, 2); break;  // irradiance, mirror
+                        case ShadingModel::Refraction: add_fetches(mix, kIblCubeFormat, 3); break;  // irradiance, two directions
+                    }
+                }
+                if (const auto light = shadowed_light(scene_))
+                    add_fetches(mix, kDepthFormat, pcf_taps(cascade_settings(scene_.lights[*light]).pcf_radius));
+                if (const auto light = shadowed_spot_light(scene_))
+                    add_fetches(mix, kDepthFormat, pcf_taps(spot_shadow_settings(scene_.lights[*light]).pcf_radius));
+            }
+            if (mix.total() > most.total()) most = mix;
+        }
+    return most;
 }
 
 void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>& items) {
@@ -158,17 +205,20 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         if (pc.material != bound_material) {
             VkDescriptorSet set = gpu_.material_set(pc.material);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &set, 0, nullptr);
+            ++recorded_.descriptor_binds;
             bound_material = pc.material;
         }
         vkCmdSetCullMode(ctx.cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(pc), &pc);
         vkCmdDrawIndexed(ctx.cmd, prim.index_count, 1, prim.first_index, prim.vertex_offset, 0);
+        ++recorded_.draw_calls;
     }
 }
 
 void ForwardPass::record(const PassContext& ctx) {
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_, 0, nullptr);
+    ++recorded_.descriptor_binds;
     if (!draws_.opaque.empty() || !draws_.blended.empty()) {
         VkDeviceSize offset = 0;
         VkBuffer vertices = gpu_.vertices();
@@ -184,6 +234,7 @@ void ForwardPass::record(const PassContext& ctx) {
     vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);
     vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
     vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    ++recorded_.draw_calls;
     if (!draws_.blended.empty()) {
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended_);
         draw_items(ctx, draws_.blended);

@@ -7,6 +7,7 @@
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
+#include "render/roofline.hpp"
 #include "render/scene_gpu.hpp"
 
 namespace parallax {
@@ -14,16 +15,46 @@ namespace parallax {
 constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+// Measurement only (RendererOptions::forward_ablation; mirrors ABLATE_* / UNDO_* in
+// shaders/material.glsl): drop one part of the forward pass's work, or undo one of its
+// optimisations, to see what it costs (docs/performance.md).
+enum ForwardAblation : uint32_t {
+    kAblateIbl = 1,                // no environment lighting
+    kAblateLights = 2,             // no punctual lights
+    kAblateMaterial = 4,           // a constant material, no per-fragment table read
+    kAblateShading = 8,            // base colour only
+    kUndoConstantLightLoop = 16,   // the light loop bounded by the uniform count
+    kUndoNoDiscard = 32,           // keep the alpha-mask discard without masked materials
+    kUndoFrontToBack = 64,         // opaque draws in scene order
+};
+inline OpaqueOrder opaque_order(uint32_t ablation) {
+    return (ablation & kUndoFrontToBack) ? OpaqueOrder::Scene : OpaqueOrder::FrontToBack;
+}
+
 class ForwardPass final : public RenderPass {
 public:
-    ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame);
+    ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
+                uint32_t ablation = 0);
 
     std::string name() const override { return "forward"; }
     PassIO declare() const override;
     void prepare(const PassSetup& setup) override;
     void record(const PassContext& ctx) override;
 
-    void set_draws(DrawList draws) { draws_ = std::move(draws); }
+    void set_draws(DrawList draws) {
+        draws_ = std::move(draws);
+        recorded_ = {};
+    }
+    // What record() issued since set_draws(): draw calls and descriptor-set binds, every
+    // view scope counted (the two-pass fallback records the pass once per eye).
+    struct RecordedCommands {
+        uint32_t draw_calls = 0;
+        uint32_t descriptor_binds = 0;
+    };
+    RecordedCommands recorded() const { return recorded_; }
+    // Bilinear fetches per pixel forward.frag does for these draws (the material with the
+    // most, trilinear counted as two): the roofline's fetch bound of this pass.
+    FetchMix fetches_per_pixel(const DrawList& draws) const;
 
 private:
     void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items);
@@ -33,7 +64,9 @@ private:
     const Scene& scene_;
     const SceneGpu& gpu_;
     const FrameResources& frame_;
+    uint32_t ablation_ = 0;  // ForwardAblation bits
     DrawList draws_;
+    RecordedCommands recorded_;
     vk::Handle<VkDescriptorSetLayout> frame_layout_;
     vk::Handle<VkDescriptorPool> pool_;
     VkDescriptorSet frame_set_ = VK_NULL_HANDLE;

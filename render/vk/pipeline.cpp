@@ -18,7 +18,9 @@ Handle<VkShaderModule> make_shader(VkDevice device, std::span<const uint32_t> sp
 
 Handle<VkPipeline> make_graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
     auto vs = make_shader(device, desc.vertex_spirv);
-    auto fs = make_shader(device, desc.fragment_spirv);
+    // No fragment shader: a depth-only pipeline (the roofline's triangle probe).
+    Handle<VkShaderModule> fs;
+    if (!desc.fragment_spirv.empty()) fs = make_shader(device, desc.fragment_spirv);
     std::vector<VkSpecializationMapEntry> entries;
     for (uint32_t i = 0; i < desc.specialization.size(); ++i)
         entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
@@ -96,7 +98,7 @@ Handle<VkPipeline> make_graphics_pipeline(VkDevice device, const GraphicsPipelin
 
     info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
     info.pNext = &rendering;
-    info.stageCount = static_cast<uint32_t>(stages.size());
+    info.stageCount = desc.fragment_spirv.empty() ? 1u : static_cast<uint32_t>(stages.size());
     info.pStages = stages.data();
     info.pVertexInputState = &vertex;
     info.pInputAssemblyState = &assembly;

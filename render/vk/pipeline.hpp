@@ -15,7 +15,7 @@ Handle<VkShaderModule> make_shader(VkDevice device, std::span<const uint32_t> sp
 
 struct GraphicsPipelineDesc {
     std::span<const uint32_t> vertex_spirv;
-    std::span<const uint32_t> fragment_spirv;
+    std::span<const uint32_t> fragment_spirv;  // empty: no fragment stage (depth only)
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::vector<VkVertexInputBindingDescription> vertex_bindings;
     std::vector<VkVertexInputAttributeDescription> vertex_attributes;

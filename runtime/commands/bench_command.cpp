@@ -10,6 +10,8 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "render/multiview_probe.hpp"
+#include "render/passes/forward_pass.hpp"
+#include "render/roofline.hpp"
 #include "render/stereo_renderer.hpp"
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/frame/frame_time_plot.hpp"
@@ -34,8 +36,39 @@ struct BenchFlags {
     float per_vertex_beyond = -1.0f;  // < 0: off (every material as it asks)
     std::string distortion = "mesh";  // or per-pixel, or both (adds distortion_comparison)
     uint32_t lens_mesh_cells = kDefaultLensMeshCells;
+    bool roofline = false;  // also measure each pass's bound (render/roofline.hpp)
+    std::vector<std::string> forward_ablation;  // names of ForwardAblation bits (measurement only)
     DeviceFlags device;
 };
+
+// `--forward-ablation` names (docs/performance.md): each drops or undoes one part of the
+// forward pass's work, to measure it. The images are then not the scene's.
+const std::map<std::string, uint32_t>& ablation_names() {
+    static const std::map<std::string, uint32_t> names{
+        {"no-ibl", kAblateIbl},
+        {"no-lights", kAblateLights},
+        {"no-material-read", kAblateMaterial},
+        {"no-shading", kAblateShading},
+        {"dynamic-light-loop", kUndoConstantLightLoop},
+        {"keep-discard", kUndoNoDiscard},
+        {"scene-order", kUndoFrontToBack},
+    };
+    return names;
+}
+
+uint32_t ablation_bits(const std::vector<std::string>& names) {
+    uint32_t bits = 0;
+    for (const std::string& name : names) {
+        const auto it = ablation_names().find(name);
+        if (it == ablation_names().end()) {
+            std::string known;
+            for (const auto& [n, bit] : ablation_names()) known += (known.empty() ? "" : ", ") + n;
+            throw InputError("--forward-ablation: unknown '" + name + "' (known: " + known + ")");
+        }
+        bits |= it->second;
+    }
+    return bits;
+}
 
 double percentile(std::vector<double> values, double p) {
     if (values.empty()) return 0.0;
@@ -57,6 +90,7 @@ Pose frame_pose(const Pose& start, int frame) {
 struct ModeResult {
     std::vector<double> frame_ms;
     std::map<std::string, std::vector<double>> pass_ms;
+    std::vector<double> draw_calls, descriptor_binds;
 };
 
 ModeResult run_mode(StereoRenderer& renderer, StereoMode mode, const Pose& start, int frames) {
@@ -69,6 +103,8 @@ ModeResult run_mode(StereoRenderer& renderer, StereoMode mode, const Pose& start
         if (i < 0) continue;
         result.frame_ms.push_back(ms);
         for (const PassTime& p : stats.passes) result.pass_ms[p.pass].push_back(p.gpu_ms);
+        result.draw_calls.push_back(stats.draw_calls);
+        result.descriptor_binds.push_back(stats.descriptor_binds);
         if ((i + 1) % 10 == 0 || i + 1 == frames)
             std::fprintf(stderr, "\r%s: frame %d/%d (%.1f ms)   ", to_string(mode), i + 1, frames, ms);
     }
@@ -130,7 +166,48 @@ nlohmann::json summary(const ModeResult& r) {
     nlohmann::json passes = nlohmann::json::object();
     for (const auto& [name, ms] : r.pass_ms) passes[name] = percentile(ms, 0.5);
     return {{"median_ms", percentile(r.frame_ms, 0.5)}, {"p99_ms", percentile(r.frame_ms, 0.99)},
-            {"frames", r.frame_ms.size()}, {"pass_gpu_ms", passes}};
+            {"frames", r.frame_ms.size()}, {"pass_gpu_ms", passes},
+            {"forward_draw_calls", percentile(r.draw_calls, 0.5)},
+            {"forward_descriptor_binds", percentile(r.descriptor_binds, 0.5)}};
+}
+
+nlohmann::json line_json(const FetchLine& line) {
+    nlohmann::json measured = nlohmann::json::object();
+    for (const auto& [k, ms] : line.measured_ms) measured[std::to_string(k)] = ms;
+    return {{"measured_ms", measured}, {"fixed_ms", line.fixed_ms}, {"per_fetch_ms", line.per_fetch_ms}};
+}
+
+// The roofline section: the probes, and per pass its bound and its ratio to it (the
+// multiview frames' median pass time over the bound; the two-pass frames' beside it).
+nlohmann::json roofline_json(const RooflineResult& roofline, const ModeResult& multiview, const ModeResult& two_pass,
+                             uint32_t repeats) {
+    nlohmann::json probes = nlohmann::json::array();
+    for (const FullscreenCosts& c : roofline.fullscreen)
+        probes.push_back({{"extent", {c.extent.width, c.extent.height}},
+                          {"target_format", c.target == VK_FORMAT_R16G16B16A16_SFLOAT ? "RGBA16F" : "RGBA8"},
+                          {"trivial_ms", c.trivial_ms},
+                          {"rgba8", line_json(c.rgba8)},
+                          {"rgba16f", line_json(c.rgba16f)}});
+    nlohmann::json passes = nlohmann::json::object();
+    for (const auto& [pass, bound] : roofline.bounds) {
+        const auto times = multiview.pass_ms.find(pass);
+        if (times == multiview.pass_ms.end()) continue;
+        const double ms = percentile(times->second, 0.5);
+        passes[pass] = {{"construction", bound.construction}, {"bound_ms", bound.bound_ms}, {"pass_ms", ms},
+                        {"ratio", ms / bound.bound_ms}};
+        if (const auto two = two_pass.pass_ms.find(pass); two != two_pass.pass_ms.end())
+            passes[pass]["ratio_two_pass"] = percentile(two->second, 0.5) / bound.bound_ms;
+    }
+    nlohmann::json unbounded = nlohmann::json::array();
+    for (const auto& [pass, ms] : multiview.pass_ms)
+        if (!passes.contains(pass)) unbounded.push_back(pass);
+    return {{"repeats_per_probe", repeats},
+            {"depth_only", {{"extent", {roofline.depth_only.extent.width, roofline.depth_only.extent.height}},
+                            {"triangles_per_eye", roofline.depth_only.triangles},
+                            {"ms", roofline.depth_only.ms}}},
+            {"fullscreen", probes},
+            {"passes", passes},
+            {"passes_without_bound", unbounded}};
 }
 
 void run_bench(const BenchFlags& flags) {
@@ -151,8 +228,16 @@ void run_bench(const BenchFlags& flags) {
     options.resolution_scale = flags.scale;
     options.shadow_per_eye = flags.shadow_per_eye;
     if (flags.per_vertex_beyond >= 0.0f) options.per_vertex_beyond = flags.per_vertex_beyond;
+    options.forward_ablation = ablation_bits(flags.forward_ablation);
     StereoRenderer renderer(ctx, hmd, scene, options);
     const ModeResult multiview = run_mode(renderer, StereoMode::Multiview, start, flags.frames);
+    // The bounds right after the multiview frames they are compared with, in the same run.
+    const uint32_t repeats = static_cast<uint32_t>(std::clamp(flags.frames, 3, 15));
+    std::optional<RooflineResult> roofline;
+    if (flags.roofline) {
+        std::fprintf(stderr, "roofline: measuring the bounds (%u repeats per probe)\n", repeats);
+        roofline = measure_roofline(ctx, renderer.roofline_work(start), repeats);
+    }
     const ModeResult two_pass = run_mode(renderer, StereoMode::TwoPass, start, flags.frames);
     nlohmann::json comparison = nullptr;
     if (compare)
@@ -163,12 +248,14 @@ void run_bench(const BenchFlags& flags) {
     nlohmann::json report = {{"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
                              {"resolution_scale", flags.scale}, {"shadow_per_eye", flags.shadow_per_eye},
                              {"distortion", distortion_label(options)},
+                             {"forward_ablation", flags.forward_ablation},
                              {"per_vertex_beyond_m", flags.per_vertex_beyond >= 0.0f ? nlohmann::json(flags.per_vertex_beyond) : nlohmann::json(nullptr)},
                              {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale),
                                                     std::lround(hmd.eye_resolution[1] * flags.scale)}},
                              {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
     report["pass_gpu_ms"] = report["multiview"]["pass_gpu_ms"];
     if (compare) report["distortion_comparison"] = comparison;
+    if (roofline) report["roofline"] = roofline_json(*roofline, multiview, two_pass, repeats);
     const MultiviewProbe probe = probe_multiview(ctx);
     report["multiview_correct_on_device"] = probe.multiview_correct;
     report["multiview_probe_max_difference"] = probe.max_difference;
@@ -195,6 +282,11 @@ void run_bench(const BenchFlags& flags) {
                     comparison["lens_mesh_gpu_ms"]["median"].get<double>(),
                     comparison["distortion_gpu_ms"]["median"].get<double>(),
                     comparison["lens_mesh_over_distortion"].get<double>(), comparison["stereo"].get<std::string>().c_str());
+    if (roofline)
+        for (const auto& [pass, r] : report["roofline"]["passes"].items())
+            std::printf("  roofline %s: %.2f ms, bound %.2f ms (%s), ratio %.2f\n", pass.c_str(),
+                        r["pass_ms"].get<double>(), r["bound_ms"].get<double>(),
+                        r["construction"].get<std::string>().c_str(), r["ratio"].get<double>());
 }
 
 }  // namespace
@@ -218,6 +310,13 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--lens-mesh-cells", flags->lens_mesh_cells,
                     "Lens-mesh cells per axis per eye (to measure cost against density)")
         ->capture_default_str();
+    cmd->add_option("--forward-ablation", flags->forward_ablation,
+                    "Measurement only: drop or undo parts of the forward pass's work (comma-separated: no-ibl, "
+                    "no-lights, no-material-read, no-shading, dynamic-light-loop, keep-discard, scene-order)")
+        ->delimiter(',');
+    cmd->add_flag("--roofline", flags->roofline,
+                  "Also measure each pass's bound on this device (fullscreen, fetches, triangles depth-only) "
+                  "and write its ratio to it");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_bench(*flags);

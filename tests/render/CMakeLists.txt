@@ -58,3 +58,7 @@ parallax_add_test(render_ibl_reference_test ibl_reference_test.cpp)
 target_link_libraries(render_ibl_reference_test PRIVATE parallax_render_testing)
 parallax_add_test(render_lens_mesh_test lens_mesh_test.cpp)
 target_link_libraries(render_lens_mesh_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_roofline_test roofline_test.cpp)
+target_link_libraries(render_roofline_test PRIVATE parallax_render_testing nlohmann_json::nlohmann_json)
+add_dependencies(render_roofline_test parallax)
