@@ -7,7 +7,7 @@
 
 namespace parallax {
 
-// PSNR's peak: display white. display_encode clamps the HDR image to [0, 1] before sRGB
+// PSNR's peak: display white. composite clamps the HDR image to [0, 1] before sRGB
 // encoding, so 1 is the largest value a viewer can see; brighter HDR values still count
 // in the RMSE (they are what exposure or bloom would reveal).
 inline constexpr double kPsnrPeak = 1.0;

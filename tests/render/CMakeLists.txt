@@ -69,3 +69,7 @@ add_dependencies(render_tonemap_test parallax_test_shaders)
 
 parallax_add_test(render_adaptation_test adaptation_test.cpp)
 target_link_libraries(render_adaptation_test PRIVATE parallax_render_testing)
+
+parallax_add_test(render_roofline_test roofline_test.cpp)
+target_link_libraries(render_roofline_test PRIVATE parallax_render_testing nlohmann_json::nlohmann_json)
+add_dependencies(render_roofline_test parallax)
