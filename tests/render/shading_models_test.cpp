@@ -267,15 +267,22 @@ TEST_F(ShadingModelsTest, GovernorDistanceShadesFarInstancesPerVertex) {
     add_sphere(scene, glm::vec3(2.0f, 0.0f, -3.0f), 1.0f, asks);
     Frustum everything{};  // planes every point is inside: nothing is culled
     for (auto& plane : everything.planes) plane = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    // Opaque draws are sorted nearest first: look each instance up by its index.
+    auto per_vertex = [](const DrawList& list, int instance) {
+        for (const DrawItem& item : list.opaque)
+            if (item.instance == instance) return item.per_vertex;
+        ADD_FAILURE() << "instance " << instance << " not drawn";
+        return false;
+    };
     const DrawList all_pixel = build_draw_list(scene, everything, glm::vec3(0.0f));
     ASSERT_EQ(all_pixel.opaque.size(), 3u);
-    EXPECT_FALSE(all_pixel.opaque[0].per_vertex);
-    EXPECT_FALSE(all_pixel.opaque[1].per_vertex);
-    EXPECT_TRUE(all_pixel.opaque[2].per_vertex);
+    EXPECT_FALSE(per_vertex(all_pixel, 0));
+    EXPECT_FALSE(per_vertex(all_pixel, 1));
+    EXPECT_TRUE(per_vertex(all_pixel, 2));
     const DrawList governed = build_draw_list(scene, everything, glm::vec3(0.0f), 10.0f);
-    EXPECT_FALSE(governed.opaque[0].per_vertex);  // its nearest point is 2 m away
-    EXPECT_TRUE(governed.opaque[1].per_vertex);   // 29 m
-    EXPECT_TRUE(governed.opaque[2].per_vertex);
+    EXPECT_FALSE(per_vertex(governed, 0));  // its nearest point is 2 m away
+    EXPECT_TRUE(per_vertex(governed, 1));   // 29 m
+    EXPECT_TRUE(per_vertex(governed, 2));
     EXPECT_NEAR(distance_to_bounds(scene.instances[1].world, scene.primitives[1].bounds_min,
                                    scene.primitives[1].bounds_max, glm::vec3(0.0f)),
                 29.0f, 1e-4f);
