@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace parallax {
@@ -174,9 +175,16 @@ RgbaImage draw_frame_time_plot(const std::vector<FrameRecord>& frames, const Fra
 
     // Frame ticks under the last panel, the axis name under them.
     const Panel& last = *panels.back();
+    // A tick past the last frame (the 1-2-5 steps round the range up) or one whose label
+    // would touch its neighbour's is left unlabelled, so no label covers another.
+    int previous_right = std::numeric_limits<int>::min();
     for (double v : x_ticks.values()) {
+        if (v > n) continue;
         const std::string s = x_ticks.label(v);
-        canvas.text(last.x(v) - text_width(s, kText2) / 2, last.area.bottom + 6, s, kText, kText2);
+        const int left = last.x(v) - text_width(s, kText2) / 2;
+        if (left < previous_right + text_width(" ", kText2)) continue;
+        canvas.text(left, last.area.bottom + 6, s, kText, kText2);
+        previous_right = left + text_width(s, kText2);
     }
     const std::string x_label = "frame (index in the run)";
     canvas.text((layout.x_axis_label.left + layout.x_axis_label.right - text_width(x_label, kText2)) / 2,
