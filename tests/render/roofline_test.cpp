@@ -73,7 +73,8 @@ TEST_F(RooflineWorkTest, CountsTheForwardShadersFetchesAndTheFramesTriangles) {
     textured.textures.back().image = 0;
     for (Material& m : textured.materials) m.base_color_texture = 0;
     StereoRenderer textured_renderer(ctx(), hmd, textured, options);
-    const PassWork* textured_forward = find_pass(textured_renderer.roofline_work(head), "forward");
+    const RooflineWork textured_work = textured_renderer.roofline_work(head);  // outlives the pointer
+    const PassWork* textured_forward = find_pass(textured_work, "forward");
     ASSERT_NE(textured_forward, nullptr);
     EXPECT_EQ(textured_forward->fetches.rgba8, 2u);
     EXPECT_EQ(textured_forward->fetches.rgba16f, 4u);
