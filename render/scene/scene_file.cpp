@@ -2,6 +2,7 @@
 // the post-processing effects. Strict: unknown fields, wrong types and paths that
 // leave the file's folder are errors naming the file and the JSON path.
 #include <cmath>
+#include <optional>
 
 #include "render/common/contained_path.hpp"
 #include "render/common/file_bytes.hpp"
@@ -100,31 +101,34 @@ private:
         if (const json* b = o.optional(key)) out = strict::boolean(*b, source_, o.path(key));
     }
 
+    // One effect's object under `effects`: absent, nullopt; present, its defaults with the
+    // fields `read` takes, and an error for any field it did not take.
+    template <class Effect, class Read>
+    std::optional<Effect> effect(strict::Object& parent, const std::string& key, Read read) const {
+        const json* v = parent.optional(key);
+        if (!v) return std::nullopt;
+        strict::Object o(*v, source_, parent.path(key));
+        Effect e;
+        read(o, e);
+        o.finish();
+        return e;
+    }
+
     Effects effects(const json& v) const {
         strict::Object o(v, source_, "effects");
         Effects fx;
         if (const json* t = o.optional("tonemap")) fx.tonemap = tonemap(*t, o.path("tonemap"));
-        if (const json* b = o.optional("bloom")) {
-            strict::Object e(*b, source_, o.path("bloom"));
-            BloomEffect bloom;
+        fx.bloom = effect<BloomEffect>(o, "bloom", [&](strict::Object& e, BloomEffect& bloom) {
             number(e, "threshold", bloom.threshold, 0.0, 1e6);
             number(e, "sigma_deg", bloom.sigma_deg, 1e-3, 90.0);
             integer(e, "taps", bloom.taps, 1, 255);
             boolean(e, "importance_sampled", bloom.importance_sampled);
             number(e, "strength", bloom.strength, 0.0, 1e3);
-            e.finish();
-            fx.bloom = bloom;
-        }
-        if (const json* f = o.optional("flare")) {
-            strict::Object e(*f, source_, o.path("flare"));
-            FlareEffect flare;
+        });
+        fx.flare = effect<FlareEffect>(o, "flare", [&](strict::Object& e, FlareEffect& flare) {
             number(e, "intensity", flare.intensity, 0.0, 1e3);
-            e.finish();
-            fx.flare = flare;
-        }
-        if (const json* d = o.optional("dof")) {
-            strict::Object e(*d, source_, o.path("dof"));
-            DofEffect dof;
+        });
+        fx.dof = effect<DofEffect>(o, "dof", [&](strict::Object& e, DofEffect& dof) {
             if (const json* f = e.optional("focus_m")) {
                 if (f->is_string()) {
                     if (f->get<std::string>() != "auto") strict::fail(source_, e.path("focus_m"), "expected a number or \"auto\"");
@@ -135,18 +139,12 @@ private:
             }
             number(e, "aperture_m", dof.aperture_m, 0.0, 0.1);
             integer(e, "samples", dof.samples, 1, 256);
-            e.finish();
-            fx.dof = dof;
-        }
-        if (const json* m = o.optional("motion_blur")) {
-            strict::Object e(*m, source_, o.path("motion_blur"));
-            MotionBlurEffect blur;
+        });
+        fx.motion_blur = effect<MotionBlurEffect>(o, "motion_blur", [&](strict::Object& e, MotionBlurEffect& blur) {
             number(e, "exposure_s", blur.exposure_s, 0.0, 1.0);
             integer(e, "samples", blur.samples, 1, 64);
             boolean(e, "head_motion", blur.head_motion);
-            e.finish();
-            fx.motion_blur = blur;
-        }
+        });
         o.finish();
         return fx;
     }
