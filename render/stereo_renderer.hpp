@@ -128,6 +128,8 @@ public:
     // in it (smaller than the image when the panel follows the resolution scale).
     const vk::Image& panel_image() const { return graph_.image("panel"); }
     VkExtent2D panel_extent() const { return graph_.extents().panel_rendered(); }
+    // How the passes' GPU timestamps are put on the host clock (gpu_timer.hpp).
+    const char* gpu_timestamp_calibration() const { return timer_.calibration(); }
     const HmdProfile& hmd() const { return hmd_; }
     // What the frame for `head` does, pass by pass, for `parallax bench --roofline`: its
     // sizes, its visible triangles and each pass's fetches per pixel (render/roofline.hpp).

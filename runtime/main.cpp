@@ -18,9 +18,11 @@ int main(int argc, char** argv) {
     parallax::register_trace_command(app, result);
     parallax::register_replay_command(app, result);
     parallax::register_view_command(app, result);
+    parallax::DefaultReplayOptions default_replay;
+    parallax::register_default_replay_options(app, default_replay);
     try {
         app.parse(argc, argv);
-        if (app.get_subcommands().empty()) parallax::run_default_replay(result);
+        if (app.get_subcommands().empty()) parallax::run_default_replay(default_replay, result);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {

@@ -97,12 +97,18 @@ double ReplayWork::render(double resolution_scale) {
     }
     const FrameStats panel = renderer_.composite(to_scene(anchor_, warp_target_));
     timewarp_deg_.push_back(degrees(rotation_angle_between(predicted_.orientation, warp_target_.orientation)));
-    for (const FrameStats* stats : {&scene, &panel})
+    shown_orientation_.push_back(warp_target_.orientation);
+    gpu_passes_.clear();
+    int submit = 0;
+    for (const FrameStats* stats : {&scene, &panel}) {
         for (const PassTime& p : stats->passes) {
             auto& [sum, count] = pass_ms_[p.pass];
             sum += p.gpu_ms;
             ++count;
+            gpu_passes_.push_back({p.pass, submit, p.begin_host_ns, p.end_host_ns});
         }
+        ++submit;
+    }
     return scene.gpu_ms + panel.gpu_ms;
 }
 
@@ -119,6 +125,19 @@ FrameErrors ReplayWork::present(const DisplayedFrame& frame) {
         capture_(frame.index, renderer_.read_back());
         const int64_t since_start = frame.display_ns - frame_.run_start_ns;
         next_capture_ns_ = (since_start / config_.capture_interval_ns + 1) * config_.capture_interval_ns;
+    }
+    return errors;
+}
+
+std::vector<double> ReplayWork::refresh_display_error_deg(const std::vector<FrameRecord>& frames, int64_t period_ns,
+                                                          int64_t vsync_to_display_ns) {
+    std::vector<double> errors;
+    if (frames.empty() || period_ns <= 0 || frames.size() > shown_orientation_.size()) return errors;
+    size_t shown = 0;
+    for (int64_t vsync = frames.front().vsync_ns; vsync <= frames.back().vsync_ns; vsync += period_ns) {
+        while (shown + 1 < frames.size() && frames[shown + 1].vsync_ns <= vsync) ++shown;
+        const Pose truth = truth_at(vsync + vsync_to_display_ns);
+        errors.push_back(degrees(rotation_angle_between(shown_orientation_[shown], truth.orientation)));
     }
     return errors;
 }

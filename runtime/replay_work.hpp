@@ -72,6 +72,17 @@ public:
     void predict(int64_t display_ns) override;
     double render(double resolution_scale) override;
     FrameErrors present(const DisplayedFrame& frame) override;
+    // The last frame's passes from the device timestamps: submit 0 the scene, 1 the composite.
+    std::vector<GpuPassSlice> gpu_passes() const override { return gpu_passes_; }
+
+    // Display error per refresh, not per frame: for every refresh from the first frame's
+    // vsync to the last one's, the angle between the orientation on the panel (the newest
+    // frame latched at or before that refresh, after timewarp) and the trace's true one at
+    // that refresh's display time (vsync + `vsync_to_display_ns`). A repeated frame counts
+    // at each refresh it is shown, so judder shows up here and not in display_error_deg.
+    // `frames` are this work's frames, in order.
+    std::vector<double> refresh_display_error_deg(const std::vector<FrameRecord>& frames, int64_t period_ns,
+                                                  int64_t vsync_to_display_ns);
 
     // Per frame, in order: the rotation the timewarp applied (render pose to display pose).
     const std::vector<double>& timewarp_deg() const { return timewarp_deg_; }
@@ -108,6 +119,8 @@ private:
     int64_t next_capture_ns_ = 0;
     double scale_ = -1.0;
     std::vector<double> timewarp_deg_;
+    std::vector<glm::dquat> shown_orientation_;  // per frame: warp_target_, in trace space
+    std::vector<GpuPassSlice> gpu_passes_;
     std::map<std::string, std::pair<double, int64_t>> pass_ms_;  // sum, count
 };
 

@@ -1,5 +1,6 @@
 #include "render/vk/vulkan_context.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -130,7 +131,36 @@ void VulkanContext::pick_physical_device(const std::string& wanted) {
     vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
 }
 
-void VulkanContext::create_device(const std::vector<const char*>& extensions) {
+namespace {
+
+// VK_EXT_calibrated_timestamps with both the device's and CLOCK_MONOTONIC's domain.
+bool offers_monotonic_calibration(VkInstance instance, VkPhysicalDevice physical) {
+    uint32_t count = 0;
+    vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, nullptr);
+    std::vector<VkExtensionProperties> available(count);
+    vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, available.data());
+    const bool listed = std::any_of(available.begin(), available.end(), [](const VkExtensionProperties& e) {
+        return std::strcmp(e.extensionName, VK_EXT_CALIBRATED_TIMESTAMPS_EXTENSION_NAME) == 0;
+    });
+    auto domains_of = reinterpret_cast<PFN_vkGetPhysicalDeviceCalibrateableTimeDomainsEXT>(
+        vkGetInstanceProcAddr(instance, "vkGetPhysicalDeviceCalibrateableTimeDomainsEXT"));
+    if (!listed || !domains_of) return false;
+    uint32_t domain_count = 0;
+    domains_of(physical, &domain_count, nullptr);
+    std::vector<VkTimeDomainEXT> domains(domain_count);
+    domains_of(physical, &domain_count, domains.data());
+    auto has = [&](VkTimeDomainEXT d) { return std::find(domains.begin(), domains.end(), d) != domains.end(); };
+    return has(VK_TIME_DOMAIN_DEVICE_EXT) && has(VK_TIME_DOMAIN_CLOCK_MONOTONIC_EXT);
+}
+
+}  // namespace
+
+void VulkanContext::create_device(const std::vector<const char*>& requested) {
+    // GPU timestamps on the host clock (render/graph/gpu_timer.cpp) when the device can
+    // calibrate them against CLOCK_MONOTONIC.
+    std::vector<const char*> extensions = requested;
+    if (offers_monotonic_calibration(instance_, physical_))
+        extensions.push_back(VK_EXT_CALIBRATED_TIMESTAMPS_EXTENSION_NAME);
     uint32_t family_count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &family_count, nullptr);
     std::vector<VkQueueFamilyProperties> families(family_count);

@@ -267,6 +267,15 @@ void run_bench(const BenchFlags& flags) {
     plot.replace_extension(".png");
     FrameTimePlotOptions plot_options;
     plot_options.refresh_period_ms = 1000.0 / hmd.refresh_hz;
+    plot_options.title = "parallax bench: frame time per frame, multiview then two-pass";
+    char subtitle[200];
+    std::snprintf(subtitle, sizeof subtitle, "%s on %s, scale %.2f; medians: multiview %.1f ms, two-pass %.1f ms",
+                  scene.name.c_str(), hmd.name.c_str(), double(flags.scale), percentile(multiview.frame_ms, 0.5),
+                  percentile(two_pass.frame_ms, 0.5));
+    plot_options.subtitle = subtitle;
+    plot_options.scale_panel = false;    // fixed scale
+    plot_options.cadence_panel = false;  // no display: frames are timed back to back
+    plot_options.markers = {{0.0, "multiview"}, {double(multiview.frame_ms.size()), "two-pass from here"}};
     const std::vector<FrameRecord> records = plot_records(multiview, two_pass);
     OutputFiles files;
     files.add(out, [&](const std::filesystem::path& p) { write_json_file(p, report); });

@@ -19,7 +19,13 @@ void register_predict_command(CLI::App& app, CommandResult& result);
 void register_trace_command(CLI::App& app, CommandResult& result);
 void register_replay_command(CLI::App& app, CommandResult& result);
 void register_view_command(CLI::App& app, CommandResult& result);
-// Plain `parallax`: a short realtime replay of the embedded defaults into out/replay/.
-void run_default_replay(CommandResult& result);
+// Plain `parallax`: a short realtime replay of the embedded defaults into out/replay/; the
+// few replay flags it takes are options of the main app (`parallax --panel follow-scale`).
+struct DefaultReplayOptions {
+    std::string panel = "native";
+    bool no_divisor_lock = false;
+};
+void register_default_replay_options(CLI::App& app, DefaultReplayOptions& options);
+void run_default_replay(const DefaultReplayOptions& options, CommandResult& result);
 
 }  // namespace parallax

@@ -68,6 +68,10 @@ struct ReplayFlags {
     double frames_every_s = 0.5;
     bool no_governor = false;
     bool no_timewarp = false;
+    bool no_divisor_lock = false;
+    // native: every panel pixel every frame, as a headset compositor writes them;
+    // follow-scale: the panel passes shrink with the governor's scale (cheaper, not a headset).
+    std::string panel = "native";
     float scale = 1.0f;
     std::string predictor;
     std::string stereo = "auto";
@@ -101,7 +105,19 @@ void check_flags(const ReplayFlags& f) {
     if (f.seconds < 0.0 || !std::isfinite(f.seconds)) throw InputError("--seconds: expected a positive duration");
     if (!(f.scale > 0.0f && f.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
     if (!(f.frames_every_s > 0.0)) throw InputError("--frames-every: expected a positive interval in seconds");
+    if (f.panel != "native" && f.panel != "follow-scale")
+        throw InputError("--panel: expected native or follow-scale, got '" + f.panel + "'");
 }
+
+// What the report says about the governor: offline never consults it (its decisions would
+// depend on measured time and break identical images), so there it is off, and says why.
+bool governor_acts(const ReplayFlags& f) { return !f.no_governor && !f.offline; }
+std::string governor_note(const ReplayFlags& f) {
+    if (f.no_governor) return "off (--no-governor): fixed scale";
+    if (f.offline) return "off: --offline keeps full quality (--scale) so every run renders identical images";
+    return "on";
+}
+bool divisor_lock_acts(const ReplayFlags& f) { return !f.no_divisor_lock && !f.offline; }
 
 // Governed: the default steps scaled by --scale. Fixed (--no-governor): one level, so
 // the loop runs at --scale throughout and the report still logs the level.
@@ -250,9 +266,10 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
     options.stereo = stereo.mode;
     options.resolution_scale = flags.scale;
-    // The display is simulated: nothing scans the panel out, so the governor's scale may
-    // shrink the panel passes too (docs/rendering.md, "the panel scale").
-    options.panel_follows_scale = true;
+    // A headset's compositor writes every native panel pixel every refresh whatever the
+    // render scale, so by default the panel passes do too; follow-scale shrinks them with
+    // the governor (docs/rendering.md, "the panel scale"), the cheaper, older behaviour.
+    options.panel_follows_scale = flags.panel == "follow-scale";
     StereoRenderer renderer(ctx, hmd, scene, options);
     const Pose start = initial_pose(scene, hmd, flags.scene, std::nullopt);
     // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
@@ -263,7 +280,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     SimulatedDisplay display(simulated_display_config(refresh_hz, hmd.photon_latency_ms), clock);
     BudgetGovernor governor(governor_config(flags));
     ShadingRateKnob shading_rate(renderer);
-    if (!flags.no_governor) governor.add_knob(shading_rate);  // fixed quality means fixed
+    if (governor_acts(flags)) governor.add_knob(shading_rate);  // fixed quality means fixed
 
     ReplayWorkConfig work_config;
     work_config.predictor = flags.predictor;
@@ -282,8 +299,11 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     FrameLoopConfig loop_config;
     loop_config.mode = flags.offline ? FrameLoopMode::offline : FrameLoopMode::realtime;
     loop_config.duration_ns = std::llround(seconds * 1e9);
+    loop_config.cadence.enabled = !flags.no_divisor_lock;
     Progress progress(flags.quiet);
     loop_config.on_frame = [&progress](const FrameRecord& r) { progress.frame(r); };
+    // Offline the loop reads the governor's level 0 (full quality at --scale) and never
+    // lets it change.
     FrameLoop loop(clock, display, work, &governor, loop_config);
     const int64_t wall_start = clock.now_ns();
     const FrameLoopResult result = loop.run();
@@ -301,11 +321,22 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     report.scene = flags.scene.empty() ? "embedded:" + scene.name : flags.scene;
     report.trace = trace.name;
     report.passes = renderer.pass_names();
+    report.refresh_period_ns = result.refresh_period_ns;
     report.governor = result.governor;
+    report.cadence = result.cadence;
     report.frames = result.frames;
-    run.summary = summarize(result.frames);
+    run.summary = summarize(result.frames, result.refresh_period_ns);
     const Percentiles warp = percentiles(work.timewarp_deg());
-    report.extra = {{"governor_enabled", !flags.no_governor},
+    const int64_t vsync_to_display = display.display_time(first_vsync) - first_vsync;
+    const Percentiles refresh_error =
+        percentiles(work.refresh_display_error_deg(result.frames, result.refresh_period_ns, vsync_to_display));
+    report.extra = {{"governor_enabled", governor_acts(flags)},
+                    {"governor_note", governor_note(flags)},
+                    {"panel", flags.panel},
+                    {"panel_extent_last_frame", {renderer.panel_extent().width, renderer.panel_extent().height}},
+                    {"divisor_lock", divisor_lock_acts(flags)},
+                    {"refresh_display_error_deg", percentile_json(refresh_error)},
+                    {"gpu_timestamp_calibration", renderer.gpu_timestamp_calibration()},
                     {"timewarp", !flags.no_timewarp},
                     {"timewarp_rotation_deg", percentile_json(warp)},
                     {"predictor", work.predictor_name()},
@@ -326,11 +357,27 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
         FrameTimePlotOptions plot;
         plot.refresh_period_ms = 1e-6 * double(result.refresh_period_ns);
         plot.budget_ms = 1e-6 * double(loop.frame_budget_ns());
+        plot.title = "parallax replay (" + report.mode + "): " + hmd.name + " at " + std::to_string(std::lround(refresh_hz)) +
+                     " Hz, panel " + flags.panel + ", divisor lock " + (divisor_lock_acts(flags) ? "on" : "off");
+        char subtitle[240];
+        std::snprintf(subtitle, sizeof subtitle,
+                      "%zu frames, %.1f fps; missed %.1f%% of frames; refreshes without a new frame %.1f%% "
+                      "(irregular %.1f%%)",
+                      result.frames.size(), double(result.frames.size()) / std::max(wall_s, 1e-9),
+                      run.summary.missed_frame_pct, run.summary.refreshes_without_new_frame_pct,
+                      run.summary.irregular_repeat_pct);
+        plot.subtitle = subtitle;
         files.add(out.plot, [&, plot](const std::filesystem::path& p) { write_frame_time_plot(p, result.frames, plot); });
     }
     if (!out.timeline.empty())
         files.add(out.timeline, [&](const std::filesystem::path& p) {
-            write_trace_timeline(p, result.frames, result.start_ns, result.refresh_period_ns);
+            const nlohmann::json info{{"panel", flags.panel},
+                                      {"hmd", hmd.name},
+                                      {"missed_frame_pct", run.summary.missed_frame_pct},
+                                      {"refreshes_without_new_frame_pct", run.summary.refreshes_without_new_frame_pct},
+                                      {"irregular_repeat_pct", run.summary.irregular_repeat_pct},
+                                      {"divisor_lock", divisor_lock_acts(flags)}};
+            write_trace_timeline(p, result.frames, result.start_ns, result.refresh_period_ns, info);
         });
     store.add_outputs(files, out.contact_sheet);
     files.commit();
@@ -344,17 +391,29 @@ void print_summary(const ReplayRun& run) {
     const nlohmann::json& x = r.extra;
     std::printf("%s replay: %s on %s at %.0f Hz, trace %s\n", r.mode.c_str(), r.scene.c_str(), r.hmd.c_str(),
                 r.refresh_hz, r.trace.c_str());
-    std::printf("  %zu frames in %.1f s (%.1f fps), device %s, %s, governor %s, timewarp %s\n", r.frames.size(),
-                x["wall_s"].get<double>(), x["frames_per_s"].get<double>(), x["device"].get<std::string>().c_str(),
-                x["stereo"].get<std::string>().c_str(), x["governor_enabled"].get<bool>() ? "on" : "off",
-                x["timewarp"].get<bool>() ? "on" : "off");
+    std::printf("  %zu frames in %.1f s (%.1f fps), device %s, %s, panel %s, governor %s, timewarp %s, divisor lock %s\n",
+                r.frames.size(), x["wall_s"].get<double>(), x["frames_per_s"].get<double>(),
+                x["device"].get<std::string>().c_str(), x["stereo"].get<std::string>().c_str(),
+                x["panel"].get<std::string>().c_str(), x["governor_enabled"].get<bool>() ? "on" : "off",
+                x["timewarp"].get<bool>() ? "on" : "off", x["divisor_lock"].get<bool>() ? "on" : "off");
     std::printf("  frame time      p50 %.1f  p99 %.1f  max %.1f ms (budget %.1f ms)\n", s.frame_time_ms.p50,
                 s.frame_time_ms.p99, s.frame_time_ms.max, x["frame_budget_ms"].get<double>());
     std::printf("  missed frames   %lld (%.1f%%)\n", static_cast<long long>(s.missed_frames), s.missed_frame_pct);
+    std::string divisors;
+    for (const auto& [divisor, count] : s.frames_per_divisor)
+        divisors += (divisors.empty() ? "" : ", ") + std::string("1/") + std::to_string(divisor) + ": " +
+                    std::to_string(count);
+    std::printf("  refreshes without a new frame %lld of %lld (%.1f%%; irregular %.1f%%), frames per divisor %s\n",
+                static_cast<long long>(s.refreshes_without_new_frame), static_cast<long long>(s.refreshes),
+                s.refreshes_without_new_frame_pct, s.irregular_repeat_pct, divisors.c_str());
     std::printf("  motion-to-photon p50 %.1f  p99 %.1f ms\n", s.motion_to_photon_ms.p50, s.motion_to_photon_ms.p99);
     std::printf("  prediction error p50 %.2f  p99 %.2f deg\n", s.prediction_error_deg.p50, s.prediction_error_deg.p99);
     std::printf("  display error    p50 %.2f  p99 %.2f deg (after timewarp)\n", s.display_error_deg.p50,
                 s.display_error_deg.p99);
+    const nlohmann::json& per_refresh = x["refresh_display_error_deg"];
+    std::printf("  per refresh      p50 %.2f  p99 %.2f deg (every refresh, repeats included)\n",
+                per_refresh["p50"].is_number() ? per_refresh["p50"].get<double>() : NAN,
+                per_refresh["p99"].is_number() ? per_refresh["p99"].get<double>() : NAN);
     std::printf("  resolution scale settled at %.2f (%zu governor changes)\n",
                 x["settled_resolution_scale"].get<double>(), r.governor.size() > 0 ? r.governor.size() - 1 : 0);
 }
@@ -381,6 +440,12 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--frames-every", flags->frames_every_s, "Capture the first frame shown in every interval of this many seconds")->capture_default_str();
     cmd->add_flag("--no-governor", flags->no_governor, "Fixed resolution scale (--scale) instead of the budget governor");
     cmd->add_flag("--no-timewarp", flags->no_timewarp, "Composite with the render pose: no late re-projection");
+    cmd->add_flag("--no-divisor-lock", flags->no_divisor_lock,
+                  "Never lock to 1/2, 1/3 ... of the refresh when the quality floor misses refreshes");
+    cmd->add_option("--panel", flags->panel,
+                    "native: panel passes at native panel pixels (a headset); follow-scale: they shrink with the governor")
+        ->check(CLI::IsMember({"native", "follow-scale"}))
+        ->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
     cmd->add_option("--predictor", flags->predictor, "Pose predictor model (default: parallax predict's default)");
     cmd->add_option("--stereo", flags->stereo, "auto, multiview or two-pass")->capture_default_str();
@@ -406,17 +471,26 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     });
 }
 
-void run_default_replay(CommandResult& result) {
+void register_default_replay_options(CLI::App& app, DefaultReplayOptions& options) {
+    app.add_option("--panel", options.panel,
+                   "With no command: native (default) or follow-scale panel passes for the default replay")
+        ->check(CLI::IsMember({"native", "follow-scale"}));
+    app.add_flag("--no-divisor-lock", options.no_divisor_lock, "With no command: never lock to a divisor of the refresh");
+}
+
+void run_default_replay(const DefaultReplayOptions& options, CommandResult& result) {
     ReplayFlags flags;
+    flags.panel = options.panel;
+    flags.no_divisor_lock = options.no_divisor_lock;
     const std::filesystem::path dir = "out/replay";
     ReplayOutputs out;
     out.report = dir / "report.json";
     out.plot = dir / "frame_time.png";
     out.timeline = dir / "timeline.json";
     out.contact_sheet = dir / "contact_sheet.png";
-    std::printf("parallax: no command given, so a %.0f s realtime replay of the embedded scene and trace on %s,\n"
-                "writing into %s/ (see parallax --help for the commands)\n",
-                default_trace_options().seconds, default_hmd_name(), dir.c_str());
+    std::printf("parallax: no command given, so a %.0f s realtime replay of the embedded scene and trace on %s\n"
+                "at %s panel pixels, writing into %s/ (see parallax --help for the commands)\n",
+                default_trace_options().seconds, default_hmd_name(), flags.panel.c_str(), dir.c_str());
     std::fflush(stdout);
     const ReplayRun run = run_replay(flags, out);
     print_summary(run);

@@ -209,7 +209,7 @@ int run_view(const ViewFlags& flags) {
     require_silent_validation(ctx);
     if (result.frames.empty()) throw InputError("--seconds: too short for one frame");
 
-    const ReplaySummary summary = summarize(result.frames);
+    const ReplaySummary summary = summarize(result.frames, display.refresh_period_ns());
     const double refresh_hz = 1e9 / double(display.refresh_period_ns());
     const Percentiles present_call = percentiles(present_call_ms);
     std::printf("view: %s on %s, %s, %zu frames in %.1f s (%.1f fps) at %.2f Hz (%s)\n",
@@ -218,10 +218,10 @@ int run_view(const ViewFlags& flags) {
                 refresh_hz, monitor_hz > 0 ? "monitor" : "headset rate, the monitor reports none");
     std::printf("  window %ux%u, swapchain %ux%u, %zu images, device %s\n", window_size.width, window_size.height,
                 swapchain.extent().width, swapchain.extent().height, swapchain.image_count(), ctx.device_name().c_str());
-    std::printf("  frame time p50 %.1f  p99 %.1f ms, missed %lld (%.1f%%), present call p50 %.2f  p99 %.2f ms, "
-                "phase re-locks %lld\n",
+    std::printf("  frame time p50 %.1f  p99 %.1f ms, missed %lld (%.1f%%), refreshes without a new frame %.1f%%, "
+                "present call p50 %.2f  p99 %.2f ms, phase re-locks %lld\n",
                 summary.frame_time_ms.p50, summary.frame_time_ms.p99, static_cast<long long>(summary.missed_frames),
-                summary.missed_frame_pct, present_call.p50, present_call.p99,
+                summary.missed_frame_pct, summary.refreshes_without_new_frame_pct, present_call.p50, present_call.p99,
                 static_cast<long long>(display.phase_relocks()));
     if (flags.report.empty()) return 0;
 
@@ -233,7 +233,9 @@ int run_view(const ViewFlags& flags) {
     report.scene = flags.scene.empty() ? "embedded:" + scene.name : flags.scene;
     report.trace = feed.trace ? feed.trace->name : "";
     report.passes = renderer.pass_names();
+    report.refresh_period_ns = display.refresh_period_ns();
     report.governor = result.governor;
+    report.cadence = result.cadence;
     report.frames = result.frames;
     report.extra = {{"source", feed.name},
                     {"refresh_from", monitor_hz > 0 ? "monitor" : "headset"},

@@ -44,7 +44,20 @@ TEST(ReplayCli, ShortOfflineReplayWithValidationWritesReportFramesAndContactShee
     EXPECT_EQ(json["frames"].get<size_t>(), json["per_frame"].size());
     EXPECT_GE(json["frames"].get<int>(), 40);  // 0.5 s at 90 Hz, less the first lead
     EXPECT_EQ(json["missed_frames"].get<int>(), 0);  // offline never misses
-    EXPECT_TRUE(json["governor_enabled"].get<bool>());
+    // Offline never consults the governor (identical images every run), and says so.
+    EXPECT_FALSE(json["governor_enabled"].get<bool>());
+    EXPECT_NE(json["governor_note"].get<std::string>().find("--offline"), std::string::npos);
+    EXPECT_FALSE(json["divisor_lock"].get<bool>());
+    EXPECT_EQ(json["panel"], "native");  // the default: a headset's panel
+    EXPECT_EQ(json["panel_extent_last_frame"], nlohmann::json({64, 64}));
+    EXPECT_TRUE(json["refreshes_without_new_frame_pct"].is_number());
+    EXPECT_EQ(json["refreshes_without_new_frame"].get<int>(), 0);  // offline: one frame per refresh
+    EXPECT_EQ(json["gpu_timestamp_calibration"], "VK_EXT_calibrated_timestamps");
+    EXPECT_NE(run.out.find("panel native"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("refreshes without a new frame"), std::string::npos) << run.out;
+    const nlohmann::json timeline = nlohmann::json::parse(slurp(dir / "timeline.json"));
+    EXPECT_EQ(timeline["otherData"]["panel"], "native");
+    EXPECT_TRUE(timeline["otherData"]["refreshes_without_new_frame_pct"].is_number());
     EXPECT_TRUE(json["timewarp"].get<bool>());
     EXPECT_FALSE(json["device"].get<std::string>().empty());
     EXPECT_FALSE(json["stereo"].get<std::string>().empty());
@@ -77,6 +90,39 @@ TEST(ReplayCli, BadTraceExitsTwoWithOneLineNamingTheFile) {
     EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "more than one line: " << run.err;
     EXPECT_NE(run.err.find("broken_trace.csv"), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(report));
+}
+
+// --panel follow-scale shrinks the panel passes with the governor's scale; the report, the
+// summary line and the timeline say which ran. Realtime on the tiny headset at a fixed
+// scale of 0.5, so the panel is 32x32 whatever the governor would do.
+TEST(ReplayCli, PanelFollowScaleIsReportedAndShrinksThePanel) {
+    const fs::path dir = fresh_dir("replay_cli_panel");
+    const fs::path report = dir / "report.json";
+    const CliRun run = run_parallax("replay --realtime --quiet --seconds 0.3 --no-governor --scale 0.5 --panel follow-scale "
+                                     "--hmd '" + tiny_hmd_file(dir).string() + "' --report '" + report.string() +
+                                     "' --timeline '" + (dir / "timeline.json").string() + "'",
+                                 dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = nlohmann::json::parse(slurp(report));
+    EXPECT_EQ(json["panel"], "follow-scale");
+    EXPECT_EQ(json["panel_extent_last_frame"], nlohmann::json({32, 32}));
+    EXPECT_FALSE(json["governor_enabled"].get<bool>());
+    EXPECT_TRUE(json["divisor_lock"].get<bool>());
+    EXPECT_NE(run.out.find("panel follow-scale"), std::string::npos) << run.out;
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir / "timeline.json"))["otherData"]["panel"], "follow-scale");
+}
+
+TEST(ReplayCli, UnknownPanelModeExitsTwoForReplayAndPlainParallax) {
+    const fs::path dir = fresh_dir("replay_cli_bad_panel");
+    const CliRun replay = run_parallax("replay --panel half --report '" + (dir / "r.json").string() + "'", dir);
+    EXPECT_EQ(replay.exit_code, 2) << replay.err;
+    EXPECT_NE(replay.err.find("--panel"), std::string::npos) << replay.err;
+    EXPECT_EQ(replay.err.find('\n'), replay.err.size() - 1) << "more than one line: " << replay.err;
+    EXPECT_FALSE(fs::exists(dir / "r.json"));
+    const CliRun plain = run_parallax("--panel half", dir);
+    EXPECT_EQ(plain.exit_code, 2) << plain.err;
+    EXPECT_NE(plain.err.find("--panel"), std::string::npos) << plain.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(ReplayCli, MissingTraceExitsTwoNamingTheFile) {

@@ -1,7 +1,9 @@
 // The replay pipeline with a real renderer (lavapipe, validation on, 64x64 per eye): the
 // frame loop around ReplayWork, its report, offline determinism and what timewarp buys.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +45,8 @@ struct ReplayResult {
     std::vector<StereoImages> captured;
     std::vector<int64_t> captured_index;
     std::vector<double> timewarp_deg;
+    std::vector<std::string> pass_names;
+    std::vector<double> refresh_error_deg;
 };
 
 struct ReplaySetup {
@@ -51,6 +55,39 @@ struct ReplaySetup {
     double seconds = 1.0;
     int64_t capture_interval_ns = 0;
     std::string trace_kind = "look-around";
+    double refresh_hz = 0.0;  // 0: the headset's 90 Hz
+    bool divisor_lock = true;
+    bool governor = true;  // false: fixed quality, which is the lock's floor
+    // When set, time is a ManualClock (the display-clock double) and each frame's render
+    // advances it by this many ns: the real renderer draws every frame, the machine's load
+    // does not decide what the loop sees.
+    std::function<int64_t(int64_t frame)> scripted_render_ns;
+};
+
+// The real replay work with its render() taking a scripted time on a ManualClock.
+class ScriptedTimeWork final : public FrameWork {
+public:
+    ScriptedTimeWork(FrameWork& work, ManualClock& clock, std::function<int64_t(int64_t)> cost)
+        : work_(work), clock_(clock), cost_(std::move(cost)) {}
+    void cpu_work_before_pose(const FrameContext& frame) override {
+        index_ = frame.index;
+        work_.cpu_work_before_pose(frame);
+    }
+    void sample_pose(int64_t now_ns) override { work_.sample_pose(now_ns); }
+    void predict(int64_t display_ns) override { work_.predict(display_ns); }
+    double render(double resolution_scale) override {
+        work_.render(resolution_scale);
+        const int64_t cost = cost_(index_);
+        clock_.advance(cost);
+        return double(cost) * 1e-6;
+    }
+    FrameErrors present(const DisplayedFrame& frame) override { return work_.present(frame); }
+
+private:
+    FrameWork& work_;
+    ManualClock& clock_;
+    std::function<int64_t(int64_t)> cost_;
+    int64_t index_ = 0;
 };
 
 class ReplayTest : public testing::VulkanTest {
@@ -61,8 +98,11 @@ protected:
         RendererOptions options;
         options.stereo = StereoMode::TwoPass;  // lavapipe 22.3 multiview is wrong (multiview_probe.hpp)
         StereoRenderer renderer(ctx(), hmd, scene, options);
-        SteadyClock clock;
-        SimulatedDisplay display(simulated_display_config(hmd.refresh_hz, hmd.photon_latency_ms), clock);
+        SteadyClock steady_clock;
+        ManualClock manual_clock(1'000'000'000);
+        Clock& clock = s.scripted_render_ns ? static_cast<Clock&>(manual_clock) : steady_clock;
+        SimulatedDisplay display(
+            simulated_display_config(s.refresh_hz > 0 ? s.refresh_hz : hmd.refresh_hz, hmd.photon_latency_ms), clock);
         BudgetGovernor governor;
 
         const Trace trace = synth(s.trace_kind, s.seconds + 0.5);
@@ -80,9 +120,16 @@ protected:
         FrameLoopConfig loop_config;
         loop_config.mode = s.mode;
         loop_config.duration_ns = std::llround(s.seconds * 1e9);
-        FrameLoop loop(clock, display, work, &governor, loop_config);
+        loop_config.cadence.enabled = s.divisor_lock;
+        ScriptedTimeWork scripted(work, manual_clock, s.scripted_render_ns);
+        FrameWork& loop_work = s.scripted_render_ns ? static_cast<FrameWork&>(scripted) : work;
+        FrameLoop loop(clock, display, loop_work, s.governor ? &governor : nullptr, loop_config);
         result.loop = loop.run();
         result.timewarp_deg = work.timewarp_deg();
+        result.pass_names = renderer.pass_names();
+        const int64_t first_vsync = display.next_vsync(0);
+        result.refresh_error_deg = work.refresh_display_error_deg(result.loop.frames, display.refresh_period_ns(),
+                                                                  display.display_time(first_vsync) - first_vsync);
         return result;
     }
 };
@@ -242,6 +289,92 @@ TEST_F(ReplayTest, TimewarpCutsTheRotationalErrorAtDisplayOnFastTurns) {
     EXPECT_LT(p_after.p99, 0.7 * p_before.p99) << "p99 before " << p_before.p99 << " after " << p_after.p99;
     EXPECT_LT(p_after.p50, p_before.p50);
     EXPECT_GT(percentiles(warped.timewarp_deg).max, 0.1);  // it did rotate the image
+}
+
+}  // namespace
+}  // namespace parallax
+
+namespace parallax {
+namespace {
+
+// The GPU track of the timeline is the device's own timestamps on the loop's clock: every
+// frame has one slice per pass of the frame, in order, without overlap, inside the CPU span
+// that submitted and waited for them (render begin to ready).
+TEST_F(ReplayTest, GpuPassSlicesAreTheDeviceTimestampsInsideTheirFramesCpuSpan) {
+    ReplaySetup setup;
+    setup.mode = FrameLoopMode::realtime;
+    setup.seconds = 1.0;
+    const ReplayResult r = replay(setup);
+    ASSERT_GE(r.loop.frames.size(), 2u);
+    ASSERT_FALSE(r.pass_names.empty());
+    const int64_t tolerance = 100'000;  // 0.1 ms: the calibration's read-out, not the clock
+    for (const FrameRecord& f : r.loop.frames) {
+        ASSERT_EQ(f.gpu_passes.size(), r.pass_names.size()) << "frame " << f.index;
+        for (size_t i = 0; i < f.gpu_passes.size(); ++i) {
+            const GpuPassSlice& p = f.gpu_passes[i];
+            EXPECT_EQ(p.pass, r.pass_names[i]) << "frame " << f.index;
+            EXPECT_LT(p.begin_ns, p.end_ns) << p.pass << ", frame " << f.index;
+            EXPECT_GE(p.begin_ns, f.render_begin_ns - tolerance) << p.pass << ", frame " << f.index;
+            EXPECT_LE(p.end_ns, f.ready_ns + tolerance) << p.pass << ", frame " << f.index;
+            if (i > 0) {
+                EXPECT_GE(p.begin_ns, f.gpu_passes[i - 1].end_ns) << p.pass << ", frame " << f.index;
+                EXPECT_GE(p.submit, f.gpu_passes[i - 1].submit);
+            }
+        }
+        EXPECT_EQ(f.gpu_passes.front().submit, 0);
+        EXPECT_EQ(f.gpu_passes.back().submit, 1);  // scene, then the late-latched composite
+    }
+}
+
+// A frame the display cannot show every refresh at fixed quality (the lock's floor):
+// 9–17 ms (seeded) at 90 Hz, on the display-clock double, with the real renderer drawing
+// every frame. The loop locks to 1/2; the report says so per frame and in its cadence
+// figures, which agree with the per-frame vsyncs; locked frames are predicted for the
+// middle of the refreshes they are shown for. (The lock's own rules are tested in
+// cadence_lock_test.cpp; this checks what the replay reports of it.)
+TEST_F(ReplayTest, DivisorLockIsReportedPerFrameAndInTheCadenceFigures) {
+    ReplaySetup setup;
+    setup.mode = FrameLoopMode::realtime;
+    setup.governor = false;
+    setup.seconds = 1.0;
+    setup.scripted_render_ns = [](int64_t frame) {
+        uint64_t h = uint64_t(frame) * 0x9E3779B97F4A7C15ull;  // a fixed pseudo-random sequence
+        h ^= h >> 29;
+        return 9 * kMs + int64_t(h % uint64_t(8 * kMs));
+    };
+    const ReplayResult r = replay(setup);
+    ASSERT_GE(r.loop.frames.size(), 5u);
+    ReplayReport report;
+    report.refresh_hz = setup.refresh_hz;
+    report.refresh_period_ns = r.loop.refresh_period_ns;
+    report.cadence = r.loop.cadence;
+    report.frames = r.loop.frames;
+    const nlohmann::json json = to_json(report);
+    ASSERT_GE(json["cadence_lock"].size(), 2u) << "initial, then a lock: " << json["cadence_lock"].dump();
+    EXPECT_EQ(json["cadence_lock"][1]["divisor"].get<int>(), 2) << json["cadence_lock"].dump();
+    const int64_t period = r.loop.refresh_period_ns;
+    int64_t locked = 0, without_new = 0;
+    const nlohmann::json& per_frame = json["per_frame"];
+    for (size_t i = 0; i < per_frame.size(); ++i) {
+        const int divisor = per_frame[i]["divisor"];
+        const int64_t vsync = per_frame[i]["vsync_ns"], predicted = per_frame[i]["predicted_display_ns"];
+        locked += divisor > 1;
+        if (!per_frame[i]["missed"].get<bool>()) {
+            EXPECT_EQ(predicted, vsync + 2 * kMs + divisor * period / 2) << "frame " << i;
+        }
+        if (i > 0) without_new += (vsync - per_frame[i - 1]["vsync_ns"].get<int64_t>()) / period - 1;
+    }
+    EXPECT_GT(locked, 0);
+    const int64_t refreshes = (per_frame.back()["vsync_ns"].get<int64_t>() - per_frame[0]["vsync_ns"].get<int64_t>()) / period + 1;
+    EXPECT_EQ(json["refreshes"].get<int64_t>(), refreshes);
+    EXPECT_EQ(json["refreshes_without_new_frame"].get<int64_t>(), without_new);
+    EXPECT_NEAR(json["refreshes_without_new_frame_pct"].get<double>(), 100.0 * double(without_new) / double(refreshes), 1e-9);
+    EXPECT_GT(json["refreshes_without_new_frame_pct"].get<double>(), 40.0);  // at most every 2nd refresh is new
+    int64_t counted = 0;
+    for (const auto& [divisor, frames] : json["frames_per_divisor"].items()) counted += frames.get<int64_t>();
+    EXPECT_EQ(counted, int64_t(per_frame.size()));
+    // One display error per refresh, repeats included.
+    EXPECT_EQ(int64_t(r.refresh_error_deg.size()), refreshes);
 }
 
 }  // namespace
