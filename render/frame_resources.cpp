@@ -36,7 +36,8 @@ glm::vec3 mean_radiance(const HdrImage& map) {
     return weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
 }
 
-FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene, const IblSettings& ibl) {
+FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene, const IblSettings& ibl)
+    : fullscreen_quad_(ctx) {
     uniforms_ = vk::Buffer(ctx, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostVisible);
     VkDevice device = ctx.device();
     linear_clamp_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,

@@ -8,6 +8,7 @@
 #include "render/frame_uniforms.hpp"
 #include "render/hmd/hmd_profile.hpp"
 #include "render/ibl/environment_lighting.hpp"
+#include "render/passes/fullscreen_quad.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_views.hpp"
 #include "render/vk/buffer.hpp"
@@ -35,6 +36,7 @@ public:
     VkImageView environment_view() const { return environment_.view(); }
     VkSampler environment_sampler() const { return environment_sampler_; }
     VkSampler linear_clamp_sampler() const { return linear_clamp_; }
+    const FullscreenQuad& fullscreen_quad() const { return fullscreen_quad_; }
     const FrameUniforms& data() const { return data_; }
     // Image-based lighting: irradiance (E/π) and pre-filtered cubes, split-sum table.
     VkImageView irradiance_view() const;
@@ -53,6 +55,7 @@ private:
 
     FrameUniforms data_{};
     vk::Buffer uniforms_;
+    FullscreenQuad fullscreen_quad_;
     vk::Image environment_;
     vk::Handle<VkSampler> environment_sampler_;
     vk::Handle<VkSampler> linear_clamp_;

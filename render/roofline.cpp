@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "render/graph/gpu_timer.hpp"
+#include "render/passes/fullscreen_quad.hpp"
 #include "render/vk/buffer.hpp"
 #include "render/vk/image.hpp"
 #include "render/vk/pipeline.hpp"
@@ -126,7 +127,9 @@ double Roofline::fullscreen_ms(VkExtent2D extent, VkFormat target_format, VkForm
     desc.color_formats = {target_format};
     desc.view_mask = kViewMask;
     desc.specialization = {fetches};
+    FullscreenQuad::describe(desc);
     auto pipeline = vk::make_graphics_pipeline(device, desc);
+    const FullscreenQuad quad(ctx_);
 
     VkRenderingAttachmentInfo color{};
     color.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
@@ -144,7 +147,7 @@ double Roofline::fullscreen_ms(VkExtent2D extent, VkFormat target_format, VkForm
         set_viewport(cmd, extent, VK_CULL_MODE_NONE);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
+        quad.draw(cmd);
         vkCmdEndRendering(cmd);
         timer.end(cmd);
     });

@@ -146,8 +146,7 @@ void ForwardPass::prepare(const PassSetup& setup) {
 
     desc.vertex_spirv = fullscreen_vert_spv;
     desc.fragment_spirv = forward_sky_frag_spv;
-    desc.vertex_bindings.clear();
-    desc.vertex_attributes.clear();
+    FullscreenQuad::describe(desc);
     desc.alpha_blend = false;
     desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // only where depth is still the cleared far value
     sky_ = vk::make_graphics_pipeline(device, desc);
@@ -216,14 +215,18 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
     }
 }
 
+void ForwardPass::bind_scene_geometry(VkCommandBuffer cmd) const {
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertices = gpu_.vertices();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+    vkCmdBindIndexBuffer(cmd, gpu_.indices(), 0, VK_INDEX_TYPE_UINT32);
+}
+
 void ForwardPass::record(const PassContext& ctx) {
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_, 0, nullptr);
     ++recorded_.descriptor_binds;
-    if (!draws_.opaque.empty() || !draws_.blended.empty()) {
-        VkDeviceSize offset = 0;
-        VkBuffer vertices = gpu_.vertices();
-        vkCmdBindVertexBuffers(ctx.cmd, 0, 1, &vertices, &offset);
-        vkCmdBindIndexBuffer(ctx.cmd, gpu_.indices(), 0, VK_INDEX_TYPE_UINT32);
+    if (!draws_.opaque.empty()) {
+        bind_scene_geometry(ctx.cmd);
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_);
         draw_items(ctx, draws_.opaque);
     }
@@ -233,9 +236,10 @@ void ForwardPass::record(const PassContext& ctx) {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
     vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);
     vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
-    vkCmdDraw(ctx.cmd, 3, 1, 0, 0);
+    frame_.fullscreen_quad().draw(ctx.cmd);
     ++recorded_.draw_calls;
     if (!draws_.blended.empty()) {
+        bind_scene_geometry(ctx.cmd);  // the sky's quad took vertex binding 0
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended_);
         draw_items(ctx, draws_.blended);
     }

@@ -57,6 +57,7 @@ public:
     FetchMix fetches_per_pixel(const DrawList& draws) const;
 
 private:
+    void bind_scene_geometry(VkCommandBuffer cmd) const;
     void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items);
     vk::Image make_shadow_standin(uint32_t binding, uint32_t layers);
 

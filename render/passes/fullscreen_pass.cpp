@@ -45,6 +45,7 @@ void FullscreenPass::prepare(const PassSetup& setup) {
     desc.color_formats = setup.color_formats;
     desc.view_mask = setup.view_mask;
     desc.specialization = config_.specialization;
+    FullscreenQuad::describe(desc);
     describe(desc);
     pipeline_ = vk::make_graphics_pipeline(ctx_.device(), desc);
 }
@@ -65,6 +66,6 @@ void FullscreenPass::record(const PassContext& ctx) {
     draw(ctx);
 }
 
-void FullscreenPass::draw(const PassContext& ctx) { vkCmdDraw(ctx.cmd, 3, 1, 0, 0); }
+void FullscreenPass::draw(const PassContext& ctx) { frame_.fullscreen_quad().draw(ctx.cmd); }
 
 }  // namespace parallax

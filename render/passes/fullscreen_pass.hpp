@@ -1,5 +1,5 @@
 #pragma once
-// The shared mechanism of image-to-image passes: one fullscreen triangle per view, the
+// The shared mechanism of image-to-image passes: one fullscreen quad per view (fullscreen_quad.hpp), the
 // frame uniforms at set 0 binding 0, the sampled input arrays at bindings 1, 2, …, the
 // eye (and whatever a subclass adds) in push constants. A subclass names itself, declares
 // its IO and brings its shader; one that draws geometry of its own (the lens mesh) adds its
@@ -40,7 +40,7 @@ protected:
     const std::string& input() const { return config_.inputs.front().image; }
     // Called before the pipeline is built: vertex input, specialisation constants.
     virtual void describe(vk::GraphicsPipelineDesc& desc) const { (void)desc; }
-    // After the pipeline, set and eye are bound: one triangle covering the viewport.
+    // After the pipeline, set and eye are bound: the quad covering the viewport.
     virtual void draw(const PassContext& ctx);
     bool multiview() const { return view_mask_ != 0; }
     // The push-constant bytes for one recording; the first 4 are the eye_base.

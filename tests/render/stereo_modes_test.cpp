@@ -1,5 +1,7 @@
 // Multiview (both eyes in one pass) and the two-pass fallback render the same images,
 // and culling with the one frustum that encloses both eyes drops only what neither sees.
+#include <algorithm>
+
 #include "render/multiview_probe.hpp"
 #include "render/stereo_views.hpp"
 #include "tests/render/render_testing.hpp"
@@ -17,19 +19,40 @@ TEST_F(StereoModesTest, MultiviewAndTwoPassMatch) {
     expect_modes_match(lit_boxes_scene());
 }
 
-// Where the driver gets multiview right at all: one emissive draw, no distortion.
+// Where the driver gets multiview right (one emissive draw that needs no clipping), the
+// whole frame is right in both views: the HDR image and, after the image passes (composite,
+// then the panel pass: none, the lens mesh or the per-pixel reference), both panels. The
+// panels failed here while the image passes drew one oversized, clipped triangle
+// (fullscreen_quad.hpp): view 0 came out with view 1's constants, view 1 not at all.
 TEST_F(StereoModesTest, MultiviewAndTwoPassMatchOnASingleDraw) {
     Scene scene;
     add_emissive_square(scene, glm::vec3(0.1f, 0.0f, -1.0f), 0.2f, glm::vec3(0.7f, 0.4f, 0.2f));
     const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
-    RendererOptions options;
-    options.hdr_output = true;
-    options.distortion = false;
-    const StereoImages multiview = render_once(ctx(), small_hmd(64, 64, fov, fov), scene, Pose{}, options);
-    options.stereo = StereoMode::TwoPass;
-    const StereoImages two_pass = render_once(ctx(), small_hmd(64, 64, fov, fov), scene, Pose{}, options);
-    for (int eye = 0; eye < 2; ++eye)
-        EXPECT_LE(max_channel_difference(multiview.hdr[eye], two_pass.hdr[eye]), 1.0f / 255.0f) << "eye " << eye;
+    HmdProfile hmd = small_hmd(64, 64, fov, fov);
+    hmd.distortion = {0.22f, 0.24f, {0.994f, 1.0f, 1.012f}};
+    struct Panel { const char* name; bool distortion; DistortionPath path; };
+    for (const Panel panel : {Panel{"no distortion", false, DistortionPath::Mesh}, Panel{"lens mesh", true, DistortionPath::Mesh},
+                              Panel{"per-pixel", true, DistortionPath::PerPixel}}) {
+        RendererOptions options;
+        options.hdr_output = true;
+        options.distortion = panel.distortion;
+        options.distortion_path = panel.path;
+        options.stereo = StereoMode::Multiview;
+        const StereoImages multiview = render_once(ctx(), hmd, scene, Pose{}, options);
+        options.stereo = StereoMode::TwoPass;
+        const StereoImages two_pass = render_once(ctx(), hmd, scene, Pose{}, options);
+        for (int eye = 0; eye < 2; ++eye) {
+            EXPECT_LE(max_channel_difference(multiview.hdr[eye], two_pass.hdr[eye]), 1.0f / 255.0f)
+                << panel.name << ", eye " << eye;
+            EXPECT_LE(max_channel_difference(multiview.panel[eye], two_pass.panel[eye]), 1) << panel.name << ", eye " << eye;
+        }
+        // Not trivially equal: the square is in both panels.
+        const auto lit = [](const std::vector<uint8_t>& rgba) {
+            return std::count_if(rgba.begin(), rgba.end(), [](uint8_t v) { return v > 32; });
+        };
+        EXPECT_GT(lit(two_pass.panel[0]), 20) << panel.name;
+        EXPECT_GT(lit(two_pass.panel[1]), 20) << panel.name;
+    }
 }
 
 // The probe's verdict is the truth about the full scene, not a guess about the driver.
@@ -101,3 +124,4 @@ TEST_F(StereoModesTest, ObjectsBehindTheHeadAreCulled) {
 
 }  // namespace
 }  // namespace parallax::testing
+
