@@ -98,7 +98,11 @@ struct SetupStep {
 
 class StereoRenderer {
 public:
+    // The renderer keeps `scene` by reference (passes and culling read it every frame, and a
+    // copy of its geometry would double the memory): it must outlive the renderer, so a
+    // temporary scene is refused at compile time.
     StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene, const RendererOptions& options);
+    StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, Scene&& scene, const RendererOptions& options) = delete;
     ~StereoRenderer();
     StereoRenderer(const StereoRenderer&) = delete;
     StereoRenderer& operator=(const StereoRenderer&) = delete;

@@ -1,6 +1,7 @@
 // Multiview (both eyes in one pass) and the two-pass fallback render the same images,
 // and culling with the one frustum that encloses both eyes drops only what neither sees.
 #include <algorithm>
+#include <type_traits>
 
 #include "render/multiview_probe.hpp"
 #include "render/stereo_views.hpp"
@@ -8,6 +9,11 @@
 
 namespace parallax::testing {
 namespace {
+
+// The renderer keeps its scene by reference, so a temporary scene must not compile (it
+// dangled: the first frame read freed memory).
+static_assert(std::is_constructible_v<StereoRenderer, vk::VulkanContext&, const HmdProfile&, const Scene&, const RendererOptions&>);
+static_assert(!std::is_constructible_v<StereoRenderer, vk::VulkanContext&, const HmdProfile&, Scene&&, const RendererOptions&>);
 
 class StereoModesTest : public VulkanTest {
 protected:
