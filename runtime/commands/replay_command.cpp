@@ -5,6 +5,7 @@
 // Plain `parallax` (no arguments) runs the default replay into out/replay/.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -167,14 +168,30 @@ public:
         }
     }
 
-    void add_outputs(OutputFiles& files, const std::filesystem::path& sheet_path) const {
+    // Captions: each thumbnail's frame index and when it was shown, from the loop's start.
+    ContactSheetText sheet_text(std::string title, const std::vector<FrameRecord>& frames, int64_t start_ns) const {
+        ContactSheetText text{std::move(title), {}};
+        for (const Thumbnail& t : thumbnails_) {
+            char caption[64];
+            const auto it = std::find_if(frames.begin(), frames.end(), [&](const FrameRecord& f) { return f.index == t.frame; });
+            if (it == frames.end())
+                std::snprintf(caption, sizeof caption, "frame %lld", static_cast<long long>(t.frame));
+            else
+                std::snprintf(caption, sizeof caption, "frame %lld, shown at %.2f s", static_cast<long long>(t.frame),
+                              1e-9 * double(it->display_ns - start_ns));
+            text.captions.push_back(caption);
+        }
+        return text;
+    }
+
+    void add_outputs(OutputFiles& files, const std::filesystem::path& sheet_path, ContactSheetText text) const {
         for (const std::string& name : staged_) {
             const std::filesystem::path from = staging_ / name;
             files.add(dir_ / name, [from](const std::filesystem::path& tmp) { std::filesystem::rename(from, tmp); });
         }
         if (sheet_path.empty() || thumbnails_.empty()) return;
-        files.add(sheet_path, [this](const std::filesystem::path& tmp) {
-            const ContactSheet sheet = make_contact_sheet(thumbnails_, kSheetColumns);
+        files.add(sheet_path, [this, text = std::move(text)](const std::filesystem::path& tmp) {
+            const ContactSheet sheet = make_contact_sheet(thumbnails_, kSheetColumns, text);
             write_png_rgba8(tmp, sheet.width, sheet.height, sheet.rgba.data());
         });
     }
@@ -379,7 +396,10 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                                       {"divisor_lock", divisor_lock_acts(flags)}};
             write_trace_timeline(p, result.frames, result.start_ns, result.refresh_period_ns, info);
         });
-    store.add_outputs(files, out.contact_sheet);
+    char sheet_title[200];
+    std::snprintf(sheet_title, sizeof sheet_title, "parallax replay (%s), %s: left | right panels, first frame shown every %.2f s",
+                  report.mode.c_str(), hmd.name.c_str(), flags.frames_every_s);
+    store.add_outputs(files, out.contact_sheet, store.sheet_text(sheet_title, result.frames, result.start_ns));
     files.commit();
     run.panel_files = store.panel_files();
     return run;
