@@ -48,6 +48,7 @@ include(cmake/Shaders.cmake)
 # Everything includes from the repository root: "render/...", "tracking/...".
 include_directories(${CMAKE_SOURCE_DIR})
 
+add_subdirectory(base)
 add_subdirectory(tracking)
 add_subdirectory(shaders)
 add_subdirectory(render)

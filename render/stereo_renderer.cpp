@@ -23,7 +23,7 @@
 #include "render/vk/buffer.hpp"
 #include "render/vk/check.hpp"
 #include "render/vk/vulkan_context.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "runtime/commands/command.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"Parallax: latency-aware stereo renderer for head-mounted displays"};

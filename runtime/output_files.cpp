@@ -3,7 +3,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 

@@ -9,7 +9,7 @@
 #include "render/scene/scene_bounds.hpp"
 #include "render/scene/scene_loader.hpp"
 #include "render/stereo_views.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 

@@ -3,5 +3,5 @@ file(GLOB PARALLAX_TRACKING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(parallax_tracking STATIC ${PARALLAX_TRACKING_SOURCES})
 find_package(Threads REQUIRED)
 target_link_libraries(parallax_tracking
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PUBLIC parallax_base glm::glm nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HIDAPI Threads::Threads)

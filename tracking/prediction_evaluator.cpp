@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/predictor_registry.hpp"
 #include "tracking/quaternion_math.hpp"
 

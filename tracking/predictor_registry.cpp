@@ -2,7 +2,7 @@
 
 #include <functional>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/constant_velocity_predictor.hpp"
 #include "tracking/hold_predictor.hpp"
 #include "tracking/regression_predictor.hpp"

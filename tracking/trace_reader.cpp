@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/quaternion_math.hpp"
 
 namespace parallax {

@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/quaternion_math.hpp"
 
 namespace parallax {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace parallax {
 namespace {

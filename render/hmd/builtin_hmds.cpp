@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string_view>
 
-#include "render/common/strict_json.hpp"
+#include "base/strict_json.hpp"
 #include "render/hmd/hmd_profile.hpp"
 
 namespace parallax {

@@ -6,8 +6,8 @@
 #include <charconv>
 #include <cstdlib>
 
-#include "render/common/file_bytes.hpp"
-#include "render/common/strict_json.hpp"
+#include "base/file_bytes.hpp"
+#include "base/strict_json.hpp"
 
 namespace parallax {
 namespace {

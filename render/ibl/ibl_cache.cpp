@@ -6,7 +6,7 @@
 #include <iterator>
 #include <system_error>
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "shaders/ibl_brdf_lut.comp.spv.h"
 #include "shaders/ibl_downsample.comp.spv.h"
 #include "shaders/ibl_equirect_to_cube.comp.spv.h"

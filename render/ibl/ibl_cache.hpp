@@ -41,7 +41,7 @@ std::filesystem::path default_cache_dir();
 std::filesystem::path cache_file(const std::filesystem::path& dir, uint64_t key);
 
 std::optional<CachedMaps> read_cache(const std::filesystem::path& file, uint64_t key);
-// Writes atomically (runtime/atomic_file.hpp); false (and nothing left behind) on failure.
+// Writes atomically (base/atomic_file.hpp); false (and nothing left behind) on failure.
 bool write_cache(const std::filesystem::path& file, uint64_t key, const CachedMaps& maps);
 
 }  // namespace parallax::ibl

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "render/image/image_limits.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

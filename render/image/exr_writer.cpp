@@ -7,7 +7,7 @@
 
 #include <exception>
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "render/image/image_io.hpp"
 #include "render/image/image_limits.hpp"
 

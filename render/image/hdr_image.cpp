@@ -8,7 +8,7 @@
 #include <fstream>
 #include <memory>
 
-#include "render/common/file_bytes.hpp"
+#include "base/file_bytes.hpp"
 #include "render/image/exr_reader.hpp"
 #include "render/image/image_io.hpp"
 #include "render/image/image_limits.hpp"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 

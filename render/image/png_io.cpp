@@ -6,8 +6,8 @@
 #include <cstring>
 #include <memory>
 
-#include "render/common/file_bytes.hpp"
-#include "runtime/atomic_file.hpp"
+#include "base/file_bytes.hpp"
+#include "base/atomic_file.hpp"
 #include "render/image/image_io.hpp"
 #include "render/image/image_limits.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -4,7 +4,7 @@
 #include <functional>
 #include <set>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

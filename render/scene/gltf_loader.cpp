@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cctype>
 
-#include "render/common/file_bytes.hpp"
-#include "render/common/strict_json.hpp"
+#include "base/file_bytes.hpp"
+#include "base/strict_json.hpp"
 #include "render/image/image_io.hpp"
 #include "render/scene/glb_container.hpp"
 #include "render/scene/gltf_accessor.hpp"

@@ -4,7 +4,7 @@
 
 #include "render/scene/gltf_accessor.hpp"
 #include "render/scene/mesh_tangents.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cctype>
 
-#include "render/common/file_bytes.hpp"
+#include "base/file_bytes.hpp"
 #include "render/scene/gltf_uri.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

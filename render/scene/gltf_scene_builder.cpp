@@ -7,7 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/scene/gltf_mesh.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <system_error>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -10,7 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "render/scene/scene_loader.hpp"
 
 namespace parallax {

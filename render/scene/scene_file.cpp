@@ -4,9 +4,9 @@
 #include <cmath>
 #include <optional>
 
-#include "render/common/contained_path.hpp"
-#include "render/common/file_bytes.hpp"
-#include "render/common/strict_json.hpp"
+#include "base/contained_path.hpp"
+#include "base/file_bytes.hpp"
+#include "base/strict_json.hpp"
 #include "render/image/image_io.hpp"
 #include "render/scene/scene_loader.hpp"
 

@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "render/scene/scene_loader.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "runtime/commands/command.hpp"
-#include "runtime/input_error.hpp"
-#include "runtime/atomic_file.hpp"
+#include "base/input_error.hpp"
+#include "base/atomic_file.hpp"
 #include "tracking/prediction_evaluator.hpp"
 #include "tracking/prediction_report.hpp"
 #include "tracking/predictor_registry.hpp"

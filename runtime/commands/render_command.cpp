@@ -11,7 +11,7 @@
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/distortion_flag.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
 #include "runtime/scene_setup.hpp"
 

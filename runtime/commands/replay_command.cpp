@@ -28,7 +28,7 @@
 #include "runtime/frame/replay_report.hpp"
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/frame/trace_event_timeline.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "runtime/commands/command.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/hidapi_transport.hpp"
 #include "tracking/imu_pose_source.hpp"
 #include "tracking/trace_pose_source.hpp"

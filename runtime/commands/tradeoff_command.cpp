@@ -8,7 +8,7 @@
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
 #include "runtime/scene_setup.hpp"
 #include "runtime/tradeoff.hpp"

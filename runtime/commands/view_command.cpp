@@ -19,7 +19,7 @@
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/frame/replay_report.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"

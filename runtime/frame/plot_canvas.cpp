@@ -16,7 +16,7 @@
 #include <stb_easy_font.h>
 #pragma GCC diagnostic pop
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace parallax {
 namespace {

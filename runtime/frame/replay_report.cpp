@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace parallax {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "runtime/atomic_file.hpp"
+#include "base/atomic_file.hpp"
 
 namespace parallax {
 namespace {

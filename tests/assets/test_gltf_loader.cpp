@@ -15,7 +15,7 @@
 #include "render/scene/gltf_json_check.hpp"
 #include "render/scene/mesh_tangents.hpp"
 #include "render/scene/scene_loader.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "render/hmd/hmd_profile.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "render/image/image_io.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tests/exr_testing.hpp"
 
 namespace parallax {

@@ -9,7 +9,7 @@
 
 #include "render/image/image_io.hpp"
 #include "render/scene/scene_loader.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "render/scene/scene_loader.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tests/fuzz/fuzz_input_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "render/image/image_io.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tests/fuzz/fuzz_input_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,7 +1,7 @@
 // load_scene_file on arbitrary JSON, next to a small valid glTF (model.gltf, a
 // triangle) and a 4x2 Radiance map (sky.hdr) that inputs may reference.
 #include "render/scene/scene_loader.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tests/fuzz/fuzz_input_file.hpp"
 
 namespace {

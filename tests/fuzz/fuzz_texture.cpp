@@ -2,7 +2,7 @@
 #include <cstdlib>
 
 #include "render/image/image_io.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {

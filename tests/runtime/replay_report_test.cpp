@@ -16,7 +16,7 @@
 #include "runtime/frame/frame_time_plot.hpp"
 #include "runtime/frame/replay_report.hpp"
 #include "runtime/frame/trace_event_timeline.hpp"
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tests/runtime/scripted_work.hpp"
 
 namespace parallax {

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/trace_reader.hpp"
 #include "tracking/trace_writer.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 #include "tracking/quaternion_math.hpp"
 #include "tracking/trace_reader.hpp"
 #include "tracking/trace_synth.hpp"

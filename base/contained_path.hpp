@@ -6,7 +6,7 @@
 #include <string>
 #include <system_error>
 
-#include "render/common/strict_json.hpp"
+#include "base/strict_json.hpp"
 
 namespace parallax {
 

@@ -9,7 +9,7 @@
 #include <system_error>
 #include <vector>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "runtime/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace parallax {
 
