@@ -47,8 +47,11 @@ void LivePoseWork::sample_pose(int64_t now_ns) {
     const std::optional<PoseSample> sample = source_.latest(now_ns);
     // Only strictly newer samples: a source polled faster than it streams repeats itself.
     if (!sample || (anchor_ && sample->t_ns <= newest_ns_)) return;
+    // A NaN or non-unit pose is refused by the predictor, which keeps predicting from its
+    // last good state and counts it (the view report's predictor_rejected_samples); it
+    // must not become the anchor either.
+    if (!predictor_->observe(*sample)) return;
     if (!anchor_) anchor_ = anchor_trace(sample->pose, scene_start_);
-    predictor_->observe(*sample);
     newest_ns_ = sample->t_ns;
 }
 

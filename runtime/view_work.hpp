@@ -67,6 +67,7 @@ public:
     FrameErrors present(const DisplayedFrame&) override { return {}; }
 
     const std::vector<double>& timewarp_deg() const { return timewarp_deg_; }
+    const PosePredictor& predictor() const { return *predictor_; }
 
 private:
     Pose predicted_at(int64_t display_ns) const;

@@ -1,5 +1,6 @@
 #include "tracking/pose_predictor.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "tracking/quaternion_math.hpp"
@@ -23,15 +24,27 @@ double horizon_seconds(int64_t from_ns, int64_t to_ns) {
     return static_cast<double>(diff) * 1e-9;
 }
 
-void PredictorBase::observe(const PoseSample& sample) {
-    if (last_ && sample.t_ns <= last_->t_ns)
+bool is_valid_pose(const Pose& pose) {
+    const glm::dquat& q = pose.orientation;
+    const double n2 = glm::dot(q, q);  // NaN or inf anywhere in q makes this non-finite
+    if (!std::isfinite(n2) || std::abs(std::sqrt(n2) - 1.0) > kMaxQuaternionNormError) return false;
+    return std::isfinite(pose.position.x) && std::isfinite(pose.position.y) && std::isfinite(pose.position.z);
+}
+
+bool PredictorBase::observe(const PoseSample& sample) {
+    if (last_ && sample.t_ns < last_->t_ns)
         throw std::invalid_argument("predictor sample at " + std::to_string(sample.t_ns) +
-                                    " ns is not after the previous one at " + std::to_string(last_->t_ns) + " ns");
+                                    " ns is before the previous one at " + std::to_string(last_->t_ns) + " ns");
+    if (!is_valid_pose(sample.pose)) {
+        ++rejected_;  // hold: the last good sample and the motion estimate stay as they were
+        return false;
+    }
     PoseSample s = sample;
     s.pose.orientation = renormalized(s.pose.orientation);
     if (last_) s.pose.orientation = same_hemisphere(s.pose.orientation, last_->pose.orientation);
     on_observe(s);
     last_ = s;
+    return true;
 }
 
 Pose PredictorBase::predict(int64_t target_ns) const {
@@ -43,6 +56,7 @@ Pose PredictorBase::predict(int64_t target_ns) const {
 
 void PredictorBase::reset() {
     last_.reset();
+    rejected_ = 0;
     on_reset();
 }
 

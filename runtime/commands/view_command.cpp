@@ -104,6 +104,7 @@ struct PoseFeed {
     std::unique_ptr<PoseSource> source;
     std::unique_ptr<FrameWork> work;
     const std::vector<double>* timewarp_deg = nullptr;
+    const PosePredictor* live_predictor = nullptr;  // live sources only: its rejected samples are reported
 };
 
 PoseFeed make_feed(const std::string& kind, const ViewFlags& f, Clock& clock, StereoRenderer& renderer,
@@ -132,6 +133,7 @@ PoseFeed make_feed(const std::string& kind, const ViewFlags& f, Clock& clock, St
     }
     auto work = std::make_unique<LivePoseWork>(clock, renderer, *feed.source, start, std::move(predictor), true);
     feed.timewarp_deg = &work->timewarp_deg();
+    feed.live_predictor = &work->predictor();
     feed.work = std::move(work);
     return feed;
 }
@@ -247,6 +249,8 @@ int run_view(const ViewFlags& flags) {
                     {"present_call_ms", percentile_json(present_call)},
                     {"phase_relocks", display.phase_relocks()},
                     {"timewarp_rotation_deg", percentile_json(percentiles(*feed.timewarp_deg))},
+                    {"predictor_rejected_samples",
+                     feed.live_predictor ? feed.live_predictor->rejected_samples() : uint64_t{0}},
                     {"stereo", to_string(stereo.mode)},
                     {"device", ctx.device_name()},
                     {"frame_budget_ms", 1e-6 * double(loop.frame_budget_ns())},
