@@ -5,6 +5,9 @@
 #include "runtime/input_error.hpp"
 #include "tracking/constant_velocity_predictor.hpp"
 #include "tracking/hold_predictor.hpp"
+#include "tracking/imm_predictor.hpp"
+#include "tracking/kalman_predictor.hpp"
+#include "tracking/predictor_params.hpp"
 #include "tracking/regression_predictor.hpp"
 
 namespace parallax {
@@ -30,6 +33,12 @@ const std::vector<ModelEntry>& entries() {
              c.window_ns = 40'000'000;
              return std::make_unique<RegressionPredictor>("lsq-velocity", c);
          }},
+        {{"kalman-cv", "error-state Kalman filter on SO(3) + position, constant velocity, innovation-adapted noise"},
+         [] { return std::make_unique<KalmanPredictor>("kalman-cv", kalman_cv_config()); }},
+        {{"kalman-ca", "error-state Kalman filter on SO(3) + position, constant (decaying) acceleration, innovation-adapted noise"},
+         [] { return std::make_unique<KalmanPredictor>("kalman-ca", kalman_ca_config()); }},
+        {{"imm", "interacting multiple models: still / smooth pursuit / fast turn Kalman filters, adaptive measurement noise"},
+         [] { return std::make_unique<ImmPredictor>("imm", imm_config()); }},
     };
     return table;
 }
@@ -46,7 +55,9 @@ const std::vector<PredictorModelInfo>& predictor_models() {
 }
 
 const std::string& default_predictor_model() {
-    static const std::string name = "lsq-accel";
+    // The lowest measure of issue 13 over every shared trace (predictor_tuning.hpp;
+    // docs/tracking.md, "Why imm is the default").
+    static const std::string name = "imm";
     return name;
 }
 

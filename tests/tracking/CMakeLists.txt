@@ -8,5 +8,5 @@ target_link_libraries(tracking_hid_test PRIVATE parallax_tracking)
 parallax_add_test(tracking_fusion_test orientation_fusion_test.cpp)
 target_link_libraries(tracking_fusion_test PRIVATE parallax_tracking)
 
-parallax_add_test(tracking_prediction_test pose_predictor_test.cpp prediction_evaluator_test.cpp)
+parallax_add_test(tracking_prediction_test pose_predictor_test.cpp prediction_evaluator_test.cpp kalman_predictor_test.cpp)
 target_link_libraries(tracking_prediction_test PRIVATE parallax_tracking)

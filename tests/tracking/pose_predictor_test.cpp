@@ -40,13 +40,64 @@ TEST(PosePredictor, ZeroHorizonReturnsTheInputExactly) {
     }
 }
 
-TEST(PosePredictor, NegativeHorizonAndNonIncreasingSamplesAreRefused) {
+TEST(PosePredictor, NegativeHorizonAndEarlierSamplesAreRefused) {
     for (const auto& name : all_models()) {
         auto p = make_predictor(name);
         p->observe(moving_sample(0, 0));
         p->observe(moving_sample(0, 1));
         EXPECT_THROW(p->predict(moving_sample(0, 1).t_ns - 1), std::invalid_argument) << name;
-        EXPECT_THROW(p->observe(moving_sample(0, 1)), std::invalid_argument) << name;
+        EXPECT_THROW(p->observe(moving_sample(0, 0)), std::invalid_argument) << name;
+    }
+}
+
+// A source that stamps two samples with one time (dt = 0) is normal input: every model
+// takes the second as a measurement of the same instant, predicts finite unit poses, and
+// returns the newest sample at zero horizon.
+TEST(PosePredictor, DuplicateTimestampsAreAnotherMeasurementNotADivisionByZero) {
+    for (const auto& name : all_models()) {
+        auto p = make_predictor(name);
+        PoseSample dup;
+        for (int i = 0; i < 40; ++i) {
+            const PoseSample s = moving_sample(0, i);
+            ASSERT_TRUE(p->observe(s)) << name;
+            dup = s;
+            dup.pose.orientation = quat_exp(glm::dvec3(0.0, 0.001, 0.0)) * s.pose.orientation;  // a slightly different reading
+            ASSERT_TRUE(p->observe(dup)) << name;
+            const Pose out = p->predict(s.t_ns + 30'000'000);
+            ASSERT_TRUE(std::isfinite(glm::dot(out.orientation, out.orientation)) && std::isfinite(glm::length(out.position)))
+                << name << " sample " << i;
+            EXPECT_NEAR(quat_norm(out.orientation), 1.0, 1e-9) << name;
+        }
+        EXPECT_EQ(p->predict(dup.t_ns).orientation, dup.pose.orientation) << name;
+        EXPECT_EQ(p->rejected_samples(), 0u) << name;
+    }
+}
+
+// A live source that delivers NaN, inf or a non-unit quaternion: the sample is refused,
+// counted, and the prediction is bit-identical to the one before it (the last good state
+// is held), for every model; the next good sample is taken as usual.
+TEST(PosePredictor, InvalidLiveSamplesAreHeldAndCounted) {
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    for (const auto& name : all_models()) {
+        auto p = make_predictor(name);
+        int i = 0;
+        for (; i < 30; ++i) p->observe(moving_sample(0, i));
+        const int64_t target = moving_sample(0, i + 3).t_ns;
+        const Pose before = p->predict(target);
+        std::vector<PoseSample> bad(4, moving_sample(0, i));
+        bad[0].pose.orientation.x = nan;
+        bad[1].pose.orientation = glm::dquat(0.5, 0.0, 0.0, 0.0);  // |q| = 0.5
+        bad[2].pose.position.y = inf;
+        bad[3].pose.orientation = glm::dquat(nan, nan, nan, nan);
+        for (const PoseSample& b : bad) EXPECT_FALSE(p->observe(b)) << name;
+        EXPECT_EQ(p->rejected_samples(), 4u) << name;
+        const Pose held = p->predict(target);
+        EXPECT_EQ(held.orientation, before.orientation) << name;
+        EXPECT_EQ(held.position, before.position) << name;
+        EXPECT_TRUE(p->observe(moving_sample(0, i + 1))) << name;  // recovers with the next good one
+        EXPECT_TRUE(std::isfinite(glm::dot(p->predict(target).orientation, p->predict(target).orientation))) << name;
+        p->reset();
+        EXPECT_EQ(p->rejected_samples(), 0u) << name;
     }
 }
 
@@ -69,7 +120,7 @@ TEST(PosePredictor, TimestampsNear2To63PredictLikeNearZero) {
 }
 
 TEST(PosePredictor, ExtrapolatesConstantMotion) {
-    for (const auto& name : {"const-velocity", "lsq-accel", "lsq-velocity"}) {
+    for (const auto& name : {"const-velocity", "lsq-accel", "lsq-velocity", "kalman-cv", "kalman-ca", "imm"}) {
         auto p = make_predictor(name);
         for (int i = 0; i < 30; ++i) p->observe(moving_sample(0, i));
         const PoseSample truth = moving_sample(0, 29 + 6);  // 50 ms ahead
@@ -87,7 +138,7 @@ TEST(PosePredictor, HourLongTraceKeepsUnitQuaternions) {
     const Trace t = synthesize_trace(o);
     double worst = 0.0;
     for (const auto& s : t.samples) worst = std::max(worst, std::abs(quat_norm(s.pose.orientation) - 1.0));
-    for (const auto& name : {"const-velocity", "lsq-accel"}) {
+    for (const auto& name : {"const-velocity", "lsq-accel", "kalman-ca", "imm"}) {
         auto p = make_predictor(name);
         for (const auto& s : t.samples) {
             p->observe(s);
@@ -101,6 +152,8 @@ TEST(PosePredictor, HourLongTraceKeepsUnitQuaternions) {
 
 TEST(PosePredictor, RegistryNamesDefaultAndRejectsUnknown) {
     EXPECT_EQ(predictor_models().front().name, "hold");
+    for (const char* m : {"hold", "const-velocity", "lsq-accel", "lsq-velocity", "kalman-cv", "kalman-ca", "imm"})
+        EXPECT_NO_THROW(make_predictor(m)) << m;
     EXPECT_NO_THROW(make_predictor(default_predictor_model()));
     EXPECT_THROW(make_predictor("crystal-ball"), std::exception);
 }
