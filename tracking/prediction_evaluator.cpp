@@ -17,27 +17,11 @@ double percentile(const std::vector<double>& sorted, double p) {
     return sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - static_cast<double>(lo));
 }
 
-struct HorizonErrors {
+// Where each horizon's truth lookup is in the trace (sequential search).
+struct HorizonCursor {
     int64_t horizon_ns = 0;
-    size_t hint = 0;  // sequential search position in the trace
-    std::vector<double> angular_deg;
-    std::vector<double> position_mm;
+    size_t hint = 0;
 };
-
-void score_model(const Trace& trace, PosePredictor& predictor, std::vector<HorizonErrors>& horizons) {
-    const int64_t end_ns = trace.samples.back().t_ns;
-    for (const PoseSample& s : trace.samples) {
-        predictor.observe(s);
-        for (HorizonErrors& h : horizons) {
-            if (end_ns - s.t_ns < h.horizon_ns) continue;  // truth unknown past the end
-            const int64_t target = s.t_ns + h.horizon_ns;
-            const Pose predicted = predictor.predict(target);
-            const Pose truth = pose_at(trace, target, &h.hint);
-            h.angular_deg.push_back(glm::degrees(rotation_angle_between(predicted.orientation, truth.orientation)));
-            h.position_mm.push_back(glm::length(predicted.position - truth.position) * 1000.0);
-        }
-    }
-}
 
 }  // namespace
 
@@ -56,24 +40,73 @@ ErrorStats summarize_errors(std::vector<double> values) {
     return st;
 }
 
-std::vector<PredictionResult> evaluate_predictors(const Trace& trace, const std::vector<std::string>& models,
-                                                  const std::vector<double>& horizons_ms) {
-    std::vector<double> sorted_h = horizons_ms;
-    std::sort(sorted_h.begin(), sorted_h.end());
-    for (double h : sorted_h)
+std::vector<double> checked_horizons(std::vector<double> horizons_ms) {
+    std::sort(horizons_ms.begin(), horizons_ms.end());
+    for (double h : horizons_ms)
         if (!(h >= 0.0) || h > 60'000.0)
             throw InputError("--horizon-ms: " + std::to_string(h) + " is not a horizon in 0..60000 ms");
-    std::vector<PredictionResult> results;
+    return horizons_ms;
+}
+
+std::vector<HorizonErrors> collect_errors(const Trace& trace, PosePredictor& predictor,
+                                          const std::vector<double>& sorted_horizons_ms) {
+    predictor.reset();
+    std::vector<HorizonErrors> out;
+    std::vector<HorizonCursor> cursors;
+    for (double h : sorted_horizons_ms) {
+        out.push_back({h, {}, {}});
+        out.back().angular_deg.reserve(trace.samples.size());
+        out.back().position_mm.reserve(trace.samples.size());
+        cursors.push_back({static_cast<int64_t>(std::llround(h * 1e6)), 0});
+    }
+    if (trace.samples.empty()) return out;
+    const int64_t end_ns = trace.samples.back().t_ns;
+    for (const PoseSample& s : trace.samples) {
+        predictor.observe(s);
+        for (size_t k = 0; k < cursors.size(); ++k) {
+            HorizonCursor& c = cursors[k];
+            if (end_ns - s.t_ns < c.horizon_ns) continue;  // truth unknown past the end
+            const int64_t target = s.t_ns + c.horizon_ns;
+            const Pose predicted = predictor.predict(target);
+            const Pose truth = pose_at(trace, target, &c.hint);
+            out[k].angular_deg.push_back(glm::degrees(rotation_angle_between(predicted.orientation, truth.orientation)));
+            out[k].position_mm.push_back(glm::length(predicted.position - truth.position) * 1000.0);
+        }
+    }
+    return out;
+}
+
+std::vector<PredictionResult> evaluate_predictors(const Trace& trace, const std::vector<std::string>& models,
+                                                  const std::vector<double>& horizons_ms) {
+    return evaluate_predictors_on({&trace}, models, horizons_ms).pooled;
+}
+
+MultiTraceResults evaluate_predictors_on(const std::vector<const Trace*>& traces,
+                                         const std::vector<std::string>& models,
+                                         const std::vector<double>& horizons_ms) {
+    const std::vector<double> sorted_h = checked_horizons(horizons_ms);
+    MultiTraceResults out;
+    out.per_trace.resize(traces.size());
     for (const std::string& name : models) {
         auto predictor = make_predictor(name);
-        std::vector<HorizonErrors> horizons;
-        for (double h : sorted_h) horizons.push_back({static_cast<int64_t>(std::llround(h * 1e6)), 0, {}, {}});
-        score_model(trace, *predictor, horizons);
-        for (size_t i = 0; i < horizons.size(); ++i)
-            results.push_back({name, sorted_h[i], summarize_errors(std::move(horizons[i].angular_deg)),
-                               summarize_errors(std::move(horizons[i].position_mm))});
+        std::vector<HorizonErrors> pooled;
+        for (double h : sorted_h) pooled.push_back({h, {}, {}});
+        for (size_t t = 0; t < traces.size(); ++t) {
+            std::vector<HorizonErrors> errors = collect_errors(*traces[t], *predictor, sorted_h);
+            for (size_t k = 0; k < errors.size(); ++k) {
+                auto& a = pooled[k].angular_deg;
+                auto& p = pooled[k].position_mm;
+                a.insert(a.end(), errors[k].angular_deg.begin(), errors[k].angular_deg.end());
+                p.insert(p.end(), errors[k].position_mm.begin(), errors[k].position_mm.end());
+                out.per_trace[t].push_back({name, sorted_h[k], summarize_errors(std::move(errors[k].angular_deg)),
+                                            summarize_errors(std::move(errors[k].position_mm))});
+            }
+        }
+        for (auto& e : pooled)
+            out.pooled.push_back(
+                {name, e.horizon_ms, summarize_errors(std::move(e.angular_deg)), summarize_errors(std::move(e.position_mm))});
     }
-    return results;
+    return out;
 }
 
 }  // namespace parallax

@@ -26,6 +26,21 @@ nlohmann::json prediction_report_json(const std::string& trace_name, size_t samp
     return out;
 }
 
+nlohmann::json multi_trace_report_json(const std::vector<std::string>& trace_names, const std::vector<size_t>& samples,
+                                       const std::vector<std::vector<PredictionResult>>& per_trace,
+                                       const std::vector<PredictionResult>& pooled) {
+    nlohmann::json traces = nlohmann::json::array();
+    size_t total = 0;
+    for (size_t i = 0; i < trace_names.size(); ++i) {
+        traces.push_back(prediction_report_json(trace_names[i], samples[i], per_trace[i]));
+        total += samples[i];
+    }
+    nlohmann::json pooled_json = prediction_report_json("pooled", total, pooled);
+    pooled_json.erase("default_model");
+    for (auto& t : traces) t.erase("default_model");
+    return {{"default_model", default_predictor_model()}, {"traces", std::move(traces)}, {"pooled", std::move(pooled_json)}};
+}
+
 std::string prediction_table(const std::vector<PredictionResult>& results) {
     std::string out =
         "model                   h(ms) | ang p50   p95   p99   max (deg) | pos p50   p95   p99   max (mm)\n";
