@@ -25,17 +25,17 @@ void KinematicFilter::reset(double x_var, double v_var, double a_var) {
     P_ = from_rows(x_var, 0, 0, 0, v_var, 0, 0, 0, model_.acceleration ? a_var : 0.0);
 }
 
-glm::dmat3 KinematicFilter::transition(double dt) const {
+glm::dmat3 KinematicFilter::transition(double dt, double Ta) const {
     const double gv = decayed_span(dt, model_.velocity_decay_s), ev = decay(dt, model_.velocity_decay_s);
     if (!model_.acceleration) return from_rows(1, gv, 0, 0, ev, 0, 0, 0, 0);
-    const double va = decayed_span(dt, model_.accel_decay_s), ea = decay(dt, model_.accel_decay_s);
-    const double ga = model_.accel_decay_s > 0.0 ? model_.accel_decay_s * (dt - va) : 0.5 * dt * dt;
+    const double va = decayed_span(dt, Ta), ea = decay(dt, Ta);
+    const double ga = Ta > 0.0 ? Ta * (dt - va) : 0.5 * dt * dt;
     return from_rows(1, gv, ga, 0, ev, va, 0, 0, ea);
 }
 
 glm::dvec3 KinematicFilter::propagate(double dt, double q_scale) {
     if (!(dt > 0.0)) return glm::dvec3(0.0);  // same instant (or NaN guard): nothing moves
-    const glm::dmat3 F = transition(dt);
+    const glm::dmat3 F = transition(dt, model_.accel_decay_s);
     const glm::dvec3 dx = F[1][0] * v_ + F[2][0] * a_;
     const glm::dvec3 v = F[1][1] * v_ + F[2][1] * a_;
     a_ = F[2][2] * a_;
@@ -68,7 +68,8 @@ glm::dvec3 KinematicFilter::update(const glm::dvec3& z, double r) {
 
 glm::dvec3 KinematicFilter::displacement(double h) const {
     if (!(h > 0.0)) return glm::dvec3(0.0);
-    const glm::dmat3 F = transition(h);
+    const glm::dmat3 F = transition(
+        h, model_.predict_accel_decay_s < 0.0 ? model_.accel_decay_s : model_.predict_accel_decay_s);
     return F[1][0] * v_ + F[2][0] * a_;
 }
 

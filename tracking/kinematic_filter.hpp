@@ -34,6 +34,10 @@ struct KinematicModel {
     double process_noise = 1.0;     // q: jerk (CA) or acceleration (CV) density, unit^2 / s^5 or s^3
     double velocity_decay_s = 0.0;  // Tv; <= 0: none
     double accel_decay_s = 0.0;     // Ta; <= 0: none (CA only)
+    // Decay of the acceleration in predictions only (displacement()); < 0: Ta. Lets the
+    // filter estimate a slowly varying acceleration yet extrapolate it damped, as heads
+    // that accelerate mostly stop soon (regression_predictor.hpp's T_a).
+    double predict_accel_decay_s = -1.0;
 };
 
 using Covariance3 = glm::dmat3;  // glm is column-major: P[col][row]; P is symmetric anyway
@@ -63,7 +67,7 @@ public:
     void set_state(const glm::dvec3& v, const glm::dvec3& a, const Covariance3& P);
 
 private:
-    glm::dmat3 transition(double dt) const;
+    glm::dmat3 transition(double dt, double accel_decay_s) const;
 
     KinematicModel model_;
     glm::dvec3 v_{0.0}, a_{0.0};

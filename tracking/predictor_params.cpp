@@ -32,10 +32,11 @@ NoiseAdaptation position_noise(double forgetting, bool adapt_process) {
     return n;
 }
 
-PoseKalmanModel pose_model(bool acceleration, double q, double velocity_decay_s, double accel_decay_s) {
+PoseKalmanModel pose_model(bool acceleration, double q, double velocity_decay_s, double accel_decay_s,
+                           double predict_accel_decay_s = -1.0) {
     PoseKalmanModel m;
-    m.rotation = {acceleration, q, velocity_decay_s, accel_decay_s};
-    m.position = {acceleration, q * kPositionPerRotation2, velocity_decay_s, accel_decay_s};
+    m.rotation = {acceleration, q, velocity_decay_s, accel_decay_s, predict_accel_decay_s};
+    m.position = {acceleration, q * kPositionPerRotation2, velocity_decay_s, accel_decay_s, predict_accel_decay_s};
     return m;
 }
 
@@ -61,14 +62,15 @@ ParamList ca_params() {
 }
 ParamList imm_params() {
     return {
-        {"still_q_ratio", 0.01, 1e-6, 0.01, true},  // still's q / pursuit's: "still" is >= 100x stiffer
+        {"still_q_ratio", 0.00707107, 1e-6, 0.01, true},  // still's q / pursuit's: "still" is >= 100x stiffer
         {"still_velocity_decay_s", 0.2, 0.005, 2.0, true},
-        {"pursuit_q", 0.220971, 0.01, 1e5, true},  // CV, rad^2/s^3
-        {"turn_q", 262.78, 1.0, 1e7, true},       // CA, rad^2/s^5
-        {"turn_accel_decay_s", 0.001, 0.001, 1.0, true},
-        {"switch_rate_hz", 3.36358, 0.01, 50.0, true},
+        {"pursuit_q", 0.0552428, 0.01, 1e5, true},  // CV, rad^2/s^3
+        {"turn_q", 65.695, 1.0, 1e7, true},       // CA, rad^2/s^5
+        {"turn_accel_decay_s", 0.336359, 0.001, 1.0, true},
+        {"turn_predict_accel_decay_s", 0.0336359, 0.001, 1.0, true},
+        {"switch_rate_hz", 3.99999, 0.01, 50.0, true},
         {"anchor", 0, 0.0, 1.0, false},
-        {"forgetting", 0.986247, 0.8, 0.9999, false},
+        {"forgetting", 0.992494, 0.8, 0.9999, false},
     };
 }
 // END TUNED PARAMETERS
@@ -115,7 +117,8 @@ ImmConfig imm_config(const ParamList& p) {
     ImmConfig c;
     c.modes[0] = pose_model(false, param(p, "pursuit_q") * param(p, "still_q_ratio"), param(p, "still_velocity_decay_s"), 0.0);
     c.modes[1] = pose_model(false, param(p, "pursuit_q"), 0.0, 0.0);
-    c.modes[2] = pose_model(true, param(p, "turn_q"), 0.0, param(p, "turn_accel_decay_s"));
+    c.modes[2] = pose_model(true, param(p, "turn_q"), 0.0, param(p, "turn_accel_decay_s"),
+                            param(p, "turn_predict_accel_decay_s"));
     c.switch_rate_hz = param(p, "switch_rate_hz");
     c.rotation_noise = rotation_noise(param(p, "forgetting"), false);
     c.position_noise = position_noise(param(p, "forgetting"), false);
