@@ -87,7 +87,7 @@ PredictionPlotLayout layout_prediction_plot(const std::vector<PredictionResult>&
     const PlotRect legend = draw_legend(scratch_canvas, 0, 0, legend_entries(series), kTextScale);
     l.legend = {kWidth - 10 - (legend.right - legend.left), 60, kWidth - 10, 60 + (legend.bottom - legend.top)};
     // Two panels side by side, each with its own y ticks left of it.
-    const int gap = 110, left = 110, right = l.legend.left - 30;
+    const int gap = 150, left = 110, right = l.legend.left - 30;
     const int panel_w = (right - left - gap) / 2;
     l.plots[0] = {left, 60, left + panel_w, kHeight - 70};
     l.plots[1] = {left + panel_w + gap, 60, right, kHeight - 70};
@@ -98,9 +98,12 @@ PredictionPlotLayout layout_prediction_plot(const std::vector<PredictionResult>&
         const int sw = text_width(kPanelNames[k], kTextScale);
         l.panel_titles[k] = {(p.left + p.right - sw) / 2, p.top - 8 - kLineHeight, (p.left + p.right + sw) / 2, p.top - 8};
         l.x_labels[k] = {(p.left + p.right - xw) / 2, kHeight - 30, (p.left + p.right + xw) / 2, kHeight - 30 + kLineHeight};
-        const int y_mid = (p.top + p.bottom) / 2, x = p.left - 100;
-        l.y_labels[k] = {x, y_mid - yw / 2, x + kLineHeight, y_mid + yw / 2};
         const Frame f = plot_frame(series, p, k);
+        // The axis label sits just left of the widest tick label, clear of the panel before.
+        int widest = 0;
+        for (double v : f.y.values()) widest = std::max(widest, text_width(f.y.label(v), kTextScale));
+        const int y_mid = (p.top + p.bottom) / 2, x = p.left - 8 - widest - 14 - kLineHeight;
+        l.y_labels[k] = {x, y_mid - yw / 2, x + kLineHeight, y_mid + yw / 2};
         for (double v : f.x.values()) {
             const int w = text_width(f.x.label(v), kTextScale);
             l.tick_labels.push_back({f.px(v) - w / 2, f.r.bottom + 8, f.px(v) - w / 2 + w, f.r.bottom + 8 + kLineHeight});

@@ -16,7 +16,7 @@ target_compile_definitions(replay_tests PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAK
 
 # `parallax replay` as a user runs it: exit codes, messages, files.
 parallax_add_test(replay_cli_test replay_cli_test.cpp)
-target_link_libraries(replay_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
+target_link_libraries(replay_cli_test PRIVATE parallax_render parallax_tracking nlohmann_json::nlohmann_json)
 target_compile_definitions(replay_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(replay_cli_test parallax)
 
@@ -36,3 +36,10 @@ parallax_add_test(tradeoff_cli_test tradeoff_cli_test.cpp)
 target_link_libraries(tradeoff_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
 target_compile_definitions(tradeoff_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(tradeoff_cli_test parallax)
+
+# `parallax predict`: the error-vs-horizon plot's layout, and the command over several
+# traces (tables, JSON, PNG beside it, refusals).
+parallax_add_test(predict_cli_test predict_cli_test.cpp)
+target_link_libraries(predict_cli_test PRIVATE parallax_commands PkgConfig::STB)
+target_compile_definitions(predict_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+add_dependencies(predict_cli_test parallax)

@@ -15,6 +15,7 @@
 #include "render/hmd/hmd_profile.hpp"
 #include "tests/cli_output.hpp"
 #include "tests/cli_testing.hpp"
+#include "tracking/predictor_registry.hpp"
 
 namespace parallax {
 namespace {
@@ -63,6 +64,7 @@ TEST(ReplayCli, ShortOfflineReplayWithValidationWritesReportFramesAndContactShee
     EXPECT_FALSE(json["stereo"].get<std::string>().empty());
     EXPECT_GE(json["passes"].size(), 2u);
     EXPECT_TRUE(json["prediction_error_deg"]["p99"].is_number());
+    EXPECT_EQ(json["predictor"], default_predictor_model());  // the replay uses predict's default
     EXPECT_TRUE(json["display_error_deg"]["p99"].is_number());
     EXPECT_TRUE(fs::exists(dir / "plot.png"));
     EXPECT_TRUE(fs::exists(dir / "timeline.json"));
