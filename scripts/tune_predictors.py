@@ -5,8 +5,9 @@ result into tracking/predictor_params.cpp (between BEGIN/END TUNED PARAMETERS).
     scripts/tune_predictors.py [--binary build/release/runtime/parallax] [--dry-run]
 
 The search itself is `parallax predict --tune` (tracking/predictor_tuning.hpp says what it
-minimises and how); this script only picks the traces (../shared/data/traces/*.csv, sorted)
-and copies the chosen values into the source, keeping each parameter's range and comment.
+minimises and how); this script only picks the traces (../shared/data/traces/*.csv, sorted,
+plus two synthetic fast-turns traces it generates) and copies the chosen values into the
+source, keeping each parameter's range and comment.
 Rebuild afterwards; docs/tracking.md ("Choosing the parameters") has the last run.
 """
 import argparse
@@ -34,6 +35,21 @@ def main():
         return 2
     if args.from_report:
         return apply(args)
+    # The shared traces never turn faster than ~210 deg/s; the search also sees synthetic
+    # traces of 200-600 deg/s minimum-jerk turns (deterministic), so that the chosen
+    # models stay sound at the extremes (docs/tracking.md).
+    # Two of them: clean (seed 3), and with a headset's noise and a host clock's jitter
+    # (seed 4: 0.1 deg, 0.5 mm, 3 ms), since a filter that tracks fast turns on a clean
+    # clock may extrapolate jitter on a noisy one.
+    synthetic = [("tune_fast_turns_120hz.csv", ["--seed", "3"]),
+                 ("tune_fast_turns_noisy_120hz.csv",
+                  ["--seed", "4", "--noise-deg", "0.1", "--noise-mm", "0.5", "--jitter-ms", "3"])]
+    for name, extra in synthetic:
+        path = ROOT / "build" / name
+        path.parent.mkdir(exist_ok=True)
+        subprocess.run([args.binary, "trace", "synth", "--kind", "fast-turns", "--seconds", "30", "--rate", "120",
+                        "--out", str(path)] + extra, check=True, stdout=subprocess.DEVNULL)
+        traces.append(path)
     cmd = [args.binary, "predict", "--tune", "--trace", ",".join(str(t) for t in traces), "--report", args.report]
     print(" ".join(cmd), flush=True)
     subprocess.run(cmd, check=True)

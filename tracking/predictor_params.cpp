@@ -48,7 +48,7 @@ PoseKalmanModel pose_model(bool acceleration, double q, double velocity_decay_s,
 ParamList cv_params() {
     return {
         {"q", 100000, 0.01, 1e5, true},          // white angular acceleration density, rad^2/s^3
-        {"anchor", 0, 0.0, 1.0, false},      // blend_poses t: 0 filtered pose, 1 last sample
+        {"anchor", 0.03125, 0.0, 1.0, false},      // blend_poses t: 0 filtered pose, 1 last sample
         {"forgetting", 0.905038, 0.8, 0.9999, false},
     };
 }
@@ -56,21 +56,21 @@ ParamList ca_params() {
     return {
         {"q", 1, 1.0, 1e7, true},         // white angular jerk density, rad^2/s^5
         {"accel_decay_s", 0.001, 0.001, 1.0, true},
-        {"anchor", 0, 0.0, 1.0, false},
+        {"anchor", 0.03125, 0.0, 1.0, false},
         {"forgetting", 0.992494, 0.8, 0.9999, false},
     };
 }
 ParamList imm_params() {
     return {
-        {"still_q_ratio", 0.00707107, 1e-6, 0.01, true},  // still's q / pursuit's: "still" is >= 100x stiffer
-        {"still_velocity_decay_s", 0.2, 0.005, 2.0, true},
+        {"still_q_ratio", 0.00210224, 1e-6, 0.01, true},  // still's q / pursuit's: "still" is >= 100x stiffer
+        {"still_velocity_decay_s", 0.0594604, 0.005, 2.0, true},
         {"pursuit_q", 0.0552428, 0.01, 1e5, true},  // CV, rad^2/s^3
-        {"turn_q", 65.695, 1.0, 1e7, true},       // CA, rad^2/s^5
-        {"turn_accel_decay_s", 0.336359, 0.001, 1.0, true},
-        {"turn_predict_accel_decay_s", 0.0336359, 0.001, 1.0, true},
+        {"turn_q", 110.485, 1.0, 1e7, true},       // CA, rad^2/s^5
+        {"turn_accel_decay_s", 0.565686, 0.001, 1.0, true},
+        {"turn_predict_accel_decay_s", 0.0168179, 0.001, 1.0, true},
         {"switch_rate_hz", 3.99999, 0.01, 50.0, true},
         {"anchor", 0, 0.0, 1.0, false},
-        {"forgetting", 0.992494, 0.8, 0.9999, false},
+        {"forgetting", 0.917531, 0.8, 0.9999, false},
     };
 }
 // END TUNED PARAMETERS
