@@ -104,7 +104,7 @@ TEST(KalmanPredictor, StepSettlesOnTheNewPose) {
 // A still head with white noise sigma = 0.1 deg per axis: the optimal prediction is the
 // true (constant) pose, and hold's error to it is the noise itself (~0.17 deg RMS in 3D).
 // After 2 s the RMS error to the true pose at 30 ms is below 0.65x hold's for the IMM
-// (its "still" model) and 0.8x for kalman-ca (measured 0.61x and 0.72x). kalman-cv is not
+// (its "still" model) and 0.8x for kalman-ca (measured 0.54x and 0.73x). kalman-cv is not
 // held to it: its only stiffness is the whiteness-steered Q scale, and it measures 1.2x
 // hold here (docs/tracking.md). The estimated measurement noise is sigma^2 within 40 %.
 TEST(KalmanPredictor, StillHeadWithWhiteNoiseConvergesOnTheTruePoseAndItsNoise) {
