@@ -107,6 +107,7 @@ void ImmPredictor::on_observe(const PoseSample& s) {
     std::array<double, kImmModes> log_l{};
     double rot_sample = 0.0, pos_sample = 0.0;
     bool rot_gated = true, pos_gated = true;
+    glm::dvec3 rot_innovation(0.0), pos_innovation(0.0);  // mu-weighted, for the whiteness test
     std::array<PoseInnovation, kImmModes> in;
     for (size_t j = 0; j < kImmModes; ++j) {
         filters_[j].propagate(dt);
@@ -128,10 +129,12 @@ void ImmPredictor::on_observe(const PoseSample& s) {
         rot_sample += mu_[j] * (glm::dot(r.innovation, r.innovation) / 3.0 - (r.variance - r_rot));
         pos_sample += mu_[j] * (glm::dot(p.innovation, p.innovation) / 3.0 - (p.variance - r_pos));
         rot_gated = rot_gated && rotation_noise_.within_gate(r.innovation, r.variance);
+        rot_innovation += mu_[j] * r.innovation;
+        pos_innovation += mu_[j] * p.innovation;
         pos_gated = pos_gated && position_noise_.within_gate(p.innovation, p.variance);
     }
-    rotation_noise_.observe_measurement(rot_sample, rot_gated);
-    position_noise_.observe_measurement(pos_sample, pos_gated);
+    rotation_noise_.observe_measurement(rot_sample, rot_gated, rot_innovation);
+    position_noise_.observe_measurement(pos_sample, pos_gated, pos_innovation);
     combine();
 }
 

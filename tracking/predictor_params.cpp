@@ -48,29 +48,29 @@ PoseKalmanModel pose_model(bool acceleration, double q, double velocity_decay_s,
 ParamList cv_params() {
     return {
         {"q", 100000, 0.01, 1e5, true},          // white angular acceleration density, rad^2/s^3
-        {"anchor", 0.03125, 0.0, 1.0, false},      // blend_poses t: 0 filtered pose, 1 last sample
-        {"forgetting", 0.905038, 0.8, 0.9999, false},
+        {"anchor", 0, 0.0, 1.0, false},      // blend_poses t: 0 filtered pose, 1 last sample
+        {"forgetting", 0.855063, 0.8, 0.9999, false},
     };
 }
 ParamList ca_params() {
     return {
         {"q", 1, 1.0, 1e7, true},         // white angular jerk density, rad^2/s^5
-        {"accel_decay_s", 0.001, 0.001, 1.0, true},
-        {"anchor", 0.03125, 0.0, 1.0, false},
-        {"forgetting", 0.992494, 0.8, 0.9999, false},
+        {"accel_decay_s", 0.00475683, 0.001, 1.0, true},
+        {"anchor", 0, 0.0, 1.0, false},
+        {"forgetting", 0.986247, 0.8, 0.9999, false},
     };
 }
 ParamList imm_params() {
     return {
-        {"still_q_ratio", 0.00210224, 1e-6, 0.01, true},  // still's q / pursuit's: "still" is >= 100x stiffer
+        {"still_q_ratio", 0.00176777, 1e-6, 0.01, true},  // still's q / pursuit's: "still" is >= 100x stiffer
         {"still_velocity_decay_s", 0.0594604, 0.005, 2.0, true},
-        {"pursuit_q", 0.0552428, 0.01, 1e5, true},  // CV, rad^2/s^3
-        {"turn_q", 110.485, 1.0, 1e7, true},       // CA, rad^2/s^5
-        {"turn_accel_decay_s", 0.565686, 0.001, 1.0, true},
-        {"turn_predict_accel_decay_s", 0.0168179, 0.001, 1.0, true},
+        {"pursuit_q", 0.110486, 0.01, 1e5, true},  // CV, rad^2/s^3
+        {"turn_q", 185.813, 1.0, 1e7, true},       // CA, rad^2/s^5
+        {"turn_accel_decay_s", 0.840896, 0.001, 1.0, true},
+        {"turn_predict_accel_decay_s", 0.0672716, 0.001, 1.0, true},
         {"switch_rate_hz", 3.99999, 0.01, 50.0, true},
         {"anchor", 0, 0.0, 1.0, false},
-        {"forgetting", 0.917531, 0.8, 0.9999, false},
+        {"forgetting", 0.911284, 0.8, 0.9999, false},
     };
 }
 // END TUNED PARAMETERS

@@ -58,6 +58,7 @@ struct ReplaySetup {
     double refresh_hz = 0.0;  // 0: the headset's 90 Hz
     bool divisor_lock = true;
     bool governor = true;  // false: fixed quality, which is the lock's floor
+    std::string predictor;  // empty: the default (predictor_registry.hpp)
     // When set, time is a ManualClock (the display-clock double) and each frame's render
     // advances it by this many ns: the real renderer draws every frame, the machine's load
     // does not decide what the loop sees.
@@ -111,6 +112,7 @@ protected:
         config.offline = s.mode == FrameLoopMode::offline;
         config.offline_warp_lead_ns = display.photon_latency_ns() + display.refresh_period_ns() / 2 + 2 * kMs;
         config.capture_interval_ns = s.capture_interval_ns;
+        config.predictor = s.predictor;
         ReplayResult result;
         ReplayWork work(clock, renderer, trace, anchor_trace(trace.samples.front().pose, default_head_pose()), config,
                         [&](int64_t index, const StereoImages& images) {
@@ -270,6 +272,10 @@ TEST_F(ReplayTest, TimewarpCutsTheRotationalErrorAtDisplayOnFastTurns) {
     ReplaySetup setup;
     setup.seconds = 2.0;
     setup.trace_kind = "fast-turns";
+    // The render pose from a fixed, plain predictor: this test is about what timewarp
+    // removes, and how much there is to remove depends on the predictor (a better default
+    // leaves less; its own figures are predict's, docs/tracking.md).
+    setup.predictor = "const-velocity";
     const ReplayResult warped = replay(setup);
     setup.timewarp = false;
     const ReplayResult unwarped = replay(setup);
