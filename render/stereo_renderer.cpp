@@ -8,9 +8,11 @@
 
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
+#include "render/passes/bloom_pass.hpp"
 #include "render/passes/composite_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
 #include "render/passes/exposure_pass.hpp"
+#include "render/passes/flare_pass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/lens_mesh_pass.hpp"
 #include "render/passes/luminance_pass.hpp"
@@ -96,17 +98,25 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
         luminance_ = std::make_unique<LuminancePass>(ctx, *frame_, kToneMapInput, tonemap->center_weight);
         exposure_ = std::make_unique<ExposurePass>(ctx, *tonemap);
     }
-    composite_ = std::make_unique<CompositePass>(ctx, *frame_, kToneMapInput, scene.effects.tonemap);
+    add_glare_passes(scene);
+    CompositeGlare glare;
+    glare.add = bloom_bright_ || flare_;
+    glare.hdr_output = glare.add && options.hdr_output;
+    composite_ = std::make_unique<CompositePass>(ctx, *frame_, kToneMapInput, scene.effects.tonemap,
+                                                 kDisplayColorFormat, glare);
     panel_ = make_panel_pass(ctx, *frame_, hmd, options);
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
     if (luminance_) graph_.add_pass(luminance_.get());
     if (exposure_) graph_.add_pass(exposure_.get());
+    for (RenderPass* pass : std::initializer_list<RenderPass*>{bloom_bright_.get(), bloom_blur_x_.get(),
+                                                               bloom_blur_y_.get(), flare_.get()})
+        if (pass) graph_.add_pass(pass);
     graph_.add_pass(composite_.get());
     graph_.add_pass(panel_.get());
     graph_.add_output("panel");
-    if (options.hdr_output) graph_.add_output(kToneMapInput);
+    if (options.hdr_output) graph_.add_output(hdr_output_image());
     if (exposure_) graph_.add_readback("exposure");
 
     VkCommandBufferAllocateInfo alloc{};
@@ -233,6 +243,43 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
     }
 }
 
+// Bloom and lens flare (section 4.2), only when the scene asks: their passes write the
+// ¼-size glare image the composite adds.
+void StereoRenderer::add_glare_passes(const Scene& scene) {
+    if (const auto& bloom = scene.effects.bloom) {
+        bloom_standin_ = std::make_unique<vk::Image>(make_sampled_standin(ctx_));
+        bloom_bright_ = std::make_unique<BloomBrightPass>(ctx_, *frame_, kToneMapInput, *bloom, scene.effects.tonemap,
+                                                          bloom_standin_->view());
+        bloom_blur_x_ = std::make_unique<BloomBlurPass>(ctx_, *frame_, *bloom, BloomBlurPass::Axis::X);
+        bloom_blur_y_ = std::make_unique<BloomBlurPass>(ctx_, *frame_, *bloom, BloomBlurPass::Axis::Y);
+    }
+    if (scene.effects.flare)
+        if (const std::optional<FlareLight> light = flare_light(scene))
+            flare_ = std::make_unique<FlarePass>(ctx_, *frame_, *scene.effects.flare, *light, bloom_bright_ != nullptr);
+}
+
+// Bloom's passes at ¼ × ¼ against a fullscreen pass of that size with their fetches:
+// bloom_bright reads its 4×4 block (16), a blur one texel per tap on a texel or two per
+// tap at a fractional position (its 1-D interpolation). They are texelFetches, which the bound
+// prices as bilinear fetches (dearer on lavapipe), so a ratio below 1 is possible.
+// The flare draws 7 sprites, no fullscreen pass: it has no bound construction.
+void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
+    const auto& bloom = scene_.effects.bloom;
+    if (!bloom_bright_ || !bloom) return;
+    const VkExtent2D quarter = fraction_of(work.render, kBloomDivisor);
+    FetchMix bright, blur;
+    add_fetches(bright, kHdrColorFormat, kBloomDivisor * kBloomDivisor);
+    const bool fractional = bloom->importance_sampled || bloom->taps % 2 == 0;  // shaders/bloom_blur.frag
+    add_fetches(blur, kGlareFormat, uint32_t(bloom->taps) * (fractional ? 2u : 1u));
+    work.passes.push_back({"bloom_bright", quarter, kGlareFormat, bright, false});
+    work.passes.push_back({"bloom_blur_x", quarter, kGlareFormat, blur, false});
+    work.passes.push_back({"bloom_blur_y", quarter, kGlareFormat, blur, false});
+}
+
+const char* StereoRenderer::hdr_output_image() const {
+    return bloom_bright_ || flare_ ? kHdrEffectsImage : kToneMapInput;
+}
+
 double StereoRenderer::time_jump_s() const {
     const auto& tonemap = scene_.effects.tonemap;
     if (!tonemap) return kDefaultTimeJumpS;
@@ -310,8 +357,10 @@ RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
     if (runs("composite")) {
         FetchMix one;
         add_fetches(one, kHdrColorFormat, 1);
+        if (bloom_bright_ || flare_) add_fetches(one, kGlareFormat, 1);  // the glare, bilinear
         work.passes.push_back({"composite", work.render, kDisplayColorFormat, one, false});
     }
+    add_bloom_roofline_work(work);
     // The panel pass, per-pixel (`distortion`) or lens mesh (`lens_mesh`), against the same
     // bound: a fullscreen pass at panel size with one fetch per pixel, three (one per
     // channel) when the lens has chromatic aberration to undo (the mesh shades fewer pixels).
@@ -338,7 +387,7 @@ StereoImages StereoRenderer::read_back() {
         images.hdr_width = render.width;
         images.hdr_height = render.height;
         for (uint32_t eye = 0; eye < 2; ++eye)
-            images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image(kToneMapInput), eye, render, 8));
+            images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image(hdr_output_image()), eye, render, 8));
     }
     return images;
 }

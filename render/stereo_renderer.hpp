@@ -32,6 +32,9 @@ class SpotShadowPass;
 class LuminancePass;
 class ExposurePass;
 class CompositePass;
+class BloomBrightPass;
+class BloomBlurPass;
+class FlarePass;
 
 // How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
 // (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
@@ -148,6 +151,11 @@ private:
     void update_spot_shadow();
     void submit(FramePhase phase, FrameStats& stats);
     void advance_time(std::optional<int64_t> display_time_ns);
+    void add_glare_passes(const Scene& scene);
+    void add_bloom_roofline_work(RooflineWork& work) const;
+    // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
+    // and flare when the scene has them).
+    const char* hdr_output_image() const;
 
     vk::VulkanContext& ctx_;
     HmdProfile hmd_;
@@ -160,6 +168,11 @@ private:
     std::unique_ptr<ForwardPass> forward_;
     std::unique_ptr<LuminancePass> luminance_;  // these two only with tone mapping
     std::unique_ptr<ExposurePass> exposure_;
+    std::unique_ptr<vk::Image> bloom_standin_;  // the exposure without tone mapping (never read)
+    std::unique_ptr<BloomBrightPass> bloom_bright_;  // these three only with bloom
+    std::unique_ptr<BloomBlurPass> bloom_blur_x_;
+    std::unique_ptr<BloomBlurPass> bloom_blur_y_;
+    std::unique_ptr<FlarePass> flare_;  // only with a flare and a directional light
     std::unique_ptr<CompositePass> composite_;
     std::unique_ptr<RenderPass> panel_;  // lens_mesh, distortion or panel_resample
     RenderGraph graph_;

@@ -55,6 +55,16 @@ TradeoffSetting shading_rate_setting(float per_vertex_beyond) {
     return s;
 }
 
+// Bloom: the scene's bloom with `taps` taps of one scheme.
+TradeoffSetting bloom_setting(const Scene& scene, int taps, bool importance) {
+    TradeoffSetting s;
+    s.bloom = *scene.effects.bloom;
+    s.bloom->taps = taps;
+    s.bloom->importance_sampled = importance;
+    s.label = std::to_string(taps) + (importance ? " importance" : " uniform");
+    return s;
+}
+
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -74,15 +84,28 @@ struct Slot {
     std::unique_ptr<StereoRenderer> renderer;
     FrameSamples samples;
     SettingMeasurement result;
+    TradeoffKnob knob = TradeoffKnob::Shadows;
 };
+
+// What the knob costs per frame: the passes it changes.
+double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
+    if (knob == TradeoffKnob::Bloom)
+        return pass_ms(stats, "bloom_bright") + pass_ms(stats, "bloom_blur_x") + pass_ms(stats, "bloom_blur_y");
+    return pass_ms(stats, "shadow") + pass_ms(stats, "forward");
+}
 
 std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& base,
                                 const TradeoffRun& run, const TradeoffSetting& setting) {
     auto slot = std::make_unique<Slot>();
     slot->setting = setting;
+    slot->knob = run.knob;
     if (run.knob == TradeoffKnob::Shadows) {
         slot->scene = base;
         slot->scene->lights[*shadow_target(base)].shadow = setting.shadow;
+    }
+    if (run.knob == TradeoffKnob::Bloom) {
+        slot->scene = base;
+        slot->scene->effects.bloom = setting.bloom;
     }
     RendererOptions options;
     options.stereo = run.stereo;
@@ -107,7 +130,7 @@ void render_frame(Slot& slot, const Pose& pose, bool measured) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!measured) return;
     slot.samples.frame_ms.push_back(ms);
-    slot.samples.cost_ms.push_back(pass_ms(stats, "shadow") + pass_ms(stats, "forward"));
+    slot.samples.cost_ms.push_back(knob_cost_ms(stats, slot.knob));
     for (const PassTime& p : stats.passes) slot.samples.pass_ms[p.pass].push_back(p.gpu_ms);
 }
 
@@ -130,16 +153,18 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "shadows") return TradeoffKnob::Shadows;
     if (text == "ibl") return TradeoffKnob::Ibl;
     if (text == "shading_rate") return TradeoffKnob::ShadingRate;
-    throw InputError("--knob: expected shadows, ibl or shading_rate, got '" + text + "'");
+    if (text == "bloom") return TradeoffKnob::Bloom;
+    throw InputError("--knob: expected shadows, ibl, shading_rate or bloom, got '" + text + "'");
 }
 
 const char* to_string(TradeoffKnob knob) {
     switch (knob) {
         case TradeoffKnob::Shadows: return "shadows";
         case TradeoffKnob::Ibl: return "ibl";
-        case TradeoffKnob::ShadingRate: break;
+        case TradeoffKnob::ShadingRate: return "shading_rate";
+        case TradeoffKnob::Bloom: break;
     }
-    return "shading_rate";
+    return "bloom";
 }
 
 void require_knob_target(TradeoffKnob knob, const Scene& scene) {
@@ -149,6 +174,8 @@ void require_knob_target(TradeoffKnob knob, const Scene& scene) {
         throw InputError(scene.name + ": --knob ibl: the scene has no environment");
     if (knob == TradeoffKnob::ShadingRate && scene.instances.empty())
         throw InputError(scene.name + ": --knob shading_rate: the scene has no geometry");
+    if (knob == TradeoffKnob::Bloom && !scene.effects.bloom)
+        throw InputError(scene.name + ": --knob bloom: the scene has no effects.bloom");
 }
 
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene) {
@@ -161,6 +188,12 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
         // Everything per vertex, then the governor's steps (runtime/shading_rate_knob.hpp)
         // from the cheapest up.
         for (float m : {0.0f, 2.0f, 6.0f, 16.0f}) ladder.push_back(shading_rate_setting(m));
+        return ladder;
+    }
+    if (knob == TradeoffKnob::Bloom) {
+        // Both tap schemes at the same tap counts, uniform first (the plot draws one curve each).
+        for (bool importance : {false, true})
+            for (int taps : {3, 5, 7, 9, 13, 17, 25}) ladder.push_back(bloom_setting(scene, taps, importance));
         return ladder;
     }
     // Resolution first (what sharpens the edge), then cascades (what spends it near the
@@ -177,6 +210,12 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
     // 4 cascades of 8192² (texels 4× smaller than the 2048² default's) and 5×5 PCF.
     // IBL: 4096 GGX samples per texel, 32× the default.
     // Shading rate: every instance per pixel.
+    // Bloom: 255 uniform taps one texel apart, the Gaussian cut off only beyond ±127 texels.
+    if (knob == TradeoffKnob::Bloom) {
+        TradeoffSetting s = bloom_setting(scene, 255, false);
+        s.label = "reference " + s.label;
+        return s;
+    }
     TradeoffSetting s = knob == TradeoffKnob::Shadows ? shadow_setting(scene, 4, 8192, 2)
                         : knob == TradeoffKnob::Ibl   ? ibl_setting(4096)
                                                       : shading_rate_setting(std::numeric_limits<float>::infinity());
@@ -223,6 +262,10 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
         const LightShadow& s = m.setting.shadow;
         j["shadow"] = {{"cascades", s.cascades}, {"resolution", s.resolution}, {"pcf_radius", s.pcf_radius},
                        {"per_eye", m.setting.shadow_per_eye}};
+    } else if (knob == TradeoffKnob::Bloom) {
+        const BloomEffect& b = *m.setting.bloom;
+        j["bloom"] = {{"taps", b.taps}, {"importance_sampled", b.importance_sampled}, {"sigma_deg", b.sigma_deg},
+                      {"threshold", b.threshold}, {"strength", b.strength}};
     } else if (knob == TradeoffKnob::ShadingRate) {
         const float d = m.setting.per_vertex_beyond;
         j["per_vertex_beyond_m"] = std::isinf(d) ? nlohmann::json(nullptr) : nlohmann::json(d);

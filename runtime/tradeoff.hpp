@@ -23,8 +23,8 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate };
-// "shadows", "ibl", "shading_rate"; else InputError
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom };
+// "shadows", "ibl", "shading_rate", "bloom"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -35,10 +35,12 @@ struct TradeoffSetting {
     bool shadow_per_eye = false;
     // ShadingRate: instances farther than this are shaded per vertex (infinity: none).
     float per_vertex_beyond = std::numeric_limits<float>::infinity();
+    // Bloom: replaces the scene's bloom (taps and tap scheme; the rest is the scene's).
+    std::optional<BloomEffect> bloom;
 };
 
 // InputError (one line) when the scene has nothing the knob changes: no shadow-casting
-// directional light, no environment, or no geometry.
+// directional light, no environment, no geometry, or no effects.bloom.
 void require_knob_target(TradeoffKnob knob, const Scene& scene);
 // Cheapest to dearest; fields the knob does not vary come from the scene.
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene);

@@ -7,7 +7,7 @@
 namespace parallax {
 namespace {
 
-constexpr PlotColor kCurve{30, 90, 200, 255};
+constexpr PlotColor kCurves[] = {{30, 90, 200, 255}, {20, 150, 60, 255}, {200, 120, 20, 255}, {140, 40, 170, 255}};
 constexpr PlotColor kPoint{210, 40, 40, 255};
 constexpr PlotColor kText{20, 20, 20, 255};
 constexpr int kTextScale = 2;
@@ -32,8 +32,15 @@ struct Frame {
 
 std::string point_number(size_t i) { return std::to_string(i + 1); }
 
+std::vector<std::string> series_names(const std::vector<CurvePoint>& points);
+PlotColor series_color(const std::vector<std::string>& names, const std::string& series);
+
+// One line per series ("ladder order" for the single unnamed curve), then number: setting.
 std::vector<LegendEntry> legend_entries(const std::vector<CurvePoint>& points) {
-    std::vector<LegendEntry> entries{{"ladder order", kCurve, LegendMark::line}};
+    const std::vector<std::string> names = series_names(points);
+    std::vector<LegendEntry> entries;
+    for (const std::string& n : names)
+        entries.push_back({n.empty() ? "ladder order" : n, series_color(names, n), LegendMark::line});
     for (size_t i = 0; i < points.size(); ++i)
         entries.push_back({point_number(i) + ": " + points[i].label, kPoint, LegendMark::box});
     return entries;
@@ -108,6 +115,31 @@ void draw_axes(Canvas& canvas, const Frame& f) {
     canvas.line(f.r.left, f.r.bottom, f.r.right, f.r.bottom, kPlotAxis);
 }
 
+std::vector<std::string> series_names(const std::vector<CurvePoint>& points) {
+    std::vector<std::string> names;
+    for (const CurvePoint& p : points)
+        if (std::find(names.begin(), names.end(), p.series) == names.end()) names.push_back(p.series);
+    return names;
+}
+
+PlotColor series_color(const std::vector<std::string>& names, const std::string& series) {
+    const auto i = size_t(std::find(names.begin(), names.end(), series) - names.begin());
+    return kCurves[i % (sizeof kCurves / sizeof kCurves[0])];
+}
+
+// Each series joined in ladder order, in its own colour.
+void draw_curves(Canvas& canvas, const Frame& f, const std::vector<CurvePoint>& points) {
+    const std::vector<std::string> names = series_names(points);
+    for (const std::string& series : names) {
+        const CurvePoint* last = nullptr;
+        for (const CurvePoint& p : points) {
+            if (p.series != series) continue;
+            if (last) canvas.line(f.px(last->x), f.py(last->y), f.px(p.x), f.py(p.y), series_color(names, series));
+            last = &p;
+        }
+    }
+}
+
 }  // namespace
 
 CurvePlotLayout layout_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
@@ -145,8 +177,7 @@ RgbaImage draw_curve_plot(const std::vector<CurvePoint>& points, const CurvePlot
     Canvas canvas{image};
     const Frame f = plot_frame(points, l.plot);
     draw_axes(canvas, f);
-    for (size_t i = 1; i < points.size(); ++i)
-        canvas.line(f.px(points[i - 1].x), f.py(points[i - 1].y), f.px(points[i].x), f.py(points[i].y), kCurve);
+    draw_curves(canvas, f, points);
     for (const PlotRect& m : l.markers) canvas.fill(m.left, m.top, m.right, m.bottom, kPoint);
     for (size_t i = 0; i < points.size(); ++i) {
         const PlotRect& n = l.numbers[i];

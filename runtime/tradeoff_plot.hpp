@@ -1,8 +1,10 @@
 #pragma once
 // The cost/error curve of `parallax tradeoff` as a PNG: one numbered point per setting,
 // joined in ladder order (cheapest to dearest), cost in ms on x, error on y, and a legend
-// that maps each number to its setting. Numbers are placed so that none covers another
-// number or a point's marker (settings of nearly equal cost and error sit side by side).
+// that maps each number to its setting. Points with a series name make one curve per
+// series, each in its own colour with its own legend line. Numbers are placed so that none
+// covers another number or a point's marker (settings of nearly equal cost and error sit
+// side by side).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@ struct CurvePoint {
     std::string label;
     double x = 0.0;  // cost, ms
     double y = 0.0;  // error (e.g. PSNR in dB); must be finite
+    std::string series = {};  // empty: the one curve (an initializer, so {label, x, y} stays warning-free)
 };
 
 struct CurvePlotOptions {

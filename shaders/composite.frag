@@ -11,25 +11,50 @@
 #include "tonemap.glsl"
 
 layout(constant_id = 0) const bool kToneMap = false;
+layout(constant_id = 1) const bool kGlare = false;   // bloom and/or lens flare (docs/rendering.md, "Bloom")
+layout(constant_id = 2) const bool kHdrOut = false;  // `--hdr`: also write the linear image tone mapping reads
 
 layout(push_constant) uniform Draw {
     uint eye_base;
     float key;    // α
     float white;  // Y_w
+    uint pad;
+    uvec2 render_extent;  // the rendered part of hdr_color
 } draw;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
 layout(set = 0, binding = 2) uniform sampler2D exposure;  // x: Y'_now, y: adapted Y' (1×1)
 layout(location = 0) in vec2 in_uv;
+layout(set = 0, binding = 3) uniform sampler2DArray glare;  // ¼ size: texel t covers pixels 4t … 4t+3
 layout(location = 0) out vec4 out_color;
+layout(location = 1) out vec4 out_hdr;
 
 vec3 srgb_encode(vec3 linear) {
     return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, greaterThan(linear, vec3(0.0031308)));
 }
 
+// The glare is added in HDR, before tone mapping (section 4.2), read bilinearly at this
+// pixel's place in the ¼-size image (so the sum over pixels is 16× the sum over texels),
+// clamped to its rendered part. Clamped to 1/256 texel short of the last rendered texel's
+// centre, not onto it: at the centre the sampler would also read the texel beyond with
+// weight 0, and beyond the rendered part the image is undefined at a render scale below 1
+// (0 · NaN = NaN). The last two or three pixel columns and rows thereby mix 1/256 of their
+// neighbour texel in; one fetch and no branch (lavapipe runs both sides of a branch).
+vec3 glare_at(vec2 pixel, uint eye) {
+    vec2 last = vec2((draw.render_extent + 3u) / 4u) - 1.0;
+    // Texel-centre coordinates; with one rendered texel, −1/256 reads texel 0 twice (clamp to edge).
+    vec2 t = min(max(pixel / 4.0 - 0.5, vec2(0.0)), last - 1.0 / 256.0);
+    return sanitize_radiance(textureLod(glare, vec3((t + 0.5) / vec2(textureSize(glare, 0).xy), float(eye)), 0.0).rgb);
+}
+
 void main() {
     uint eye = gl_ViewIndex + draw.eye_base;
-    vec3 color = textureLod(hdr_color, vec3(in_uv * frame.render_scale.xy, float(eye)), 0.0).rgb;
-    color = mix(color, vec3(0.0), isnan(color));
-    if (kToneMap) color = tone_map(sanitize_radiance(color), texelFetch(exposure, ivec2(0), 0).y, draw.key, draw.white);
+    // One texel per pixel (the viewport is the rendered part): texelFetch, not a bilinear
+    // read, whose weight-0 neighbour beyond the last rendered row or column is undefined
+    // at a render scale below 1 (NaN there turned those pixels black).
+    vec3 color = texelFetch(hdr_color, ivec3(ivec2(gl_FragCoord.xy), int(eye)), 0).rgb;
+    color = sanitize_radiance(color);
+    if (kGlare) color += glare_at(gl_FragCoord.xy, eye);
+    if (kHdrOut) out_hdr = vec4(color, 1.0);
+    if (kToneMap) color = tone_map(color, texelFetch(exposure, ivec2(0), 0).y, draw.key, draw.white);
     out_color = vec4(srgb_encode(clamp(color, 0.0, 1.0)), 1.0);
 }

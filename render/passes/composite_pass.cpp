@@ -11,29 +11,39 @@ struct CompositePush {
     uint32_t eye_base;
     float key;
     float white;
+    uint32_t pad;
+    uint32_t render_extent[2];
 };
-
-vk::Image make_standin(vk::VulkanContext& ctx) {
-    vk::Image image(ctx, vk::ImageInfo{VK_FORMAT_R32G32B32A32_SFLOAT, {1, 1}, 1, 1,
-                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
-    vk::clear_to_readable(ctx, image.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}, VkClearColorValue{{1, 1, 0, 0}});
-    return image;
-}
 
 }  // namespace
 
-CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                             const std::optional<TonemapEffect>& tonemap, VkFormat output_format)
-    : CompositePass(ctx, frame, std::move(input), tonemap, output_format, make_standin(ctx)) {}
+vk::Image make_sampled_standin(vk::VulkanContext& ctx, uint32_t layers) {
+    vk::Image image(ctx, vk::ImageInfo{VK_FORMAT_R32G32B32A32_SFLOAT, {1, 1}, layers, 1,
+                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    vk::clear_to_readable(ctx, image.get(), {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers},
+                          VkClearColorValue{{1, 1, 0, 0}});
+    return image;
+}
+
 
 CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                             const std::optional<TonemapEffect>& tonemap, VkFormat output_format, vk::Image standin)
+                             const std::optional<TonemapEffect>& tonemap, VkFormat output_format,
+                             CompositeGlare glare)
+    : CompositePass(ctx, frame, std::move(input), tonemap, output_format, glare, make_sampled_standin(ctx),
+                    make_sampled_standin(ctx, 2)) {}
+
+CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
+                             const std::optional<TonemapEffect>& tonemap, VkFormat output_format,
+                             CompositeGlare glare, vk::Image standin, vk::Image glare_standin)
     : FullscreenPass(ctx, frame, composite_frag_spv,
-                     FullscreenConfig{{FullscreenInput{std::move(input)}, FullscreenInput{"exposure", standin.view()}},
+                     FullscreenConfig{{FullscreenInput{std::move(input)}, FullscreenInput{"exposure", standin.view()},
+                                       FullscreenInput{"glare", glare_standin.view()}},
                                       sizeof(CompositePush),
-                                      {tonemap ? 1u : 0u},
+                                      {tonemap ? 1u : 0u, glare.add ? 1u : 0u, glare.hdr_output ? 1u : 0u},
                                       {}}),
       exposure_standin_(std::move(standin)),
+      glare_standin_(std::move(glare_standin)),
+      glare_(glare),
       tonemap_(tonemap),
       output_format_(output_format) {}
 
@@ -41,12 +51,17 @@ PassIO CompositePass::declare() const {
     PassIO io;
     io.sampled = {input()};
     if (tonemap_) io.sampled.push_back("exposure");
+    if (glare_.add) io.sampled.push_back("glare");
     io.color.push_back({"display_color", {output_format_, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
+    if (glare_.hdr_output)
+        io.color.push_back({kHdrEffectsImage, {VK_FORMAT_R16G16B16A16_SFLOAT, SizeClass::Render, 2},
+                            std::array<float, 4>{0, 0, 0, 1}});
     return io;
 }
 
 std::vector<uint8_t> CompositePass::push_constants(const PassContext& ctx) const {
-    const CompositePush push{ctx.eye_base, tonemap_ ? tonemap_->key : 0.0f, tonemap_ ? tonemap_->white : 1.0f};
+    const CompositePush push{ctx.eye_base, tonemap_ ? tonemap_->key : 0.0f, tonemap_ ? tonemap_->white : 1.0f, 0,
+                             {ctx.render.width, ctx.render.height}};
     std::vector<uint8_t> bytes(sizeof push);
     std::memcpy(bytes.data(), &push, sizeof push);
     return bytes;

@@ -11,22 +11,37 @@
 namespace parallax {
 
 constexpr VkFormat kDisplayColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+// The linear image tone mapping reads, after the HDR effects (`--hdr` with bloom or flare).
+constexpr const char* kHdrEffectsImage = "hdr_effects";
+
+// A 1×1 RGBA32F image of (1, 1, 0, 0) in every layer, shader-readable: bound for an
+// optional input whose effect is off.
+vk::Image make_sampled_standin(vk::VulkanContext& ctx, uint32_t layers = 1);
+
+struct CompositeGlare {
+    bool add = false;         // add the ¼-size "glare" image (bloom, flare) before tone mapping
+    bool hdr_output = false;  // also write kHdrEffectsImage (RGBA16F)
+};
 
 class CompositePass final : public FullscreenPass {
 public:
     // `output_format`: the display image's; tests read the encoded values in float.
     CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                  const std::optional<TonemapEffect>& tonemap, VkFormat output_format = kDisplayColorFormat);
+                  const std::optional<TonemapEffect>& tonemap, VkFormat output_format = kDisplayColorFormat,
+                  CompositeGlare glare = {});
 
     std::string name() const override { return "composite"; }
     PassIO declare() const override;
 
 private:
     CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                  const std::optional<TonemapEffect>& tonemap, VkFormat output_format, vk::Image standin);
+                  const std::optional<TonemapEffect>& tonemap, VkFormat output_format, CompositeGlare glare,
+                  vk::Image standin, vk::Image glare_standin);
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
 
     vk::Image exposure_standin_;  // bound when there is no tone mapping (never read then)
+    vk::Image glare_standin_;     // bound when there is no glare (never read then)
+    CompositeGlare glare_;
     std::optional<TonemapEffect> tonemap_;
     VkFormat output_format_;
 };

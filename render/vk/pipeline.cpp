@@ -72,6 +72,11 @@ Handle<VkPipeline> make_graphics_pipeline(VkDevice device, const GraphicsPipelin
             blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
             blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
             blend.alphaBlendOp = VK_BLEND_OP_ADD;
+        } else if (desc.additive_blend) {
+            blend.blendEnable = VK_TRUE;
+            blend.srcColorBlendFactor = blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+            blend.srcAlphaBlendFactor = blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+            blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
         }
     }
     VkPipelineColorBlendStateCreateInfo blend{};
@@ -169,12 +174,12 @@ VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescripto
 }
 
 Handle<VkSampler> make_sampler(VkDevice device, VkFilter mag, VkFilter min, VkSamplerAddressMode u,
-                               VkSamplerAddressMode v, float max_lod) {
+                               VkSamplerAddressMode v, float max_lod, VkSamplerMipmapMode mip) {
     VkSamplerCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
     info.magFilter = mag;
     info.minFilter = min;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.mipmapMode = mip;
     info.addressModeU = u;
     info.addressModeV = v;
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;

@@ -25,6 +25,7 @@ struct GraphicsPipelineDesc {
     bool depth_write = false;
     VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
     bool alpha_blend = false;
+    bool additive_blend = false;  // destination + source (light added onto light: the lens flare)
     uint32_t view_mask = 0;  // 0b11 for multiview stereo
     std::vector<uint32_t> specialization;  // constant_id i = specialization[i], both stages
 };
@@ -49,8 +50,11 @@ Handle<VkDescriptorPool> make_descriptor_pool(VkDevice device, std::span<const D
                                               uint32_t sets);
 VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
+// `mip`: NEAREST for formats without linear filtering (depth): a LINEAR mip mode on one
+// trips VUID-vkCmdDraw-mipmapMode-04770 even with one level and nearest min/mag filters.
 Handle<VkSampler> make_sampler(VkDevice device, VkFilter mag, VkFilter min, VkSamplerAddressMode u,
-                               VkSamplerAddressMode v, float max_lod = 0.0f);
+                               VkSamplerAddressMode v, float max_lod = 0.0f,
+                               VkSamplerMipmapMode mip = VK_SAMPLER_MIPMAP_MODE_LINEAR);
 
 void write_buffer_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                              VkBuffer buffer, VkDeviceSize size);

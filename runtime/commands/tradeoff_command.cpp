@@ -90,8 +90,9 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
         {"rmse", "over R, G, B of every pixel"},
         {"psnr_peak", kPsnrPeak},
         {"visible", {{"relative_luminance_error", kVisibleRelativeError}, {"luminance_floor", kVisibleLuminanceFloor}}}};
-    report["cost_metric"] = knob == TradeoffKnob::Ibl ? "IBL precompute wall ms (no disk cache)"
-                                                      : "median of shadow + forward GPU ms per frame";
+    report["cost_metric"] = knob == TradeoffKnob::Ibl     ? "IBL precompute wall ms (no disk cache)"
+                            : knob == TradeoffKnob::Bloom ? "median of bloom_bright + bloom_blur_x + bloom_blur_y GPU ms per frame"
+                                                          : "median of shadow + forward GPU ms per frame";
     report["reference"] = to_json(r.reference, knob);
     report["settings"] = nlohmann::json::array();
     for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
@@ -103,7 +104,12 @@ std::vector<CurvePoint> curve(const TradeoffResult& r) {
     std::vector<CurvePoint> points;
     // The reference's PSNR against itself is infinite: it is the curve's asymptote, not a point.
     for (const SettingMeasurement& m : r.settings)
-        if (std::isfinite(m.error.psnr_db)) points.push_back({m.setting.label, m.cost_ms, m.error.psnr_db});
+        if (std::isfinite(m.error.psnr_db))
+            // Bloom: one curve per tap scheme (the legend names each point's setting in full).
+            points.push_back({m.setting.label, m.cost_ms, m.error.psnr_db,
+                              m.setting.bloom ? (m.setting.bloom->importance_sampled ? "importance-sampled taps"
+                                                                                     : "uniform taps")
+                                              : ""});
     return points;
 }
 
@@ -113,7 +119,9 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
     std::snprintf(title, sizeof title, "tradeoff %s: %s, scale %.2f (vs %s)", to_string(knob),
                   scene.name.c_str(), scale, tradeoff_reference(knob, scene).label.c_str());
     o.title = title;
-    o.x_label = knob == TradeoffKnob::Ibl ? "IBL precompute ms" : "shadow + forward GPU ms (median)";
+    o.x_label = knob == TradeoffKnob::Ibl     ? "IBL precompute ms"
+                : knob == TradeoffKnob::Bloom ? "bloom passes GPU ms (median)"
+                                              : "shadow + forward GPU ms (median)";
     o.y_label = "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
@@ -186,7 +194,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples) or shading_rate (per-vertex distance)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance) or bloom (taps, uniform vs importance-sampled)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

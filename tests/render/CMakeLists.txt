@@ -73,3 +73,9 @@ target_link_libraries(render_adaptation_test PRIVATE parallax_render_testing)
 parallax_add_test(render_roofline_test roofline_test.cpp)
 target_link_libraries(render_roofline_test PRIVATE parallax_render_testing nlohmann_json::nlohmann_json)
 add_dependencies(render_roofline_test parallax)
+
+# Bloom and lens flare (section 4.2): the real passes against CPU references.
+parallax_add_test(render_bloom_test bloom_test.cpp flare_test.cpp glare_testing.cpp)
+target_link_libraries(render_bloom_test PRIVATE parallax_render_testing)
+parallax_add_test(render_bloom_tradeoff_test bloom_tradeoff_test.cpp)
+target_link_libraries(render_bloom_tradeoff_test PRIVATE parallax_render_testing parallax_commands)

@@ -1,0 +1,74 @@
+#version 460
+#extension GL_EXT_multiview : require
+#extension GL_GOOGLE_include_directive : require
+// Bloom, steps 2 and 3 (section 4.2): the separable Gaussian, one 1-D pass per axis, on
+// the ¼-size bright image of each eye (its own layer; taps are clamped to the rendered
+// part, so no eye and no stale texel is ever read). A fractional position is the linear
+// interpolation of its two neighbouring texels along the axis, read with texelFetch: a
+// sampler's bilinear read at the rendered part's last texel would also touch the texel
+// beyond it with weight 0, and beyond the rendered part the image is undefined at a lower
+// render scale (NaN there makes 0 · NaN = NaN: the NaN of a scale-0.5 frame). Two tap schemes:
+// - uniform: N taps one texel apart, x_i = i − (N−1)/2, weights w(x_i) normalised to sum 1
+//   (the digest's Σ L(X−i) w(i); beyond ±(N−1)/2 texels the Gaussian is cut off);
+// - importance-sampled: x_k = σ·Φ⁻¹((k + ½)/N), every weight 1/N — the taps follow the
+//   Gaussian's CDF, so they span the whole kernel, dense where it is large; fractional
+//   positions are served by the linear interpolation above.
+// The second (vertical) pass scales by the bloom's strength, so its output is what the
+// composite adds.
+#include "frame.glsl"
+#include "bloom.glsl"
+
+layout(constant_id = 0) const uint kTaps = 9;
+layout(constant_id = 1) const bool kImportance = true;
+layout(constant_id = 2) const uint kAxis = 0;  // 0: x, 1: y
+
+layout(push_constant) uniform Params {
+    uint eye_base;
+    float sigma_deg;
+    float strength;  // 1 for the first pass
+    uint pad;
+    uvec2 render_extent;  // the rendered part of the full-size render images
+} params;
+layout(set = 0, binding = 1) uniform sampler2DArray source;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    uint eye = gl_ViewIndex + params.eye_base;
+    uvec2 extent = bloom_extent(params.render_extent);
+    vec4 t = frame.eyes[eye].tan_fov;  // left, right, up, down
+    float sigma = kAxis == 0 ? sigma_texels(params.sigma_deg, t.x, t.y, extent.x)
+                             : sigma_texels(params.sigma_deg, t.w, t.z, extent.y);
+    sigma = max(sigma, 1e-6);  // σ → 0: every tap at the centre (identity)
+    ivec2 here = ivec2(gl_FragCoord.xy);
+    float last = float(kAxis == 0 ? extent.x : extent.y) - 1.0;  // the last rendered texel
+    vec3 sum = vec3(0.0);
+    float weight_sum = 0.0;
+    // Uniform weights relative to the centre tap's (x = 0, or ±½ for an even N), so a σ far
+    // below a texel still leaves the centre taps with weight 1 (no 0/0).
+    float centre_sq = kTaps % 2 == 1 ? 0.0 : 0.25;
+    for (uint k = 0; k < kTaps; ++k) {
+        float x, w;
+        if (kImportance) {
+            x = sigma * sqrt(2.0) * erfinv(2.0 * (float(k) + 0.5) / float(kTaps) - 1.0);
+            w = 1.0;
+        } else {
+            x = float(k) - 0.5 * float(kTaps - 1);
+            w = exp(-(x * x - centre_sq) / (2.0 * sigma * sigma));
+        }
+        float p = clamp(float(here[kAxis]) + x, 0.0, last);  // clamp to the edge of this eye's image
+        ivec3 t0 = ivec3(here, int(eye)), t1 = t0;
+        t0[kAxis] = int(floor(p));
+        vec3 texel = texelFetch(source, t0, 0).rgb;
+        // Fractional positions: importance-sampled, or an even number of uniform taps (at
+        // ±½, ±1½, …); an odd number of uniform taps sits on texels (one fetch each).
+        if (kImportance || kTaps % 2 == 0) {
+            t1[kAxis] = min(t0[kAxis] + 1, int(last));
+            texel = mix(texel, texelFetch(source, t1, 0).rgb, p - floor(p));
+        }
+        sum += w * texel;
+        weight_sum += w;
+    }
+    // weight_sum ≥ 1 (the centre tap's weight, or N equal ones); the clamp keeps a huge
+    // strength from overflowing the half-float glare to Inf.
+    out_color = vec4(min(sum * (params.strength / weight_sum), vec3(kMaxGlare)), 0.0);
+}
