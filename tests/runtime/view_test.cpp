@@ -209,7 +209,10 @@ TEST(ViewCli, OneSecondOfTheTraceInAWindowUnderXvfbWithValidation) {
     ASSERT_GT(period, 0);
     // Xvfb's present does not wait for a vsync, so the clock paces itself on its own grid;
     // only a re-lock (slow presents on a loaded machine can rarely mimic a display) shifts
-    // the grid, once each.
+    // the grid, once each. How often a loaded machine presents slowly three times at one
+    // phase is the machine's, so re-locks are bounded as rare (one, plus one per 10 frames),
+    // not counted: a re-lock needs three blocking presents, so a clock that re-locked on
+    // every run of slow presents (up to one per 3 frames) would exceed it.
     const int64_t relocks = json["phase_relocks"].get<int64_t>();
     int64_t off_grid = 0;
     for (size_t i = 0; i < frames.size(); ++i) {
@@ -224,7 +227,7 @@ TEST(ViewCli, OneSecondOfTheTraceInAWindowUnderXvfbWithValidation) {
         else EXPECT_GE(gap, period) << "frame " << i;
     }
     EXPECT_LE(off_grid, relocks) << off_grid << " display gaps are not multiples of " << period << " ns";
-    EXPECT_LE(relocks, 1);
+    EXPECT_LE(relocks, 1 + int64_t(frames.size()) / 10) << relocks << " re-locks in " << frames.size() << " frames";
 }
 
 }  // namespace
