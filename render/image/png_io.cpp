@@ -21,8 +21,24 @@ void write_png_rgba8(const std::filesystem::path& file, uint32_t width, uint32_t
     });
 }
 
+namespace {
+
+// glTF textures are image/png or image/jpeg (glTF 2.0, "Images"). stb_image decodes more
+// (PNM, PSD, GIF, TGA, ...) and Debian's libstb reads past the end of some of those (a
+// fuzzed 16-bit PGM: tests/fuzz/regressions/texture_pgm_16bit_overread.pgm), so only the
+// two allowed signatures reach it.
+bool is_png_or_jpeg(const uint8_t* bytes, size_t size) {
+    static constexpr uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    static constexpr uint8_t kJpeg[3] = {0xFF, 0xD8, 0xFF};
+    return (size >= sizeof kPng && std::memcmp(bytes, kPng, sizeof kPng) == 0) ||
+           (size >= sizeof kJpeg && std::memcmp(bytes, kJpeg, sizeof kJpeg) == 0);
+}
+
+}  // namespace
+
 TextureImage decode_image_rgba8(const uint8_t* bytes, size_t size, const std::string& source) {
     if (size == 0 || size > kMaxImageFileBytes) throw InputError(source + ": empty or oversized image data");
+    if (!is_png_or_jpeg(bytes, size)) throw InputError(source + ": not a PNG or JPEG image (the only image types glTF allows)");
     int width = 0, height = 0, channels = 0;
     // The header alone first: the size check must come before stb allocates the pixels.
     if (!stbi_info_from_memory(bytes, int(size), &width, &height, &channels)) {

@@ -66,6 +66,15 @@ TEST(FuzzRegressions, EveryFoundInputIsOneCleanErrorFromItsCheck) {
     for (const Regression& r : kHdrRegressions) expect_clean_error(kRegressions / r.file, load_hdr_image, r.fragment);
 }
 
+// fuzz_texture finds (decode_image_rgba8, the glTF texture path).
+constexpr const char* kTextureRegression = "texture_pgm_16bit_overread.pgm";
+TEST(FuzzRegressions, ATextureThatIsNeitherPngNorJpegIsRefusedBeforeStbReadsIt) {
+    // "P5 3555 53 533" and 2 bytes of pixels: Debian's libstb read past the buffer (SEGV
+    // under ASan) decoding it as a 16-bit PGM.
+    expect_clean_error(kRegressions / kTextureRegression, [](const fs::path& f) { load_image_rgba8(f); },
+                       "not a PNG or JPEG image");
+}
+
 // fuzz_hmd_profile finds (load_hmd_profile; strict::parse serves scene files and glTF too).
 const Regression kJsonRegressions[] = {
     // "6e6666": nlohmann throws out_of_range (not parse_error) for a number beyond double.
@@ -82,6 +91,7 @@ TEST(FuzzRegressions, EveryCommittedInputIsListedHere) {
     std::set<std::string> listed;
     for (const Regression& r : kHdrRegressions) listed.insert(r.file);
     for (const Regression& r : kJsonRegressions) listed.insert(r.file);
+    listed.insert(kTextureRegression);
     for (const auto& entry : fs::directory_iterator(kRegressions))
         EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path() << " has no test";
 }
