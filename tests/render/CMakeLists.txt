@@ -77,5 +77,6 @@ add_dependencies(render_roofline_test parallax)
 # Bloom and lens flare (section 4.2): the real passes against CPU references.
 parallax_add_test(render_bloom_test bloom_test.cpp flare_test.cpp glare_testing.cpp)
 target_link_libraries(render_bloom_test PRIVATE parallax_render_testing)
+add_dependencies(render_bloom_test parallax_test_shaders)  # hdr_source_pass.hpp includes a test shader
 parallax_add_test(render_bloom_tradeoff_test bloom_tradeoff_test.cpp)
 target_link_libraries(render_bloom_tradeoff_test PRIVATE parallax_render_testing parallax_commands)
