@@ -96,8 +96,7 @@ double ReplayWork::render(double resolution_scale) {
         warp_target_ = predictor_->predict(prediction_target(frame_.predicted_display_ns));
     }
     const FrameStats panel = renderer_.composite(to_scene(anchor_, warp_target_));
-    timewarp_deg_.push_back(degrees(rotation_angle_between(predicted_.orientation, warp_target_.orientation)));
-    shown_orientation_.push_back(warp_target_.orientation);
+    timewarp_deg_ = degrees(rotation_angle_between(predicted_.orientation, warp_target_.orientation));
     gpu_passes_.clear();
     int submit = 0;
     for (const FrameStats* stats : {&scene, &panel}) {
@@ -119,6 +118,9 @@ FrameErrors ReplayWork::present(const DisplayedFrame& frame) {
     FrameErrors errors;
     errors.prediction_error_deg = degrees(rotation_angle_between(predicted_.orientation, truth.orientation));
     errors.display_error_deg = degrees(rotation_angle_between(warp_target_.orientation, truth.orientation));
+    errors.timewarp_deg = timewarp_deg_;
+    const glm::dquat& q = warp_target_.orientation;
+    errors.shown_orientation = std::array<double, 4>{q.w, q.x, q.y, q.z};
     errors.exposure = exposure_;
     if (capture_ && config_.capture_interval_ns > 0 &&
         frame.display_ns - frame_.run_start_ns >= next_capture_ns_) {
@@ -132,12 +134,14 @@ FrameErrors ReplayWork::present(const DisplayedFrame& frame) {
 std::vector<double> ReplayWork::refresh_display_error_deg(const std::vector<FrameRecord>& frames, int64_t period_ns,
                                                           int64_t vsync_to_display_ns) {
     std::vector<double> errors;
-    if (frames.empty() || period_ns <= 0 || frames.size() > shown_orientation_.size()) return errors;
+    if (frames.empty() || period_ns <= 0) return errors;
     size_t shown = 0;
     for (int64_t vsync = frames.front().vsync_ns; vsync <= frames.back().vsync_ns; vsync += period_ns) {
         while (shown + 1 < frames.size() && frames[shown + 1].vsync_ns <= vsync) ++shown;
+        if (!frames[shown].shown_orientation) continue;
+        const auto& [w, x, y, z] = *frames[shown].shown_orientation;
         const Pose truth = truth_at(vsync + vsync_to_display_ns);
-        errors.push_back(degrees(rotation_angle_between(shown_orientation_[shown], truth.orientation)));
+        errors.push_back(degrees(rotation_angle_between(glm::dquat(w, x, y, z), truth.orientation)));
     }
     return errors;
 }

@@ -80,12 +80,10 @@ public:
     // frame latched at or before that refresh, after timewarp) and the trace's true one at
     // that refresh's display time (vsync + `vsync_to_display_ns`). A repeated frame counts
     // at each refresh it is shown, so judder shows up here and not in display_error_deg.
-    // `frames` are this work's frames, in order.
+    // `frames` are this work's frames, in order (their shown_orientation, in trace space).
     std::vector<double> refresh_display_error_deg(const std::vector<FrameRecord>& frames, int64_t period_ns,
                                                   int64_t vsync_to_display_ns);
 
-    // Per frame, in order: the rotation the timewarp applied (render pose to display pose).
-    const std::vector<double>& timewarp_deg() const { return timewarp_deg_; }
     // Mean GPU milliseconds of each pass over all frames.
     std::map<std::string, double> mean_pass_gpu_ms() const;
     const std::string& predictor_name() const { return predictor_name_; }
@@ -118,8 +116,10 @@ private:
     Pose warp_target_;   // composited to (== predicted_ without timewarp)
     int64_t next_capture_ns_ = 0;
     double scale_ = -1.0;
-    std::vector<double> timewarp_deg_;
-    std::vector<glm::dquat> shown_orientation_;  // per frame: warp_target_, in trace space
+    // Of the last frame: the rotation the timewarp applied (render pose to display pose).
+    // Per-frame values live in the FrameRecords (present() hands them over), not here, so
+    // the work's memory does not grow with the run.
+    double timewarp_deg_ = 0.0;
     std::vector<GpuPassSlice> gpu_passes_;
     std::map<std::string, std::pair<double, int64_t>> pass_ms_;  // sum, count
 };

@@ -78,7 +78,7 @@ double LivePoseWork::render(double resolution_scale) {
         warp_target_ = predicted_at(display_ns_);
     }
     const FrameStats panel = renderer_.composite(warp_target_);
-    timewarp_deg_.push_back(rotation_angle_between(predicted_.orientation, warp_target_.orientation) * 180.0 / M_PI);
+    timewarp_deg_ = rotation_angle_between(predicted_.orientation, warp_target_.orientation) * 180.0 / M_PI;
     return scene.gpu_ms + panel.gpu_ms;
 }
 

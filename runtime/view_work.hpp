@@ -64,9 +64,13 @@ public:
     void sample_pose(int64_t now_ns) override;
     void predict(int64_t display_ns) override;
     double render(double resolution_scale) override;
-    FrameErrors present(const DisplayedFrame&) override { return {}; }
+    // No ground truth live: only the timewarp's rotation is known.
+    FrameErrors present(const DisplayedFrame&) override {
+        FrameErrors errors;
+        errors.timewarp_deg = timewarp_deg_;
+        return errors;
+    }
 
-    const std::vector<double>& timewarp_deg() const { return timewarp_deg_; }
     const PosePredictor& predictor() const { return *predictor_; }
 
 private:
@@ -83,7 +87,7 @@ private:
     int64_t display_ns_ = 0;
     double scale_ = -1.0;
     Pose predicted_, warp_target_;
-    std::vector<double> timewarp_deg_;
+    double timewarp_deg_ = 0.0;  // of the last frame; per frame in the FrameRecords
 };
 
 }  // namespace parallax

@@ -24,6 +24,7 @@
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
+#include "runtime/frame/frame_spool.hpp"
 #include "runtime/frame/frame_time_plot.hpp"
 #include "runtime/frame/replay_report.hpp"
 #include "runtime/frame/simulated_display.hpp"
@@ -318,15 +319,23 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     loop_config.duration_ns = std::llround(seconds * 1e9);
     loop_config.cadence.enabled = !flags.no_divisor_lock;
     Progress progress(flags.quiet);
-    loop_config.on_frame = [&progress](const FrameRecord& r) { progress.frame(r); };
+    // The records wait on disk while the loop runs, so a long replay's memory stays flat
+    // (the soak, docs/testing.md); the report is built from them afterwards.
+    FrameSpool spool;
+    loop_config.keep_frames = false;
+    loop_config.on_frame = [&progress, &spool](const FrameRecord& r) {
+        spool.append(r);
+        progress.frame(r);
+    };
     // Offline the loop reads the governor's level 0 (full quality at --scale) and never
     // lets it change.
     FrameLoop loop(clock, display, work, &governor, loop_config);
     const int64_t wall_start = clock.now_ns();
-    const FrameLoopResult result = loop.run();
+    FrameLoopResult result = loop.run();
     const double wall_s = 1e-9 * double(clock.now_ns() - wall_start);
     progress.finish();
     require_silent_validation(ctx);
+    result.frames = spool.read_all();
     if (result.frames.empty()) throw InputError("--seconds: too short for one frame at " + std::to_string(refresh_hz) + " Hz");
 
     ReplayRun run;
@@ -343,7 +352,6 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     report.cadence = result.cadence;
     report.frames = result.frames;
     run.summary = summarize(result.frames, result.refresh_period_ns);
-    const Percentiles warp = percentiles(work.timewarp_deg());
     const int64_t vsync_to_display = display.display_time(first_vsync) - first_vsync;
     const Percentiles refresh_error =
         percentiles(work.refresh_display_error_deg(result.frames, result.refresh_period_ns, vsync_to_display));
@@ -355,7 +363,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"refresh_display_error_deg", percentile_json(refresh_error)},
                     {"gpu_timestamp_calibration", renderer.gpu_timestamp_calibration()},
                     {"timewarp", !flags.no_timewarp},
-                    {"timewarp_rotation_deg", percentile_json(warp)},
+                    {"timewarp_rotation_deg", percentile_json(run.summary.timewarp_deg)},
                     {"predictor", work.predictor_name()},
                     {"stereo", to_string(stereo.mode)},
                     {"stereo_reason", stereo.reason},

@@ -18,6 +18,7 @@
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
+#include "runtime/frame/frame_spool.hpp"
 #include "runtime/frame/replay_report.hpp"
 #include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
@@ -103,7 +104,6 @@ struct PoseFeed {
     std::unique_ptr<HidapiTransport> transport;
     std::unique_ptr<PoseSource> source;
     std::unique_ptr<FrameWork> work;
-    const std::vector<double>* timewarp_deg = nullptr;
     const PosePredictor* live_predictor = nullptr;  // live sources only: its rejected samples are reported
 };
 
@@ -117,7 +117,6 @@ PoseFeed make_feed(const std::string& kind, const ViewFlags& f, Clock& clock, St
         ReplayWorkConfig config;
         auto work = std::make_unique<ReplayWork>(clock, renderer, feed.trace->trace,
                                                  anchor_trace(feed.trace->trace.samples.front().pose, start), config);
-        feed.timewarp_deg = &work->timewarp_deg();
         feed.work = std::move(work);
         return feed;
     }
@@ -132,7 +131,6 @@ PoseFeed make_feed(const std::string& kind, const ViewFlags& f, Clock& clock, St
         predictor = make_predictor("hold");  // the cursor has no inertia worth extrapolating
     }
     auto work = std::make_unique<LivePoseWork>(clock, renderer, *feed.source, start, std::move(predictor), true);
-    feed.timewarp_deg = &work->timewarp_deg();
     feed.live_predictor = &work->predictor();
     feed.work = std::move(work);
     return feed;
@@ -204,11 +202,18 @@ int run_view(const ViewFlags& flags) {
     loop_config.duration_ns = loop_duration_ns(flags, feed);
     loop_config.should_stop = [&window] { return window.should_close(); };
     std::vector<double> present_call_ms;
-    loop_config.on_frame = [&](const FrameRecord&) { present_call_ms.push_back(1e-6 * double(display.last_present_call_ns())); };
+    // A headset session can run for hours: the records wait on disk (frame_spool.hpp).
+    FrameSpool spool;
+    loop_config.keep_frames = false;
+    loop_config.on_frame = [&](const FrameRecord& record) {
+        spool.append(record);
+        present_call_ms.push_back(1e-6 * double(display.last_present_call_ns()));
+    };
     FrameLoop loop(clock, display, work, &governor, loop_config);
-    const FrameLoopResult result = loop.run();
+    FrameLoopResult result = loop.run();
     const double wall_s = 1e-9 * double(result.end_ns - result.start_ns);
     require_silent_validation(ctx);
+    result.frames = spool.read_all();
     if (result.frames.empty()) throw InputError("--seconds: too short for one frame");
 
     const ReplaySummary summary = summarize(result.frames, display.refresh_period_ns());
@@ -248,7 +253,7 @@ int run_view(const ViewFlags& flags) {
                     {"distortion", distortion_label(renderer_options)},
                     {"present_call_ms", percentile_json(present_call)},
                     {"phase_relocks", display.phase_relocks()},
-                    {"timewarp_rotation_deg", percentile_json(percentiles(*feed.timewarp_deg))},
+                    {"timewarp_rotation_deg", percentile_json(summary.timewarp_deg)},
                     {"predictor_rejected_samples",
                      feed.live_predictor ? feed.live_predictor->rejected_samples() : uint64_t{0}},
                     {"stereo", to_string(stereo.mode)},

@@ -27,6 +27,14 @@ struct WorkTimes {
 
 // The work's calls in their order. `pose_time_ns` is the time the pose is sampled for:
 // the clock in realtime, the fixed schedule offline.
+void take_errors(const FrameErrors& errors, FrameRecord& record) {
+    record.prediction_error_deg = errors.prediction_error_deg;
+    record.display_error_deg = errors.display_error_deg;
+    record.timewarp_deg = errors.timewarp_deg;
+    record.shown_orientation = errors.shown_orientation;
+    record.exposure = errors.exposure;
+}
+
 WorkTimes run_work(FrameWork& work, Clock& clock, const FrameContext& frame,
                    const int64_t* offline_pose_time_ns) {
     WorkTimes times;
@@ -63,6 +71,12 @@ bool FrameLoop::done(int64_t frames, int64_t predicted_display_ns, int64_t start
     if (config_.max_frames > 0 && frames >= config_.max_frames) return true;
     if (config_.should_stop && config_.should_stop()) return true;
     return config_.duration_ns > 0 && predicted_display_ns - start_ns >= config_.duration_ns;
+}
+
+void FrameLoop::keep(const FrameRecord& record, FrameLoopResult& result) const {
+    ++result.frame_count;
+    if (config_.keep_frames) result.frames.push_back(record);
+    if (config_.on_frame) config_.on_frame(record);
 }
 
 FrameLoopResult FrameLoop::run() {
@@ -116,11 +130,8 @@ FrameLoopResult FrameLoop::run_realtime() {
         record.missed = outcome.missed;
         record.quality_level = frame.quality.level;
         record.resolution_scale = frame.quality.resolution_scale;
-        record.prediction_error_deg = errors.prediction_error_deg;
-        record.display_error_deg = errors.display_error_deg;
-        record.exposure = errors.exposure;
-        result.frames.push_back(record);
-        if (config_.on_frame) config_.on_frame(record);
+        take_errors(errors, record);
+        keep(record, result);
 
         // The floor: the cheapest level there is (fixed quality is its own floor). Judged
         // by the level this frame ran at, before the governor moves it.
@@ -155,6 +166,7 @@ FrameLoopResult FrameLoop::run_offline() {
     // Frame 0's pose is sampled at or after time zero.
     const int64_t vsync_0 = display_.next_vsync(pose_lead - vsync_to_display);
 
+    int64_t last_display_ns = 0;
     for (int64_t index = 0;; ++index) {
         const int64_t vsync = vsync_0 + index * period;
         const int64_t display_ns = display_.display_time(vsync);
@@ -186,8 +198,7 @@ FrameLoopResult FrameLoop::run_offline() {
         record.frame_ms = ns_to_ms(times.render_end_ns - times.start_ns);
         record.quality_level = frame.quality.level;
         record.resolution_scale = frame.quality.resolution_scale;
-        record.prediction_error_deg = errors.prediction_error_deg;
-        record.display_error_deg = errors.display_error_deg;
+        take_errors(errors, record);
         // The schedule's times are virtual: the measured passes keep their offsets from the
         // real render call, moved onto the frame's scheduled render start.
         record.gpu_passes = work_.gpu_passes();
@@ -195,11 +206,10 @@ FrameLoopResult FrameLoop::run_offline() {
             pass.begin_ns += record.render_begin_ns - times.render_begin_ns;
             pass.end_ns += record.render_begin_ns - times.render_begin_ns;
         }
-        record.exposure = errors.exposure;
-        result.frames.push_back(record);
-        if (config_.on_frame) config_.on_frame(record);
+        keep(record, result);
+        last_display_ns = display_ns;
     }
-    result.end_ns = result.frames.empty() ? 0 : result.frames.back().display_ns;
+    result.end_ns = last_display_ns;
     if (governor_) result.governor = governor_->changes();
     return result;
 }

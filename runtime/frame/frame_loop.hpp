@@ -39,12 +39,16 @@ struct FrameLoopConfig {
     // lead plus the vsync-to-display offset, the latency of a frame whose work took one
     // full period.
     int64_t offline_pose_lead_ns = -1;
-    // Called after every frame (progress display).
+    // Called after every frame (progress display, a FrameSpool).
     std::function<void(const FrameRecord&)> on_frame;
+    // False: the records go to on_frame only, not into FrameLoopResult::frames, so a long
+    // run's memory stays flat (the soak's criterion; replay spools them, frame_spool.hpp).
+    bool keep_frames = true;
 };
 
 struct FrameLoopResult {
-    std::vector<FrameRecord> frames;
+    std::vector<FrameRecord> frames;  // empty unless FrameLoopConfig::keep_frames
+    int64_t frame_count = 0;
     std::vector<GovernorChange> governor;
     std::vector<CadenceChange> cadence;  // realtime only
     int64_t start_ns = 0;
@@ -71,6 +75,7 @@ private:
     FrameLoopResult run_offline();
     bool done(int64_t frames, int64_t predicted_display_ns, int64_t start_ns) const;
     QualitySetting quality() const;
+    void keep(const FrameRecord& record, FrameLoopResult& result) const;
 
     Clock& clock_;
     DisplayClock& display_;

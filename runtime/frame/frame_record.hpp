@@ -1,6 +1,7 @@
 #pragma once
 // One frame as the report sees it: the `per_frame` entries of the replay report, plus the
 // timestamps the timeline needs. Times in ns on the loop's monotonic clock; durations in ms.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -48,6 +49,12 @@ struct FrameRecord {
     // timewarp; NaN when the work cannot tell (no ground truth).
     double prediction_error_deg = std::numeric_limits<double>::quiet_NaN();
     double display_error_deg = std::numeric_limits<double>::quiet_NaN();
+    // Rotation between the predicted pose the eyes were rendered for and the late-latched
+    // pose the panel was warped to; NaN when the work does not say (frame_work.hpp).
+    double timewarp_deg = std::numeric_limits<double>::quiet_NaN();
+    // The orientation the panel showed (w, x, y, z), so per-refresh errors can be worked out
+    // from the records afterwards; empty when the work does not say.
+    std::optional<std::array<double, 4>> shown_orientation;
     // Empty when the work has no device timestamps on the host clock.
     std::vector<GpuPassSlice> gpu_passes;
     std::optional<FrameExposure> exposure;

@@ -40,6 +40,8 @@ struct DisplayedFrame {
 struct FrameErrors {
     double prediction_error_deg = std::numeric_limits<double>::quiet_NaN();
     double display_error_deg = std::numeric_limits<double>::quiet_NaN();
+    double timewarp_deg = std::numeric_limits<double>::quiet_NaN();
+    std::optional<std::array<double, 4>> shown_orientation;  // w, x, y, z
     std::optional<FrameExposure> exposure;
 };
 

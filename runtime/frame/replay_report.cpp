@@ -100,6 +100,7 @@ ReplaySummary summarize(const std::vector<FrameRecord>& frames, int64_t refresh_
         percentiles_of(frames, [](const FrameRecord& f) { return f.prediction_error_deg; });
     summary.display_error_deg =
         percentiles_of(frames, [](const FrameRecord& f) { return f.display_error_deg; });
+    summary.timewarp_deg = percentiles_of(frames, [](const FrameRecord& f) { return f.timewarp_deg; });
     return summary;
 }
 

@@ -33,6 +33,7 @@ struct ReplaySummary {
     Percentiles motion_to_photon_ms;  // display_ns - pose_sample_ns
     Percentiles prediction_error_deg;
     Percentiles display_error_deg;
+    Percentiles timewarp_deg;  // the rotation each frame's timewarp applied
 
     // Cadence, over the refreshes from the first frame's vsync to the last one's
     // (inclusive): how many showed no new frame (a repeat of the previous image), and how

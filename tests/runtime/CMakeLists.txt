@@ -6,7 +6,8 @@ parallax_add_test(frame_timing_tests
   frame_loop_test.cpp
   replay_report_test.cpp
   plot_canvas_test.cpp
-  cadence_lock_test.cpp)
+  cadence_lock_test.cpp
+  frame_spool_test.cpp)
 target_link_libraries(frame_timing_tests PRIVATE parallax_frame PkgConfig::STB)
 
 # Replay with the real renderer (lavapipe, validation on): report, determinism, timewarp.

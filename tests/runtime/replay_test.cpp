@@ -127,7 +127,7 @@ protected:
         FrameWork& loop_work = s.scripted_render_ns ? static_cast<FrameWork&>(scripted) : work;
         FrameLoop loop(clock, display, loop_work, s.governor ? &governor : nullptr, loop_config);
         result.loop = loop.run();
-        result.timewarp_deg = work.timewarp_deg();
+        for (const FrameRecord& f : result.loop.frames) result.timewarp_deg.push_back(f.timewarp_deg);
         result.pass_names = renderer.pass_names();
         const int64_t first_vsync = display.next_vsync(0);
         result.refresh_error_deg = work.refresh_display_error_deg(result.loop.frames, display.refresh_period_ns(),

@@ -64,7 +64,12 @@ public:
         shown.push_back(frame);
         // Errors that grow with latency, so reports have something to summarise.
         const double latency_ms = static_cast<double>(frame.display_ns - frame.pose_sample_ns) * 1e-6;
-        return {0.05 * latency_ms, 0.01 * latency_ms, std::nullopt};
+        FrameErrors errors;
+        errors.prediction_error_deg = 0.05 * latency_ms;
+        errors.display_error_deg = 0.01 * latency_ms;
+        errors.timewarp_deg = 0.04 * latency_ms;
+        errors.shown_orientation = std::array<double, 4>{1.0, 0.0, 0.0, 0.0};
+        return errors;
     }
 
     std::vector<const char*> calls;
