@@ -32,7 +32,9 @@ struct IblSettings {
     uint32_t phong_levels = 6;      // shininess 1024, 256, 64, 16, 4, 1
     uint32_t phong_samples = 512;   // Phong-lobe samples per texel (narrow lobes only)
     uint32_t lut_size = 64;
-    uint32_t lut_samples = 256;
+    // 2048: worst error 0.032 at grazing n·v against a quadrature (256: 0.094), for ~0.45 s
+    // more at every start on this machine (docs/rendering.md, "CPU references").
+    uint32_t lut_samples = 2048;
     bool progress = true;                  // stderr lines while a large map is built
 };
 // Shininess of the Phong chain's level 0 (mirrored as PHONG_TOP_SHININESS in shaders/brdf.glsl).

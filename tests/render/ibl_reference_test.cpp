@@ -229,19 +229,19 @@ std::vector<float> split_sum_table(vk::VulkanContext& ctx, uint32_t samples, uin
     return read_rgba16f(ctx, lut);
 }
 
-// The kernel integrates the right integral: with 8192 samples per texel every texel is
-// within 0.005 of the quadrature (a swapped channel is off by up to 1). With the default
-// 256 Hammersley samples the table is within 0.01 wherever n·v ≥ 0.1; at grazing angles the
-// integrand (horizon cut, V large) defeats 256 samples: measured up to 0.094 there
-// (docs/rendering.md), held to 0.15 so that a regression still shows.
+// The kernel integrates the right integral: with 8192 samples per texel it converges to the
+// quadrature (a swapped channel is off by up to 1). At grazing angles the integrand (horizon
+// cut, V large) is peaky and Hammersley sampling converges slowly: 256 samples (the default
+// until 2026-12-16) were off by up to 0.094 there, the default 2048 by 0.032
+// (docs/rendering.md); held to 1.5× the measured worst so that a regression shows.
 TEST_F(IblReferenceTest, SplitSumTableMatchesAQuadratureOfItsIntegralPerTexel) {
     struct Bound {
         uint32_t samples;
         double limit[3];  // worst |GPU − CPU| for n·v in [0, 0.1), [0.1, 0.25), [0.25, 1)
     };
     // Measured (docs/rendering.md): 8192 samples 0.0151 / 0.0033 / 0.0012, so the kernel
-    // converges to the integral; the default 256: 0.094 / 0.044 / 0.018 (sampling error).
-    const Bound bounds[] = {{8192, {0.025, 0.006, 0.003}}, {IblSettings{}.lut_samples, {0.15, 0.07, 0.03}}};
+    // converges to the integral; the default 2048: 0.0317 / 0.0095 / 0.0031 (sampling error).
+    const Bound bounds[] = {{8192, {0.025, 0.006, 0.003}}, {IblSettings{}.lut_samples, {0.05, 0.015, 0.005}}};
     for (const Bound& bound : bounds) {
         uint32_t size = 0;
         const std::vector<float> gpu = split_sum_table(ctx(), bound.samples, size);
