@@ -127,6 +127,13 @@ Reflected environment_reflected(Surface s, vec3 n, vec3 v) {
     return o;
 }
 
+// Schlick's (1 − v·h)^5 by three multiplications: pow() is exp2(5·log2(x)) on lavapipe,
+// two polynomial evaluations per pixel and light for an integer power.
+float pow5(float x) {
+    float x2 = x * x;
+    return x2 * x2 * x;
+}
+
 // Light of radiance `incident` from direction l (n·l > 0) reflected toward v. Mirror and
 // refraction reflect a punctual light only into a single direction: nothing to add.
 Reflected direct_reflected(Surface s, vec3 n, vec3 v, vec3 l, vec3 incident) {
@@ -138,7 +145,7 @@ Reflected direct_reflected(Surface s, vec3 n, vec3 v, vec3 l, vec3 incident) {
     vec3 lit = incident * n_dot_l;
     if (shaded_as(s, MODEL_METALLIC_ROUGHNESS)) {
         vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
-        vec3 f = f0 + (1.0 - f0) * pow(1.0 - max(dot(v, h), 0.0), 5.0);
+        vec3 f = f0 + (1.0 - f0) * pow5(1.0 - max(dot(v, h), 0.0));
         o.diffuse = (1.0 - f) / PI * lit;
         o.specular = f * distribution_ggx(max(dot(n, h), 0.0), a2) * visibility_smith(n_dot_v, n_dot_l, a2) * lit;
     } else if (shaded_as(s, MODEL_PBS)) {
