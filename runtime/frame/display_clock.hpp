@@ -7,6 +7,14 @@
 
 namespace parallax {
 
+// Floor division that stays correct for times before a clock's phase (a fake clock starts
+// at 0; a vsync grid's phase may lie after a time asked about): vsync index arithmetic.
+inline int64_t floor_div(int64_t a, int64_t b) {
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+}
+
 struct PresentResult {
     int64_t vsync_ns = 0;    // the refresh that latched the frame
     int64_t display_ns = 0;  // its display time (mid-point of the display interval)

@@ -4,17 +4,6 @@
 #include <stdexcept>
 
 namespace parallax {
-namespace {
-
-// Floor division that stays correct for times before the phase (a fake clock starts at 0).
-int64_t floor_div(int64_t a, int64_t b) {
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
-    return q;
-}
-
-}  // namespace
-
 SimulatedDisplayConfig simulated_display_config(double refresh_hz, double photon_latency_ms,
                                                 int64_t vsync_phase_ns) {
     SimulatedDisplayConfig config;

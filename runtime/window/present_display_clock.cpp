@@ -9,13 +9,6 @@
 namespace parallax {
 namespace {
 
-// Floor division that stays correct for times before the phase.
-int64_t floor_div(int64_t a, int64_t b) {
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
-    return q;
-}
-
 // Consecutive blocking presents at one phase that make a display's vsync grid.
 constexpr int kSightings = 3;
 
