@@ -75,6 +75,15 @@ TEST(FuzzRegressions, ATextureThatIsNeitherPngNorJpegIsRefusedBeforeStbReadsIt) 
                        "not a PNG or JPEG image");
 }
 
+// fuzz_gltf finds (load_gltf).
+constexpr const char* kGltfRegression = "gltf_png_chunk_length_bomb.glb";
+TEST(FuzzRegressions, APngChunkLongerThanItsImageIsRefusedBeforeStbAllocatesIt) {
+    // Image 4 (bufferView 11, 129 bytes): a PNG whose IDAT chunk claims 1,459,617,804 bytes;
+    // Debian's libstb grew its buffer to that before reading (1.46 GB malloc, over the
+    // fuzzer's 1 GiB cap). The other seven images are well formed.
+    expect_clean_error(kRegressions / kGltfRegression, load_gltf, "claims 1459617804 bytes, the image has");
+}
+
 // fuzz_hmd_profile finds (load_hmd_profile; strict::parse serves scene files and glTF too).
 const Regression kJsonRegressions[] = {
     // "6e6666": nlohmann throws out_of_range (not parse_error) for a number beyond double.
@@ -92,6 +101,7 @@ TEST(FuzzRegressions, EveryCommittedInputIsListedHere) {
     for (const Regression& r : kHdrRegressions) listed.insert(r.file);
     for (const Regression& r : kJsonRegressions) listed.insert(r.file);
     listed.insert(kTextureRegression);
+    listed.insert(kGltfRegression);
     for (const auto& entry : fs::directory_iterator(kRegressions))
         EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path() << " has no test";
 }
@@ -131,6 +141,19 @@ TEST(MemoryBombs, DeeplyNestedJsonIsRefusedBeforeParsing) {
         EXPECT_EQ(std::string(e.what()).find("nested"), std::string::npos) << e.what();
     }
     fs::remove(quoted);
+}
+
+TEST(MemoryBombs, APngCutShortOfItsIendChunkIsRefused) {
+    const fs::path whole = fs::temp_directory_path() / ("parallax_bomb_" + std::to_string(::getpid()) + "_whole.png");
+    const uint8_t pixels[4 * 4 * 4] = {};
+    write_png_rgba8(whole, 4, 4, pixels);
+    EXPECT_EQ(load_image_rgba8(whole).width, 4u);  // the check passes a well-formed PNG
+    std::ifstream in(whole, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const fs::path cut = write_temp("cut.png", bytes.substr(0, bytes.size() - 12));  // IEND is the last 12
+    expect_clean_error(cut, [](const fs::path& f) { load_image_rgba8(f); }, "before its IEND chunk");
+    fs::remove(whole);
+    fs::remove(cut);
 }
 
 TEST(MemoryBombs, ImageHeaderClaimingMorePixelsThanTheFileHoldsIsRefused) {
