@@ -1,12 +1,17 @@
 // `parallax hmd list` and `parallax hmd show NAME|FILE`: what headsets the renderer knows,
 // and the exact profile (after validation) it would use; `--lens-mesh` measures the lens
-// mesh's geometric error against the per-pixel formula at each density (render/lens_mesh.hpp).
+// mesh's geometric error against the per-pixel formula at each density (render/lens_mesh.hpp);
+// `--density FILE.png` draws how many panel pixels each render pixel gets (render/lens_density.hpp).
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "render/hmd/hmd_profile.hpp"
+#include "render/lens_density.hpp"
 #include "render/lens_mesh.hpp"
+#include "base/input_error.hpp"
+#include "runtime/lens_density_plot.hpp"
+#include "runtime/output_files.hpp"
 #include "runtime/commands/command.hpp"
 
 namespace parallax {
@@ -42,6 +47,19 @@ nlohmann::json lens_mesh_report(const HmdProfile& hmd) {
             {"densities", densities}};
 }
 
+void write_density(const HmdProfile& hmd, const std::string& file, double scale) {
+    if (!(scale > 0.0 && scale <= 4.0)) throw InputError("--scale: expected a render scale in (0, 4], got " + std::to_string(scale));
+    OutputFiles files;
+    files.add(file, [&](const std::filesystem::path& p) { write_lens_density_plot(p, hmd, scale); });
+    files.commit();
+    for (int eye = 0; eye < 2; ++eye) {
+        const LensDensityMap m = lens_density_map(hmd, eye, hmd.eye_resolution[0] / 4, hmd.eye_resolution[1] / 4, scale);
+        std::printf("%s eye: panel pixels per render pixel max %.3f, min where shown %.3f; the panel shows %.1f%% of the eye image\n",
+                    eye == 0 ? "left" : "right", m.max, m.min_shown, 100.0 * m.shown_fraction);
+    }
+    std::printf("  %s\n", file.c_str());
+}
+
 }  // namespace
 
 void register_hmd_command(CLI::App& app, CommandResult& result) {
@@ -61,8 +79,18 @@ void register_hmd_command(CLI::App& app, CommandResult& result) {
     show->add_option("profile", *profile, "Built-in name or path to a profile .json")->required();
     show->add_flag("--lens-mesh", *lens_mesh,
                    "Instead: the lens mesh's error against the per-pixel formula (max, p99 panel pixels per channel) per density");
-    show->callback([profile, lens_mesh, &result] {
+    auto density = std::make_shared<std::string>();
+    auto scale = std::make_shared<double>(1.0);
+    show->add_option("--density", *density,
+                     "Instead: write a PNG of how many panel pixels the lens gives each render pixel, per eye");
+    show->add_option("--scale", *scale, "With --density: the render scale (render pixels per panel pixel per axis)");
+    show->callback([profile, lens_mesh, density, scale, &result] {
         const HmdProfile hmd = resolve_hmd(*profile);
+        if (!density->empty()) {
+            write_density(hmd, *density, *scale);
+            result.exit_code = 0;
+            return;
+        }
         std::printf("%s\n", (*lens_mesh ? lens_mesh_report(hmd) : to_json(hmd)).dump(2).c_str());
         result.exit_code = 0;
     });

@@ -112,6 +112,18 @@ TEST_F(CliTest, HmdShowLensMeshPrintsTheErrorPerDensity) {
     }
 }
 
+TEST_F(CliTest, HmdShowDensityWritesThePngAndRefusesABadScale) {
+    const CliRun run = parallax("hmd show vive-90 --density " + (dir_ / "density.png").string() + " --scale 0.5");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::exists(dir_ / "density.png"));
+    // At scale 0.5 the optical axis gets 1/0.25 panel pixels per render pixel (chroma 1 in green).
+    EXPECT_NE(run.out.find("left eye: panel pixels per render pixel max 4.000"), std::string::npos) << run.out;
+    const CliRun bad = parallax("hmd show vive-90 --density " + (dir_ / "bad.png").string() + " --scale 0");
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("--scale: expected a render scale in (0, 4]"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
 TEST_F(CliTest, MissingSceneFileExitsTwoWithOneLineAndWritesNothing) {
     const CliRun run = render((dir_ / "nope.glb").string());
     EXPECT_EQ(run.exit_code, 2);
