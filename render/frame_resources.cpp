@@ -42,6 +42,8 @@ FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene, const
     VkDevice device = ctx.device();
     linear_clamp_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+    nearest_clamp_ = vk::make_sampler(device, VK_FILTER_NEAREST, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f, VK_SAMPLER_MIPMAP_MODE_NEAREST);
     // Trilinear with every mip reachable: the pre-filtered cube's levels are roughness steps.
     ibl_sampler_ = vk::make_sampler(device, VK_FILTER_LINEAR, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                     VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_LOD_CLAMP_NONE);

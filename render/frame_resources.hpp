@@ -29,6 +29,10 @@ public:
     void set_shadows(const GpuShadows& shadows) { data_.shadows = shadows; }
     // This frame's spot-light shadow map; written with the next update().
     void set_spot_shadow(const GpuSpotShadow& shadow) { data_.spot_shadow = shadow; }
+    // Each eye's view-projection one frame earlier (motion blur); written with the next update().
+    void set_previous_view_projection(const std::array<glm::mat4, 2>& vp) {
+        for (size_t e = 0; e < 2; ++e) data_.previous_view_projection[e] = vp[e];
+    }
     // Rotation-only timewarp from the rendered head orientation to the displayed one.
     void set_timewarp(const glm::dquat& rendered, const glm::dquat& displayed);
 
@@ -36,6 +40,8 @@ public:
     VkImageView environment_view() const { return environment_.view(); }
     VkSampler environment_sampler() const { return environment_sampler_; }
     VkSampler linear_clamp_sampler() const { return linear_clamp_; }
+    // For depth images (no linear filtering) and texelFetch-only inputs.
+    VkSampler nearest_clamp_sampler() const { return nearest_clamp_; }
     const FullscreenQuad& fullscreen_quad() const { return fullscreen_quad_; }
     const FrameUniforms& data() const { return data_; }
     // Image-based lighting: irradiance (E/π) and pre-filtered cubes, split-sum table.
@@ -59,6 +65,7 @@ private:
     vk::Image environment_;
     vk::Handle<VkSampler> environment_sampler_;
     vk::Handle<VkSampler> linear_clamp_;
+    vk::Handle<VkSampler> nearest_clamp_;
     vk::Handle<VkSampler> ibl_sampler_;
     std::unique_ptr<EnvironmentLighting> lighting_;
     vk::Cubemap standin_cube_;

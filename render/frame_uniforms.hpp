@@ -62,6 +62,9 @@ struct alignas(16) FrameUniforms {
     GpuLight lights[kMaxLights];
     GpuShadows shadows;
     GpuSpotShadow spot_shadow;
+    // Each eye's view-projection one frame earlier (this frame's own on a first frame):
+    // what motion blur measures the head's motion against (docs/rendering.md, "Motion blur").
+    glm::mat4 previous_view_projection[2];
 };
 
 }  // namespace parallax

@@ -11,13 +11,16 @@
 #include "render/passes/bloom_pass.hpp"
 #include "render/passes/composite_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
+#include "render/passes/dof_pass.hpp"
 #include "render/passes/exposure_pass.hpp"
 #include "render/passes/flare_pass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/lens_mesh_pass.hpp"
 #include "render/passes/luminance_pass.hpp"
+#include "render/passes/motion_blur_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
+#include "render/passes/velocity_pass.hpp"
 #include "render/scene/scene_bounds.hpp"
 #include "render/shadow_cascades.hpp"
 #include "render/scene_gpu.hpp"
@@ -31,8 +34,8 @@ namespace parallax {
 namespace {
 
 constexpr uint32_t kMaxTimedPasses = 32;
-// The image that enters tone mapping (and `--hdr` writes): the forward pass's output.
-constexpr const char* kToneMapInput = "hdr_color";
+// The forward pass's output: what the HDR chain starts from.
+constexpr const char* kForwardColor = "hdr_color";
 // Without adaptation, a pause this long still resets the history images.
 constexpr double kDefaultTimeJumpS = 0.5;
 
@@ -94,20 +97,23 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
         spot_shadow_ = std::make_unique<SpotShadowPass>(ctx, scene, *scene_gpu_, *frame_,
                                                         spot_shadow_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_, options.forward_ablation);
+    add_camera_passes(scene);
     if (const auto& tonemap = scene.effects.tonemap) {
-        luminance_ = std::make_unique<LuminancePass>(ctx, *frame_, kToneMapInput, tonemap->center_weight);
+        luminance_ = std::make_unique<LuminancePass>(ctx, *frame_, tone_map_input_, tonemap->center_weight);
         exposure_ = std::make_unique<ExposurePass>(ctx, *tonemap);
     }
     add_glare_passes(scene);
     CompositeGlare glare;
     glare.add = bloom_bright_ || flare_;
     glare.hdr_output = glare.add && options.hdr_output;
-    composite_ = std::make_unique<CompositePass>(ctx, *frame_, kToneMapInput, scene.effects.tonemap,
+    composite_ = std::make_unique<CompositePass>(ctx, *frame_, tone_map_input_, scene.effects.tonemap,
                                                  kDisplayColorFormat, glare);
     panel_ = make_panel_pass(ctx, *frame_, hmd, options);
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
+    for (RenderPass* pass : std::initializer_list<RenderPass*>{dof_.get(), velocity_.get(), motion_blur_.get()})
+        if (pass) graph_.add_pass(pass);
     if (luminance_) graph_.add_pass(luminance_.get());
     if (exposure_) graph_.add_pass(exposure_.get());
     for (RenderPass* pass : std::initializer_list<RenderPass*>{bloom_bright_.get(), bloom_blur_x_.get(),
@@ -154,6 +160,7 @@ void StereoRenderer::compile() {
     vkDeviceWaitIdle(ctx_.device());
     graph_.compile(extents, options_.stereo);  // history images restart
     last_display_time_ns_.reset();
+    reset_motion_history();
 }
 
 void StereoRenderer::set_resolution_scale(float scale) {
@@ -178,6 +185,8 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     update_spot_shadow();
     const FrameExtents& ext = graph_.extents();
     const VkExtent2D render = ext.render();
+    if (dof_) dof_->set_eyes(eyes);
+    if (motion_blur_) update_motion(eyes);
     frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
                    float(render.height) / ext.render_full.height);
     rendered_pose_ = head;
@@ -243,12 +252,49 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
     }
 }
 
+// Depth of field (section 4.3), only when the scene asks: it reads the forward pass's
+// colour and depth and hands the tone-mapping chain its own image.
+void StereoRenderer::add_camera_passes(const Scene& scene) {
+    tone_map_input_ = kForwardColor;
+    if (const auto& dof = scene.effects.dof) {
+        dof_ = std::make_unique<DofPass>(ctx_, *frame_, tone_map_input_, *dof);
+        tone_map_input_ = kDofImage;
+    }
+    if (const auto& blur = scene.effects.motion_blur) {
+        velocity_ = std::make_unique<VelocityPass>(ctx_, scene, *scene_gpu_, *frame_, blur->head_motion);
+        motion_blur_ = std::make_unique<MotionBlurPass>(ctx_, *frame_, tone_map_input_, *blur);
+        tone_map_input_ = kMotionBlurImage;
+    }
+}
+
+// Motion blur's history (docs/rendering.md, "Motion blur"): the previous frame's per-eye
+// view-projections and instance transforms. The instances whose transform changed are the
+// velocity pass's draws; on a first frame (no history) nothing moved.
+void StereoRenderer::update_motion(const std::array<EyeView, 2>& eyes) {
+    std::array<glm::mat4, 2> current;
+    for (size_t e = 0; e < 2; ++e) current[e] = eyes[e].projection * eyes[e].view;
+    frame_->set_previous_view_projection(previous_view_projection_.value_or(current));
+    std::vector<MovedInstance> moved;
+    if (previous_world_.size() == scene_.instances.size())
+        for (size_t i = 0; i < previous_world_.size(); ++i)
+            if (scene_.instances[i].world != previous_world_[i]) moved.push_back({int(i), previous_world_[i]});
+    velocity_->set_moved(std::move(moved));
+    previous_view_projection_ = current;
+    previous_world_.resize(scene_.instances.size());
+    for (size_t i = 0; i < previous_world_.size(); ++i) previous_world_[i] = scene_.instances[i].world;
+}
+
+void StereoRenderer::reset_motion_history() {
+    previous_view_projection_.reset();
+    previous_world_.clear();
+}
+
 // Bloom and lens flare (section 4.2), only when the scene asks: their passes write the
 // ¼-size glare image the composite adds.
 void StereoRenderer::add_glare_passes(const Scene& scene) {
     if (const auto& bloom = scene.effects.bloom) {
         bloom_standin_ = std::make_unique<vk::Image>(make_sampled_standin(ctx_));
-        bloom_bright_ = std::make_unique<BloomBrightPass>(ctx_, *frame_, kToneMapInput, *bloom, scene.effects.tonemap,
+        bloom_bright_ = std::make_unique<BloomBrightPass>(ctx_, *frame_, tone_map_input_, *bloom, scene.effects.tonemap,
                                                           bloom_standin_->view());
         bloom_blur_x_ = std::make_unique<BloomBlurPass>(ctx_, *frame_, *bloom, BloomBlurPass::Axis::X);
         bloom_blur_y_ = std::make_unique<BloomBlurPass>(ctx_, *frame_, *bloom, BloomBlurPass::Axis::Y);
@@ -277,7 +323,7 @@ void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
 }
 
 const char* StereoRenderer::hdr_output_image() const {
-    return bloom_bright_ || flare_ ? kHdrEffectsImage : kToneMapInput;
+    return bloom_bright_ || flare_ ? kHdrEffectsImage : tone_map_input_.c_str();
 }
 
 double StereoRenderer::time_jump_s() const {
@@ -294,8 +340,10 @@ void StereoRenderer::advance_time(std::optional<int64_t> display_time_ns) {
     // frame, so they restart (the eye adapts at once, as on the first frame).
     if (first || time.dt_s < 0.0 || time.dt_s > time_jump_s()) {
         graph_.reset_history();
+        reset_motion_history();
         time.dt_s = 0.0;
     }
+    if (motion_blur_) motion_blur_->set_frame_interval(time.dt_s);
     last_display_time_ns_ = display_time_ns;
     if (exposure_) exposure_->set_frame_time(time);
 }
@@ -361,6 +409,22 @@ RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
         work.passes.push_back({"composite", work.render, kDisplayColorFormat, one, false});
     }
     add_bloom_roofline_work(work);
+    // The camera effects at full size: every sample reads colour and depth (DoF) or colour
+    // (motion blur, after its centre's depth and velocity), all texelFetches; the bound
+    // assumes every pixel loops (in-focus and still pixels return after the centre).
+    if (const auto& dof = scene_.effects.dof; dof && runs("dof")) {
+        FetchMix fetches;
+        add_fetches(fetches, kHdrColorFormat, uint32_t(dof->samples) + 1);
+        add_fetches(fetches, kDepthFormat, uint32_t(dof->samples) + 1);
+        work.passes.push_back({"dof", work.render, kHdrColorFormat, fetches, false});
+    }
+    if (const auto& blur = scene_.effects.motion_blur; blur && runs("motion_blur")) {
+        FetchMix fetches;
+        add_fetches(fetches, kHdrColorFormat, uint32_t(blur->samples) + 1);
+        add_fetches(fetches, kDepthFormat, 1);
+        add_fetches(fetches, kObjectVelocityFormat, 1);
+        work.passes.push_back({"motion_blur", work.render, kHdrColorFormat, fetches, false});
+    }
     // The panel pass, per-pixel (`distortion`) or lens mesh (`lens_mesh`), against the same
     // bound: a fullscreen pass at panel size with one fetch per pixel, three (one per
     // channel) when the lens has chromatic aberration to undo (the mesh shades fewer pixels).

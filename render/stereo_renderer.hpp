@@ -35,6 +35,9 @@ class CompositePass;
 class BloomBrightPass;
 class BloomBlurPass;
 class FlarePass;
+class DofPass;
+class VelocityPass;
+class MotionBlurPass;
 
 // How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
 // (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
@@ -151,6 +154,9 @@ private:
     void update_spot_shadow();
     void submit(FramePhase phase, FrameStats& stats);
     void advance_time(std::optional<int64_t> display_time_ns);
+    void add_camera_passes(const Scene& scene);
+    void update_motion(const std::array<EyeView, 2>& eyes);
+    void reset_motion_history();
     void add_glare_passes(const Scene& scene);
     void add_bloom_roofline_work(RooflineWork& work) const;
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
@@ -166,6 +172,14 @@ private:
     std::unique_ptr<ShadowPass> shadow_;  // only with a shadow-casting directional light
     std::unique_ptr<SpotShadowPass> spot_shadow_;  // only with a shadow-casting spot light
     std::unique_ptr<ForwardPass> forward_;
+    std::unique_ptr<DofPass> dof_;  // only with depth of field
+    std::unique_ptr<VelocityPass> velocity_;  // these two only with motion blur
+    std::unique_ptr<MotionBlurPass> motion_blur_;
+    // Motion blur's history: empty on a first frame (after compile or a time jump).
+    std::optional<std::array<glm::mat4, 2>> previous_view_projection_;
+    std::vector<glm::mat4> previous_world_;
+    // The image tone mapping reads: the forward colour after the camera effects (DoF, blur).
+    std::string tone_map_input_;
     std::unique_ptr<LuminancePass> luminance_;  // these two only with tone mapping
     std::unique_ptr<ExposurePass> exposure_;
     std::unique_ptr<vk::Image> bloom_standin_;  // the exposure without tone mapping (never read)

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "base/input_error.hpp"
 
 namespace parallax {
@@ -65,6 +67,24 @@ TradeoffSetting bloom_setting(const Scene& scene, int taps, bool importance) {
     return s;
 }
 
+TradeoffSetting dof_setting(const Scene& scene, int samples) {
+    TradeoffSetting s;
+    s.dof = *scene.effects.dof;
+    s.dof->samples = samples;
+    s.label = std::to_string(samples) + " samples";
+    return s;
+}
+
+// Head motion on: the tradeoff's motion is a head turn (kTradeoffTurnDegPerS).
+TradeoffSetting motion_blur_setting(const Scene& scene, int samples) {
+    TradeoffSetting s;
+    s.motion_blur = *scene.effects.motion_blur;
+    s.motion_blur->samples = samples;
+    s.motion_blur->head_motion = true;
+    s.label = std::to_string(samples) + " samples";
+    return s;
+}
+
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -85,12 +105,16 @@ struct Slot {
     FrameSamples samples;
     SettingMeasurement result;
     TradeoffKnob knob = TradeoffKnob::Shadows;
+    int64_t display_time_ns = 1'000'000'000;  // MotionBlur: the frames' predicted display times
+    int64_t frame_ns = 11'111'111;            // one refresh of the headset
 };
 
 // What the knob costs per frame: the passes it changes.
 double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
     if (knob == TradeoffKnob::Bloom)
         return pass_ms(stats, "bloom_bright") + pass_ms(stats, "bloom_blur_x") + pass_ms(stats, "bloom_blur_y");
+    if (knob == TradeoffKnob::Dof) return pass_ms(stats, "dof");
+    if (knob == TradeoffKnob::MotionBlur) return pass_ms(stats, "velocity") + pass_ms(stats, "motion_blur");
     return pass_ms(stats, "shadow") + pass_ms(stats, "forward");
 }
 
@@ -103,10 +127,13 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
         slot->scene = base;
         slot->scene->lights[*shadow_target(base)].shadow = setting.shadow;
     }
-    if (run.knob == TradeoffKnob::Bloom) {
+    if (run.knob == TradeoffKnob::Bloom || run.knob == TradeoffKnob::Dof || run.knob == TradeoffKnob::MotionBlur) {
         slot->scene = base;
-        slot->scene->effects.bloom = setting.bloom;
+        if (setting.bloom) slot->scene->effects.bloom = setting.bloom;
+        if (setting.dof) slot->scene->effects.dof = setting.dof;
+        if (setting.motion_blur) slot->scene->effects.motion_blur = setting.motion_blur;
     }
+    slot->frame_ns = int64_t(std::llround(1e9 / hmd.refresh_hz));
     RendererOptions options;
     options.stereo = run.stereo;
     options.hdr_output = true;
@@ -126,7 +153,19 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
 
 void render_frame(Slot& slot, const Pose& pose, bool measured) {
     const auto t0 = std::chrono::steady_clock::now();
-    const FrameStats stats = slot.renderer->render(pose);
+    FrameStats stats;
+    if (slot.knob == TradeoffKnob::MotionBlur) {
+        // The frame before, a refresh earlier with the head turned back: this frame's motion.
+        Pose before = pose;
+        const double yaw = glm::radians(kTradeoffTurnDegPerS) * double(slot.frame_ns) * 1e-9;
+        before.orientation = pose.orientation * glm::angleAxis(-yaw, glm::dvec3(0, 1, 0));
+        slot.renderer->render(before, slot.display_time_ns);
+        slot.display_time_ns += slot.frame_ns;
+        stats = slot.renderer->render(pose, slot.display_time_ns);
+        slot.display_time_ns += slot.frame_ns;
+    } else {
+        stats = slot.renderer->render(pose);
+    }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!measured) return;
     slot.samples.frame_ms.push_back(ms);
@@ -154,7 +193,9 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "ibl") return TradeoffKnob::Ibl;
     if (text == "shading_rate") return TradeoffKnob::ShadingRate;
     if (text == "bloom") return TradeoffKnob::Bloom;
-    throw InputError("--knob: expected shadows, ibl, shading_rate or bloom, got '" + text + "'");
+    if (text == "dof") return TradeoffKnob::Dof;
+    if (text == "motion_blur") return TradeoffKnob::MotionBlur;
+    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof or motion_blur, got '" + text + "'");
 }
 
 const char* to_string(TradeoffKnob knob) {
@@ -162,9 +203,11 @@ const char* to_string(TradeoffKnob knob) {
         case TradeoffKnob::Shadows: return "shadows";
         case TradeoffKnob::Ibl: return "ibl";
         case TradeoffKnob::ShadingRate: return "shading_rate";
-        case TradeoffKnob::Bloom: break;
+        case TradeoffKnob::Bloom: return "bloom";
+        case TradeoffKnob::Dof: return "dof";
+        case TradeoffKnob::MotionBlur: break;
     }
-    return "bloom";
+    return "motion_blur";
 }
 
 void require_knob_target(TradeoffKnob knob, const Scene& scene) {
@@ -176,6 +219,10 @@ void require_knob_target(TradeoffKnob knob, const Scene& scene) {
         throw InputError(scene.name + ": --knob shading_rate: the scene has no geometry");
     if (knob == TradeoffKnob::Bloom && !scene.effects.bloom)
         throw InputError(scene.name + ": --knob bloom: the scene has no effects.bloom");
+    if (knob == TradeoffKnob::Dof && !scene.effects.dof)
+        throw InputError(scene.name + ": --knob dof: the scene has no effects.dof");
+    if (knob == TradeoffKnob::MotionBlur && !scene.effects.motion_blur)
+        throw InputError(scene.name + ": --knob motion_blur: the scene has no effects.motion_blur");
 }
 
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene) {
@@ -196,6 +243,14 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
             for (int taps : {3, 5, 7, 9, 13, 17, 25}) ladder.push_back(bloom_setting(scene, taps, importance));
         return ladder;
     }
+    if (knob == TradeoffKnob::Dof) {
+        for (int n : {2, 4, 8, 16, 32, 64, 128}) ladder.push_back(dof_setting(scene, n));
+        return ladder;
+    }
+    if (knob == TradeoffKnob::MotionBlur) {
+        for (int n : {2, 3, 4, 6, 8, 12, 16, 32}) ladder.push_back(motion_blur_setting(scene, n));
+        return ladder;
+    }
     // Resolution first (what sharpens the edge), then cascades (what spends it near the
     // eye), then the kernel (what smooths the steps): {cascades, resolution, PCF radius}.
     const int steps[][3] = {{1, 512, 0},  {1, 1024, 1}, {1, 2048, 1}, {2, 1024, 1}, {2, 2048, 1},
@@ -211,8 +266,11 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
     // IBL: 4096 GGX samples per texel, 32× the default.
     // Shading rate: every instance per pixel.
     // Bloom: 255 uniform taps one texel apart, the Gaussian cut off only beyond ±127 texels.
-    if (knob == TradeoffKnob::Bloom) {
-        TradeoffSetting s = bloom_setting(scene, 255, false);
+    // DoF: 256 gather samples (the most a scene may ask); motion blur: 64 along the trail.
+    if (knob == TradeoffKnob::Bloom || knob == TradeoffKnob::Dof || knob == TradeoffKnob::MotionBlur) {
+        TradeoffSetting s = knob == TradeoffKnob::Bloom ? bloom_setting(scene, 255, false)
+                            : knob == TradeoffKnob::Dof ? dof_setting(scene, 256)
+                                                        : motion_blur_setting(scene, 64);
         s.label = "reference " + s.label;
         return s;
     }
@@ -266,6 +324,14 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
         const BloomEffect& b = *m.setting.bloom;
         j["bloom"] = {{"taps", b.taps}, {"importance_sampled", b.importance_sampled}, {"sigma_deg", b.sigma_deg},
                       {"threshold", b.threshold}, {"strength", b.strength}};
+    } else if (knob == TradeoffKnob::Dof) {
+        const DofEffect& d = *m.setting.dof;
+        j["dof"] = {{"samples", d.samples}, {"aperture_m", d.aperture_m},
+                    {"focus_m", d.focus_auto ? nlohmann::json("auto") : nlohmann::json(d.focus_m)}};
+    } else if (knob == TradeoffKnob::MotionBlur) {
+        const MotionBlurEffect& b = *m.setting.motion_blur;
+        j["motion_blur"] = {{"samples", b.samples}, {"exposure_s", b.exposure_s}, {"head_motion", b.head_motion},
+                            {"turn_deg_per_s", kTradeoffTurnDegPerS}};
     } else if (knob == TradeoffKnob::ShadingRate) {
         const float d = m.setting.per_vertex_beyond;
         j["per_vertex_beyond_m"] = std::isinf(d) ? nlohmann::json(nullptr) : nlohmann::json(d);

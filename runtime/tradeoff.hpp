@@ -23,8 +23,8 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom };
-// "shadows", "ibl", "shading_rate", "bloom"; else InputError
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur };
+// "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -37,10 +37,17 @@ struct TradeoffSetting {
     float per_vertex_beyond = std::numeric_limits<float>::infinity();
     // Bloom: replaces the scene's bloom (taps and tap scheme; the rest is the scene's).
     std::optional<BloomEffect> bloom;
+    // Dof, MotionBlur: replace the scene's (samples; the rest is the scene's).
+    std::optional<DofEffect> dof;
+    std::optional<MotionBlurEffect> motion_blur;
 };
 
+// MotionBlur: each measured frame follows one a refresh earlier with the head turned back
+// by this rate (yaw), so the blur has motion to follow; the ladder blurs head motion.
+constexpr double kTradeoffTurnDegPerS = 200.0;
+
 // InputError (one line) when the scene has nothing the knob changes: no shadow-casting
-// directional light, no environment, no geometry, or no effects.bloom.
+// directional light, no environment, no geometry, or no effects.bloom / dof / motion_blur.
 void require_knob_target(TradeoffKnob knob, const Scene& scene);
 // Cheapest to dearest; fields the knob does not vary come from the scene.
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene);

@@ -50,4 +50,5 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     Light lights[MAX_LIGHTS];
     Shadows shadows;
     SpotShadow spot_shadow;
+    mat4 previous_view_projection[2];  // one frame earlier (this frame's own on a first frame)
 } frame;

@@ -33,7 +33,8 @@ void FullscreenPass::prepare(const PassSetup& setup) {
         const FullscreenInput& in = config_.inputs[i];
         const auto it = setup.sampled.find(in.image);
         const VkImageView view = it != setup.sampled.end() ? it->second : in.standin;
-        vk::write_image_descriptor(ctx_.device(), set_, 1 + i, 0, view, frame_.linear_clamp_sampler());
+        vk::write_image_descriptor(ctx_.device(), set_, 1 + i, 0, view,
+                                   in.nearest ? frame_.nearest_clamp_sampler() : frame_.linear_clamp_sampler());
     }
     if (setup.view_mask == view_mask_ && setup.color_formats == color_formats_) return;
     view_mask_ = setup.view_mask;

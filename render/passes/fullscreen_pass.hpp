@@ -17,6 +17,8 @@ struct FullscreenInput {
     // Bound when the pass does not declare the image this frame (an optional input whose
     // effect is off), so the descriptor stays valid; null: the input is always declared.
     VkImageView standin = VK_NULL_HANDLE;
+    // A depth image (no linear filtering): bound with the nearest sampler.
+    bool nearest = false;
 };
 
 struct FullscreenConfig {

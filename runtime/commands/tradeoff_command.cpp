@@ -83,6 +83,19 @@ nlohmann::json sharing_json(const SettingMeasurement& shared, const SettingMeasu
             {"frame_ms_shared_over_per_eye", per_eye.frame_ms > 0.0 ? shared.frame_ms / per_eye.frame_ms : 0.0}};
 }
 
+const char* cost_metric(TradeoffKnob knob) {
+    switch (knob) {
+        case TradeoffKnob::Ibl: return "IBL precompute wall ms (no disk cache)";
+        case TradeoffKnob::Bloom: return "median of bloom_bright + bloom_blur_x + bloom_blur_y GPU ms per frame";
+        case TradeoffKnob::Dof: return "median of the dof pass's GPU ms per frame";
+        case TradeoffKnob::MotionBlur:
+            return "median of velocity + motion_blur GPU ms per frame (each after a frame with the head turned back)";
+        case TradeoffKnob::Shadows:
+        case TradeoffKnob::ShadingRate: break;
+    }
+    return "median of shadow + forward GPU ms per frame";
+}
+
 nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {
     nlohmann::json report = run;
     report["error_metric"] = {
@@ -90,9 +103,7 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
         {"rmse", "over R, G, B of every pixel"},
         {"psnr_peak", kPsnrPeak},
         {"visible", {{"relative_luminance_error", kVisibleRelativeError}, {"luminance_floor", kVisibleLuminanceFloor}}}};
-    report["cost_metric"] = knob == TradeoffKnob::Ibl     ? "IBL precompute wall ms (no disk cache)"
-                            : knob == TradeoffKnob::Bloom ? "median of bloom_bright + bloom_blur_x + bloom_blur_y GPU ms per frame"
-                                                          : "median of shadow + forward GPU ms per frame";
+    report["cost_metric"] = cost_metric(knob);
     report["reference"] = to_json(r.reference, knob);
     report["settings"] = nlohmann::json::array();
     for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
@@ -119,9 +130,11 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
     std::snprintf(title, sizeof title, "tradeoff %s: %s, scale %.2f (vs %s)", to_string(knob),
                   scene.name.c_str(), scale, tradeoff_reference(knob, scene).label.c_str());
     o.title = title;
-    o.x_label = knob == TradeoffKnob::Ibl     ? "IBL precompute ms"
-                : knob == TradeoffKnob::Bloom ? "bloom passes GPU ms (median)"
-                                              : "shadow + forward GPU ms (median)";
+    o.x_label = knob == TradeoffKnob::Ibl          ? "IBL precompute ms"
+                : knob == TradeoffKnob::Bloom      ? "bloom passes GPU ms (median)"
+                : knob == TradeoffKnob::Dof        ? "dof pass GPU ms (median)"
+                : knob == TradeoffKnob::MotionBlur ? "velocity + motion_blur GPU ms (median)"
+                                                   : "shadow + forward GPU ms (median)";
     o.y_label = "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
@@ -194,7 +207,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance) or bloom (taps, uniform vs importance-sampled)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples) or motion_blur (samples along the trail, of a head turn)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

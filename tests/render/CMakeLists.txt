@@ -80,3 +80,9 @@ target_link_libraries(render_bloom_test PRIVATE parallax_render_testing)
 add_dependencies(render_bloom_test parallax_test_shaders)  # hdr_source_pass.hpp includes a test shader
 parallax_add_test(render_bloom_tradeoff_test bloom_tradeoff_test.cpp)
 target_link_libraries(render_bloom_tradeoff_test PRIVATE parallax_render_testing parallax_commands)
+
+# Depth of field and motion blur (sections 4.3, 4.4): the real passes against CPU references.
+parallax_add_test(render_camera_effects_test dof_test.cpp motion_blur_test.cpp glare_testing.cpp)
+target_link_libraries(render_camera_effects_test PRIVATE parallax_render_testing)
+parallax_add_test(render_camera_effects_tradeoff_test camera_effects_tradeoff_test.cpp glare_testing.cpp)
+target_link_libraries(render_camera_effects_tradeoff_test PRIVATE parallax_render_testing parallax_commands)

@@ -1,0 +1,37 @@
+#pragma once
+// Motion blur (section 4.4 of the algorithms digest; docs/rendering.md, "Motion blur"):
+// one full-size pass per eye after depth of field, before the tone-mapping chain.
+//   motion_blur  colour + depth + object_velocity -> hdr_motion
+// Per pixel, the motion over the frame: a moving instance's (velocity pass) where it is
+// the surface the eye sees, else — with head motion only — the static world's, from the
+// depth and the previous frame's view-projection. The pixel is averaged along that motion
+// over the part of the frame interval the shutter is open (exposure_s / Δt, at most 1), so
+// the trail is velocity × exposure at any frame rate. See shaders/motion_blur.frag.
+#include "render/passes/fullscreen_pass.hpp"
+#include "render/scene/effects.hpp"
+
+namespace parallax {
+
+constexpr const char* kMotionBlurImage = "hdr_motion";
+
+// The share of this frame's motion the shutter sees: exposure / Δt, at most 1; 0 when no
+// time passed (Δt = 0, the first frame, a time jump): such a frame is not blurred.
+float shutter_fraction(double exposure_s, double dt_s);
+
+class MotionBlurPass final : public FullscreenPass {
+public:
+    MotionBlurPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
+                   const MotionBlurEffect& blur);
+
+    std::string name() const override { return "motion_blur"; }
+    PassIO declare() const override;
+    // Δt of this frame (0: a first frame).
+    void set_frame_interval(double dt_s) { shutter_ = shutter_fraction(blur_.exposure_s, dt_s); }
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    MotionBlurEffect blur_;
+    float shutter_ = 0.0f;
+};
+
+}  // namespace parallax
