@@ -41,7 +41,7 @@ std::pair<double, double> errors(vk::VulkanContext& ctx, const Scene& scene, Tra
 TEST_F(CameraEffectsTradeoffTest, MoreDofSamplesComeCloserToTheReference) {
     Scene scene = two_planes();
     scene.effects.dof = DofEffect{};
-    scene.effects.dof->focus_m = 2.0f;
+    scene.effects.dof->focus_m = 0.6f;  // the step plane out of focus (a uniform square shows no blur)
     scene.effects.dof->aperture_m = 0.08f;
     require_knob_target(TradeoffKnob::Dof, scene);
     const auto [few, many] = errors(ctx(), scene, TradeoffKnob::Dof, 4, 64);
