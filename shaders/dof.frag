@@ -63,11 +63,13 @@ void main() {
     }
     vec3 sum = vec3(0.0);
     float accepted = 0.0;
-    for (uint k = 0; k < kSamples; ++k) {
+    // The golden-angle step as a rotation: no trigonometry per sample (it was most of the cost).
+    const mat2 kStep = mat2(cos(kGoldenAngle), sin(kGoldenAngle), -sin(kGoldenAngle), cos(kGoldenAngle));
+    vec2 direction = vec2(1.0, 0.0);
+    vec2 scale = sigma * pixels_per_tangent;
+    for (uint k = 0; k < kSamples; ++k, direction = kStep * direction) {
         float u = (float(k) + 0.5) / float(kSamples);
-        float radius = sigma * sqrt(-2.0 * log(1.0 - u));
-        float angle = float(k) * kGoldenAngle;
-        vec2 offset = radius * vec2(cos(angle), sin(angle)) * pixels_per_tangent;
+        vec2 offset = sqrt(-2.0 * log(1.0 - u)) * direction * scale;
         ivec2 p = clamp(ivec2(floor(vec2(here) + 0.5 + offset)), ivec2(0), last);
         if (!same_surface(texelFetch(depth, ivec3(p, eye), 0).r, z_centre)) continue;
         sum += sanitize_radiance(texelFetch(hdr_color, ivec3(p, eye), 0).rgb);
