@@ -278,6 +278,7 @@ void StereoRenderer::update_motion(const std::array<EyeView, 2>& eyes) {
     if (previous_world_.size() == scene_.instances.size())
         for (size_t i = 0; i < previous_world_.size(); ++i)
             if (scene_.instances[i].world != previous_world_[i]) moved.push_back({int(i), previous_world_[i]});
+    motion_blur_->set_moved(!moved.empty());
     velocity_->set_moved(std::move(moved));
     previous_view_projection_ = current;
     previous_world_.resize(scene_.instances.size());

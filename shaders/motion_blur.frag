@@ -22,7 +22,8 @@ layout(constant_id = 1) const bool kHeadMotion = false;
 layout(push_constant) uniform Params {
     uint eye_base;
     float shutter;  // exposure / Δt, at most 1; 0 on a first frame
-    uvec2 pad;
+    uint moved;     // 1: some instance moved since the previous frame
+    uint pad;
     uvec2 render_extent;
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
@@ -45,6 +46,12 @@ void main() {
     ivec2 here = ivec2(gl_FragCoord.xy);
     ivec2 last = ivec2(params.render_extent) - 1;
     vec3 centre = sanitize_radiance(texelFetch(hdr_color, ivec3(here, eye), 0).rgb);
+    // Nothing can have moved (no time passed, or a still scene without head motion): the
+    // image as it is, without reading depth and velocity.
+    if (params.shutter == 0.0 || (!kHeadMotion && params.moved == 0u)) {
+        out_color = vec4(centre, 1.0);
+        return;
+    }
     float z = texelFetch(depth, ivec3(here, eye), 0).r;
     vec4 object = texelFetch(object_velocity, ivec3(here, eye), 0);
     vec2 motion = vec2(0.0);

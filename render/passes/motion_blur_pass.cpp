@@ -15,7 +15,8 @@ namespace {
 struct MotionBlurPush {
     uint32_t eye_base;
     float shutter;
-    uint32_t pad[2];
+    uint32_t moved;
+    uint32_t pad;
     uint32_t render_extent[2];
 };
 
@@ -44,7 +45,7 @@ PassIO MotionBlurPass::declare() const {
 }
 
 std::vector<uint8_t> MotionBlurPass::push_constants(const PassContext& ctx) const {
-    const MotionBlurPush push{ctx.eye_base, shutter_, {0, 0}, {ctx.render.width, ctx.render.height}};
+    const MotionBlurPush push{ctx.eye_base, shutter_, moved_ ? 1u : 0u, 0, {ctx.render.width, ctx.render.height}};
     std::vector<uint8_t> bytes(sizeof push);
     std::memcpy(bytes.data(), &push, sizeof push);
     return bytes;

@@ -27,11 +27,15 @@ public:
     PassIO declare() const override;
     // Δt of this frame (0: a first frame).
     void set_frame_interval(double dt_s) { shutter_ = shutter_fraction(blur_.exposure_s, dt_s); }
+    // Whether any instance moved since the previous frame: without one and without head
+    // motion nothing can blur, and the pass reads only the colour.
+    void set_moved(bool moved) { moved_ = moved; }
 
 private:
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
     MotionBlurEffect blur_;
     float shutter_ = 0.0f;
+    bool moved_ = false;
 };
 
 }  // namespace parallax
