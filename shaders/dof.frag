@@ -55,19 +55,18 @@ void main() {
     // A σ larger than the image spreads no further: keeps the offsets finite and meaningful.
     float sigma = min(r, max(span.x, span.y));
     // Every sample lies within the last one's radius; below half a pixel all of them read
-    // the centre texel, so the loop would return the centre exactly: skip it.
+    // the centre texel, so the loop would return the centre exactly: skip it (a loop to a
+    // per-pixel count, not an early return: lavapipe runs a returned pixel's fetches
+    // masked, but leaves a loop once no pixel of the block is still in it).
     float farthest = sigma * sqrt(-2.0 * log(0.5 / float(kSamples)));
-    if (farthest * max(pixels_per_tangent.x, pixels_per_tangent.y) < 0.5) {
-        out_color = vec4(centre, 1.0);
-        return;
-    }
+    uint samples = farthest * max(pixels_per_tangent.x, pixels_per_tangent.y) < 0.5 ? 0u : kSamples;
     vec3 sum = vec3(0.0);
     float accepted = 0.0;
     // The golden-angle step as a rotation: no trigonometry per sample (it was most of the cost).
     const mat2 kStep = mat2(cos(kGoldenAngle), sin(kGoldenAngle), -sin(kGoldenAngle), cos(kGoldenAngle));
     vec2 direction = vec2(1.0, 0.0);
     vec2 scale = sigma * pixels_per_tangent;
-    for (uint k = 0; k < kSamples; ++k, direction = kStep * direction) {
+    for (uint k = 0; k < samples; ++k, direction = kStep * direction) {
         float u = (float(k) + 0.5) / float(kSamples);
         vec2 offset = sqrt(-2.0 * log(1.0 - u)) * direction * scale;
         ivec2 p = clamp(ivec2(floor(vec2(here) + 0.5 + offset)), ivec2(0), last);

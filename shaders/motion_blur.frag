@@ -47,29 +47,27 @@ void main() {
     ivec2 last = ivec2(params.render_extent) - 1;
     vec3 centre = sanitize_radiance(texelFetch(hdr_color, ivec3(here, eye), 0).rgb);
     // Nothing can have moved (no time passed, or a still scene without head motion): the
-    // image as it is, without reading depth and velocity.
-    if (params.shutter == 0.0 || (!kHeadMotion && params.moved == 0u)) {
-        out_color = vec4(centre, 1.0);
-        return;
+    // image as it is, without reading depth and velocity. Loops run to a per-pixel count
+    // instead of returning early: lavapipe runs a returned pixel's remaining fetches
+    // masked, but leaves a loop once no pixel of the block is still in it.
+    vec2 trail = vec2(0.0);  // pixels
+    if (params.shutter > 0.0 && (kHeadMotion || params.moved != 0u)) {
+        float z = texelFetch(depth, ivec3(here, eye), 0).r;
+        vec4 object = texelFetch(object_velocity, ivec3(here, eye), 0);
+        vec2 motion = vec2(0.0);
+        if (object.a > 0.0 && abs(object.b - z) <= kSameSurface * max(object.b, z)) {
+            motion = object.rg;
+        } else if (kHeadMotion) {
+            motion = static_world_motion((vec2(here) + 0.5) / vec2(params.render_extent), z, eye);
+        }
+        trail = clamp(motion * params.shutter, vec2(-4.0), vec2(4.0)) * vec2(params.render_extent);
     }
-    float z = texelFetch(depth, ivec3(here, eye), 0).r;
-    vec4 object = texelFetch(object_velocity, ivec3(here, eye), 0);
-    vec2 motion = vec2(0.0);
-    if (object.a > 0.0 && abs(object.b - z) <= kSameSurface * max(object.b, z)) {
-        motion = object.rg;
-    } else if (kHeadMotion) {
-        motion = static_world_motion((vec2(here) + 0.5) / vec2(params.render_extent), z, eye);
-    }
-    vec2 trail = clamp(motion * params.shutter, vec2(-4.0), vec2(4.0)) * vec2(params.render_extent);  // pixels
-    if (!(dot(trail, trail) >= 0.25)) {  // also a NaN motion
-        out_color = vec4(centre, 1.0);
-        return;
-    }
+    uint samples = dot(trail, trail) >= 0.25 ? kSamples : 0u;  // also 0 for a NaN motion
     vec3 sum = vec3(0.0);
-    for (uint k = 0; k < kSamples; ++k) {
+    for (uint k = 0; k < samples; ++k) {
         float a = (float(k) + 0.5) / float(kSamples);
         ivec2 p = clamp(ivec2(floor(vec2(here) + 0.5 + a * trail)), ivec2(0), last);
         sum += sanitize_radiance(texelFetch(hdr_color, ivec3(p, eye), 0).rgb);
     }
-    out_color = vec4(sum / float(kSamples), 1.0);
+    out_color = vec4(samples > 0u ? sum / float(samples) : centre, 1.0);
 }
