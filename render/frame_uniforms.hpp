@@ -63,7 +63,8 @@ struct alignas(16) FrameUniforms {
     GpuShadows shadows;
     GpuSpotShadow spot_shadow;
     // Each eye's view-projection one frame earlier (this frame's own on a first frame):
-    // what motion blur measures the head's motion against (docs/rendering.md, "Motion blur").
+    // what motion blur measures the head's motion against (docs/rendering.md, "Depth of
+    // field and motion blur").
     glm::mat4 previous_view_projection[2];
 };
 

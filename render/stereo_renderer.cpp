@@ -252,8 +252,8 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
     }
 }
 
-// Depth of field (section 4.3), only when the scene asks: it reads the forward pass's
-// colour and depth and hands the tone-mapping chain its own image.
+// Depth of field and motion blur (sections 4.3, 4.4), only when the scene asks: each reads the
+// image before it and depth, and hands the tone-mapping chain its own image.
 void StereoRenderer::add_camera_passes(const Scene& scene) {
     tone_map_input_ = kForwardColor;
     if (const auto& dof = scene.effects.dof) {
@@ -267,8 +267,8 @@ void StereoRenderer::add_camera_passes(const Scene& scene) {
     }
 }
 
-// Motion blur's history (docs/rendering.md, "Motion blur"): the previous frame's per-eye
-// view-projections and instance transforms. The instances whose transform changed are the
+// Motion blur's history (docs/rendering.md, "Depth of field and motion blur"): the
+// previous frame's per-eye view-projections and instance transforms. The instances whose transform changed are the
 // velocity pass's draws; on a first frame (no history) nothing moved.
 void StereoRenderer::update_motion(const std::array<EyeView, 2>& eyes) {
     std::array<glm::mat4, 2> current;

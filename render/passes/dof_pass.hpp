@@ -1,6 +1,6 @@
 #pragma once
 // Depth of field (section 4.3 of the algorithms digest; docs/rendering.md, "Depth of
-// field"): one full-size pass per eye between `forward` and the tone-mapping chain.
+// field and motion blur"): one full-size pass per eye between `forward` and the tone-mapping chain.
 //   dof  hdr_color + depth -> hdr_dof : thin-lens gather, see shaders/dof.frag
 // The blur radius is the digest's r = |Z − P'|·S in the eye's tangent plane (degrees of
 // visual angle, never pixels); both eyes use one focus distance (the scene's, or the

@@ -1,6 +1,7 @@
 #pragma once
-// Motion blur (section 4.4 of the algorithms digest; docs/rendering.md, "Motion blur"):
-// one full-size pass per eye after depth of field, before the tone-mapping chain.
+// Motion blur (section 4.4 of the algorithms digest; docs/rendering.md, "Depth of field
+// and motion blur"): one full-size pass per eye after depth of field, before the
+// tone-mapping chain.
 //   motion_blur  colour + depth + object_velocity -> hdr_motion
 // Per pixel, the motion over the frame: a moving instance's (velocity pass) where it is
 // the surface the eye sees, else — with head motion only — the static world's, from the

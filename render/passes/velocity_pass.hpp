@@ -1,7 +1,7 @@
 #pragma once
-// Motion blur's object velocities (section 4.4; docs/rendering.md, "Motion blur"): the
-// instances whose transform changed since the previous frame, drawn with this frame's and
-// the previous frame's transform, per eye.
+// Motion blur's object velocities (section 4.4; docs/rendering.md, "Depth of field and
+// motion blur"): the instances whose transform changed since the previous frame, drawn
+// with this frame's and the previous frame's transform, per eye.
 //   velocity  (scene) -> object_velocity, velocity_depth
 // object_velocity holds, where a moving instance is the nearest moving surface, its motion
 // over the frame in uv units of the eye's image (rg), its screen depth (b, so the blur
