@@ -64,7 +64,7 @@ FrameResources::FrameResources(vk::VulkanContext& ctx, const Scene& scene, const
         return;
     }
     // The precomputation reads the environment's parameters from the uniform block.
-    uniforms_.write(&data_, sizeof(data_));
+    write_uniforms();
     IblSettings settings = ibl;
     // Model only what the scene needs: the Phong chain only for Lambert + Phong materials.
     settings.phong_chain = std::any_of(scene.materials.begin(), scene.materials.end(),
@@ -146,7 +146,7 @@ void FrameResources::update(const std::array<EyeView, 2>& eyes, const HmdProfile
     data_.distortion = glm::vec4(hmd.distortion.k1, hmd.distortion.k2, distortion ? 1.0f : 0.0f, 0.0f);
     data_.chroma = glm::vec4(hmd.distortion.chroma[0], hmd.distortion.chroma[1], hmd.distortion.chroma[2], 0.0f);
     data_.timewarp[0] = data_.timewarp[1] = glm::mat4(1.0f);
-    uniforms_.write(&data_, sizeof(data_));
+    write_uniforms();
 }
 
 void FrameResources::set_timewarp(const glm::dquat& rendered, const glm::dquat& displayed) {
@@ -154,7 +154,12 @@ void FrameResources::set_timewarp(const glm::dquat& rendered, const glm::dquat& 
     // the displayed eye frame, taken to world, then into the rendered eye frame.
     const glm::mat4 warp = glm::mat4(glm::mat3_cast(glm::quat(glm::inverse(rendered) * displayed)));
     data_.timewarp[0] = data_.timewarp[1] = warp;
+    write_uniforms();
+}
+
+void FrameResources::write_uniforms() {
     uniforms_.write(&data_, sizeof(data_));
+    uploaded_bytes_ += sizeof(data_);
 }
 
 }  // namespace parallax

@@ -44,6 +44,9 @@ public:
     VkSampler nearest_clamp_sampler() const { return nearest_clamp_; }
     const FullscreenQuad& fullscreen_quad() const { return fullscreen_quad_; }
     const FrameUniforms& data() const { return data_; }
+    // Bytes written from the host into the uniform block since construction: the frames'
+    // only per-frame uploads (geometry and textures are uploaded once, at set-up).
+    uint64_t uploaded_bytes() const { return uploaded_bytes_; }
     // Image-based lighting: irradiance (E/π) and pre-filtered cubes, split-sum table.
     VkImageView irradiance_view() const;
     VkImageView prefiltered_view() const;
@@ -58,8 +61,10 @@ private:
     void set_environment(const Scene& scene);
     void set_lights(const Scene& scene);
     void make_standins(vk::VulkanContext& ctx);
+    void write_uniforms();
 
     FrameUniforms data_{};
+    uint64_t uploaded_bytes_ = 0;
     vk::Buffer uniforms_;
     FullscreenQuad fullscreen_quad_;
     vk::Image environment_;

@@ -124,6 +124,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output(hdr_output_image());
     if (exposure_) graph_.add_readback("exposure");
+    if (options.work_counters) counters_ = std::make_unique<PassStatistics>(ctx, kMaxTimedPasses);
+    uploaded_before_ = frame_->uploaded_bytes();
 
     VkCommandBufferAllocateInfo alloc{};
 
@@ -228,7 +230,8 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     PX_VK(vkBeginCommandBuffer(cmd_, &begin));
     timer_.reset(cmd_);
-    graph_.record(cmd_, timer_, phase);
+    if (counters_) counters_->reset(cmd_);
+    graph_.record(cmd_, timer_, phase, counters_.get());
     PX_VK(vkEndCommandBuffer(cmd_));
     stats.cpu_record_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
@@ -244,6 +247,9 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
         stats.passes.push_back(p);
         stats.gpu_ms += p.gpu_ms;
     }
+    if (counters_) stats.pass_counters = counters_->read();
+    stats.uploaded_bytes = frame_->uploaded_bytes() - uploaded_before_;
+    uploaded_before_ = frame_->uploaded_bytes();
     if (exposure_ && phase != FramePhase::Composite) {
         const std::vector<uint8_t> texel = graph_.readback("exposure");
         float values[2];

@@ -65,6 +65,9 @@ struct RendererOptions {
     // Measurement only (`parallax bench --forward-ablation`): ForwardAblation bits, each
     // dropping or undoing one part of the forward pass's work. 0 in every real frame.
     uint32_t forward_ablation = 0;
+    // Pipeline-statistics counters per pass in FrameStats::pass_counters (`parallax
+    // budget`); off, a frame creates and records no queries.
+    bool work_counters = false;
 };
 
 // What the report's "distortion" field says: "mesh", "per-pixel" or "off".
@@ -86,6 +89,8 @@ struct FrameStats {
     uint32_t culled = 0;
     uint32_t draw_calls = 0;        // vkCmdDraw* the forward pass recorded (every view scope)
     uint32_t descriptor_binds = 0;  // vkCmdBindDescriptorSets the forward pass recorded
+    uint64_t uploaded_bytes = 0;    // host writes into GPU memory for this submit (uniforms)
+    std::vector<PassCounters> pass_counters;  // with RendererOptions::work_counters, in order
 };
 
 struct StereoImages {
@@ -191,6 +196,8 @@ private:
     std::unique_ptr<RenderPass> panel_;  // lens_mesh, distortion or panel_resample
     RenderGraph graph_;
     GpuTimer timer_;
+    std::unique_ptr<PassStatistics> counters_;  // only with RendererOptions::work_counters
+    uint64_t uploaded_before_ = 0;              // FrameResources::uploaded_bytes() at the last submit
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     Pose rendered_pose_;

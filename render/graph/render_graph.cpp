@@ -366,7 +366,7 @@ void RenderGraph::copy_readbacks(VkCommandBuffer cmd, const Node& node) {
     }
 }
 
-void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase) {
+void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase, PassStatistics* counters) {
     if (phase != FramePhase::Composite) {
         // Every frame rewrites its images, so their first use discards, except the history
         // images, which carry the previous frame (or are cleared after a reset).
@@ -378,7 +378,9 @@ void RenderGraph::record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase)
         if ((phase == FramePhase::Scene && node.io.late) || (phase == FramePhase::Composite && !node.io.late)) continue;
         barriers_for(cmd, node);
         timer.begin(cmd, node.pass->name());
+        if (counters) counters->begin(cmd, node.pass->name());
         record_node(cmd, node);
+        if (counters) counters->end(cmd);
         timer.end(cmd);
         copy_readbacks(cmd, node);
     }

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "render/graph/gpu_timer.hpp"
+#include "render/graph/pass_statistics.hpp"
 #include "render/vk/buffer.hpp"
 #include "render/vk/image.hpp"
 
@@ -175,7 +176,9 @@ public:
     void set_resolution_scale(float scale);
     // History images read as zero in the next frame (a time jump, a discontinuity).
     void reset_history() { reset_all_history_ = true; }
-    void record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase = FramePhase::All);
+    // `counters`: also bracket each pass with a pipeline-statistics query (null: none).
+    void record(VkCommandBuffer cmd, GpuTimer& timer, FramePhase phase = FramePhase::All,
+                PassStatistics* counters = nullptr);
 
     const vk::Image& image(const std::string& name) const;
     const FrameExtents& extents() const { return extents_; }

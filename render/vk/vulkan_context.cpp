@@ -200,6 +200,11 @@ void VulkanContext::create_device(const std::vector<const char*>& requested) {
     VkPhysicalDeviceFeatures2 features{};
     features.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
     features.pNext = &features11;
+    // Costs nothing unless a query pool of that type is used (`parallax budget`'s counters).
+    VkPhysicalDeviceFeatures offered{};
+    vkGetPhysicalDeviceFeatures(physical_, &offered);
+    pipeline_statistics_ = offered.pipelineStatisticsQuery == VK_TRUE;
+    features.features.pipelineStatisticsQuery = offered.pipelineStatisticsQuery;
 
     VkDeviceCreateInfo info{};
 

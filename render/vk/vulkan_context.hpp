@@ -38,6 +38,9 @@ public:
     std::string device_name() const { return properties_.deviceName; }
     // Nanoseconds per timestamp tick.
     double timestamp_period_ns() const { return properties_.limits.timestampPeriod; }
+    // Pipeline-statistics queries (shader invocations per pass): enabled when offered
+    // (lavapipe does); render/graph/pass_statistics.cpp needs them.
+    bool pipeline_statistics() const { return pipeline_statistics_; }
 
     uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
 
@@ -62,6 +65,7 @@ private:
     void create_device(const std::vector<const char*>& extensions);
 
     bool validation_ = false;
+    bool pipeline_statistics_ = false;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physical_ = VK_NULL_HANDLE;
