@@ -58,6 +58,15 @@ struct ReplayWorkConfig {
     int64_t capture_interval_ns = 0;
 };
 
+// One frame's work counters (with RendererOptions::work_counters): both submits' passes,
+// the forward pass's draw calls and descriptor binds, the bytes uploaded.
+struct FrameWorkCounters {
+    std::vector<PassCounters> passes;
+    uint32_t draw_calls = 0;
+    uint32_t descriptor_binds = 0;
+    uint64_t uploaded_bytes = 0;
+};
+
 // A captured frame: the panel images that were shown.
 using FrameCapture = std::function<void(int64_t index, const StereoImages& images)>;
 
@@ -84,6 +93,9 @@ public:
     std::vector<double> refresh_display_error_deg(const std::vector<FrameRecord>& frames, int64_t period_ns,
                                                   int64_t vsync_to_display_ns);
 
+    // Per frame, in order, when the renderer counts work (RendererOptions::work_counters,
+    // `parallax budget`'s short runs); empty otherwise, so a long replay's memory stays flat.
+    const std::vector<FrameWorkCounters>& work_counters() const { return counters_; }
     // Mean GPU milliseconds of each pass over all frames.
     std::map<std::string, double> mean_pass_gpu_ms() const;
     const std::string& predictor_name() const { return predictor_name_; }
@@ -121,6 +133,7 @@ private:
     // the work's memory does not grow with the run.
     double timewarp_deg_ = 0.0;
     std::vector<GpuPassSlice> gpu_passes_;
+    std::vector<FrameWorkCounters> counters_;
     std::map<std::string, std::pair<double, int64_t>> pass_ms_;  // sum, count
 };
 

@@ -24,13 +24,13 @@
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
-#include "runtime/frame/frame_spool.hpp"
 #include "runtime/frame/frame_time_plot.hpp"
 #include "runtime/frame/replay_report.hpp"
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/frame/trace_event_timeline.hpp"
 #include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
+#include "runtime/replay_session.hpp"
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"
 #include "tracking/trace_reader.hpp"
@@ -55,29 +55,12 @@ SynthOptions default_trace_options() {
 
 constexpr int kThumbnailWidth = 320;  // both eyes side by side
 constexpr int kSheetColumns = 5;
-// The offline timewarp sample: this long before the latch (the distortion pass's share).
-constexpr int64_t kOfflineCompositeNs = 2'000'000;
 
 struct ReplayFlags {
-    std::string scene;
-    std::string trace;
-    std::string hmd;
-    double rate = 0.0;  // 0: the headset's refresh rate
+    ReplaySpec spec;
     bool realtime = false;
-    bool offline = false;
-    double seconds = 0.0;  // 0: the trace's length
     std::string frames;
     double frames_every_s = 0.5;
-    bool no_governor = false;
-    bool no_timewarp = false;
-    bool no_divisor_lock = false;
-    // native: every panel pixel every frame, as a headset compositor writes them;
-    // follow-scale: the panel passes shrink with the governor's scale (cheaper, not a headset).
-    std::string panel = "native";
-    float scale = 1.0f;
-    std::string predictor;
-    std::string stereo = "auto";
-    std::string distortion = "mesh";
     std::string report;
     std::string plot;
     std::string timeline;
@@ -97,40 +80,18 @@ LoadedTrace load_trace(const std::string& path) {
 
 namespace {
 
-double trace_seconds(const Trace& trace) {
-    return 1e-9 * double(trace.samples.back().t_ns - trace.samples.front().t_ns);
-}
-
 void check_flags(const ReplayFlags& f) {
-    if (f.realtime && f.offline) throw InputError("--realtime and --offline exclude each other");
-    if (f.rate < 0.0 || !std::isfinite(f.rate)) throw InputError("--rate: expected a positive refresh rate in Hz");
-    if (f.seconds < 0.0 || !std::isfinite(f.seconds)) throw InputError("--seconds: expected a positive duration");
-    if (!(f.scale > 0.0f && f.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    if (f.realtime && f.spec.offline) throw InputError("--realtime and --offline exclude each other");
+    check_replay_spec(f.spec);
     if (!(f.frames_every_s > 0.0)) throw InputError("--frames-every: expected a positive interval in seconds");
-    if (f.panel != "native" && f.panel != "follow-scale")
-        throw InputError("--panel: expected native or follow-scale, got '" + f.panel + "'");
 }
 
 // What the report says about the governor: offline never consults it (its decisions would
 // depend on measured time and break identical images), so there it is off, and says why.
-bool governor_acts(const ReplayFlags& f) { return !f.no_governor && !f.offline; }
-std::string governor_note(const ReplayFlags& f) {
-    if (f.no_governor) return "off (--no-governor): fixed scale";
-    if (f.offline) return "off: --offline keeps full quality (--scale) so every run renders identical images";
+std::string governor_note(const ReplaySpec& s) {
+    if (s.no_governor) return "off (--no-governor): fixed scale";
+    if (s.offline) return "off: --offline keeps full quality (--scale) so every run renders identical images";
     return "on";
-}
-bool divisor_lock_acts(const ReplayFlags& f) { return !f.no_divisor_lock && !f.offline; }
-
-// Governed: the default steps scaled by --scale. Fixed (--no-governor): one level, so
-// the loop runs at --scale throughout and the report still logs the level.
-BudgetGovernorConfig governor_config(const ReplayFlags& f) {
-    BudgetGovernorConfig config;
-    if (f.no_governor) {
-        config.resolution_scales = {double(f.scale)};
-        return config;
-    }
-    for (double& s : config.resolution_scales) s *= f.scale;
-    return config;
 }
 
 // Panel PNGs go to a hidden staging folder while the loop runs (holding native panels in
@@ -265,114 +226,62 @@ double settled_scale(const std::vector<FrameRecord>& frames) {
 
 ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     check_flags(flags);
-    const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
-    RendererOptions options;
-    apply_distortion_option(flags.distortion, options);
-    const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
-    Scene scene = load_scene_or_default(flags.scene);
-    light_if_unlit(scene, flags.scene);
-    LoadedTrace trace = load_trace(flags.trace);
-    const double trace_s = trace_seconds(trace.trace);
-    const double seconds = flags.seconds > 0.0 ? flags.seconds : trace_s;
-    if (seconds > trace_s + 1e-9)
-        throw InputError(trace.name + ": trace is " + std::to_string(trace_s) + " s long, --seconds asks for more");
-    const double refresh_hz = flags.rate > 0.0 ? flags.rate : hmd.refresh_hz;
+    ReplayInputs inputs = load_replay_inputs(flags.spec);  // every input checked before the device starts
+    vk::VulkanContext ctx(context_options(flags.device));
+    ReplaySession session(ctx, std::move(inputs));
     for (const auto* p : {&out.report, &out.plot, &out.timeline, &out.contact_sheet}) ensure_parent(*p);
     if (!out.frames_dir.empty()) ensure_output_dir(out.frames_dir);
-
-    vk::VulkanContext ctx(context_options(flags.device));
-    const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
-    options.stereo = stereo.mode;
-    options.resolution_scale = flags.scale;
-    // A headset's compositor writes every native panel pixel every refresh whatever the
-    // render scale, so by default the panel passes do too; follow-scale shrinks them with
-    // the governor (docs/rendering.md, "the panel scale"), the cheaper, older behaviour.
-    options.panel_follows_scale = flags.panel == "follow-scale";
-    StereoRenderer renderer(ctx, hmd, scene, options);
-    const Pose start = initial_pose(scene, hmd, flags.scene, std::nullopt);
-    // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
-    // frame costs and would only teach the governor something false.
-    renderer.render(start);
-
-    SteadyClock clock;
-    SimulatedDisplay display(simulated_display_config(refresh_hz, hmd.photon_latency_ms), clock);
-    BudgetGovernor governor(governor_config(flags));
-    ShadingRateKnob shading_rate(renderer);
-    if (governor_acts(flags)) governor.add_knob(shading_rate);  // fixed quality means fixed
-
-    ReplayWorkConfig work_config;
-    work_config.predictor = flags.predictor;
-    work_config.timewarp = !flags.no_timewarp;
-    work_config.offline = flags.offline;
-    const int64_t first_vsync = display.next_vsync(0);
-    work_config.offline_warp_lead_ns =
-        display.display_time(first_vsync) - first_vsync + display.latch_lead_ns() + kOfflineCompositeNs;
-    const bool capture = !out.frames_dir.empty() || !out.contact_sheet.empty();
-    work_config.capture_interval_ns = capture ? std::llround(flags.frames_every_s * 1e9) : 0;
+    const ReplaySpec& spec = session.spec();
+    const HmdProfile& hmd = session.hmd();
+    StereoRenderer& renderer = session.renderer();
+    const double refresh_hz = session.refresh_hz();
     FrameStore store(out.frames_dir, !out.frames_dir.empty());
-    const TraceAnchor anchor = anchor_trace(trace.trace.samples.front().pose, start);
-    ReplayWork work(clock, renderer, trace.trace, anchor, work_config,
-                    [&store](int64_t index, const StereoImages& images) { store.capture(index, images); });
-
-    FrameLoopConfig loop_config;
-    loop_config.mode = flags.offline ? FrameLoopMode::offline : FrameLoopMode::realtime;
-    loop_config.duration_ns = std::llround(seconds * 1e9);
-    loop_config.cadence.enabled = !flags.no_divisor_lock;
+    ReplaySession::Hooks hooks;
+    if (!out.frames_dir.empty() || !out.contact_sheet.empty()) {
+        hooks.capture = [&store](int64_t index, const StereoImages& images) { store.capture(index, images); };
+        hooks.capture_interval_ns = std::llround(flags.frames_every_s * 1e9);
+    }
     Progress progress(flags.quiet);
-    // The records wait on disk while the loop runs, so a long replay's memory stays flat
-    // (the soak, docs/testing.md); the report is built from them afterwards.
-    FrameSpool spool;
-    loop_config.keep_frames = false;
-    loop_config.on_frame = [&progress, &spool](const FrameRecord& r) {
-        spool.append(r);
-        progress.frame(r);
-    };
-    // Offline the loop reads the governor's level 0 (full quality at --scale) and never
-    // lets it change.
-    FrameLoop loop(clock, display, work, &governor, loop_config);
-    const int64_t wall_start = clock.now_ns();
-    FrameLoopResult result = loop.run();
-    const double wall_s = 1e-9 * double(clock.now_ns() - wall_start);
+    hooks.on_frame = [&progress](const FrameRecord& r) { progress.frame(r); };
+    const ReplayLoopRun loop_run = session.run(hooks);
+    const FrameLoopResult& result = loop_run.result;
+    const double wall_s = loop_run.wall_s;
     progress.finish();
     require_silent_validation(ctx);
-    result.frames = spool.read_all();
-    if (result.frames.empty()) throw InputError("--seconds: too short for one frame at " + std::to_string(refresh_hz) + " Hz");
 
     ReplayRun run;
     ReplayReport& report = run.report;
-    report.mode = flags.offline ? "offline" : "realtime";
+    report.mode = spec.offline ? "offline" : "realtime";
     report.refresh_hz = refresh_hz;
-    report.duration_s = seconds;
+    report.duration_s = session.seconds();
     report.hmd = hmd.name;
-    report.scene = flags.scene.empty() ? "embedded:" + scene.name : flags.scene;
-    report.trace = trace.name;
+    report.scene = session.scene_label();
+    report.trace = session.trace_name();
     report.passes = renderer.pass_names();
     report.refresh_period_ns = result.refresh_period_ns;
     report.governor = result.governor;
     report.cadence = result.cadence;
     report.frames = result.frames;
     run.summary = summarize(result.frames, result.refresh_period_ns);
-    const int64_t vsync_to_display = display.display_time(first_vsync) - first_vsync;
-    const Percentiles refresh_error =
-        percentiles(work.refresh_display_error_deg(result.frames, result.refresh_period_ns, vsync_to_display));
-    report.extra = {{"governor_enabled", governor_acts(flags)},
-                    {"governor_note", governor_note(flags)},
-                    {"panel", flags.panel},
+    const Percentiles refresh_error = percentiles(loop_run.refresh_display_error_deg);
+    report.extra = {{"governor_enabled", session.governor_acts()},
+                    {"governor_note", governor_note(spec)},
+                    {"panel", spec.panel},
                     {"panel_extent_last_frame", {renderer.panel_extent().width, renderer.panel_extent().height}},
-                    {"divisor_lock", divisor_lock_acts(flags)},
+                    {"divisor_lock", session.divisor_lock_acts()},
                     {"refresh_display_error_deg", percentile_json(refresh_error)},
                     {"gpu_timestamp_calibration", renderer.gpu_timestamp_calibration()},
-                    {"timewarp", !flags.no_timewarp},
+                    {"timewarp", !spec.no_timewarp},
                     {"timewarp_rotation_deg", percentile_json(run.summary.timewarp_deg)},
-                    {"predictor", work.predictor_name()},
-                    {"stereo", to_string(stereo.mode)},
-                    {"stereo_reason", stereo.reason},
+                    {"predictor", loop_run.predictor},
+                    {"stereo", to_string(session.stereo().mode)},
+                    {"stereo_reason", session.stereo().reason},
                     {"device", ctx.device_name()},
                     {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
-                    {"full_quality_scale", flags.scale},
+                    {"full_quality_scale", spec.scale},
                     {"settled_resolution_scale", settled_scale(result.frames)},
-                    {"frame_budget_ms", 1e-6 * double(loop.frame_budget_ns())},
-                    {"pass_gpu_ms", work.mean_pass_gpu_ms()},
+                    {"frame_budget_ms", 1e-6 * double(loop_run.frame_budget_ns)},
+                    {"pass_gpu_ms", loop_run.mean_pass_gpu_ms},
                     {"wall_s", wall_s},
                     {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)}};
 
@@ -381,9 +290,9 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     if (!out.plot.empty()) {
         FrameTimePlotOptions plot;
         plot.refresh_period_ms = 1e-6 * double(result.refresh_period_ns);
-        plot.budget_ms = 1e-6 * double(loop.frame_budget_ns());
+        plot.budget_ms = 1e-6 * double(loop_run.frame_budget_ns);
         plot.title = "parallax replay (" + report.mode + "): " + hmd.name + " at " + std::to_string(std::lround(refresh_hz)) +
-                     " Hz, panel " + flags.panel + ", divisor lock " + (divisor_lock_acts(flags) ? "on" : "off");
+                     " Hz, panel " + spec.panel + ", divisor lock " + (session.divisor_lock_acts() ? "on" : "off");
         char subtitle[240];
         std::snprintf(subtitle, sizeof subtitle,
                       "%zu frames, %.1f fps; missed %.1f%% of frames; refreshes without a new frame %.1f%% "
@@ -396,12 +305,12 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     }
     if (!out.timeline.empty())
         files.add(out.timeline, [&](const std::filesystem::path& p) {
-            const nlohmann::json info{{"panel", flags.panel},
+            const nlohmann::json info{{"panel", spec.panel},
                                       {"hmd", hmd.name},
                                       {"missed_frame_pct", run.summary.missed_frame_pct},
                                       {"refreshes_without_new_frame_pct", run.summary.refreshes_without_new_frame_pct},
                                       {"irregular_repeat_pct", run.summary.irregular_repeat_pct},
-                                      {"divisor_lock", divisor_lock_acts(flags)}};
+                                      {"divisor_lock", session.divisor_lock_acts()}};
             write_trace_timeline(p, result.frames, result.start_ns, result.refresh_period_ns, info);
         });
     char sheet_title[200];
@@ -457,27 +366,27 @@ void print_outputs(const ReplayOutputs& out, const ReplayRun& run) {
 void register_replay_command(CLI::App& app, CommandResult& result) {
     auto flags = std::make_shared<ReplayFlags>();
     CLI::App* cmd = app.add_subcommand("replay", "Replay a head-motion trace through the frame loop; report misses, latency, pose error");
-    cmd->add_option("--scene", flags->scene, "Scene: .gltf, .glb or scene .json (default: the embedded scene)");
-    cmd->add_option("--trace", flags->trace, "Trace CSV (default: an embedded 10 s synthetic look-around)");
-    cmd->add_option("--hmd", flags->hmd, "Headset: built-in name or profile .json (default: parallax hmd list)");
-    cmd->add_option("--rate", flags->rate, "Display refresh rate, Hz (default: the headset's)");
+    cmd->add_option("--scene", flags->spec.scene, "Scene: .gltf, .glb or scene .json (default: the embedded scene)");
+    cmd->add_option("--trace", flags->spec.trace, "Trace CSV (default: an embedded 10 s synthetic look-around)");
+    cmd->add_option("--hmd", flags->spec.hmd, "Headset: built-in name or profile .json (default: parallax hmd list)");
+    cmd->add_option("--rate", flags->spec.rate, "Display refresh rate, Hz (default: the headset's)");
     cmd->add_flag("--realtime", flags->realtime, "Pace against real time and a simulated display (default)");
-    cmd->add_flag("--offline", flags->offline, "One frame per refresh at fixed display times, as fast as possible: identical images every run");
-    cmd->add_option("--seconds", flags->seconds, "How much of the trace to replay (default: all of it)");
+    cmd->add_flag("--offline", flags->spec.offline, "One frame per refresh at fixed display times, as fast as possible: identical images every run");
+    cmd->add_option("--seconds", flags->spec.seconds, "How much of the trace to replay (default: all of it)");
     cmd->add_option("--frames", flags->frames, "Save panel PNGs of captured frames and contact_sheet.png into this folder");
     cmd->add_option("--frames-every", flags->frames_every_s, "Capture the first frame shown in every interval of this many seconds")->capture_default_str();
-    cmd->add_flag("--no-governor", flags->no_governor, "Fixed resolution scale (--scale) instead of the budget governor");
-    cmd->add_flag("--no-timewarp", flags->no_timewarp, "Composite with the render pose: no late re-projection");
-    cmd->add_flag("--no-divisor-lock", flags->no_divisor_lock,
+    cmd->add_flag("--no-governor", flags->spec.no_governor, "Fixed resolution scale (--scale) instead of the budget governor");
+    cmd->add_flag("--no-timewarp", flags->spec.no_timewarp, "Composite with the render pose: no late re-projection");
+    cmd->add_flag("--no-divisor-lock", flags->spec.no_divisor_lock,
                   "Never lock to 1/2, 1/3 ... of the refresh when the quality floor misses refreshes");
-    cmd->add_option("--panel", flags->panel,
+    cmd->add_option("--panel", flags->spec.panel,
                     "native: panel passes at native panel pixels (a headset); follow-scale: they shrink with the governor")
         ->check(CLI::IsMember({"native", "follow-scale"}))
         ->capture_default_str();
-    cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
-    cmd->add_option("--predictor", flags->predictor, "Pose predictor model (default: parallax predict's default)");
-    cmd->add_option("--stereo", flags->stereo, "auto, multiview or two-pass")->capture_default_str();
-    add_distortion_option(*cmd, flags->distortion);
+    cmd->add_option("--scale", flags->spec.scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
+    cmd->add_option("--predictor", flags->spec.predictor, "Pose predictor model (default: parallax predict's default)");
+    cmd->add_option("--stereo", flags->spec.stereo, "auto, multiview or two-pass")->capture_default_str();
+    add_distortion_option(*cmd, flags->spec.distortion);
     cmd->add_option("--report", flags->report, "Report JSON file")->required();
     cmd->add_option("--plot", flags->plot, "Also write a frame-time plot PNG");
     cmd->add_option("--timeline", flags->timeline, "Also write a Chrome trace-event timeline JSON (Perfetto, chrome://tracing)");
@@ -508,8 +417,8 @@ void register_default_replay_options(CLI::App& app, DefaultReplayOptions& option
 
 void run_default_replay(const DefaultReplayOptions& options, CommandResult& result) {
     ReplayFlags flags;
-    flags.panel = options.panel;
-    flags.no_divisor_lock = options.no_divisor_lock;
+    flags.spec.panel = options.panel;
+    flags.spec.no_divisor_lock = options.no_divisor_lock;
     const std::filesystem::path dir = "out/replay";
     ReplayOutputs out;
     out.report = dir / "report.json";
@@ -518,7 +427,7 @@ void run_default_replay(const DefaultReplayOptions& options, CommandResult& resu
     out.contact_sheet = dir / "contact_sheet.png";
     std::printf("parallax: no command given, so a %.0f s realtime replay of the embedded scene and trace on %s\n"
                 "at %s panel pixels, writing into %s/ (see parallax --help for the commands)\n",
-                default_trace_options().seconds, default_hmd_name(), flags.panel.c_str(), dir.c_str());
+                default_trace_options().seconds, default_hmd_name(), flags.spec.panel.c_str(), dir.c_str());
     std::fflush(stdout);
     const ReplayRun run = run_replay(flags, out);
     print_summary(run);

@@ -1,0 +1,169 @@
+#include "runtime/replay_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "base/input_error.hpp"
+#include "render/vk/vulkan_context.hpp"
+#include "runtime/distortion_flag.hpp"
+#include "runtime/frame/budget_governor.hpp"
+#include "runtime/frame/clock.hpp"
+#include "runtime/frame/frame_spool.hpp"
+#include "runtime/frame/simulated_display.hpp"
+#include "runtime/scene_setup.hpp"
+#include "runtime/shading_rate_knob.hpp"
+
+namespace parallax {
+namespace {
+
+// The offline timewarp sample: this long before the latch (the distortion pass's share).
+constexpr int64_t kOfflineCompositeNs = 2'000'000;
+// A still run without --seconds: long enough for any frame count asked (max_frames stops it).
+constexpr double kStillMarginS = 1.0;
+
+double trace_seconds(const Trace& trace) {
+    return 1e-9 * double(trace.samples.back().t_ns - trace.samples.front().t_ns);
+}
+
+// Governed: the default steps scaled by --scale. Fixed (--no-governor): one level, so
+// the loop runs at --scale throughout and the report still logs the level.
+BudgetGovernorConfig governor_config(const ReplaySpec& spec) {
+    BudgetGovernorConfig config;
+    if (spec.no_governor) {
+        config.resolution_scales = {double(spec.scale)};
+        return config;
+    }
+    for (double& s : config.resolution_scales) s *= spec.scale;
+    return config;
+}
+
+// The head held still: two samples of one pose (identity; the anchor puts it at the
+// scene's start pose) spanning the run.
+LoadedTrace still_trace(double seconds) {
+    Trace trace;
+    trace.samples.push_back({0, Pose{}});
+    trace.samples.push_back({std::llround(seconds * 1e9), Pose{}});
+    return {std::move(trace), "still: the scene's start pose"};
+}
+
+}  // namespace
+
+void check_replay_spec(const ReplaySpec& s) {
+    if (s.rate < 0.0 || !std::isfinite(s.rate)) throw InputError("--rate: expected a positive refresh rate in Hz");
+    if (s.seconds < 0.0 || !std::isfinite(s.seconds)) throw InputError("--seconds: expected a positive duration");
+    if (s.max_frames < 0) throw InputError("frames: expected a positive frame count");
+    if (!(s.scale > 0.0f && s.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    if (s.panel != "native" && s.panel != "follow-scale")
+        throw InputError("--panel: expected native or follow-scale, got '" + s.panel + "'");
+    if (s.still && !s.trace.empty()) throw InputError("a still pose and a trace exclude each other");
+    if (s.still && s.seconds <= 0.0 && s.max_frames <= 0)
+        throw InputError("a still pose needs a duration or a frame count");
+}
+
+ReplayInputs load_replay_inputs(const ReplaySpec& spec) {
+    check_replay_spec(spec);
+    parse_stereo_choice(spec.stereo);
+    RendererOptions ignored;
+    apply_distortion_option(spec.distortion, ignored);
+    ReplayInputs in{spec, resolve_hmd(spec.hmd.empty() ? default_hmd_name() : spec.hmd),
+                    load_scene_or_default(spec.scene), {}, 0.0, 0.0};
+    light_if_unlit(in.scene, spec.scene);
+    in.refresh_hz = spec.rate > 0.0 ? spec.rate : in.hmd.refresh_hz;
+    if (spec.still) {
+        const double frames_s = spec.max_frames > 0 ? double(spec.max_frames) / in.refresh_hz + kStillMarginS : 0.0;
+        in.trace = still_trace(std::max(spec.seconds, frames_s));
+    } else {
+        in.trace = load_trace(spec.trace);
+    }
+    const double trace_s = trace_seconds(in.trace.trace);
+    in.seconds = spec.seconds > 0.0 ? spec.seconds : trace_s;
+    if (in.seconds > trace_s + 1e-9)
+        throw InputError(in.trace.name + ": trace is " + std::to_string(trace_s) + " s long, --seconds asks for more");
+    if (spec.max_frames > 0 && double(spec.max_frames - 1) / in.refresh_hz > in.seconds)
+        throw InputError("frames: " + std::to_string(spec.max_frames) + " frames at " + std::to_string(in.refresh_hz) +
+                         " Hz need more than the " + std::to_string(in.seconds) + " s of " + in.trace.name);
+    return in;
+}
+
+ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_(ctx), in_(std::move(inputs)) {
+    const ReplaySpec& spec = in_.spec;
+    RendererOptions options;
+    apply_distortion_option(spec.distortion, options);
+    stereo_ = decide_stereo_mode(ctx_, parse_stereo_choice(spec.stereo));
+    options.stereo = stereo_.mode;
+    options.resolution_scale = spec.scale;
+    // A headset's compositor writes every native panel pixel every refresh whatever the
+    // render scale, so by default the panel passes do too; follow-scale shrinks them with
+    // the governor (docs/rendering.md, "the panel scale"), the cheaper, older behaviour.
+    options.panel_follows_scale = spec.panel == "follow-scale";
+    options.work_counters = spec.work_counters;
+    renderer_ = std::make_unique<StereoRenderer>(ctx_, in_.hmd, in_.scene, options);
+    start_ = initial_pose(in_.scene, in_.hmd, spec.scene, std::nullopt);
+    per_vertex_beyond_ = renderer_->per_vertex_beyond();
+    // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
+    // frame costs and would only teach the governor something false.
+    renderer_->render(start_);
+}
+
+ReplaySession::~ReplaySession() = default;
+
+std::string ReplaySession::scene_label() const {
+    return in_.spec.scene.empty() ? "embedded:" + in_.scene.name : in_.spec.scene;
+}
+
+ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
+    renderer_->set_per_vertex_beyond(per_vertex_beyond_);  // a previous run's governor may have moved it
+    SteadyClock clock;
+    SimulatedDisplay display(simulated_display_config(in_.refresh_hz, in_.hmd.photon_latency_ms), clock);
+    BudgetGovernor governor(governor_config(in_.spec));
+    ShadingRateKnob shading_rate(*renderer_);
+    if (governor_acts()) governor.add_knob(shading_rate);  // fixed quality means fixed
+
+    ReplayWorkConfig work_config;
+    work_config.predictor = in_.spec.predictor;
+    work_config.timewarp = !in_.spec.no_timewarp;
+    work_config.offline = in_.spec.offline;
+    const int64_t first_vsync = display.next_vsync(0);
+    work_config.offline_warp_lead_ns =
+        display.display_time(first_vsync) - first_vsync + display.latch_lead_ns() + kOfflineCompositeNs;
+    work_config.capture_interval_ns = hooks.capture ? hooks.capture_interval_ns : 0;
+    const TraceAnchor anchor = anchor_trace(in_.trace.trace.samples.front().pose, start_);
+    ReplayWork work(clock, *renderer_, in_.trace.trace, anchor, work_config, hooks.capture);
+
+    FrameLoopConfig loop_config;
+    loop_config.mode = in_.spec.offline ? FrameLoopMode::offline : FrameLoopMode::realtime;
+    loop_config.max_frames = in_.spec.max_frames;
+    // A still pose has no trace to run out of: a frame count alone ends it, however slowly a
+    // loaded machine makes the realtime frames (its trace's end holds the same pose).
+    const bool count_only = in_.spec.still && in_.spec.max_frames > 0 && in_.spec.seconds <= 0.0;
+    loop_config.duration_ns = count_only ? 0 : std::llround(in_.seconds * 1e9);
+    loop_config.cadence.enabled = !in_.spec.no_divisor_lock;
+    // The records wait on disk while the loop runs, so a long replay's memory stays flat
+    // (the soak, docs/testing.md); the report is built from them afterwards.
+    FrameSpool spool;
+    loop_config.keep_frames = false;
+    loop_config.on_frame = [&spool, &hooks](const FrameRecord& r) {
+        spool.append(r);
+        if (hooks.on_frame) hooks.on_frame(r);
+    };
+    // Offline the loop reads the governor's level 0 (full quality at --scale) and never
+    // lets it change.
+    FrameLoop loop(clock, display, work, &governor, loop_config);
+    ReplayLoopRun run;
+    const int64_t wall_start = clock.now_ns();
+    run.result = loop.run();
+    run.wall_s = 1e-9 * double(clock.now_ns() - wall_start);
+    run.result.frames = spool.read_all();
+    if (run.result.frames.empty())
+        throw InputError("--seconds: too short for one frame at " + std::to_string(in_.refresh_hz) + " Hz");
+    const int64_t vsync_to_display = display.display_time(first_vsync) - first_vsync;
+    run.refresh_display_error_deg =
+        work.refresh_display_error_deg(run.result.frames, run.result.refresh_period_ns, vsync_to_display);
+    run.mean_pass_gpu_ms = work.mean_pass_gpu_ms();
+    run.counters = work.work_counters();
+    run.frame_budget_ns = loop.frame_budget_ns();
+    run.predictor = work.predictor_name();
+    return run;
+}
+
+}  // namespace parallax

@@ -1,0 +1,121 @@
+#pragma once
+// One replay set up once and run as often as asked: the headset, scene, trace and renderer
+// of `parallax replay` (runtime/commands/replay_command.cpp) and of each case of `parallax
+// budget` (runtime/commands/budget_command.cpp), which runs its cases' replays in turn so
+// that a change of the machine's load touches every case alike. Each run() builds a fresh
+// clock, simulated display, governor, work and frame loop around the same renderer.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/hmd/hmd_profile.hpp"
+#include "render/multiview_probe.hpp"
+#include "render/scene/scene.hpp"
+#include "render/stereo_renderer.hpp"
+#include "runtime/frame/frame_loop.hpp"
+#include "runtime/replay_work.hpp"
+
+namespace parallax {
+
+namespace vk {
+class VulkanContext;
+}
+
+// What a replay is, everything but where its files go: `parallax replay`'s flags (the
+// InputErrors name them) and a budget case.
+struct ReplaySpec {
+    std::string scene;  // empty: the embedded scene
+    std::string trace;  // empty: the embedded synthetic look-around
+    bool still = false;  // instead of a trace: the scene's start pose, held for the whole run
+    std::string hmd;    // empty: the default headset
+    double rate = 0.0;  // 0: the headset's refresh rate
+    bool offline = false;
+    double seconds = 0.0;  // 0: the trace's length
+    int64_t max_frames = 0;  // 0: no limit (seconds decides)
+    bool no_governor = false;
+    bool no_timewarp = false;
+    bool no_divisor_lock = false;
+    // native: every panel pixel every frame, as a headset compositor writes them;
+    // follow-scale: the panel passes shrink with the governor's scale (cheaper, not a headset).
+    std::string panel = "native";
+    float scale = 1.0f;
+    std::string predictor;
+    std::string stereo = "auto";
+    std::string distortion = "mesh";
+    bool work_counters = false;  // pipeline statistics per pass (RendererOptions::work_counters)
+};
+
+// Throws InputError naming the flag of a value out of range.
+void check_replay_spec(const ReplaySpec& spec);
+
+struct ReplayLoopRun {
+    FrameLoopResult result;  // with its frames (spooled to disk while the loop ran)
+    std::vector<double> refresh_display_error_deg;  // per refresh
+    std::map<std::string, double> mean_pass_gpu_ms;
+    std::vector<FrameWorkCounters> counters;  // per frame; empty without work counters
+    double wall_s = 0.0;
+    int64_t frame_budget_ns = 0;
+    std::string predictor;
+};
+
+// What a replay reads from files, loaded and checked before any device exists, so that bad
+// input is refused without starting one.
+struct ReplayInputs {
+    ReplaySpec spec;
+    HmdProfile hmd;
+    Scene scene;
+    LoadedTrace trace;
+    double seconds = 0.0;     // how much of the trace plays
+    double refresh_hz = 0.0;
+};
+// Throws InputError on bad input (check_replay_spec, the files, a trace too short).
+ReplayInputs load_replay_inputs(const ReplaySpec& spec);
+
+class ReplaySession {
+public:
+    // Builds the renderer (the session keeps the inputs: the renderer reads the scene) and
+    // renders one warm-up frame.
+    ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs);
+    ~ReplaySession();
+    ReplaySession(const ReplaySession&) = delete;
+    ReplaySession& operator=(const ReplaySession&) = delete;
+
+    struct Hooks {
+        FrameCapture capture;  // read-back frames, every capture_interval_ns
+        int64_t capture_interval_ns = 0;
+        std::function<void(const FrameRecord&)> on_frame;
+    };
+    // One replay of the spec from the start of the trace. Throws InputError when it is too
+    // short for one frame.
+    ReplayLoopRun run(const Hooks& hooks);
+    ReplayLoopRun run() { return run(Hooks{}); }
+
+    const ReplaySpec& spec() const { return in_.spec; }
+    const HmdProfile& hmd() const { return in_.hmd; }
+    const Scene& scene() const { return in_.scene; }
+    const std::string& trace_name() const { return in_.trace.name; }
+    std::string scene_label() const;
+    double refresh_hz() const { return in_.refresh_hz; }
+    double seconds() const { return in_.seconds; }
+    const StereoDecision& stereo() const { return stereo_; }
+    StereoRenderer& renderer() { return *renderer_; }
+    const StereoRenderer& renderer() const { return *renderer_; }
+    // Offline never consults the governor (its decisions would depend on measured time and
+    // break identical images); nor does a fixed scale (--no-governor).
+    bool governor_acts() const { return !in_.spec.no_governor && !in_.spec.offline; }
+    bool divisor_lock_acts() const { return !in_.spec.no_divisor_lock && !in_.spec.offline; }
+
+private:
+    vk::VulkanContext& ctx_;
+    ReplayInputs in_;  // the renderer keeps in_.scene by reference: declared before it
+    StereoDecision stereo_;
+    std::unique_ptr<StereoRenderer> renderer_;
+    Pose start_;
+    float per_vertex_beyond_ = 0.0f;  // as built: each run starts from it
+};
+
+}  // namespace parallax
