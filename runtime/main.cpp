@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     parallax::register_trace_command(app, result);
     parallax::register_replay_command(app, result);
     parallax::register_view_command(app, result);
+    parallax::register_budget_command(app, result);
     parallax::DefaultReplayOptions default_replay;
     parallax::register_default_replay_options(app, default_replay);
     try {

@@ -19,6 +19,7 @@ void register_predict_command(CLI::App& app, CommandResult& result);
 void register_trace_command(CLI::App& app, CommandResult& result);
 void register_replay_command(CLI::App& app, CommandResult& result);
 void register_view_command(CLI::App& app, CommandResult& result);
+void register_budget_command(CLI::App& app, CommandResult& result);
 // Plain `parallax`: a short realtime replay of the embedded defaults into out/replay/; the
 // few replay flags it takes are options of the main app (`parallax --panel follow-scale`).
 struct DefaultReplayOptions {

@@ -7,7 +7,8 @@ parallax_add_test(frame_timing_tests
   replay_report_test.cpp
   plot_canvas_test.cpp
   cadence_lock_test.cpp
-  frame_spool_test.cpp)
+  frame_spool_test.cpp
+  mann_whitney_test.cpp)
 target_link_libraries(frame_timing_tests PRIVATE parallax_frame PkgConfig::STB)
 
 # Replay with the real renderer (lavapipe, validation on): report, determinism, timewarp.
@@ -44,3 +45,21 @@ parallax_add_test(predict_cli_test predict_cli_test.cpp)
 target_link_libraries(predict_cli_test PRIVATE parallax_commands PkgConfig::STB)
 target_compile_definitions(predict_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(predict_cli_test parallax)
+
+# `parallax budget` as CI runs it (lavapipe, validation on): counters of known draws, a
+# counter limit one below the measured value, a shifted baseline, JUnit against
+# tests/runtime/junit.xsd (xmllint), refusals.
+parallax_add_test(budget_cli_test budget_cli_test.cpp)
+target_link_libraries(budget_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
+target_compile_definitions(budget_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+add_dependencies(budget_cli_test parallax)
+
+# The project's own budget (replays/budgets/default.json) as CI runs it: counters enforced,
+# times noted only. Exit 3 here means a change did more work than the file allows.
+add_test(NAME budget_default
+         COMMAND parallax budget --quiet --budget ${CMAKE_SOURCE_DIR}/replays/budgets/default.json
+                 --report ${CMAKE_BINARY_DIR}/test-output/budget_default/report.json
+                 --junit ${CMAKE_BINARY_DIR}/test-output/budget_default/junit.xml
+                 --markdown ${CMAKE_BINARY_DIR}/test-output/budget_default/table.md)
+set_tests_properties(budget_default PROPERTIES TIMEOUT 180
+                     ENVIRONMENT "PARALLAX_VALIDATION=1;PARALLAX_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache/budget_default")
