@@ -46,9 +46,13 @@ target_link_libraries(predict_cli_test PRIVATE parallax_commands PkgConfig::STB)
 target_compile_definitions(predict_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(predict_cli_test parallax)
 
-# `parallax budget` as CI runs it (lavapipe, validation on): counters of known draws, a
+# `parallax budget`: its judgement on made-up measurements (no device), and as CI runs it
+# (lavapipe, validation on): counters of known draws, a
 # counter limit one below the measured value, a shifted baseline, JUnit against
 # tests/runtime/junit.xsd (xmllint), refusals.
+parallax_add_test(budget_check_test budget_check_test.cpp)
+target_link_libraries(budget_check_test PRIVATE parallax_commands)
+
 parallax_add_test(budget_cli_test budget_cli_test.cpp)
 target_link_libraries(budget_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
 target_compile_definitions(budget_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
