@@ -16,8 +16,6 @@ namespace {
 using nlohmann::json;
 
 constexpr uint64_t kMaxBaselineBytes = 512u << 20;
-const char* const kSampleMetrics[] = {"frame_time_ms", "motion_to_photon_ms", "prediction_error_deg",
-                                      "display_error_deg"};
 
 uint64_t counter_value(const PassCounters& c, const std::string& name) {
     if (name == "vertex_shader_invocations") return c.vertex_shader_invocations;
@@ -212,7 +210,8 @@ std::vector<Check> evaluate(const BudgetFile& file, const std::vector<CaseMeasur
             const auto it = m.values.find(limit.metric);
             if (it == m.values.end()) {
                 std::string passes;
-                for (const auto& p : m.info["passes"]) passes += (passes.empty() ? "" : ", ") + p.get<std::string>();
+                for (const auto& p : m.info.value("passes", json::array()))
+                    passes += (passes.empty() ? "" : ", ") + p.get<std::string>();
                 throw InputError(file.source + ": " + limit.path + ": case '" + m.name +
                                  "' measures no such metric (its passes: " + passes + ")");
             }

@@ -173,7 +173,8 @@ TEST(BudgetCli, BaselineWithShiftedFrameTimesIsRegressed) {
     EXPECT_EQ(improved["status"], "pass");
 }
 
-// A typo in the budget file: exit 2, one line naming the file and the JSON path, no report.
+// A typo in the budget file: exit 2, one line naming the file and the JSON path, no report;
+// the same for a missing required field and for a baseline that is no report.
 TEST(BudgetCli, UnknownFieldIsExit2NamingTheFileAndPath) {
     const fs::path dir = fresh_dir("budget_cli_unknown");
     json c = tiny_case(dir, "tiny", 2);
@@ -190,6 +191,17 @@ TEST(BudgetCli, UnknownFieldIsExit2NamingTheFileAndPath) {
     const CliRun missing = run_budget(write_budget(dir, "noframes.json", {{"cases", {{{"name", "x"}}}}}), dir);
     EXPECT_EQ(missing.exit_code, 2);
     EXPECT_NE(missing.err.find("cases[0]: missing required field \"frames\""), std::string::npos) << missing.err;
+
+    // A baseline that is not a budget report: exit 2 naming it, before any rendering.
+    const fs::path good = write_budget(dir, "good.json", {{"cases", {tiny_case(dir, "tiny", 2)}}});
+    std::ofstream(dir / "not_a_report.json") << R"({"frames": 3})";
+    const CliRun bad_baseline = run_budget(good, dir, "--baseline '" + (dir / "not_a_report.json").string() + "'");
+    EXPECT_EQ(bad_baseline.exit_code, 2);
+    EXPECT_EQ(line_count(bad_baseline.err), 1) << bad_baseline.err;
+    EXPECT_NE(bad_baseline.err.find((dir / "not_a_report.json").string() + ": not a parallax budget report"),
+              std::string::npos)
+        << bad_baseline.err;
+    EXPECT_FALSE(fs::exists(dir / "report.json"));
 }
 
 }  // namespace
