@@ -138,9 +138,11 @@ TEST(BudgetCli, StillPoseCountersAreTheSameRealtimeAndOffline) {
     EXPECT_GE(counters, 3 * 4 + 3);  // forward, composite, lens_mesh; and the frame's
 }
 
-// A baseline whose per-frame frame times were all halved: this run is twice as slow as it
-// says, which the U test calls regressed (exit 3 with times enforced); the counters, the
-// same in both, are "same". Doubled instead, it is an improvement, and that check passes.
+// A baseline whose per-frame frame times were all divided by 10: this run is ten times as
+// slow as it says, which the U test calls regressed (exit 3 with times enforced); the
+// counters, the same in both, are "same". Multiplied by 10 instead, it is an improvement,
+// and that check passes. Ten, not two: two runs a minute apart on this shared machine have
+// differed by 1.8x in median frame time (docs/budget.md), so a factor 2 can flake.
 TEST(BudgetCli, BaselineWithShiftedFrameTimesIsRegressed) {
     const fs::path dir = fresh_dir("budget_cli_baseline");
     const fs::path budget =
@@ -153,19 +155,19 @@ TEST(BudgetCli, BaselineWithShiftedFrameTimesIsRegressed) {
         std::ofstream(dir / name) << base.dump();
         return dir / name;
     };
-    const CliRun slower = run_budget(budget, dir, "--baseline '" + shifted(0.5, "halved.json").string() + "'");
+    const CliRun slower = run_budget(budget, dir, "--baseline '" + shifted(0.1, "tenth.json").string() + "'");
     EXPECT_EQ(slower.exit_code, 3) << slower.err << slower.out;
     const json report = read_json(dir / "report.json");
     const json& times = find_check(report, "baseline.frame_time_ms");
     EXPECT_EQ(times["change"], "regressed");
     EXPECT_EQ(times["status"], "fail");
     EXPECT_LT(times["p"].get<double>(), 0.01);
-    EXPECT_GT(times["effect"].get<double>(), 0.5);
+    EXPECT_GT(times["effect"].get<double>(), 2.0);
     EXPECT_EQ(find_check(report, "baseline.counters.forward.fragment_shader_invocations")["change"], "same");
 
     // The exit code is not asserted here: the unshifted per-pass GPU times are compared too,
     // and on a shared machine they may really differ between two runs a minute apart.
-    const CliRun faster = run_budget(budget, dir, "--baseline '" + shifted(2.0, "doubled.json").string() + "'");
+    const CliRun faster = run_budget(budget, dir, "--baseline '" + shifted(10.0, "tenfold.json").string() + "'");
     ASSERT_TRUE(faster.exit_code == 0 || faster.exit_code == 3) << faster.err << faster.out;
     const json after = read_json(dir / "report.json");
     const json& improved = find_check(after, "baseline.frame_time_ms");
