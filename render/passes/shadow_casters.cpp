@@ -20,20 +20,14 @@ static_assert(sizeof(ShadowPushConstants) == 80);
 
 ShadowCasters::ShadowCasters(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu,
                              const FrameResources& frame)
-    : ctx_(ctx), scene_(scene), gpu_(gpu) {
+    : ctx_(ctx), scene_(scene), gpu_(gpu), frame_set_(ctx.device(), frame) {
     for (size_t i = 0; i < scene.instances.size(); ++i) {
         const Primitive& prim = scene.primitives[scene.instances[i].primitive];
         const bool blended = prim.material >= 0 && scene.materials[prim.material].alpha_mode == AlphaMode::Blend;
         if (!blended) casters_.push_back(int(i));
     }
     VkDevice device = ctx.device();
-    const vk::DescriptorBinding bindings[] = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}};
-    frame_layout_ = vk::make_set_layout(device, bindings);
-    pool_ = vk::make_descriptor_pool(device, bindings, 1);
-    frame_set_ = vk::allocate_set(device, pool_, frame_layout_);
-    vk::write_buffer_descriptor(device, frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.uniforms(),
-                                sizeof(FrameUniforms));
-    const VkDescriptorSetLayout sets[] = {frame_layout_};
+    const VkDescriptorSetLayout sets[] = {frame_set_.layout};
     layout_ = vk::make_pipeline_layout(device, sets, sizeof(ShadowPushConstants));
 }
 
@@ -54,7 +48,7 @@ void ShadowCasters::prepare(VkFormat depth_format) {
 }
 
 void ShadowCasters::record(VkCommandBuffer cmd, uint32_t matrix) const {
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_.set, 0, nullptr);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
     // No face culling: closed and open meshes alike cast, whatever the winding.
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);

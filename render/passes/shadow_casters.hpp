@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/frame_resources.hpp"
+#include "render/frame_uniform_set.hpp"
 #include "render/scene_gpu.hpp"
 
 namespace parallax {
@@ -29,9 +30,7 @@ private:
     const SceneGpu& gpu_;
     std::vector<int> casters_;  // opaque and masked instances (all of them: casters outside
                                 // the eyes' view still shadow what is inside it)
-    vk::Handle<VkDescriptorSetLayout> frame_layout_;
-    vk::Handle<VkDescriptorPool> pool_;
-    VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
+    FrameUniformSet frame_set_;
     vk::Handle<VkPipelineLayout> layout_;
     vk::Handle<VkPipeline> pipeline_;
 };

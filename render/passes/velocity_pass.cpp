@@ -22,15 +22,9 @@ static_assert(sizeof(VelocityPushConstants) <= 128);
 
 VelocityPass::VelocityPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu,
                            const FrameResources& frame, bool head_motion)
-    : ctx_(ctx), scene_(scene), gpu_(gpu), head_motion_(head_motion) {
+    : ctx_(ctx), scene_(scene), gpu_(gpu), head_motion_(head_motion), frame_set_(ctx.device(), frame) {
     VkDevice device = ctx.device();
-    const vk::DescriptorBinding bindings[] = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}};
-    frame_layout_ = vk::make_set_layout(device, bindings);
-    pool_ = vk::make_descriptor_pool(device, bindings, 1);
-    frame_set_ = vk::allocate_set(device, pool_, frame_layout_);
-    vk::write_buffer_descriptor(device, frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.uniforms(),
-                                sizeof(FrameUniforms));
-    const VkDescriptorSetLayout sets[] = {frame_layout_};
+    const VkDescriptorSetLayout sets[] = {frame_set_.layout};
     layout_ = vk::make_pipeline_layout(device, sets, sizeof(VelocityPushConstants));
 }
 
@@ -61,7 +55,7 @@ void VelocityPass::prepare(const PassSetup& setup) {
 
 void VelocityPass::record(const PassContext& ctx) {
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_, 0, nullptr);
+    vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_.set, 0, nullptr);
     vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);  // every moving surface, whatever its winding
     if (moved_.empty()) return;
     VkDeviceSize offset = 0;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/frame_resources.hpp"
+#include "render/frame_uniform_set.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/scene_gpu.hpp"
 
@@ -44,9 +45,7 @@ private:
     const SceneGpu& gpu_;
     bool head_motion_;
     std::vector<MovedInstance> moved_;
-    vk::Handle<VkDescriptorSetLayout> frame_layout_;
-    vk::Handle<VkDescriptorPool> pool_;
-    VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
+    FrameUniformSet frame_set_;
     vk::Handle<VkPipelineLayout> layout_;
     uint32_t view_mask_ = ~0u;
     vk::Handle<VkPipeline> pipeline_;
