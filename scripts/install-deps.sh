@@ -10,6 +10,7 @@ packages=(
   libopenexr-dev libimath-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb
+  libxml2-utils   # xmllint: budget_cli_test validates the JUnit output against tests/runtime/junit.xsd
   clang libclang-rt-14-dev   # libFuzzer + sanitizer runtimes: the fuzz flavour (tests/fuzz)
 )
 missing=()
