@@ -363,6 +363,7 @@ FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
     submit(phase, stats);
     stats.draw_calls = forward_->recorded().draw_calls;
     stats.descriptor_binds = forward_->recorded().descriptor_binds;
+    stats.pipeline_binds = forward_->recorded().pipeline_binds;
     return stats;
 }
 

@@ -89,6 +89,7 @@ struct FrameStats {
     uint32_t culled = 0;
     uint32_t draw_calls = 0;        // vkCmdDraw* the forward pass recorded (every view scope)
     uint32_t descriptor_binds = 0;  // vkCmdBindDescriptorSets the forward pass recorded
+    uint32_t pipeline_binds = 0;    // vkCmdBindPipeline the forward pass recorded
     uint64_t uploaded_bytes = 0;    // host writes into GPU memory for this submit (uniforms)
     std::vector<PassCounters> pass_counters;  // with RendererOptions::work_counters, in order
 };

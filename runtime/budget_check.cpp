@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include "base/file_bytes.hpp"
+#include "base/fnv1a.hpp"
 #include "base/input_error.hpp"
 #include "base/strict_json.hpp"
 #include "runtime/frame/replay_report.hpp"
@@ -33,6 +35,7 @@ void add_counters(const FrameWorkCounters& frame, std::map<std::string, double>&
             this_frame["counters." + pass.pass + "." + name] += double(counter_value(pass, name));
     this_frame["counters.frame.draw_calls"] = frame.draw_calls;
     this_frame["counters.frame.descriptor_binds"] = frame.descriptor_binds;
+    this_frame["counters.frame.pipeline_binds"] = frame.pipeline_binds;
     this_frame["counters.frame.uploaded_bytes"] = double(frame.uploaded_bytes);
     for (const auto& [metric, value] : this_frame) values[metric] = std::max(values[metric], value);
 }
@@ -112,6 +115,55 @@ void add_counter_comparisons(const BudgetFile& file, const CaseMeasurement& m, c
     }
 }
 
+std::string hex(uint64_t hash) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+    return text;
+}
+
+// The frames' hashes must be the baseline's, frame for frame: any change of the image is
+// "changed" (a counter-like check: exact, enforced with the counters).
+void add_image_hash_comparison(const BudgetFile& file, const CaseMeasurement& m, const std::vector<uint64_t>& old,
+                               std::vector<Check>& checks) {
+    Check c;
+    c.case_name = m.name;
+    c.metric = "baseline.image_hashes";
+    c.kind = MetricKind::Counters;
+    c.enforced = file.enforce.count(c.kind) > 0;
+    size_t differing = 0, first = 0;
+    const size_t common = std::min(old.size(), m.image_hashes.size());
+    for (size_t i = common; i-- > 0;)
+        if (old[i] != m.image_hashes[i]) {
+            ++differing;
+            first = i;
+        }
+    c.value = double(differing);
+    c.baseline = double(old.size());
+    const bool changed = differing > 0 || old.size() != m.image_hashes.size();
+    c.change = changed ? "changed" : "same";
+    std::string why = "changed: ";
+    if (old.size() != m.image_hashes.size())
+        why += std::to_string(m.image_hashes.size()) + " frames hashed, the baseline has " + std::to_string(old.size());
+    else
+        why += std::to_string(differing) + " of " + std::to_string(old.size()) + " frames' images differ (first: frame " +
+               std::to_string(first) + ")";
+    judge(c, changed, why);
+    checks.push_back(c);
+}
+
+// Repeats of an offline case must render the same images: if not, the renderer is not
+// deterministic and no hash baseline can hold.
+void add_image_hash_repeat_check(const BudgetFile& file, const CaseMeasurement& m, std::vector<Check>& checks) {
+    Check c;
+    c.case_name = m.name;
+    c.metric = "image_hashes.repeatable";
+    c.kind = MetricKind::Counters;
+    c.enforced = file.enforce.count(c.kind) > 0;
+    c.value = m.image_hashes_repeat ? 1.0 : 0.0;
+    judge(c, !m.image_hashes_repeat, "the repeats of this offline case rendered different images");
+    checks.push_back(c);
+}
+
 std::map<std::string, std::vector<double>> read_samples(const json& value, const std::string& source,
                                                         const std::string& path) {
     std::map<std::string, std::vector<double>> samples;
@@ -128,8 +180,16 @@ std::map<std::string, std::vector<double>> read_samples(const json& value, const
 
 }  // namespace
 
+uint64_t panel_image_hash(const StereoImages& images) {
+    const uint32_t size[2] = {images.panel_width, images.panel_height};
+    uint64_t h = fnv1a(size, sizeof size);
+    for (const auto& eye : images.panel) h = fnv1a(eye.data(), eye.size(), h);
+    return h;
+}
+
 CaseMeasurement measure_case(const BudgetCase& budget_case, const ReplaySession& session,
-                             const std::vector<ReplayLoopRun>& runs) {
+                             const std::vector<ReplayLoopRun>& runs,
+                             const std::vector<std::vector<uint64_t>>& image_hashes) {
     CaseMeasurement m;
     m.name = budget_case.name;
     std::vector<FrameRecord> all;
@@ -150,6 +210,10 @@ CaseMeasurement measure_case(const BudgetCase& budget_case, const ReplaySession&
         for (const FrameWorkCounters& c : run.counters) add_counters(c, m.values);
     }
     m.frames = all.size();
+    if (!image_hashes.empty()) {
+        m.image_hashes = image_hashes.front();
+        for (const auto& run : image_hashes) m.image_hashes_repeat &= run == image_hashes.front();
+    }
     for (const auto& [metric, samples] : m.samples) {
         const Percentiles p = percentiles(samples);
         m.values[metric + ".p50"] = p.p50;
@@ -188,6 +252,20 @@ Baseline load_baseline(const std::filesystem::path& path) {
         for (auto it = c["values"].begin(); it != c["values"].end(); ++it)
             if (it.key().rfind("counters.", 0) == 0)
                 out.counters[it.key()] = strict::number(it.value(), b.source, path_i + ".values." + it.key());
+        if (c.contains("image_hashes")) {
+            const std::string p = path_i + ".image_hashes";
+            const json& list = strict::array(c["image_hashes"], b.source, p);
+            std::vector<uint64_t> hashes;
+            for (size_t k = 0; k < list.size(); ++k) {
+                const std::string& text = strict::string(list[k], b.source, strict::element_path(p, k));
+                char* end = nullptr;
+                const unsigned long long v = std::strtoull(text.c_str(), &end, 16);
+                if (text.size() != 16 || *end != '\0')
+                    strict::fail(b.source, strict::element_path(p, k), "expected 16 hex digits");
+                hashes.push_back(v);
+            }
+            out.image_hashes = std::move(hashes);
+        }
     }
     return b;
 }
@@ -225,11 +303,14 @@ std::vector<Check> evaluate(const BudgetFile& file, const std::vector<CaseMeasur
             judge(c, !(c.value <= limit.limit), "over budget: " + format_value(c.value) + " > " + format_value(limit.limit));
             checks.push_back(c);
         }
+        if (bc.image_hashes && file.repeats > 1) add_image_hash_repeat_check(file, m, checks);
         if (!baseline) continue;
         const auto base = baseline->cases.find(m.name);
         if (base == baseline->cases.end()) continue;
         add_sample_comparisons(file, m, base->second, checks);
         add_counter_comparisons(file, m, base->second, checks);
+        if (bc.image_hashes && base->second.image_hashes)
+            add_image_hash_comparison(file, m, *base->second.image_hashes, checks);
     }
     return checks;
 }
@@ -252,7 +333,13 @@ json budget_report_json(const BudgetFile& file, const std::vector<CaseMeasuremen
         }
         json values = json::object();
         for (const auto& [metric, v] : m.values) values[metric] = std::isnan(v) ? json(nullptr) : json(v);
-        out_cases.push_back({{"name", m.name}, {"frames", m.frames}, {"info", m.info}, {"values", values}, {"samples", samples}});
+        json c = {{"name", m.name}, {"frames", m.frames}, {"info", m.info}, {"values", values}, {"samples", samples}};
+        if (!m.image_hashes.empty()) {
+            json hashes = json::array();
+            for (uint64_t h : m.image_hashes) hashes.push_back(hex(h));
+            c["image_hashes"] = hashes;
+        }
+        out_cases.push_back(c);
     }
     json out_checks = json::array();
     for (const Check& c : checks) {

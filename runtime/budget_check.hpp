@@ -28,15 +28,26 @@ struct CaseMeasurement {
     // value of any frame, so it does not depend on how many frames ran).
     std::map<std::string, double> values;
     nlohmann::json info = nlohmann::json::object();  // scene, headset, mode, stereo, passes
+    // With the case's "image_hashes": per displayed frame of the first repeat, the hash of
+    // its panel images (panel_image_hash), and whether every repeat had the same ones.
+    std::vector<uint64_t> image_hashes;
+    bool image_hashes_repeat = true;
 };
 
+// FNV-1a over both eyes' panel images and their size: equal images, equal hashes.
+uint64_t panel_image_hash(const StereoImages& images);
+
+// `image_hashes`: per run, the panel_image_hash of each displayed frame (the case's
+// "image_hashes"; empty otherwise).
 CaseMeasurement measure_case(const BudgetCase& budget_case, const ReplaySession& session,
-                             const std::vector<ReplayLoopRun>& runs);
+                             const std::vector<ReplayLoopRun>& runs,
+                             const std::vector<std::vector<uint64_t>>& image_hashes = {});
 
 // A stored report (`--report` or `--write-baseline` of an earlier run), per case.
 struct BaselineCase {
     std::map<std::string, std::vector<double>> samples;
     std::map<std::string, double> counters;  // "counters.…" values
+    std::optional<std::vector<uint64_t>> image_hashes;  // when the stored run hashed its images
 };
 struct Baseline {
     std::string source;

@@ -4,12 +4,14 @@
 
 #include "base/file_bytes.hpp"
 #include "base/strict_json.hpp"
+#include "render/scene/scene_loader.hpp"
 
 namespace parallax {
 
 const std::vector<std::string> kPassCounterNames = {"vertex_shader_invocations", "clipping_primitives",
                                                     "fragment_shader_invocations", "compute_shader_invocations"};
-const std::vector<std::string> kFrameCounterNames = {"draw_calls", "descriptor_binds", "uploaded_bytes"};
+const std::vector<std::string> kFrameCounterNames = {"draw_calls", "descriptor_binds", "pipeline_binds",
+                                                     "uploaded_bytes"};
 
 namespace {
 
@@ -123,6 +125,13 @@ BudgetCase read_case(const json& value, const std::string& source, const std::st
     if (const json* v = o.optional("governor")) s.no_governor = !strict::boolean(*v, source, o.path("governor"));
     if (const json* v = o.optional("timewarp")) s.no_timewarp = !strict::boolean(*v, source, o.path("timewarp"));
     if (const json* v = o.optional("predictor")) s.predictor = strict::string(*v, source, o.path("predictor"));
+    if (const json* v = o.optional("effects")) s.effects = parse_effects(*v, source, o.path("effects"));
+    if (const json* v = o.optional("image_hashes")) {
+        c.image_hashes = strict::boolean(*v, source, o.path("image_hashes"));
+        if (c.image_hashes && !s.offline)
+            strict::fail(source, o.path("image_hashes"),
+                         "needs \"mode\": \"offline\" (a realtime frame's pose depends on the machine's timing)");
+    }
     if (const json* v = o.optional("limits")) c.limits = read_limits(*v, source, o.path("limits"));
     o.finish();
     return c;

@@ -36,6 +36,9 @@ struct BudgetCase {
     ReplaySpec spec;
     std::vector<MetricLimit> limits;
     std::string path;  // "cases[0]"
+    // Offline only: hash every displayed frame's panel images (both eyes), compared with a
+    // baseline's exactly: an image change shows up though no counter moves.
+    bool image_hashes = false;
 };
 
 struct BudgetFile {

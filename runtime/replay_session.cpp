@@ -68,6 +68,7 @@ ReplayInputs load_replay_inputs(const ReplaySpec& spec) {
     ReplayInputs in{spec, resolve_hmd(spec.hmd.empty() ? default_hmd_name() : spec.hmd),
                     load_scene_or_default(spec.scene), {}, 0.0, 0.0};
     light_if_unlit(in.scene, spec.scene);
+    if (spec.effects) in.scene.effects = *spec.effects;
     in.refresh_hz = spec.rate > 0.0 ? spec.rate : in.hmd.refresh_hz;
     if (spec.still) {
         const double frames_s = spec.max_frames > 0 ? double(spec.max_frames) / in.refresh_hz + kStillMarginS : 0.0;

@@ -47,6 +47,8 @@ struct ReplaySpec {
     std::string stereo = "auto";
     std::string distortion = "mesh";
     bool work_counters = false;  // pipeline statistics per pass (RendererOptions::work_counters)
+    // Replaces the scene's "effects" block (a budget case's "effects"); nullopt: the scene's.
+    std::optional<Effects> effects;
 };
 
 // Throws InputError naming the flag of a value out of range.

@@ -110,7 +110,7 @@ double ReplayWork::render(double resolution_scale) {
     }
     if (renderer_.options().work_counters) {
         FrameWorkCounters counters{scene.pass_counters, scene.draw_calls, scene.descriptor_binds,
-                                   scene.uploaded_bytes + panel.uploaded_bytes};
+                                   scene.pipeline_binds, scene.uploaded_bytes + panel.uploaded_bytes};
         counters.passes.insert(counters.passes.end(), panel.pass_counters.begin(), panel.pass_counters.end());
         counters_.push_back(std::move(counters));
     }

@@ -59,11 +59,12 @@ struct ReplayWorkConfig {
 };
 
 // One frame's work counters (with RendererOptions::work_counters): both submits' passes,
-// the forward pass's draw calls and descriptor binds, the bytes uploaded.
+// the forward pass's draw calls, descriptor and pipeline binds, the bytes uploaded.
 struct FrameWorkCounters {
     std::vector<PassCounters> passes;
     uint32_t draw_calls = 0;
     uint32_t descriptor_binds = 0;
+    uint32_t pipeline_binds = 0;
     uint64_t uploaded_bytes = 0;
 };
 

@@ -33,14 +33,8 @@ uint64_t payload_checksum(const CachedMaps& maps) {
 
 }  // namespace
 
-uint64_t fnv1a(const void* data, size_t bytes, uint64_t hash) {
-    const auto* p = static_cast<const uint8_t*>(data);
-    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
-    return hash;
-}
-
 uint64_t spirv_hash(std::span<const std::span<const uint32_t>> kernels) {
-    uint64_t h = fnv1a(std::string_view("parallax-ibl-kernels"), 14695981039346656037ull);
+    uint64_t h = fnv1a(std::string_view("parallax-ibl-kernels"), kFnv1aOffsetBasis);
     for (std::span<const uint32_t> words : kernels) {
         const uint64_t count = words.size();  // so that moving a word across kernels changes it
         h = fnv1a(&count, sizeof(count), h);

@@ -11,12 +11,13 @@
 #include <string_view>
 #include <vector>
 
+#include "base/fnv1a.hpp"
+
 namespace parallax::ibl {
 
-// FNV-1a, 64 bit: the cache key and the payload checksum (not cryptographic; a collision
-// only costs a wrong-looking environment, and the key also covers sizes and settings).
-uint64_t fnv1a(const void* data, size_t bytes, uint64_t hash = 14695981039346656037ull);
-inline uint64_t fnv1a(std::string_view s, uint64_t hash) { return fnv1a(s.data(), s.size(), hash); }
+// The cache key and the payload checksum (a collision only costs a wrong-looking
+// environment, and the key also covers sizes and settings).
+using parallax::fnv1a;
 
 struct CachedMaps {
     uint32_t irradiance_size = 0;

@@ -228,12 +228,14 @@ void ForwardPass::record(const PassContext& ctx) {
     if (!draws_.opaque.empty()) {
         bind_scene_geometry(ctx.cmd);
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_);
+        ++recorded_.pipeline_binds;
         draw_items(ctx, draws_.opaque);
     }
     // Background before blended geometry, so transparent surfaces blend over the sky.
     ForwardPushConstants pc{};
     pc.eye_base = ctx.eye_base;
     vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
+    ++recorded_.pipeline_binds;
     vkCmdSetCullMode(ctx.cmd, VK_CULL_MODE_NONE);
     vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
     frame_.fullscreen_quad().draw(ctx.cmd);
@@ -241,6 +243,7 @@ void ForwardPass::record(const PassContext& ctx) {
     if (!draws_.blended.empty()) {
         bind_scene_geometry(ctx.cmd);  // the sky's quad took vertex binding 0
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended_);
+        ++recorded_.pipeline_binds;
         draw_items(ctx, draws_.blended);
     }
 }

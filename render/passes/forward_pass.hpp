@@ -45,11 +45,12 @@ public:
         draws_ = std::move(draws);
         recorded_ = {};
     }
-    // What record() issued since set_draws(): draw calls and descriptor-set binds, every
-    // view scope counted (the two-pass fallback records the pass once per eye).
+    // What record() issued since set_draws(): draw calls, descriptor-set and pipeline
+    // binds, every view scope counted (the two-pass fallback records the pass once per eye).
     struct RecordedCommands {
         uint32_t draw_calls = 0;
         uint32_t descriptor_binds = 0;
+        uint32_t pipeline_binds = 0;
     };
     RecordedCommands recorded() const { return recorded_; }
     // Bilinear fetches per pixel forward.frag does for these draws (the material with the

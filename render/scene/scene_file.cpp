@@ -23,6 +23,8 @@ public:
     SceneFileReader(std::filesystem::path file) : file_(std::move(file)), source_(file_.filename().string()) {
         folder_ = std::filesystem::absolute(file_).parent_path();
     }
+    // For a block of another file (parse_effects): no folder, so nothing that names a path.
+    explicit SceneFileReader(std::string source) : source_(std::move(source)) {}
 
     Scene read() {
         const json root = strict::parse(read_file_text(file_, kMaxSceneFileBytes, file_.string()), source_);
@@ -39,10 +41,12 @@ public:
             for (size_t i = 0; i < l->size(); ++i) scene.lights.push_back(light((*l)[i], strict::element_path("lights", i)));
         }
         if (const json* m = o.optional("materials")) override_materials(*m, scene);
-        if (const json* fx = o.optional("effects")) scene.effects = effects(*fx);
+        if (const json* fx = o.optional("effects")) scene.effects = effects(*fx, "effects");
         o.finish();
         return scene;
     }
+
+    Effects read_effects(const json& v, const std::string& path) const { return effects(v, path); }
 
 private:
     glm::vec3 vec3(const json& v, const std::string& path, double lo, double hi) const {
@@ -114,8 +118,8 @@ private:
         return e;
     }
 
-    Effects effects(const json& v) const {
-        strict::Object o(v, source_, "effects");
+    Effects effects(const json& v, const std::string& path) const {
+        strict::Object o(v, source_, path);
         Effects fx;
         if (const json* t = o.optional("tonemap")) fx.tonemap = tonemap(*t, o.path("tonemap"));
         fx.bloom = effect<BloomEffect>(o, "bloom", [&](strict::Object& e, BloomEffect& bloom) {
@@ -294,5 +298,9 @@ private:
 }  // namespace
 
 Scene load_scene_file(const std::filesystem::path& file) { return SceneFileReader(file).read(); }
+
+Effects parse_effects(const nlohmann::json& value, const std::string& source, const std::string& path) {
+    return SceneFileReader(source).read_effects(value, path);
+}
 
 }  // namespace parallax

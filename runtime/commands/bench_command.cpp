@@ -90,7 +90,7 @@ Pose frame_pose(const Pose& start, int frame) {
 struct ModeResult {
     std::vector<double> frame_ms;
     std::map<std::string, std::vector<double>> pass_ms;
-    std::vector<double> draw_calls, descriptor_binds;
+    std::vector<double> draw_calls, descriptor_binds, pipeline_binds;
 };
 
 ModeResult run_mode(StereoRenderer& renderer, StereoMode mode, const Pose& start, int frames) {
@@ -105,6 +105,7 @@ ModeResult run_mode(StereoRenderer& renderer, StereoMode mode, const Pose& start
         for (const PassTime& p : stats.passes) result.pass_ms[p.pass].push_back(p.gpu_ms);
         result.draw_calls.push_back(stats.draw_calls);
         result.descriptor_binds.push_back(stats.descriptor_binds);
+        result.pipeline_binds.push_back(stats.pipeline_binds);
         if ((i + 1) % 10 == 0 || i + 1 == frames)
             std::fprintf(stderr, "\r%s: frame %d/%d (%.1f ms)   ", to_string(mode), i + 1, frames, ms);
     }
@@ -168,7 +169,8 @@ nlohmann::json summary(const ModeResult& r) {
     return {{"median_ms", percentile(r.frame_ms, 0.5)}, {"p99_ms", percentile(r.frame_ms, 0.99)},
             {"frames", r.frame_ms.size()}, {"pass_gpu_ms", passes},
             {"forward_draw_calls", percentile(r.draw_calls, 0.5)},
-            {"forward_descriptor_binds", percentile(r.descriptor_binds, 0.5)}};
+            {"forward_descriptor_binds", percentile(r.descriptor_binds, 0.5)},
+            {"forward_pipeline_binds", percentile(r.pipeline_binds, 0.5)}};
 }
 
 nlohmann::json line_json(const FetchLine& line) {

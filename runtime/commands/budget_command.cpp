@@ -62,9 +62,19 @@ int run_budget(const BudgetFlags& flags) {
     std::vector<std::unique_ptr<ReplaySession>> sessions;
     for (ReplayInputs& in : inputs) sessions.push_back(std::make_unique<ReplaySession>(ctx, std::move(in)));
     std::vector<std::vector<ReplayLoopRun>> runs(file.cases.size());
+    std::vector<std::vector<std::vector<uint64_t>>> hashes(file.cases.size());  // case, repeat, frame
     for (int repeat = 0; repeat < file.repeats; ++repeat)
         for (size_t i = 0; i < sessions.size(); ++i) {
-            runs[i].push_back(sessions[i]->run());
+            ReplaySession::Hooks hooks;
+            if (file.cases[i].image_hashes) {
+                // Every displayed frame read back (an interval shorter than any refresh).
+                std::vector<uint64_t>& frames = hashes[i].emplace_back();
+                hooks.capture = [&frames](int64_t, const StereoImages& images) {
+                    frames.push_back(panel_image_hash(images));
+                };
+                hooks.capture_interval_ns = 1;
+            }
+            runs[i].push_back(sessions[i]->run(hooks));
             if (!flags.quiet)
                 std::fprintf(stderr, "budget: repeat %d/%d, case %s: %zu frames\n", repeat + 1, file.repeats,
                              file.cases[i].name.c_str(), runs[i].back().result.frames.size());
@@ -72,7 +82,7 @@ int run_budget(const BudgetFlags& flags) {
     require_silent_validation(ctx);
 
     std::vector<CaseMeasurement> measured;
-    for (size_t i = 0; i < sessions.size(); ++i) measured.push_back(measure_case(file.cases[i], *sessions[i], runs[i]));
+    for (size_t i = 0; i < sessions.size(); ++i) measured.push_back(measure_case(file.cases[i], *sessions[i], runs[i], hashes[i]));
     const std::vector<Check> checks = evaluate(file, measured, baseline ? &*baseline : nullptr);
     const nlohmann::json report = budget_report_json(file, measured, checks, flags.baseline);
     const std::string table = markdown_table(checks);

@@ -82,6 +82,9 @@ TEST(BudgetCli, CountersOfKnownDrawsAndALimitOneBelowFailsWithExit3) {
     EXPECT_GT(values["counters.forward.vertex_shader_invocations"].get<double>(), 0.0);
     EXPECT_GT(values["counters.forward.fragment_shader_invocations"].get<double>(), 0.0);
     EXPECT_GT(values["counters.frame.draw_calls"].get<double>(), 0.0);
+    // The embedded scene has opaque geometry and the sky, nothing blended: two pipelines
+    // per view scope, and "auto" on lavapipe records the forward pass once per eye.
+    EXPECT_EQ(values["counters.frame.pipeline_binds"].get<double>(), 2.0 * 2.0);
     EXPECT_GT(values["counters.frame.uploaded_bytes"].get<double>(), 0.0);
     EXPECT_EQ(measured["cases"][0]["frames"].get<int>(), 4);
 
@@ -173,6 +176,73 @@ TEST(BudgetCli, BaselineWithShiftedFrameTimesIsRegressed) {
     const json& improved = find_check(after, "baseline.frame_time_ms");
     EXPECT_EQ(improved["change"], "improved");
     EXPECT_EQ(improved["status"], "pass");
+}
+
+// A case's "image_hashes": every displayed frame's panel images hashed; two repeats of an
+// offline case render the same images, and a later run against that report as baseline is
+// "same". The same case with an "effects" block of its own (tone mapping in place of the
+// scene's none) renders other images: "changed", exit 3 — and its counters show the passes
+// the effect added. One hash altered in the baseline names that frame.
+TEST(BudgetCli, ImageHashesRepeatAndAnEffectsBlockChangesThem) {
+    const fs::path dir = fresh_dir("budget_cli_hashes");
+    json c = tiny_case(dir, "tiny", 3);
+    c["image_hashes"] = true;
+    const fs::path budget = write_budget(dir, "budget.json", {{"repeats", 2}, {"cases", {c}}});
+    const CliRun first = run_budget(budget, dir, "--write-baseline '" + (dir / "baseline.json").string() + "'");
+    ASSERT_EQ(first.exit_code, 0) << first.err << first.out;
+    const json report = read_json(dir / "baseline.json");
+    ASSERT_EQ(report["cases"][0]["image_hashes"].size(), 3u);
+    EXPECT_EQ(find_check(report, "image_hashes.repeatable")["status"], "pass");
+    EXPECT_FALSE(report["cases"][0]["values"].contains("counters.luminance.fragment_shader_invocations"));
+
+    const std::string against = "--baseline '" + (dir / "baseline.json").string() + "'";
+    const CliRun same = run_budget(budget, dir, against);
+    ASSERT_EQ(same.exit_code, 0) << same.err << same.out;
+    EXPECT_EQ(find_check(read_json(dir / "report.json"), "baseline.image_hashes")["change"], "same");
+
+    json toned = c;
+    toned["effects"] = {{"tonemap", {{"key", 0.18}}}};
+    const CliRun changed = run_budget(write_budget(dir, "toned.json", {{"cases", {toned}}}), dir, against);
+    EXPECT_EQ(changed.exit_code, 3) << changed.err << changed.out;
+    const json after = read_json(dir / "report.json");
+    const json& check = find_check(after, "baseline.image_hashes");
+    EXPECT_EQ(check["change"], "changed");
+    EXPECT_EQ(check["value"].get<double>(), 3.0) << check["message"];
+    EXPECT_TRUE(after["cases"][0]["values"].contains("counters.luminance.fragment_shader_invocations"));
+
+    json base = read_json(dir / "baseline.json");
+    base["cases"][0]["image_hashes"][1] = "0123456789abcdef";
+    std::ofstream(dir / "altered.json") << base.dump();
+    const CliRun altered = run_budget(budget, dir, "--baseline '" + (dir / "altered.json").string() + "'");
+    EXPECT_EQ(altered.exit_code, 3) << altered.err << altered.out;
+    const json altered_report = read_json(dir / "report.json");
+    EXPECT_EQ(find_check(altered_report, "baseline.image_hashes")["message"],
+              "changed: 1 of 3 frames' images differ (first: frame 1)");
+}
+
+// Hashes need an offline case, and the case's effects block is read as strictly as a scene
+// file's: both errors are exit 2 naming the file and the path.
+TEST(BudgetCli, ImageHashesRealtimeAndAnUnknownEffectFieldAreExit2) {
+    const fs::path dir = fresh_dir("budget_cli_hashes_bad");
+    json realtime = tiny_case(dir, "tiny", 2);
+    realtime["mode"] = "realtime";
+    realtime["image_hashes"] = true;
+    const fs::path a = write_budget(dir, "realtime.json", {{"cases", {realtime}}});
+    const CliRun run = run_budget(a, dir);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(line_count(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find(a.string() + ": cases[0].image_hashes: needs \"mode\": \"offline\""), std::string::npos)
+        << run.err;
+
+    json typo = tiny_case(dir, "tiny", 2);
+    typo["effects"] = {{"bloom", {{"treshold", 1.0}}}};
+    const fs::path b = write_budget(dir, "typo.json", {{"cases", {typo}}});
+    const CliRun bad = run_budget(b, dir);
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_EQ(line_count(bad.err), 1) << bad.err;
+    EXPECT_NE(bad.err.find(b.string() + ": cases[0].effects.bloom.treshold: unknown field"), std::string::npos)
+        << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "report.json"));
 }
 
 // A typo in the budget file: exit 2, one line naming the file and the JSON path, no report;
