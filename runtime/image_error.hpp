@@ -26,15 +26,21 @@ struct ImageError {
 };
 
 // Sums over several image pairs (both eyes), so the metrics cover all their pixels at once.
+// Optionally weighted per pixel: the RMSE and the visible fraction then average with those
+// weights (`parallax tradeoff`'s density-weighted error weighs each render pixel by the
+// panel pixels the lens gives it, render/lens_density.hpp: the error as the panel shows
+// it). Unweighted, every pixel weighs 1.
 class ImageErrorAccumulator {
 public:
-    // Throws std::invalid_argument when the sizes differ or are not whole RGBA pixels.
-    void add(std::span<const float> reference, std::span<const float> test);
+    // Throws std::invalid_argument when the sizes differ, are not whole RGBA pixels, or
+    // `weights` is neither empty nor one finite, non-negative value per pixel.
+    void add(std::span<const float> reference, std::span<const float> test, std::span<const float> weights = {});
     ImageError result() const;
 
 private:
-    double squared_sum_ = 0.0;
-    size_t visible_ = 0;
+    double squared_sum_ = 0.0;  // Σ w·d² over R, G, B
+    double visible_ = 0.0;      // Σ w over the visible pixels
+    double weight_ = 0.0;       // Σ w
     size_t pixels_ = 0;
 };
 

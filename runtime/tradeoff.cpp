@@ -1,6 +1,7 @@
 #include "runtime/tradeoff.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "base/input_error.hpp"
+#include "render/lens_density.hpp"
 
 namespace parallax {
 namespace {
@@ -180,9 +182,20 @@ void summarise(Slot& slot, TradeoffKnob knob) {
     m.cost_ms = knob == TradeoffKnob::Ibl ? m.precompute_ms : median(slot.samples.cost_ms);
 }
 
-ImageError error_against(const StereoImages& reference, const StereoImages& test) {
+// Per eye, one weight per HDR pixel: the panel pixels the lens gives it (empty: unweighted).
+using EyeWeights = std::array<std::vector<float>, 2>;
+
+EyeWeights lens_density_weights(const HmdProfile& hmd, const StereoImages& images) {
+    EyeWeights weights;
+    const double render_scale = double(images.hdr_width) / double(hmd.eye_resolution[0]);
+    for (int eye = 0; eye < 2; ++eye)
+        weights[size_t(eye)] = lens_density_map(hmd, eye, images.hdr_width, images.hdr_height, render_scale).density;
+    return weights;
+}
+
+ImageError error_against(const StereoImages& reference, const StereoImages& test, const EyeWeights& weights = {}) {
     ImageErrorAccumulator error;
-    for (int eye = 0; eye < 2; ++eye) error.add(reference.hdr[eye], test.hdr[eye]);
+    for (size_t eye = 0; eye < 2; ++eye) error.add(reference.hdr[eye], test.hdr[eye], weights[eye]);
     return error.result();
 }
 
@@ -300,10 +313,13 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
     std::fprintf(stderr, "\n");
     // The pose is fixed, so the last frame's images are every frame's images.
     const StereoImages reference = slots.front()->renderer->read_back();
+    const EyeWeights density = lens_density_weights(hmd, reference);
     std::vector<SettingMeasurement> results;
     for (auto& slot : slots) {
         summarise(*slot, run.knob);
-        slot->result.error = error_against(reference, slot->renderer->read_back());
+        const StereoImages images = slot->renderer->read_back();
+        slot->result.error = error_against(reference, images);
+        slot->result.density_weighted_error = error_against(reference, images, density);
         results.push_back(slot->result);
         slot.reset();  // frees its images and shadow maps before the next read-back
     }
@@ -316,6 +332,10 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
                         {"visible_fraction", m.error.visible_fraction}, {"pixels", m.error.pixels}};
     // JSON has no infinity: an image identical to the reference has "psnr_db": null.
     j["psnr_db"] = std::isfinite(m.error.psnr_db) ? nlohmann::json(m.error.psnr_db) : nlohmann::json(nullptr);
+    const ImageError& w = m.density_weighted_error;
+    j["density_weighted"] = {{"rmse", w.rmse},
+                             {"psnr_db", std::isfinite(w.psnr_db) ? nlohmann::json(w.psnr_db) : nlohmann::json(nullptr)},
+                             {"visible_fraction", w.visible_fraction}};
     if (knob == TradeoffKnob::Shadows) {
         const LightShadow& s = m.setting.shadow;
         j["shadow"] = {{"cascades", s.cascades}, {"resolution", s.resolution}, {"pcf_radius", s.pcf_radius},

@@ -71,6 +71,9 @@ struct SettingMeasurement {
     bool precompute_cached = false;  // never, as the ladder turns the disk cache off
     std::map<std::string, double> pass_gpu_ms;  // medians
     ImageError error;            // against the reference
+    // The same, each render pixel weighed by the panel pixels the lens gives it
+    // (render/lens_density.hpp): the error as the panel shows it.
+    ImageError density_weighted_error;
 };
 
 // Measures settings of one scene on one device. Every setting gets its own renderer, all

@@ -77,6 +77,38 @@ TEST(ImageError, MismatchedSizesThrow) {
     EXPECT_THROW(acc.add(odd, odd), std::invalid_argument);
 }
 
+// Weights: pixel 0 off by 0.1 (visible), pixel 1 exact. Weighing pixel 0 by 1 and pixel 1
+// by 3 gives the mean squared error 0.01·1 / 4 and a visible fraction of 1/4; weight 0 on
+// the wrong pixel hides it; equal weights are the unweighted result whatever their size.
+TEST(ImageError, WeightsAverageTheErrorAndTheVisibleFraction) {
+    std::vector<float> reference = grey(2, 0.5f), test = grey(2, 0.5f);
+    for (int c = 0; c < 3; ++c) test[size_t(c)] = 0.6f;
+    auto weighted = [&](std::vector<float> w) {
+        ImageErrorAccumulator acc;
+        acc.add(reference, test, w);
+        return acc.result();
+    };
+    const double d = double(0.6f) - double(0.5f);
+    const ImageError e = weighted({1.0f, 3.0f});
+    EXPECT_NEAR(e.rmse, std::sqrt(d * d / 4.0), 1e-12);
+    EXPECT_DOUBLE_EQ(e.visible_fraction, 0.25);
+    EXPECT_EQ(e.pixels, 2u);
+    EXPECT_EQ(weighted({0.0f, 1.0f}).rmse, 0.0);
+    EXPECT_EQ(weighted({0.0f, 1.0f}).visible_fraction, 0.0);
+    const ImageError plain = error_of(reference, test);
+    EXPECT_NEAR(weighted({7.0f, 7.0f}).rmse, plain.rmse, 1e-12);
+    EXPECT_DOUBLE_EQ(weighted({7.0f, 7.0f}).visible_fraction, plain.visible_fraction);
+    EXPECT_EQ(weighted({0.0f, 0.0f}).rmse, 0.0);  // nothing counts: no error, not NaN
+}
+
+TEST(ImageError, BadWeightsThrow) {
+    ImageErrorAccumulator acc;
+    const std::vector<float> image = grey(2, 0.5f);
+    EXPECT_THROW(acc.add(image, image, std::vector<float>{1.0f}), std::invalid_argument);
+    EXPECT_THROW(acc.add(image, image, std::vector<float>{1.0f, -1.0f}), std::invalid_argument);
+    EXPECT_THROW(acc.add(image, image, std::vector<float>{1.0f, NAN}), std::invalid_argument);
+}
+
 TEST(ImageError, RelativeLuminanceUsesRec709Weights) {
     const float r[3] = {1, 0, 0}, g[3] = {0, 1, 0}, b[3] = {0, 0, 1}, w[3] = {1, 1, 1};
     EXPECT_DOUBLE_EQ(relative_luminance(r), 0.2126);

@@ -2,6 +2,7 @@
 // (a 64x64 headset, two settings, one frame each) writes a JSON with cost and error per
 // setting and a PNG curve; the reference against itself has no error; a scene with nothing
 // for the knob is refused with one line and exit 2, writing nothing. No timing thresholds.
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -132,6 +133,39 @@ TEST(TradeoffCli, TinyShadingRateRunComparesPerVertexWithPerPixel) {
     // Per vertex beyond 2 m is nearer the per-pixel reference than everything per vertex.
     expect_error_falls_toward_the_reference(json["settings"]);
     EXPECT_TRUE(is_png(dir / "t.png"));
+    // The tiny headset's lens is flat (k1 = k2 = 0, no chroma): every render pixel gets the
+    // same panel pixels, so the density-weighted error is the plain one.
+    EXPECT_EQ(json["reference"]["density_weighted"]["rmse"].get<double>(), 0.0);
+    for (const nlohmann::json& m : json["settings"]) {
+        EXPECT_NEAR(m["density_weighted"]["rmse"].get<double>(), m["rmse"].get<double>(), 1e-6 * m["rmse"].get<double>());
+        EXPECT_NEAR(m["density_weighted"]["visible_fraction"].get<double>(), m["visible_fraction"].get<double>(), 1e-9);
+    }
+}
+
+// A barrel lens (k1 = 0.5) gives the image's edge fewer panel pixels than its centre
+// (render/lens_density.hpp), so the density-weighted error is another average of the same
+// pixel errors: not the plain one (the weighting really applied), and still 0 for the
+// reference.
+TEST(TradeoffCli, DensityWeightedErrorDiffersFromThePlainOneBehindABarrelLens) {
+    const fs::path dir = fresh_dir("tradeoff_cli_density");
+    HmdProfile hmd;
+    hmd.name = "tiny-barrel";
+    hmd.eye_resolution = {64, 64};
+    hmd.distortion.k1 = 0.5f;
+    const fs::path hmd_file = dir / "barrel.json";
+    std::ofstream(hmd_file) << to_json(hmd).dump(2);
+    const CliRun run = run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" + hmd_file.string() +
+                                        "' --knob shading_rate --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --settings 1"
+                                        " --json '" + (dir / "t.json").string() + "'",
+                                    dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["reference"]["density_weighted"]["rmse"].get<double>(), 0.0);
+    const nlohmann::json& m = json["settings"][0];
+    const double plain = m["rmse"].get<double>(), weighted = m["density_weighted"]["rmse"].get<double>();
+    EXPECT_GT(plain, 0.0);
+    EXPECT_GT(weighted, 0.0);
+    EXPECT_GT(std::abs(weighted - plain), 1e-3 * plain) << weighted << " vs " << plain;
 }
 
 void expect_refused(const fs::path& dir, const CliRun& run, const std::string& message) {
