@@ -10,9 +10,13 @@
 // render scale (NaN there makes 0 · NaN = NaN: the NaN of a scale-0.5 frame). Two tap schemes:
 // - uniform: N taps one texel apart, x_i = i − (N−1)/2, weights w(x_i) normalised to sum 1
 //   (the digest's Σ L(X−i) w(i); beyond ±(N−1)/2 texels the Gaussian is cut off);
-// - importance-sampled: x_k = σ·Φ⁻¹((k + ½)/N), every weight 1/N — the taps follow the
+// - importance-sampled: x_k = σ'·Φ⁻¹((k + ½)/N), every weight 1/N — the taps follow the
 //   Gaussian's CDF, so they span the whole kernel, dense where it is large; fractional
-//   positions are served by the linear interpolation above.
+//   positions are served by the linear interpolation above. That interpolation is itself a
+//   blur: at fraction f it spreads a tap over two texels with variance f(1 − f), 1/6 texel²
+//   averaged over f, which adds to the Gaussian's. So the taps follow σ'² = σ² − 1/6 and the
+//   result has variance σ²; where σ² ≤ 1/6 (under 0.41 texel) no σ' is left and the pixel
+//   takes the uniform taps, which sit on texels for an odd N.
 // The second (vertical) pass scales by the bloom's strength, so its output is what the
 // composite adds.
 #include "frame.glsl"
@@ -21,6 +25,8 @@
 layout(constant_id = 0) const uint kTaps = 9;
 layout(constant_id = 1) const bool kImportance = true;
 layout(constant_id = 2) const uint kAxis = 0;  // 0: x, 1: y
+// The linear interpolation's variance, texel², averaged over the fraction: ∫₀¹ f(1 − f) df.
+const float kInterpolationVariance = 1.0 / 6.0;
 
 layout(push_constant) uniform Params {
     uint eye_base;
@@ -46,10 +52,13 @@ void main() {
     // Uniform weights relative to the centre tap's (x = 0, or ±½ for an even N), so a σ far
     // below a texel still leaves the centre taps with weight 1 (no 0/0).
     float centre_sq = kTaps % 2 == 1 ? 0.0 : 0.25;
+    float sigma_sq_taps = sigma * sigma - kInterpolationVariance;
+    bool importance = kImportance && sigma_sq_taps > 0.0;
+    float sigma_taps = sqrt(max(sigma_sq_taps, 0.0));
     for (uint k = 0; k < kTaps; ++k) {
         float x, w;
-        if (kImportance) {
-            x = sigma * sqrt(2.0) * erfinv(2.0 * (float(k) + 0.5) / float(kTaps) - 1.0);
+        if (importance) {
+            x = sigma_taps * sqrt(2.0) * erfinv(2.0 * (float(k) + 0.5) / float(kTaps) - 1.0);
             w = 1.0;
         } else {
             x = float(k) - 0.5 * float(kTaps - 1);
@@ -61,7 +70,7 @@ void main() {
         vec3 texel = texelFetch(source, t0, 0).rgb;
         // Fractional positions: importance-sampled, or an even number of uniform taps (at
         // ±½, ±1½, …); an odd number of uniform taps sits on texels (one fetch each).
-        if (kImportance || kTaps % 2 == 0) {
+        if (importance || kTaps % 2 == 0) {
             t1[kAxis] = min(t0[kAxis] + 1, int(last));
             texel = mix(texel, texelFetch(source, t1, 0).rgb, p - floor(p));
         }
