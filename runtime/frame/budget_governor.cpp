@@ -32,43 +32,48 @@ BudgetGovernor::BudgetGovernor(const BudgetGovernorConfig& config) : config_(con
             throw std::invalid_argument("governor: resolution scales must be positive and decreasing");
         }
     }
+    if (!config_.resolution_error.empty() && config_.resolution_error.size() != scales.size())
+        throw std::invalid_argument("governor: resolution_error needs one value per resolution scale");
+    plan();
     level_ = std::clamp(config_.initial_level, 0, level_count() - 1);
-    memory_.resize(static_cast<size_t>(level_count()));
     changes_.push_back({0, level_, resolution_scale(), "initial level"});
 }
 
 void BudgetGovernor::add_knob(QualityKnob& knob) {
     knobs_.push_back(&knob);
     knob.set_level(0);
-    memory_.resize(static_cast<size_t>(level_count()));
+    plan();
 }
 
-int BudgetGovernor::level_count() const {
-    int count = static_cast<int>(config_.resolution_scales.size());
-    for (const QualityKnob* knob : knobs_) count += std::max(0, knob->level_count() - 1);
-    return count;
+void BudgetGovernor::plan() {
+    // Cost taken as proportional to the pixel count: it overstates what a step up costs
+    // when part of the frame is fixed, which errs on the side of not raising.
+    KnobCurve resolution{"resolution", {}, config_.resolution_error};
+    for (double s : config_.resolution_scales) resolution.cost.push_back(s * s);
+    by_trade_ = !resolution.error.empty();
+    if (resolution.error.empty()) resolution.error.assign(resolution.cost.size(), 0.0);
+    curves_ = {resolution};
+    for (const QualityKnob* knob : knobs_) {
+        KnobCurve curve{knob->name(), {}, knob->error_per_level()};
+        const int levels = std::max(1, knob->level_count());
+        for (int l = 0; l < levels; ++l) curve.cost.push_back(std::pow(knob->cost_factor_per_level(), l));
+        by_trade_ = by_trade_ && curve.error.size() == curve.cost.size();
+        if (curve.error.size() != curve.cost.size()) curve.error.assign(curve.cost.size(), 0.0);
+        curves_.push_back(curve);
+    }
+    ladder_ = by_trade_ ? plan_pareto_ladder(curves_) : fixed_order_ladder(curves_);
+    memory_.assign(ladder_.size(), LevelMemory{});
+    level_ = std::min(level_, level_count() - 1);
 }
+
+int BudgetGovernor::level_count() const { return static_cast<int>(ladder_.size()); }
 
 double BudgetGovernor::resolution_scale() const {
-    const auto& scales = config_.resolution_scales;
-    return scales[static_cast<size_t>(std::min<int>(level_, static_cast<int>(scales.size()) - 1))];
+    return config_.resolution_scales[static_cast<size_t>(ladder_[static_cast<size_t>(level_)][0])];
 }
 
 double BudgetGovernor::model_cost_factor(int level) const {
-    // Cost taken as proportional to the pixel count: it overstates what a step up costs
-    // when part of the frame is fixed, which errs on the side of not raising.
-    const auto& scales = config_.resolution_scales;
-    const int last_scale = static_cast<int>(scales.size()) - 1;
-    const double scale = scales[static_cast<size_t>(std::min(level, last_scale))];
-    double factor = scale * scale;
-    int steps = level - last_scale;
-    for (const QualityKnob* knob : knobs_) {
-        if (steps <= 0) break;
-        const int taken = std::min(steps, knob->level_count() - 1);
-        factor *= std::pow(knob->cost_factor_per_level(), taken);
-        steps -= taken;
-    }
-    return factor;
+    return joint_cost(curves_, ladder_[static_cast<size_t>(level)]);
 }
 
 double BudgetGovernor::predicted_cost_ns(int level, int64_t now_ns) const {
@@ -151,12 +156,8 @@ void BudgetGovernor::set_level(int64_t frame_index, int level, const std::string
 
 void BudgetGovernor::apply(int64_t frame_index, int level, std::string reason, int64_t now_ns) {
     level_ = level;
-    int steps = level - (static_cast<int>(config_.resolution_scales.size()) - 1);
-    for (QualityKnob* knob : knobs_) {
-        const int knob_level = std::clamp(steps, 0, knob->level_count() - 1);
-        knob->set_level(knob_level);
-        steps -= knob_level;
-    }
+    const JointLevels& setting = ladder_[static_cast<size_t>(level)];
+    for (size_t k = 0; k < knobs_.size(); ++k) knobs_[k]->set_level(setting[k + 1]);
     changes_.push_back({frame_index, level_, resolution_scale(), std::move(reason)});
 
     // A fresh estimate for the new level; the old one described different work.

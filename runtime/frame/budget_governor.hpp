@@ -1,7 +1,11 @@
 #pragma once
 // Keeps the frame inside its budget by trading quality. Levels run from 0 (full quality)
-// downwards: first the render-resolution scale (1.0 to 0.25, each step about 0.71x the
-// pixels), then the registered knobs, one step at a time, in registration order. It lowers
+// downwards along a ladder of joint settings (a resolution scale and a level per knob).
+// Without measured errors the ladder is the fixed order: first the render-resolution scale
+// (1.0 to 0.25, each step about 0.71x the pixels), then the registered knobs, one step at a
+// time, in registration order. With the resolution's and every knob's measured error per
+// level, each step is the change with the least error per cost saved
+// (runtime/frame/pareto_ladder.hpp). It lowers
 // when the smoothed frame time approaches the budget and raises only when the level above
 // is predicted to fit with room to spare, for a sustained time; see docs/frame-loop.md.
 #include <cstdint>
@@ -9,6 +13,7 @@
 #include <vector>
 
 #include "runtime/frame/exp_smoothing.hpp"
+#include "runtime/frame/pareto_ladder.hpp"
 #include "runtime/frame/quality_knob.hpp"
 
 namespace parallax {
@@ -19,6 +24,9 @@ std::vector<double> default_resolution_scales();
 
 struct BudgetGovernorConfig {
     std::vector<double> resolution_scales = default_resolution_scales();
+    // The measured error of each resolution scale against full resolution (one value per
+    // scale); empty: not measured, and the ladder keeps the fixed order.
+    std::vector<double> resolution_error;
     // Lower when the smoothed frame time exceeds this share of the budget for lower_hold:
     // long enough that a one-off spike (the pacer's business) does not cost quality, short
     // against the seconds a user would watch a stuttering image.
@@ -78,6 +86,10 @@ public:
     // Every change, starting with the initial level at frame 0.
     const std::vector<GovernorChange>& changes() const { return changes_; }
     double smoothed_frame_ns() const { return cost_.value; }
+    // The ladder: per level, the resolution scale's index and each knob's level, in order.
+    const std::vector<JointLevels>& ladder() const { return ladder_; }
+    // True when the ladder follows the measured trade, false for the fixed order.
+    bool ordered_by_measured_trade() const { return by_trade_; }
 
 private:
     struct LevelMemory {
@@ -88,11 +100,16 @@ private:
 
     // Relative frame cost of a level under the model (pixels x knob factors); 1 at level 0.
     double model_cost_factor(int level) const;
+    // Rebuilds the ladder from the resolution scales and the knobs (on every add_knob).
+    void plan();
     double predicted_cost_ns(int level, int64_t now_ns) const;
     void apply(int64_t frame_index, int level, std::string reason, int64_t now_ns);
 
     BudgetGovernorConfig config_;
     std::vector<QualityKnob*> knobs_;
+    std::vector<KnobCurve> curves_;  // [0] the resolution, then one per knob
+    std::vector<JointLevels> ladder_;
+    bool by_trade_ = false;
     int level_ = 0;
     std::vector<GovernorChange> changes_;
     std::vector<LevelMemory> memory_;

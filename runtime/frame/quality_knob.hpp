@@ -3,6 +3,7 @@
 // reached its floor: effect sample counts (ambient occlusion rays, shadow taps, ...). Each
 // renderer feature that wants to be governed implements one and registers it.
 #include <string>
+#include <vector>
 
 namespace parallax {
 
@@ -18,6 +19,11 @@ public:
     // Rough frame-cost factor of one step down (0.85: a step saves 15%), used to predict a
     // level's cost before it has been measured.
     virtual double cost_factor_per_level() const { return 0.85; }
+    // Measured error of each level against full quality (level_count() values, [0] = 0
+    // usually), from the tradeoff curves the project ships; empty: not measured. Only when
+    // every knob and the resolution have errors does the governor order its ladder by the
+    // measured trade (runtime/frame/pareto_ladder.hpp) instead of the fixed order.
+    virtual std::vector<double> error_per_level() const { return {}; }
 };
 
 }  // namespace parallax

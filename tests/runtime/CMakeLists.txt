@@ -8,7 +8,8 @@ parallax_add_test(frame_timing_tests
   plot_canvas_test.cpp
   cadence_lock_test.cpp
   frame_spool_test.cpp
-  mann_whitney_test.cpp)
+  mann_whitney_test.cpp
+  pareto_ladder_test.cpp)
 target_link_libraries(frame_timing_tests PRIVATE parallax_frame PkgConfig::STB)
 
 # Replay with the real renderer (lavapipe, validation on): report, determinism, timewarp.
