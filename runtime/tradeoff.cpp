@@ -10,6 +10,7 @@
 
 #include "base/input_error.hpp"
 #include "render/lens_density.hpp"
+#include "runtime/frame/budget_governor.hpp"
 
 namespace parallax {
 namespace {
@@ -87,6 +88,16 @@ TradeoffSetting motion_blur_setting(const Scene& scene, int samples) {
     return s;
 }
 
+// Resolution: the render scale at `relative` × the run's scale.
+TradeoffSetting resolution_setting(double relative) {
+    TradeoffSetting s;
+    s.relative_scale = relative;
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2fx scale", relative);
+    s.label = label;
+    return s;
+}
+
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -117,6 +128,7 @@ double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
         return pass_ms(stats, "bloom_bright") + pass_ms(stats, "bloom_blur_x") + pass_ms(stats, "bloom_blur_y");
     if (knob == TradeoffKnob::Dof) return pass_ms(stats, "dof");
     if (knob == TradeoffKnob::MotionBlur) return pass_ms(stats, "velocity") + pass_ms(stats, "motion_blur");
+    if (knob == TradeoffKnob::Resolution) return stats.gpu_ms;  // every pass at render size, and the panel's
     return pass_ms(stats, "shadow") + pass_ms(stats, "forward");
 }
 
@@ -139,7 +151,7 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
     RendererOptions options;
     options.stereo = run.stereo;
     options.hdr_output = true;
-    options.resolution_scale = run.scale;
+    options.resolution_scale = float(run.scale * setting.relative_scale);
     options.shadow_per_eye = setting.shadow_per_eye;
     if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
     options.per_vertex_beyond = setting.per_vertex_beyond;
@@ -199,6 +211,25 @@ ImageError error_against(const StereoImages& reference, const StereoImages& test
     return error.result();
 }
 
+// The panel image as linear RGBA floats (sRGB-decoded): what the wearer sees, in the same
+// units as the HDR error of the other knobs (clamped to display white by the encoding).
+std::vector<float> linear_panel(const std::vector<uint8_t>& rgba8) {
+    std::vector<float> out(rgba8.size());
+    for (size_t i = 0; i < rgba8.size(); ++i) {
+        const double v = rgba8[i] / 255.0;
+        out[i] = i % 4 == 3 ? float(v) : float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+    }
+    return out;
+}
+
+// Resolution: render images of different sizes compare only on the panel (native for every
+// setting), where each panel pixel counts once — already the density-weighted view.
+ImageError panel_error_against(const StereoImages& reference, const StereoImages& test) {
+    ImageErrorAccumulator error;
+    for (size_t eye = 0; eye < 2; ++eye) error.add(linear_panel(reference.panel[eye]), linear_panel(test.panel[eye]));
+    return error.result();
+}
+
 }  // namespace
 
 TradeoffKnob parse_tradeoff_knob(const std::string& text) {
@@ -208,7 +239,9 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "bloom") return TradeoffKnob::Bloom;
     if (text == "dof") return TradeoffKnob::Dof;
     if (text == "motion_blur") return TradeoffKnob::MotionBlur;
-    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof or motion_blur, got '" + text + "'");
+    if (text == "resolution") return TradeoffKnob::Resolution;
+    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur or resolution, got '" + text +
+                     "'");
 }
 
 const char* to_string(TradeoffKnob knob) {
@@ -218,9 +251,10 @@ const char* to_string(TradeoffKnob knob) {
         case TradeoffKnob::ShadingRate: return "shading_rate";
         case TradeoffKnob::Bloom: return "bloom";
         case TradeoffKnob::Dof: return "dof";
-        case TradeoffKnob::MotionBlur: break;
+        case TradeoffKnob::MotionBlur: return "motion_blur";
+        case TradeoffKnob::Resolution: break;
     }
-    return "motion_blur";
+    return "resolution";
 }
 
 void require_knob_target(TradeoffKnob knob, const Scene& scene) {
@@ -264,6 +298,13 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
         for (int n : {2, 3, 4, 6, 8, 12, 16, 32}) ladder.push_back(motion_blur_setting(scene, n));
         return ladder;
     }
+    if (knob == TradeoffKnob::Resolution) {
+        // The governor's resolution steps below full (runtime/frame/budget_governor.hpp),
+        // cheapest first: the curve its ladder is planned from.
+        const std::vector<double> scales = default_resolution_scales();
+        for (size_t i = scales.size() - 1; i > 0; --i) ladder.push_back(resolution_setting(scales[i]));
+        return ladder;
+    }
     // Resolution first (what sharpens the edge), then cascades (what spends it near the
     // eye), then the kernel (what smooths the steps): {cascades, resolution, PCF radius}.
     const int steps[][3] = {{1, 512, 0},  {1, 1024, 1}, {1, 2048, 1}, {2, 1024, 1}, {2, 2048, 1},
@@ -287,9 +328,11 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
         s.label = "reference " + s.label;
         return s;
     }
-    TradeoffSetting s = knob == TradeoffKnob::Shadows ? shadow_setting(scene, 4, 8192, 2)
-                        : knob == TradeoffKnob::Ibl   ? ibl_setting(4096)
-                                                      : shading_rate_setting(std::numeric_limits<float>::infinity());
+    // Resolution: the run's own scale.
+    TradeoffSetting s = knob == TradeoffKnob::Shadows      ? shadow_setting(scene, 4, 8192, 2)
+                        : knob == TradeoffKnob::Ibl        ? ibl_setting(4096)
+                        : knob == TradeoffKnob::Resolution ? resolution_setting(1.0)
+                                                           : shading_rate_setting(std::numeric_limits<float>::infinity());
     s.label = "reference " + s.label;
     return s;
 }
@@ -318,8 +361,12 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
     for (auto& slot : slots) {
         summarise(*slot, run.knob);
         const StereoImages images = slot->renderer->read_back();
-        slot->result.error = error_against(reference, images);
-        slot->result.density_weighted_error = error_against(reference, images, density);
+        if (run.knob == TradeoffKnob::Resolution) {
+            slot->result.error = slot->result.density_weighted_error = panel_error_against(reference, images);
+        } else {
+            slot->result.error = error_against(reference, images);
+            slot->result.density_weighted_error = error_against(reference, images, density);
+        }
         results.push_back(slot->result);
         slot.reset();  // frees its images and shadow maps before the next read-back
     }
@@ -352,6 +399,8 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
         const MotionBlurEffect& b = *m.setting.motion_blur;
         j["motion_blur"] = {{"samples", b.samples}, {"exposure_s", b.exposure_s}, {"head_motion", b.head_motion},
                             {"turn_deg_per_s", kTradeoffTurnDegPerS}};
+    } else if (knob == TradeoffKnob::Resolution) {
+        j["relative_scale"] = m.setting.relative_scale;
     } else if (knob == TradeoffKnob::ShadingRate) {
         const float d = m.setting.per_vertex_beyond;
         j["per_vertex_beyond_m"] = std::isinf(d) ? nlohmann::json(nullptr) : nlohmann::json(d);

@@ -23,8 +23,8 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur };
-// "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur"; else InputError
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution };
+// "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur", "resolution"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -40,6 +40,9 @@ struct TradeoffSetting {
     // Dof, MotionBlur: replace the scene's (samples; the rest is the scene's).
     std::optional<DofEffect> dof;
     std::optional<MotionBlurEffect> motion_blur;
+    // Resolution: the render scale as a fraction of the run's --scale (the governor's
+    // steps); the panel stays native, so images of every setting compare pixel for pixel.
+    double relative_scale = 1.0;
 };
 
 // MotionBlur: each measured frame follows one a refresh earlier with the head turned back
@@ -66,7 +69,7 @@ struct TradeoffRun {
 struct SettingMeasurement {
     TradeoffSetting setting;
     double frame_ms = 0.0;       // median wall time of a stereo frame
-    double cost_ms = 0.0;        // the knob's cost: shadow + forward GPU ms, or the IBL precompute
+    double cost_ms = 0.0;        // the knob's cost: shadow + forward GPU ms, the IBL precompute, or the whole frame's GPU ms
     double precompute_ms = 0.0;  // the IBL set-up step (0 without an environment)
     bool precompute_cached = false;  // never, as the ladder turns the disk cache off
     std::map<std::string, double> pass_gpu_ms;  // medians

@@ -90,6 +90,7 @@ const char* cost_metric(TradeoffKnob knob) {
         case TradeoffKnob::Dof: return "median of the dof pass's GPU ms per frame";
         case TradeoffKnob::MotionBlur:
             return "median of velocity + motion_blur GPU ms per frame (each after a frame with the head turned back)";
+        case TradeoffKnob::Resolution: return "median of every pass's GPU ms per frame (the panel passes at native size)";
         case TradeoffKnob::Shadows:
         case TradeoffKnob::ShadingRate: break;
     }
@@ -99,7 +100,9 @@ const char* cost_metric(TradeoffKnob knob) {
 nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {
     nlohmann::json report = run;
     report["error_metric"] = {
-        {"images", "both eyes' HDR images (linear RGB), render resolution"},
+        {"images", knob == TradeoffKnob::Resolution
+                       ? "both eyes' panel images (sRGB-decoded to linear RGB), native panel: render sizes differ"
+                       : "both eyes' HDR images (linear RGB), render resolution"},
         {"rmse", "over R, G, B of every pixel"},
         {"psnr_peak", kPsnrPeak},
         {"visible", {{"relative_luminance_error", kVisibleRelativeError}, {"luminance_floor", kVisibleLuminanceFloor}}}};
@@ -207,7 +210,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples) or motion_blur (samples along the trail, of a head turn)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) or resolution (the governor's render scales below --scale, compared at the native panel)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

@@ -168,6 +168,30 @@ TEST(TradeoffCli, DensityWeightedErrorDiffersFromThePlainOneBehindABarrelLens) {
     EXPECT_GT(std::abs(weighted - plain), 1e-3 * plain) << weighted << " vs " << plain;
 }
 
+// The resolution knob renders at the governor's scales below --scale and compares the native
+// panels (the render images differ in size): 0.25× and 0.30× of the tiny headset's 64² are
+// both blurrier than full size, 0.30× less so; the reference is exact; the panels are
+// compared pixel for pixel, so `pixels` is the panel's.
+TEST(TradeoffCli, TinyResolutionRunComparesThePanelsOfEveryScale) {
+    const fs::path dir = fresh_dir("tradeoff_cli_resolution");
+    const CliRun run = tiny_run(dir, scene("sun_shadows.json"), "resolution");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "resolution");
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_EQ(json["reference"]["relative_scale"], 1.0);
+    ASSERT_EQ(json["settings"].size(), 2u);
+    EXPECT_EQ(json["settings"][0]["relative_scale"], 0.25);
+    EXPECT_NEAR(json["settings"][1]["relative_scale"].get<double>(), std::exp2(-7.0 / 4.0), 1e-9);
+    for (const nlohmann::json& m : json["settings"]) {
+        expect_measurement(m);
+        EXPECT_GT(m["rmse"].get<double>(), 0.0) << m["label"];
+        EXPECT_EQ(m["density_weighted"]["rmse"], m["rmse"]);  // panel pixels: already the panel's view
+    }
+    expect_error_falls_toward_the_reference(json["settings"]);
+    EXPECT_NE(json["error_metric"]["images"].get<std::string>().find("panel"), std::string::npos);
+}
+
 void expect_refused(const fs::path& dir, const CliRun& run, const std::string& message) {
     EXPECT_EQ(run.exit_code, 2) << run.err;
     EXPECT_EQ(line_count(run.err), 1) << run.err;
