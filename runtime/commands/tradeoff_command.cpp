@@ -137,8 +137,10 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::Bloom      ? "bloom passes GPU ms (median)"
                 : knob == TradeoffKnob::Dof        ? "dof pass GPU ms (median)"
                 : knob == TradeoffKnob::MotionBlur ? "velocity + motion_blur GPU ms (median)"
+                : knob == TradeoffKnob::Resolution ? "whole frame GPU ms (median)"
                                                    : "shadow + forward GPU ms (median)";
-    o.y_label = "PSNR dB (peak 1, HDR, both eyes)";
+    o.y_label = knob == TradeoffKnob::Resolution ? "PSNR dB (peak 1, native panel, both eyes)"
+                                                 : "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
 
