@@ -36,7 +36,7 @@ BudgetGovernor::BudgetGovernor(const BudgetGovernorConfig& config) : config_(con
         throw std::invalid_argument("governor: resolution_error needs one value per resolution scale");
     plan();
     level_ = std::clamp(config_.initial_level, 0, level_count() - 1);
-    changes_.push_back({0, level_, resolution_scale(), "initial level"});
+    changes_.push_back({0, level_, resolution_scale(), "initial level", {}});
 }
 
 void BudgetGovernor::add_knob(QualityKnob& knob) {
@@ -158,7 +158,8 @@ void BudgetGovernor::apply(int64_t frame_index, int level, std::string reason, i
     level_ = level;
     const JointLevels& setting = ladder_[static_cast<size_t>(level)];
     for (size_t k = 0; k < knobs_.size(); ++k) knobs_[k]->set_level(setting[k + 1]);
-    changes_.push_back({frame_index, level_, resolution_scale(), std::move(reason)});
+    changes_.push_back({frame_index, level_, resolution_scale(), std::move(reason), {}});
+    for (size_t k = 0; k < knobs_.size(); ++k) changes_.back().knobs.emplace_back(knobs_[k]->name(), setting[k + 1]);
 
     // A fresh estimate for the new level; the old one described different work.
     cost_ = SmoothedValue{};

@@ -10,6 +10,7 @@
 // is predicted to fit with room to spare, for a sustained time; see docs/frame-loop.md.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/frame/exp_smoothing.hpp"
@@ -61,6 +62,7 @@ struct GovernorChange {
     int level = 0;
     double resolution_scale = 1.0;
     std::string reason;
+    std::vector<std::pair<std::string, int>> knobs;  // each registered knob's level, in order
 };
 
 class BudgetGovernor {

@@ -160,6 +160,7 @@ nlohmann::json to_json(const ReplayReport& report) {
                             {"level", change.level},
                             {"resolution_scale", change.resolution_scale},
                             {"reason", change.reason}});
+        for (const auto& [knob, level] : change.knobs) governor.back()["knobs"][knob] = level;
     }
     json["governor"] = std::move(governor);
     nlohmann::json cadence = nlohmann::json::array();
