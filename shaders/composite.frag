@@ -6,7 +6,8 @@
 // the display encoding, into an 8-bit sRGB image at render resolution, which the
 // distortion pass then resamples (an 8-bit bilinear fetch is ~3× cheaper than a
 // half-float one on lavapipe, and distortion needs three per pixel). Without tone mapping
-// the transform is a clamp to [0, 1].
+// the transform is a clamp to [0, 1]. What is the same for every pixel (the adapted
+// luminance, the glare's texel scale) comes from composite.vert as flat varyings.
 #include "frame.glsl"
 #include "tonemap.glsl"
 
@@ -22,9 +23,11 @@ layout(push_constant) uniform Draw {
     uvec2 render_extent;  // the rendered part of hdr_color
 } draw;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
-layout(set = 0, binding = 2) uniform sampler2D exposure;  // x: Y'_now, y: adapted Y' (1×1)
-layout(location = 0) in vec2 in_uv;
 layout(set = 0, binding = 3) uniform sampler2DArray glare;  // ¼ size: texel t covers pixels 4t … 4t+3
+layout(location = 0) in vec2 in_uv;
+layout(location = 1) flat in float in_adapted;
+layout(location = 2) flat in vec2 in_glare_last;
+layout(location = 3) flat in vec2 in_glare_scale;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_hdr;
 
@@ -35,15 +38,14 @@ vec3 srgb_encode(vec3 linear) {
 // The glare is added in HDR, before tone mapping (section 4.2), read bilinearly at this
 // pixel's place in the ¼-size image (so the sum over pixels is 16× the sum over texels),
 // clamped to its rendered part. Clamped to 1/256 texel short of the last rendered texel's
-// centre, not onto it: at the centre the sampler would also read the texel beyond with
-// weight 0, and beyond the rendered part the image is undefined at a render scale below 1
-// (0 · NaN = NaN). The last two or three pixel columns and rows thereby mix 1/256 of their
-// neighbour texel in; one fetch and no branch (lavapipe runs both sides of a branch).
+// centre (in_glare_last), not onto it: at the centre the sampler would also read the texel
+// beyond with weight 0, and beyond the rendered part the image is undefined at a render
+// scale below 1 (0 · NaN = NaN). The last two or three pixel columns and rows thereby mix
+// 1/256 of their neighbour texel in; one fetch and no branch (lavapipe runs both sides of a
+// branch). With one rendered texel, −1/256 reads texel 0 twice (clamp to edge).
 vec3 glare_at(vec2 pixel, uint eye) {
-    vec2 last = vec2((draw.render_extent + 3u) / 4u) - 1.0;
-    // Texel-centre coordinates; with one rendered texel, −1/256 reads texel 0 twice (clamp to edge).
-    vec2 t = min(max(pixel / 4.0 - 0.5, vec2(0.0)), last - 1.0 / 256.0);
-    return sanitize_radiance(textureLod(glare, vec3((t + 0.5) / vec2(textureSize(glare, 0).xy), float(eye)), 0.0).rgb);
+    vec2 t = min(max(pixel * 0.25 - 0.5, vec2(0.0)), in_glare_last);
+    return sanitize_radiance(textureLod(glare, vec3((t + 0.5) * in_glare_scale, float(eye)), 0.0).rgb);
 }
 
 void main() {
@@ -55,6 +57,6 @@ void main() {
     color = sanitize_radiance(color);
     if (kGlare) color += glare_at(gl_FragCoord.xy, eye);
     if (kHdrOut) out_hdr = vec4(color, 1.0);
-    if (kToneMap) color = tone_map(color, texelFetch(exposure, ivec2(0), 0).y, draw.key, draw.white);
+    if (kToneMap) color = tone_map(color, in_adapted, draw.key, draw.white);
     out_color = vec4(srgb_encode(clamp(color, 0.0, 1.0)), 1.0);
 }

@@ -41,9 +41,11 @@ size_t bytes_per_texel(VkFormat format) {
     }
 }
 
-// Where an access happens: compute passes read and write in the compute stage.
+// Where an access happens: compute passes read and write in the compute stage; graphics
+// passes may sample in the vertex stage too (the flare's depth test, the composite's exposure).
 VkPipelineStageFlags2 shader_stage(const PassIO& io) {
-    return io.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    return io.compute ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT
+                      : VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
 }
 
 }  // namespace

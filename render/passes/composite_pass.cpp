@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "shaders/composite.frag.spv.h"
+#include "shaders/composite.vert.spv.h"
 
 namespace parallax {
 namespace {
@@ -40,7 +41,7 @@ CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame
                                        FullscreenInput{"glare", glare_standin.view()}},
                                       sizeof(CompositePush),
                                       {tonemap ? 1u : 0u, glare.add ? 1u : 0u, glare.hdr_output ? 1u : 0u},
-                                      {}}),
+                                      composite_vert_spv}),
       exposure_standin_(std::move(standin)),
       glare_standin_(std::move(glare_standin)),
       glare_(glare),

@@ -18,7 +18,10 @@ struct LuminancePush {
 LuminancePass::LuminancePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
                              float center_weight)
     : FullscreenPass(ctx, frame, luminance_frag_spv,
-                     FullscreenConfig{{FullscreenInput{std::move(input)}}, sizeof(LuminancePush), {}, {}}),
+                     FullscreenConfig{{FullscreenInput{std::move(input)}},
+                                      sizeof(LuminancePush),
+                                      {center_weight > 0.0f ? 1u : 0u},  // shaders/luminance.frag kCentreWeighted
+                                      {}}),
       center_weight_(center_weight) {}
 
 PassIO LuminancePass::declare() const {
