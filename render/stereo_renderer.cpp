@@ -105,7 +105,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     add_glare_passes(scene);
     CompositeGlare glare;
     glare.add = bloom_bright_ || flare_;
-    glare.hdr_output = glare.add && options.hdr_output;
+    glare.camera_blur = camera_blur_image_;
+    glare.hdr_output = (glare.add || !camera_blur_image_.empty()) && options.hdr_output;
     composite_ = std::make_unique<CompositePass>(ctx, *frame_, tone_map_input_, scene.effects.tonemap,
                                                  kDisplayColorFormat, glare);
     panel_ = make_panel_pass(ctx, *frame_, hmd, options);
@@ -258,18 +259,21 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
     }
 }
 
-// Depth of field and motion blur (sections 4.3, 4.4), only when the scene asks: each reads the
-// image before it and depth, and hands the tone-mapping chain its own image.
+// Depth of field and motion blur (sections 4.3, 4.4), only when the scene asks: half-size
+// passes, each reading the image before it and depth; the composite merges the last one's
+// image into the render-size HDR image (camera_blur_image_). The meter and the bloom read
+// the render-size image before the blur (docs/rendering.md, "Depth of field and motion blur").
 void StereoRenderer::add_camera_passes(const Scene& scene) {
     tone_map_input_ = kForwardColor;
     if (const auto& dof = scene.effects.dof) {
-        dof_ = std::make_unique<DofPass>(ctx_, *frame_, tone_map_input_, *dof);
-        tone_map_input_ = kDofImage;
+        dof_ = std::make_unique<DofPass>(ctx_, *frame_, kForwardColor, *dof);
+        camera_blur_image_ = kDofImage;
     }
     if (const auto& blur = scene.effects.motion_blur) {
         velocity_ = std::make_unique<VelocityPass>(ctx_, scene, *scene_gpu_, *frame_, blur->head_motion);
-        motion_blur_ = std::make_unique<MotionBlurPass>(ctx_, *frame_, tone_map_input_, *blur);
-        tone_map_input_ = kMotionBlurImage;
+        motion_blur_ = std::make_unique<MotionBlurPass>(ctx_, *frame_, dof_ ? kDofImage : kForwardColor, *blur,
+                                                        dof_ != nullptr);
+        camera_blur_image_ = kMotionBlurImage;
     }
 }
 
@@ -330,7 +334,7 @@ void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
 }
 
 const char* StereoRenderer::hdr_output_image() const {
-    return bloom_bright_ || flare_ ? kHdrEffectsImage : tone_map_input_.c_str();
+    return bloom_bright_ || flare_ || !camera_blur_image_.empty() ? kHdrEffectsImage : tone_map_input_.c_str();
 }
 
 double StereoRenderer::time_jump_s() const {
@@ -414,24 +418,29 @@ RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
         FetchMix one;
         add_fetches(one, kHdrColorFormat, 1);
         if (bloom_bright_ || flare_) add_fetches(one, kGlareFormat, 1);  // the glare, bilinear
+        if (!camera_blur_image_.empty()) {  // the depth-aware upsampling: 4 texels, 4 + 1 depths
+            add_fetches(one, kHdrColorFormat, 4);
+            add_fetches(one, kDepthFormat, 5);
+        }
         work.passes.push_back({"composite", work.render, kDisplayColorFormat, one, false});
     }
     add_bloom_roofline_work(work);
-    // The camera effects at full size: every sample reads colour and depth (DoF) or colour
+    // The camera effects at half size: every sample reads colour and depth (DoF) or colour
     // (motion blur, after its centre's depth and velocity), all texelFetches; the bound
-    // assumes every pixel loops (in-focus and still pixels return after the centre).
+    // assumes every texel loops (in-focus and still texels return after the centre).
+    const VkExtent2D half = fraction_of(work.render, kCameraBlurDivisor);
     if (const auto& dof = scene_.effects.dof; dof && runs("dof")) {
         FetchMix fetches;
         add_fetches(fetches, kHdrColorFormat, uint32_t(dof->samples) + 1);
         add_fetches(fetches, kDepthFormat, uint32_t(dof->samples) + 1);
-        work.passes.push_back({"dof", work.render, kHdrColorFormat, fetches, false});
+        work.passes.push_back({"dof", half, kHdrColorFormat, fetches, false});
     }
     if (const auto& blur = scene_.effects.motion_blur; blur && runs("motion_blur")) {
         FetchMix fetches;
         add_fetches(fetches, kHdrColorFormat, uint32_t(blur->samples) + 1);
         add_fetches(fetches, kDepthFormat, 1);
         add_fetches(fetches, kObjectVelocityFormat, 1);
-        work.passes.push_back({"motion_blur", work.render, kHdrColorFormat, fetches, false});
+        work.passes.push_back({"motion_blur", half, kHdrColorFormat, fetches, false});
     }
     // The panel pass, per-pixel (`distortion`) or lens mesh (`lens_mesh`), against the same
     // bound: a fullscreen pass at panel size with one fetch per pixel, three (one per

@@ -184,8 +184,10 @@ private:
     // Motion blur's history: empty on a first frame (after compile or a time jump).
     std::optional<std::array<glm::mat4, 2>> previous_view_projection_;
     std::vector<glm::mat4> previous_world_;
-    // The image tone mapping reads: the forward colour after the camera effects (DoF, blur).
+    // The render-size image the meter, the bloom and the composite read (the forward colour).
     std::string tone_map_input_;
+    // The half-size image of the last camera effect (DoF, motion blur) the composite merges; empty: none.
+    std::string camera_blur_image_;
     std::unique_ptr<LuminancePass> luminance_;  // these two only with tone mapping
     std::unique_ptr<ExposurePass> exposure_;
     std::unique_ptr<vk::Image> bloom_standin_;  // the exposure without tone mapping (never read)

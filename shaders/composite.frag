@@ -10,10 +10,13 @@
 // luminance, the glare's texel scale) comes from composite.vert as flat varyings.
 #include "frame.glsl"
 #include "tonemap.glsl"
+#include "camera_blur.glsl"
 
 layout(constant_id = 0) const bool kToneMap = false;
 layout(constant_id = 1) const bool kGlare = false;   // bloom and/or lens flare (docs/rendering.md, "Bloom")
 layout(constant_id = 2) const bool kHdrOut = false;  // `--hdr`: also write the linear image tone mapping reads
+// Depth of field and/or motion blur: their half-size image is merged here (camera_blur.glsl).
+layout(constant_id = 3) const bool kCameraBlur = false;
 
 layout(push_constant) uniform Draw {
     uint eye_base;
@@ -24,6 +27,8 @@ layout(push_constant) uniform Draw {
 } draw;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
 layout(set = 0, binding = 3) uniform sampler2DArray glare;  // ¼ size: texel t covers pixels 4t … 4t+3
+layout(set = 0, binding = 4) uniform sampler2DArray camera_blur;  // ½ size: rgb, a = blur radius in pixels
+layout(set = 0, binding = 5) uniform sampler2DArray depth;
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) flat in float in_adapted;
 layout(location = 2) flat in vec2 in_glare_last;
@@ -48,6 +53,34 @@ vec3 glare_at(vec2 pixel, uint eye) {
     return sanitize_radiance(textureLod(glare, vec3((t + 0.5) * in_glare_scale, float(eye)), 0.0).rgb);
 }
 
+// The half-size blur, upsampled depth-aware: the bilinear weights of the four nearest
+// texels, each dropped when its representative pixel's depth is another surface's (so a
+// sharp foreground does not spread into a blurred background, nor the reverse); then, by
+// the radius those texels carry, the sharp render pixel below ½ pixel of blur, the
+// upsampled blur above 1½, a blend between. No texel of this surface near: the sharp pixel.
+vec3 with_camera_blur(vec3 sharp, ivec2 pixel, uint eye) {
+    ivec2 last = ivec2(draw.render_extent) - 1;
+    ivec2 last_texel = last / 2;
+    vec2 h = (vec2(pixel) + 0.5) * 0.5 - 0.5;  // in half-size texel centres
+    ivec2 h0 = ivec2(floor(h));
+    vec2 f = h - vec2(h0);
+    float z = texelFetch(depth, ivec3(pixel, eye), 0).r;
+    vec4 sum = vec4(0.0);
+    float total = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        ivec2 corner = ivec2(k & 1, k >> 1);
+        ivec2 t = clamp(h0 + corner, ivec2(0), last_texel);
+        vec2 axis = mix(1.0 - f, f, vec2(corner));
+        float z_texel = texelFetch(depth, ivec3(camera_blur_pixel(t, last), eye), 0).r;
+        float w = same_depth(z_texel, z, kCameraBlurSameSurface) ? axis.x * axis.y : 0.0;
+        sum += w * texelFetch(camera_blur, ivec3(t, eye), 0);
+        total += w;
+    }
+    if (!(total > 0.0)) return sharp;
+    vec4 blurred = sum / total;
+    return mix(sharp, sanitize_radiance(blurred.rgb), clamp(blurred.a - 0.5, 0.0, 1.0));
+}
+
 void main() {
     uint eye = gl_ViewIndex + draw.eye_base;
     // One texel per pixel (the viewport is the rendered part): texelFetch, not a bilinear
@@ -55,6 +88,7 @@ void main() {
     // at a render scale below 1 (NaN there turned those pixels black).
     vec3 color = texelFetch(hdr_color, ivec3(ivec2(gl_FragCoord.xy), int(eye)), 0).rgb;
     color = sanitize_radiance(color);
+    if (kCameraBlur) color = with_camera_blur(color, ivec2(gl_FragCoord.xy), eye);
     if (kGlare) color += glare_at(gl_FragCoord.xy, eye);
     if (kHdrOut) out_hdr = vec4(color, 1.0);
     if (kToneMap) color = tone_map(color, in_adapted, draw.key, draw.white);

@@ -16,8 +16,14 @@
 // A sample whose screen depth differs from the centre's by more than a fraction of the
 // larger is rejected, so a sharp foreground does not bleed into a blurred background or
 // the reverse; the accepted ones are averaged (the centre if none is).
+// At half the render size per axis (¼ of the pixels): texel h gathers around its centre,
+// render pixel edge 2h + 1, with the depth of its representative pixel 2h (camera_blur.glsl:
+// the composite's depth-aware upsampling compares against that pixel), and keeps in alpha
+// the blur radius in render pixels, by which the composite chooses between this image and
+// the sharp render pixel.
 #include "frame.glsl"
 #include "tonemap.glsl"
+#include "camera_blur.glsl"
 
 layout(constant_id = 0) const uint kSamples = 16;
 
@@ -40,8 +46,9 @@ bool same_surface(float z_sample, float z_centre) {
 
 void main() {
     uint eye = gl_ViewIndex + params.eye_base;
-    ivec2 here = ivec2(gl_FragCoord.xy);
     ivec2 last = ivec2(params.render_extent) - 1;
+    ivec2 here = camera_blur_pixel(ivec2(gl_FragCoord.xy), last);
+    vec2 centre_at = 2.0 * floor(gl_FragCoord.xy) + 1.0;  // the texel's centre in render pixels
     float z_centre = texelFetch(depth, ivec3(here, eye), 0).r;
     vec3 centre = sanitize_radiance(texelFetch(hdr_color, ivec3(here, eye), 0).rgb);
 
@@ -59,6 +66,7 @@ void main() {
     // per-pixel count, not an early return: lavapipe runs a returned pixel's fetches
     // masked, but leaves a loop once no pixel of the block is still in it).
     float farthest = sigma * sqrt(-2.0 * log(0.5 / float(kSamples)));
+    float radius_px = sigma * max(pixels_per_tangent.x, pixels_per_tangent.y);
     uint samples = farthest * max(pixels_per_tangent.x, pixels_per_tangent.y) < 0.5 ? 0u : kSamples;
     vec3 sum = vec3(0.0);
     float accepted = 0.0;
@@ -69,10 +77,10 @@ void main() {
     for (uint k = 0; k < samples; ++k, direction = kStep * direction) {
         float u = (float(k) + 0.5) / float(kSamples);
         vec2 offset = sqrt(-2.0 * log(1.0 - u)) * direction * scale;
-        ivec2 p = clamp(ivec2(floor(vec2(here) + 0.5 + offset)), ivec2(0), last);
+        ivec2 p = clamp(ivec2(floor(centre_at + offset)), ivec2(0), last);
         if (!same_surface(texelFetch(depth, ivec3(p, eye), 0).r, z_centre)) continue;
         sum += sanitize_radiance(texelFetch(hdr_color, ivec3(p, eye), 0).rgb);
         accepted += 1.0;
     }
-    out_color = vec4(accepted > 0.0 ? sum / accepted : centre, 1.0);
+    out_color = vec4(accepted > 0.0 ? sum / accepted : centre, min(radius_px, kMaxRadiance));
 }

@@ -13,11 +13,18 @@
 // averages N samples of this image from x towards x + motion × shutter, each at its nearest texel
 // (texelFetch: inside this eye's rendered part, and a NaN stays in its own sample, where
 // sanitize_radiance removes it). Under half a pixel of trail the pixel is left as it is.
+// At half the render size per axis (camera_blur.glsl): texel h blurs along the motion of
+// its representative render pixel 2h, from the texel's centre (render pixel edge 2h + 1),
+// reading the render-size image or, after depth of field, the half-size one (kSourceHalf);
+// its alpha, the blur radius the composite blends by, is the larger of the trail's length
+// and the source's radius.
 #include "frame.glsl"
 #include "tonemap.glsl"
+#include "camera_blur.glsl"
 
 layout(constant_id = 0) const uint kSamples = 8;
 layout(constant_id = 1) const bool kHeadMotion = false;
+layout(constant_id = 2) const bool kSourceHalf = false;  // hdr_color is the DoF's half-size image
 
 layout(push_constant) uniform Params {
     uint eye_base;
@@ -43,9 +50,16 @@ vec2 static_world_motion(vec2 uv, float z, uint eye) {
 
 void main() {
     uint eye = gl_ViewIndex + params.eye_base;
-    ivec2 here = ivec2(gl_FragCoord.xy);
+    ivec2 texel = ivec2(gl_FragCoord.xy);
     ivec2 last = ivec2(params.render_extent) - 1;
-    vec3 centre = sanitize_radiance(texelFetch(hdr_color, ivec3(here, eye), 0).rgb);
+    ivec2 here = camera_blur_pixel(texel, last);
+    // The source's texel size in render pixels, its last texel, and this texel's centre in it.
+    float source_px = kSourceHalf ? 2.0 : 1.0;
+    ivec2 source_last = kSourceHalf ? last / 2 : last;
+    vec2 centre_at = kSourceHalf ? vec2(texel) + 0.5 : 2.0 * vec2(texel) + 1.0;
+    vec4 source_centre = texelFetch(hdr_color, ivec3(kSourceHalf ? texel : here, eye), 0);
+    vec3 centre = sanitize_radiance(source_centre.rgb);
+    float source_radius = kSourceHalf ? source_centre.a : 0.0;
     // Nothing can have moved (no time passed, or a still scene without head motion): the
     // image as it is, without reading depth and velocity. Loops run to a per-pixel count
     // instead of returning early: lavapipe runs a returned pixel's remaining fetches
@@ -66,8 +80,9 @@ void main() {
     vec3 sum = vec3(0.0);
     for (uint k = 0; k < samples; ++k) {
         float a = (float(k) + 0.5) / float(kSamples);
-        ivec2 p = clamp(ivec2(floor(vec2(here) + 0.5 + a * trail)), ivec2(0), last);
+        ivec2 p = clamp(ivec2(floor(centre_at + a * trail / source_px)), ivec2(0), source_last);
         sum += sanitize_radiance(texelFetch(hdr_color, ivec3(p, eye), 0).rgb);
     }
-    out_color = vec4(samples > 0u ? sum / float(samples) : centre, 1.0);
+    float radius = max(source_radius, samples > 0u ? length(trail) : 0.0);
+    out_color = vec4(samples > 0u ? sum / float(samples) : centre, min(radius, kMaxRadiance));
 }

@@ -38,9 +38,13 @@ CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame
                              CompositeGlare glare, vk::Image standin, vk::Image glare_standin)
     : FullscreenPass(ctx, frame, composite_frag_spv,
                      FullscreenConfig{{FullscreenInput{std::move(input)}, FullscreenInput{"exposure", standin.view()},
-                                       FullscreenInput{"glare", glare_standin.view()}},
+                                       FullscreenInput{"glare", glare_standin.view()},
+                                       FullscreenInput{glare.camera_blur.empty() ? "camera_blur" : glare.camera_blur,
+                                                       glare_standin.view()},
+                                       FullscreenInput{"depth", glare_standin.view(), true}},
                                       sizeof(CompositePush),
-                                      {tonemap ? 1u : 0u, glare.add ? 1u : 0u, glare.hdr_output ? 1u : 0u},
+                                      {tonemap ? 1u : 0u, glare.add ? 1u : 0u, glare.hdr_output ? 1u : 0u,
+                                       glare.camera_blur.empty() ? 0u : 1u},
                                       composite_vert_spv}),
       exposure_standin_(std::move(standin)),
       glare_standin_(std::move(glare_standin)),
@@ -53,6 +57,10 @@ PassIO CompositePass::declare() const {
     io.sampled = {input()};
     if (tonemap_) io.sampled.push_back("exposure");
     if (glare_.add) io.sampled.push_back("glare");
+    if (!glare_.camera_blur.empty()) {
+        io.sampled.push_back(glare_.camera_blur);
+        io.sampled.push_back("depth");
+    }
     io.color.push_back({"display_color", {output_format_, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
     if (glare_.hdr_output)
         io.color.push_back({kHdrEffectsImage, {VK_FORMAT_R16G16B16A16_SFLOAT, SizeClass::Render, 2},

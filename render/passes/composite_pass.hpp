@@ -21,6 +21,8 @@ vk::Image make_sampled_standin(vk::VulkanContext& ctx, uint32_t layers = 1);
 struct CompositeGlare {
     bool add = false;         // add the ¼-size "glare" image (bloom, flare) before tone mapping
     bool hdr_output = false;  // also write kHdrEffectsImage (RGBA16F)
+    // The half-size image of depth of field / motion blur to merge first (shaders/camera_blur.glsl); empty: none.
+    std::string camera_blur;
 };
 
 class CompositePass final : public FullscreenPass {

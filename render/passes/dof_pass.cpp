@@ -55,8 +55,10 @@ DofPass::DofPass(vk::VulkanContext& ctx, const FrameResources& frame, std::strin
 PassIO DofPass::declare() const {
     PassIO io;
     io.sampled = {input(), "depth"};
-    // Every rendered pixel is written; no clear (the composite reads only the rendered part).
-    io.color.push_back({kDofImage, {kHdrColorFormat, SizeClass::Render, 2}, std::nullopt});
+    // Every rendered texel is written; no clear (the composite reads only the rendered part).
+    GraphImageDesc desc{kHdrColorFormat, SizeClass::Render, 2};
+    desc.divisor = kCameraBlurDivisor;
+    io.color.push_back({kDofImage, desc, std::nullopt});
     return io;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Depth of field (section 4.3 of the algorithms digest; docs/rendering.md, "Depth of
-// field and motion blur"): one full-size pass per eye between `forward` and the tone-mapping chain.
-//   dof  hdr_color + depth -> hdr_dof : thin-lens gather, see shaders/dof.frag
+// field and motion blur"): one half-size pass (¼ of the pixels) per eye after `forward`,
+// merged into the full-size image by the composite (shaders/camera_blur.glsl).
+//   dof  hdr_color + depth -> hdr_dof (½ × ½; alpha: the blur radius in render pixels) :
+//        thin-lens gather, see shaders/dof.frag
 // The blur radius is the digest's r = |Z − P'|·S in the eye's tangent plane (degrees of
 // visual angle, never pixels); both eyes use one focus distance (the scene's, or the
 // vergence distance of the eyes' centre rays).
@@ -14,6 +16,8 @@
 namespace parallax {
 
 constexpr const char* kDofImage = "hdr_dof";
+// The camera effects' images (hdr_dof, hdr_motion) are this fraction of the render size per axis.
+constexpr uint32_t kCameraBlurDivisor = 2;
 // The focus distances the scene file allows (docs/formats.md): 1 cm … 10 km.
 constexpr float kMinFocusM = 0.01f;
 constexpr float kMaxFocusM = 1e4f;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/passes/dof_pass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/velocity_pass.hpp"
 #include "shaders/motion_blur.frag.spv.h"
@@ -28,19 +29,21 @@ float shutter_fraction(double exposure_s, double dt_s) {
 }
 
 MotionBlurPass::MotionBlurPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                               const MotionBlurEffect& blur)
+                               const MotionBlurEffect& blur, bool input_is_half)
     : FullscreenPass(ctx, frame, motion_blur_frag_spv,
                      FullscreenConfig{{FullscreenInput{std::move(input)}, FullscreenInput{"depth", VK_NULL_HANDLE, true},
                                        FullscreenInput{kObjectVelocityImage, VK_NULL_HANDLE, true}},
                                       sizeof(MotionBlurPush),
-                                      {uint32_t(blur.samples), blur.head_motion ? 1u : 0u},
+                                      {uint32_t(blur.samples), blur.head_motion ? 1u : 0u, input_is_half ? 1u : 0u},
                                       {}}),
       blur_(blur) {}
 
 PassIO MotionBlurPass::declare() const {
     PassIO io;
     io.sampled = {input(), "depth", kObjectVelocityImage};
-    io.color.push_back({kMotionBlurImage, {kHdrColorFormat, SizeClass::Render, 2}, std::nullopt});
+    GraphImageDesc desc{kHdrColorFormat, SizeClass::Render, 2};
+    desc.divisor = kCameraBlurDivisor;
+    io.color.push_back({kMotionBlurImage, desc, std::nullopt});
     return io;
 }
 

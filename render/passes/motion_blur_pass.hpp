@@ -1,8 +1,9 @@
 #pragma once
 // Motion blur (section 4.4 of the algorithms digest; docs/rendering.md, "Depth of field
-// and motion blur"): one full-size pass per eye after depth of field, before the
-// tone-mapping chain.
-//   motion_blur  colour + depth + object_velocity -> hdr_motion
+// and motion blur"): one half-size pass (¼ of the pixels) per eye after depth of field,
+// merged into the full-size image by the composite (shaders/camera_blur.glsl).
+//   motion_blur  colour (hdr_color, or DoF's half-size hdr_dof) + depth + object_velocity
+//                -> hdr_motion (½ × ½; alpha: the blur radius in render pixels)
 // Per pixel, the motion over the frame: a moving instance's (velocity pass) where it is
 // the surface the eye sees, else — with head motion only — the static world's, from the
 // depth and the previous frame's view-projection. The pixel is averaged along that motion
@@ -21,8 +22,9 @@ float shutter_fraction(double exposure_s, double dt_s);
 
 class MotionBlurPass final : public FullscreenPass {
 public:
+    // `input_is_half`: the input is depth of field's half-size image, not the render-size one.
     MotionBlurPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                   const MotionBlurEffect& blur);
+                   const MotionBlurEffect& blur, bool input_is_half);
 
     std::string name() const override { return "motion_blur"; }
     PassIO declare() const override;
