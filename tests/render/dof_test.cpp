@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 
 #include "render/passes/dof_pass.hpp"
 #include "tests/render/camera_effects_testing.hpp"
@@ -137,6 +138,32 @@ TEST(DofVergence, CentreRaysMeetAtTheVergenceDistance) {
     EXPECT_EQ(vergence_distance(eye_views(hmd, Pose{})), kMaxFocusM);  // parallel
     hmd.fov = {EyeFov{-0.6f, 0.4f, 0.5f, -0.5f}, EyeFov{-0.4f, 0.6f, 0.5f, -0.5f}};
     EXPECT_EQ(vergence_distance(eye_views(hmd, Pose{})), kMaxFocusM);  // canted outward
+}
+
+// The budget: everything but the composite at ≤ ¼ of the render pixels. The work
+// counters (pipeline statistics) count the fragments each pass shades: `dof` and
+// `motion_blur` shade their half-size images (both eyes), the composite every render pixel.
+class CameraEffectsSizeTest : public VulkanTest {};
+
+TEST_F(CameraEffectsSizeTest, DofAndMotionBlurShadeAQuarterOfTheRenderPixels) {
+    const HmdProfile hmd = camera_test_hmd(kSize);
+    Scene scene = step_scene(lens(0.5f, 0.05f, 8));
+    scene.effects.motion_blur = MotionBlurEffect{};
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.distortion = false;
+    options.work_counters = true;
+    StereoRenderer renderer(ctx(), hmd, scene, options);
+    const FrameStats stats = renderer.render(Pose{}, 1'000'000'000);
+    const double render_pixels = 2.0 * kSize * kSize;  // both eyes
+    std::map<std::string, double> shaded;
+    for (const PassCounters& c : stats.pass_counters) shaded[c.pass] += double(c.fragment_shader_invocations);
+    ASSERT_TRUE(shaded.count("dof") && shaded.count("motion_blur") && shaded.count("composite"));
+    for (const char* pass : {"dof", "motion_blur"}) {
+        EXPECT_GE(shaded[pass] / render_pixels, 0.2) << pass << ": every half-size texel is shaded";
+        EXPECT_LE(shaded[pass] / render_pixels, 0.3) << pass;
+    }
+    EXPECT_GE(shaded["composite"] / render_pixels, 0.95);
 }
 
 }  // namespace
