@@ -23,7 +23,7 @@ GpuMaterial to_gpu(const Material& m) {
     g.emissive_alpha_cutoff = glm::vec4(m.emissive_factor, m.alpha_cutoff);
     g.params = glm::vec4(m.metallic_factor, m.roughness_factor, m.normal_scale, m.occlusion_strength);
     g.textures0 = glm::ivec4(m.base_color_texture, m.metallic_roughness_texture, m.normal_texture, m.occlusion_texture);
-    g.textures1 = glm::ivec4(m.emissive_texture, static_cast<int>(m.alpha_mode), 0, 0);
+    g.textures1 = glm::ivec4(m.emissive_texture, static_cast<int>(m.alpha_mode), m.specular_aa ? 1 : 0, 0);
     g.model = glm::vec4(gpu_shading_model(m), m.shininess, m.ior, m.smoothness);
     g.specular = glm::vec4(m.model == ShadingModel::Pbs ? m.reflectivity : m.specular, 0.0f);
     return g;

@@ -14,6 +14,7 @@
 #include "render/passes/dof_pass.hpp"
 #include "render/passes/exposure_pass.hpp"
 #include "render/passes/flare_pass.hpp"
+#include "render/passes/fxaa_pass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/lens_mesh_pass.hpp"
 #include "render/passes/luminance_pass.hpp"
@@ -41,11 +42,12 @@ constexpr double kDefaultTimeJumpS = 0.5;
 
 std::vector<uint8_t> read_layer(vk::VulkanContext& ctx, const vk::Image& image, uint32_t layer, VkExtent2D extent,
                                 size_t bytes_per_pixel) {
+    const VkImageAspectFlags aspect = image.aspect();
     const size_t bytes = size_t(extent.width) * extent.height * bytes_per_pixel;
     vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostVisible);
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
         VkBufferImageCopy copy{};
-        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, layer, 1};
+        copy.imageSubresource = {aspect, 0, layer, 1};
         copy.imageExtent = {extent.width, extent.height, 1};
         vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.get(), 1, &copy);
     });
@@ -64,11 +66,24 @@ std::vector<float> halves_to_floats(const std::vector<uint8_t>& bytes) {
     return out;
 }
 
+// The frame's MSAA count: --msaa, else the scene's; one the device renders, or bad input.
+uint32_t frame_samples(const vk::VulkanContext& ctx, const Scene& scene, const RendererOptions& options) {
+    const uint32_t wanted = options.msaa.value_or(scene.antialiasing.msaa);
+    const std::vector<uint32_t> counts = supported_sample_counts(ctx);
+    if (std::find(counts.begin(), counts.end(), wanted) != counts.end()) return wanted;
+    std::string list;
+    for (uint32_t n : counts) list += (list.empty() ? "" : ", ") + std::to_string(n);
+    const std::string what = options.msaa ? "--msaa" : scene.name + ": antialiasing.msaa";
+    throw InputError(what + " " + std::to_string(wanted) + ": device '" + ctx.device_name() +
+                     "' supports only " + list + " samples per pixel");
+}
+
+// `input`: the display-encoded eye images the panel pass resamples.
 std::unique_ptr<RenderPass> make_panel_pass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd,
-                                            const RendererOptions& options) {
+                                            const RendererOptions& options, const std::string& input) {
     if (options.distortion && options.distortion_path == DistortionPath::Mesh)
-        return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells);
-    return std::make_unique<DistortionPass>(ctx, frame, options.distortion);
+        return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells, input);
+    return std::make_unique<DistortionPass>(ctx, frame, options.distortion, input);
 }
 
 }  // namespace
@@ -87,7 +102,8 @@ const char* distortion_label(const RendererOptions& options) {
 
 StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
                                const RendererOptions& options)
-    : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), graph_(ctx), timer_(ctx, kMaxTimedPasses) {
+    : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), samples_(frame_samples(ctx, scene, options)),
+      graph_(ctx), timer_(ctx, kMaxTimedPasses) {
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
     frame_ = std::make_unique<FrameResources>(ctx, scene, options.ibl ? *options.ibl : default_ibl_settings());
     if (const auto light = shadowed_light(scene))
@@ -109,7 +125,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     glare.hdr_output = (glare.add || !camera_blur_image_.empty()) && options.hdr_output;
     composite_ = std::make_unique<CompositePass>(ctx, *frame_, tone_map_input_, scene.effects.tonemap,
                                                  kDisplayColorFormat, glare);
-    panel_ = make_panel_pass(ctx, *frame_, hmd, options);
+    if (scene.antialiasing.post == PostFilter::Fxaa) fxaa_ = std::make_unique<FxaaPass>(ctx, *frame_, "display_color");
+    panel_ = make_panel_pass(ctx, *frame_, hmd, options, fxaa_ ? kFxaaImage : "display_color");
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
@@ -121,9 +138,11 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                                                bloom_blur_y_.get(), flare_.get()})
         if (pass) graph_.add_pass(pass);
     graph_.add_pass(composite_.get());
+    if (fxaa_) graph_.add_pass(fxaa_.get());
     graph_.add_pass(panel_.get());
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output(hdr_output_image());
+    if (options.depth_output) graph_.add_output("depth");
     if (exposure_) graph_.add_readback("exposure");
     if (options.work_counters) counters_ = std::make_unique<PassStatistics>(ctx, kMaxTimedPasses);
     uploaded_before_ = frame_->uploaded_bytes();
@@ -147,6 +166,12 @@ StereoRenderer::~StereoRenderer() {
     vkFreeCommandBuffers(ctx_.device(), ctx_.command_pool(), 1, &cmd_);
 }
 
+bool StereoRenderer::alpha_to_coverage() const {
+    const bool masked = std::any_of(scene_.materials.begin(), scene_.materials.end(),
+                                    [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
+    return samples_ > 1 && masked && scene_.antialiasing.alpha_to_coverage;
+}
+
 std::vector<SetupStep> StereoRenderer::setup_steps() const {
     std::vector<SetupStep> steps;
     if (const EnvironmentLighting* ibl = frame_->lighting())
@@ -161,7 +186,7 @@ void StereoRenderer::compile() {
     extents.resolution_scale = options_.resolution_scale;
     extents.panel_follows_scale = options_.panel_follows_scale;
     vkDeviceWaitIdle(ctx_.device());
-    graph_.compile(extents, options_.stereo);  // history images restart
+    graph_.compile(extents, options_.stereo, samples_);  // history images restart
     last_display_time_ns_.reset();
     reset_motion_history();
 }
@@ -469,6 +494,14 @@ StereoImages StereoRenderer::read_back() {
         images.hdr_height = render.height;
         for (uint32_t eye = 0; eye < 2; ++eye)
             images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image(hdr_output_image()), eye, render, 8));
+    }
+    if (options_.depth_output) {
+        const VkExtent2D render = ext.render();
+        for (uint32_t eye = 0; eye < 2; ++eye) {
+            const std::vector<uint8_t> bytes = read_layer(ctx_, graph_.image("depth"), eye, render, 4);
+            images.depth[eye].resize(bytes.size() / 4);
+            std::memcpy(images.depth[eye].data(), bytes.data(), bytes.size());
+        }
     }
     return images;
 }

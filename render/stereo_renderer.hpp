@@ -38,6 +38,7 @@ class FlarePass;
 class DofPass;
 class VelocityPass;
 class MotionBlurPass;
+class FxaaPass;
 
 // How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
 // (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
@@ -52,6 +53,7 @@ struct RendererOptions {
     DistortionPath distortion_path = DistortionPath::Mesh;
     uint32_t lens_mesh_cells = kDefaultLensMeshCells;  // per axis per eye (lens_mesh.hpp)
     bool hdr_output = false;        // keep the HDR eye images for read_back()
+    bool depth_output = false;      // keep the eye depth (resolved, reverse-Z) for read_back()
     float resolution_scale = 1.0f;  // of the eye resolution; the governor's first knob
     bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
     // One cascade set per eye instead of one shared set: only to measure what sharing saves.
@@ -68,6 +70,9 @@ struct RendererOptions {
     // Pipeline-statistics counters per pass in FrameStats::pass_counters (`parallax
     // budget`); off, a frame creates and records no queries.
     bool work_counters = false;
+    // Samples per pixel of the geometry passes (`--msaa`); nullopt: the scene's
+    // antialiasing.msaa. A count the device lacks is an InputError naming the ones it has.
+    std::optional<uint32_t> msaa;
 };
 
 // What the report's "distortion" field says: "mesh", "per-pixel" or "off".
@@ -99,6 +104,7 @@ struct StereoImages {
     std::array<std::vector<uint8_t>, 2> panel;  // RGBA8, sRGB-encoded, rows top to bottom
     uint32_t hdr_width = 0, hdr_height = 0;
     std::array<std::vector<float>, 2> hdr;      // linear RGBA, render resolution (if hdr_output)
+    std::array<std::vector<float>, 2> depth;    // reverse-Z (0 far), render resolution (if depth_output)
 };
 
 // One-off work done at set-up, before the first frame (not a render-graph pass).
@@ -151,6 +157,14 @@ public:
     // sizes, its visible triangles and each pass's fetches per pixel (render/roofline.hpp).
     RooflineWork roofline_work(const Pose& head) const;
     const RendererOptions& options() const { return options_; }
+    // What anti-aliasing the frames run (the reports' "antialiasing").
+    uint32_t msaa_samples() const { return samples_; }
+    std::vector<std::string> multisampled_passes() const { return graph_.multisampled_passes(); }
+    VkResolveModeFlagBits depth_resolve_mode() const { return graph_.depth_resolve_mode(); }
+    bool transient_lazily_allocated() const { return graph_.transient_lazily_allocated(); }
+    bool alpha_to_coverage() const;
+    PostFilter post_filter() const { return scene_.antialiasing.post; }
+    bool specular_antialiasing() const { return scene_.antialiasing.specular; }
 
 private:
     void compile();
@@ -173,6 +187,7 @@ private:
     HmdProfile hmd_;
     const Scene& scene_;
     RendererOptions options_;
+    uint32_t samples_ = 1;  // MSAA samples per pixel (checked against the device)
     std::unique_ptr<SceneGpu> scene_gpu_;
     std::unique_ptr<FrameResources> frame_;
     std::unique_ptr<ShadowPass> shadow_;  // only with a shadow-casting directional light
@@ -196,6 +211,7 @@ private:
     std::unique_ptr<BloomBlurPass> bloom_blur_y_;
     std::unique_ptr<FlarePass> flare_;  // only with a flare and a directional light
     std::unique_ptr<CompositePass> composite_;
+    std::unique_ptr<FxaaPass> fxaa_;  // only with antialiasing.post = "fxaa"
     std::unique_ptr<RenderPass> panel_;  // lens_mesh, distortion or panel_resample
     RenderGraph graph_;
     GpuTimer timer_;

@@ -20,9 +20,10 @@ layout(location = 6) in vec3 in_vertex_specular;
 
 layout(location = 0) out vec4 out_color;
 
-vec4 fetch(int index, sampler2D tex, vec4 fallback) {
-    return index < 0 ? fallback : texture(tex, in_uv);
+vec4 fetch_at(int index, sampler2D tex, vec2 uv, vec4 fallback) {
+    return index < 0 ? fallback : texture(tex, uv);
 }
+vec4 fetch(int index, sampler2D tex, vec4 fallback) { return fetch_at(index, tex, in_uv, fallback); }
 
 vec3 shading_normal(Material m, bool front) {
     vec3 n = normalize(in_normal);
@@ -37,6 +38,22 @@ vec3 shading_normal(Material m, bool front) {
     return normalize(mat3(t, b, n) * tn);
 }
 
+// Specular anti-aliasing after Tokuyoshi and Kaplanyan ("Improved Geometric Specular
+// Antialiasing", 2019), with Filament's constants: the screen-space variance of the shading
+// normal over the pixel footprint, σ² = k (|∂n/∂x|² + |∂n/∂y|²), widens the GGX α² by
+// min(2σ², κ). A highlight narrower than a pixel then spreads over the pixels it touches
+// instead of sparkling as it falls on and off pixel centres; flat, smooth surfaces keep
+// their roughness (zero variance). `perceptual` is the material's roughness r (α = r²).
+const float kSpecularAaVariance = 0.15;  // k: the filter kernel's variance, in pixels²
+const float kSpecularAaThreshold = 0.2;  // κ: the most α² may grow by
+float specular_aa_roughness(float perceptual, vec3 n) {
+    vec3 du = dFdx(n), dv = dFdy(n);
+    float variance = kSpecularAaVariance * (dot(du, du) + dot(dv, dv));
+    float a = perceptual * perceptual;
+    float a2 = clamp(a * a + min(2.0 * variance, kSpecularAaThreshold), 0.0, 1.0);
+    return sqrt(sqrt(a2));
+}
+
 // ABLATE_MATERIAL's stand-in: a grey rough dielectric without textures.
 const Material kConstantMaterial = Material(vec4(0.6, 0.6, 0.6, 1.0), vec4(0.0, 0.0, 0.0, 0.5), vec4(0.0, 0.8, 1.0, 1.0),
                                             ivec4(-1), ivec4(-1, 0, 0, 0), vec4(0.0), vec4(0.0));
@@ -47,9 +64,26 @@ void main() {
     if (!ablated(ABLATE_MATERIAL)) m = materials[draw.material];
     vec4 base = m.base_color * fetch(m.textures0.x, base_color_texture, vec4(1.0));
     int alpha_mode = m.textures1.y;
-    if ((SCENE_HAS_ALPHA_MASK || ablated(UNDO_NO_DISCARD)) && alpha_mode == 1 && base.a < m.emissive_alpha_cutoff.a) discard;
+    // Alpha to coverage keeps the glTF cutoff: coverage is ½ where alpha crosses it and
+    // goes from none to full over one pixel's change of alpha (a sharpened, not a raw,
+    // alpha: raw alpha would let a 0.3-alpha texel cover a third of the pixel). The change
+    // per pixel is fetched one pixel over in x and in y, not fwidth(alpha): on lavapipe the
+    // derivative of a fetched value is wrong along a triangle's edges (its helper pixels),
+    // which drew seams of partial coverage along every inner edge of a masked mesh.
+    float coverage = 1.0;
+    if (SCENE_HAS_ALPHA_MASK && ALPHA_TO_COVERAGE) {
+        if (alpha_mode == 1) {
+            vec2 dx = dFdx(in_uv), dy = dFdy(in_uv);
+            float ax = m.base_color.a * fetch_at(m.textures0.x, base_color_texture, in_uv + dx, vec4(1.0)).a;
+            float ay = m.base_color.a * fetch_at(m.textures0.x, base_color_texture, in_uv + dy, vec4(1.0)).a;
+            float alpha_width = max(abs(ax - base.a) + abs(ay - base.a), 1e-4);
+            coverage = clamp((base.a - m.emissive_alpha_cutoff.a) / alpha_width + 0.5, 0.0, 1.0);
+        }
+    } else if ((SCENE_HAS_ALPHA_MASK || ablated(UNDO_NO_DISCARD)) && alpha_mode == 1 && base.a < m.emissive_alpha_cutoff.a) {
+        discard;
+    }
     if (ablated(ABLATE_SHADING)) {
-        out_color = vec4(base.rgb, 1.0);
+        out_color = vec4(base.rgb, coverage);
         return;
     }
 
@@ -61,12 +95,15 @@ void main() {
         lit = Reflected(in_vertex_diffuse * occlusion, in_vertex_specular * occlusion);
     } else {
         vec3 v = normalize(in_to_eye);
-        lit = shade(s, in_world, shading_normal(m, gl_FrontFacing), v, occlusion);
+        vec3 n = shading_normal(m, gl_FrontFacing);
+        // GGX models only (metallic-roughness, PBS); the material switch is uniform per draw.
+        if (SPECULAR_AA && m.textures1.z != 0 && s.model <= MODEL_PBS) s.roughness = specular_aa_roughness(s.roughness, n);
+        lit = shade(s, in_world, n, v, occlusion);
     }
     vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, emissive_texture, vec4(1.0)).rgb;
     vec3 color = surface_diffuse_color(s) * lit.diffuse + lit.specular + emissive;
     // The HDR target is half float: a 10^6-lux light on a tight lobe exceeds 65504, which a
     // driver may store as Inf. Clamp there (and drop NaN) so no frame ever holds either.
     color = mix(min(color, vec3(65504.0)), vec3(0.0), isnan(color));
-    out_color = vec4(color, alpha_mode == 2 ? base.a : 1.0);
+    out_color = vec4(color, alpha_mode == 2 ? base.a : coverage);
 }

@@ -4,7 +4,7 @@ struct Material {
     vec4 emissive_alpha_cutoff;   // rgb emissive, a alpha cutoff
     vec4 params;                  // x metallic, y roughness, z normal scale, w occlusion strength
     ivec4 textures0;              // base colour, metallic-roughness, normal, occlusion
-    ivec4 textures1;              // x emissive, y alpha mode (0 opaque, 1 mask, 2 blend)
+    ivec4 textures1;              // x emissive, y alpha mode (0 opaque, 1 mask, 2 blend), z specular AA (1 on)
     vec4 model;                   // x shading model (MODEL_*), y shininess, z ior, w smoothness
     vec4 specular;                // rgb: reflectivity (PBS) or specular colour (Lambert + Phong)
 };
@@ -26,6 +26,12 @@ bool scene_uses(uint model) { return (SCENE_SHADING_MODELS & (1u << model)) != 0
 // Some material of the scene is alpha-masked (render/passes/forward_pass.cpp). Without one
 // the fragment shader holds no `discard`, so the device may test depth before shading.
 layout(constant_id = 3) const bool SCENE_HAS_ALPHA_MASK = true;
+// MSAA with alpha to coverage (docs/rendering.md, "Anti-aliasing"): masked materials
+// output a sharpened alpha that the pipeline turns into sample coverage, instead of a
+// discard below the cutoff. Only set with more than one sample per pixel.
+layout(constant_id = 6) const bool ALPHA_TO_COVERAGE = false;
+// The scene's antialiasing.specular: materials with specular AA on widen their roughness.
+layout(constant_id = 7) const bool SPECULAR_AA = true;
 
 // Measurement only (`parallax bench --forward-ablation`, docs/performance.md): each bit
 // drops one part of the forward shaders' work to see what it costs. 0 in every real frame.

@@ -41,6 +41,9 @@ size_t bytes_per_texel(VkFormat format) {
     }
 }
 
+// The multisampled twin of a declared attachment: what a multisampled pass renders into.
+std::string msaa_twin(const std::string& image) { return image + "#msaa"; }
+
 // Where an access happens: compute passes read and write in the compute stage; graphics
 // passes may sample in the vertex stage too (the flare's depth test, the composite's exposure).
 VkPipelineStageFlags2 shader_stage(const PassIO& io) {
@@ -49,6 +52,36 @@ VkPipelineStageFlags2 shader_stage(const PassIO& io) {
 }
 
 }  // namespace
+
+std::vector<uint32_t> supported_sample_counts(const vk::VulkanContext& ctx) {
+    const VkPhysicalDeviceLimits& limits = ctx.properties().limits;
+    const VkSampleCountFlags both = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
+    std::vector<uint32_t> counts;
+    for (uint32_t n = 1; n <= 64; n *= 2)
+        if (both & n) counts.push_back(n);
+    return counts;
+}
+
+VkResolveModeFlagBits choose_depth_resolve_mode(VkPhysicalDevice device) {
+    VkPhysicalDeviceDepthStencilResolveProperties resolve{};
+    resolve.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_STENCIL_RESOLVE_PROPERTIES;
+    VkPhysicalDeviceProperties2 props{};
+    props.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+    props.pNext = &resolve;
+    vkGetPhysicalDeviceProperties2(device, &props);
+    return (resolve.supportedDepthResolveModes & VK_RESOLVE_MODE_MAX_BIT) ? VK_RESOLVE_MODE_MAX_BIT
+                                                                          : VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+}
+
+const char* to_string(VkResolveModeFlagBits mode) {
+    switch (mode) {
+        case VK_RESOLVE_MODE_MAX_BIT: return "max";
+        case VK_RESOLVE_MODE_MIN_BIT: return "min";
+        case VK_RESOLVE_MODE_AVERAGE_BIT: return "average";
+        case VK_RESOLVE_MODE_SAMPLE_ZERO_BIT: return "sample_zero";
+        default: return "none";
+    }
+}
 
 VkExtent2D fraction_of(VkExtent2D extent, uint32_t divisor) {
     auto f = [divisor](uint32_t v) { return std::max(1u, (v + divisor - 1) / divisor); };
@@ -61,7 +94,8 @@ VkExtent2D FrameExtents::panel_rendered() const {
     return panel_follows_scale ? scaled(panel, resolution_scale) : panel;
 }
 
-RenderGraph::RenderGraph(vk::VulkanContext& ctx) : ctx_(ctx) {}
+RenderGraph::RenderGraph(vk::VulkanContext& ctx)
+    : ctx_(ctx), depth_resolve_mode_(choose_depth_resolve_mode(ctx.physical_device())) {}
 
 void RenderGraph::add_pass(RenderPass* pass) { passes_.push_back(pass); }
 
@@ -149,6 +183,57 @@ std::vector<RenderGraph::Node> RenderGraph::sort_and_cull() const {
     return schedule;
 }
 
+bool RenderGraph::multisampled(const Node& node) const {
+    const PassIO& io = node.io;
+    return samples_ > 1 && io.per_view && !io.late && !io.compute && io.depth.has_value();
+}
+
+void RenderGraph::declare_multisampled_twins() {
+    twins_.clear();
+    stored_twins_.clear();
+    for (const Node& node : schedule_) {
+        if (!multisampled(node)) continue;
+        auto twin = [&](const std::string& image, const GraphImageDesc& desc, VkImageUsageFlags usage, bool clears,
+                        uint32_t mip) {
+            if (desc.mips != 1 || mip != 0 || desc.history)
+                throw std::logic_error("render graph: multisampled pass '" + node.pass->name() + "' writes '" + image +
+                                       "', which has mips or history");
+            const std::string name = msaa_twin(image);
+            // Loading a twin needs an earlier multisampled writer, whose samples are then kept.
+            if (!clears && !twins_.count(name))
+                throw std::logic_error("render graph: multisampled pass '" + node.pass->name() + "' loads '" + image +
+                                       "', which no multisampled pass wrote before");
+            if (!clears) stored_twins_.insert(name);
+            twins_.insert(name);
+            descs_.emplace(name, desc);
+            usage_[name] |= usage;
+        };
+        for (const auto& c : node.io.color)
+            twin(c.image, c.desc, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, c.clear.has_value(), c.mip);
+        twin(node.io.depth->image, node.io.depth->desc, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+             node.io.depth->clear.has_value(), 0);
+    }
+    // A twin nobody loads lives only inside its pass: transient (lazily allocated memory
+    // where the device has it, so a tiler never writes it out). In two-pass the eyes' scopes
+    // store their samples for the resolve scope after them.
+    if (mode_ == StereoMode::TwoPass) stored_twins_ = twins_;
+    for (const auto& name : twins_)
+        if (!stored_twins_.count(name)) usage_[name] |= VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+}
+
+std::vector<std::string> RenderGraph::multisampled_passes() const {
+    std::vector<std::string> names;
+    for (const Node& node : schedule_)
+        if (multisampled(node)) names.push_back(node.pass->name());
+    return names;
+}
+
+bool RenderGraph::transient_lazily_allocated() const {
+    bool any = false;
+    for (const auto& name : twins_) any |= images_.at(name).lazily_allocated();
+    return any;
+}
+
 VkExtent2D RenderGraph::extent_of(const GraphImageDesc& desc) const {
     if (desc.fixed_extent) return *desc.fixed_extent;
     return fraction_of(desc.size == SizeClass::Panel ? extents_.panel : extents_.render_full, desc.divisor);
@@ -192,6 +277,7 @@ void RenderGraph::create_images() {
     }
     for (const auto& out : outputs_) usage_[out] |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     for (const auto& out : readback_names_) usage_[out] |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    declare_multisampled_twins();
 
     images_.clear();
     states_.clear();
@@ -200,7 +286,8 @@ void RenderGraph::create_images() {
     for (const auto& [name, desc] : descs_) {
         const vk::Image& image =
             images_.emplace(name, vk::Image(ctx_, vk::ImageInfo{desc.format, extent_of(desc), desc.layers, desc.mips,
-                                                                usage_[name]}))
+                                                                usage_[name]},
+                                            twins_.count(name) ? VkSampleCountFlagBits(samples_) : VK_SAMPLE_COUNT_1_BIT))
                 .first->second;
         states_[name].assign(desc.mips, ImageState{});
         if (desc.mips > 1) make_mip_views(name, image);
@@ -241,15 +328,20 @@ void RenderGraph::make_mip_views(const std::string& name, const vk::Image& image
     }
 }
 
-void RenderGraph::compile(const FrameExtents& extents, StereoMode mode) {
+void RenderGraph::compile(const FrameExtents& extents, StereoMode mode, uint32_t samples) {
+    const std::vector<uint32_t> counts = supported_sample_counts(ctx_);
+    if (std::find(counts.begin(), counts.end(), samples) == counts.end())
+        throw std::logic_error("render graph: " + std::to_string(samples) + " samples per pixel are not supported");
     extents_ = extents;
     mode_ = mode;
+    samples_ = samples;
     reset_render_history_ = false;
     schedule_ = sort_and_cull();
     create_images();
     for (const Node& node : schedule_) {
         PassSetup setup;
         setup.view_mask = mode == StereoMode::Multiview && node.io.per_view && !node.io.compute ? 0b11u : 0u;
+        setup.samples = multisampled(node) ? VkSampleCountFlagBits(samples_) : VK_SAMPLE_COUNT_1_BIT;
         for (const auto& c : node.io.color) setup.color_formats.push_back(c.desc.format);
         if (node.io.depth) setup.depth_format = node.io.depth->desc.format;
         for (const auto& r : node.io.sampled) setup.sampled[r] = images_.at(r).view();
@@ -309,15 +401,37 @@ void RenderGraph::barriers_for(VkCommandBuffer cmd, const Node& node) {
         barrier(cmd, w.image, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                 VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 !w.keep && !w.desc.history, w.mip, 1);
-    for (const auto& c : io.color)
-        barrier(cmd, c.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
-                c.clear.has_value(), c.mip, 1);
-    if (io.depth)
-        barrier(cmd, io.depth->image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+    attachment_barriers(cmd, node);
+}
+
+void RenderGraph::attachment_barriers(VkCommandBuffer cmd, const Node& node) {
+    const PassIO& io = node.io;
+    const bool ms = multisampled(node);
+    constexpr VkPipelineStageFlags2 kColorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    constexpr VkAccessFlags2 kColorAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+    constexpr VkPipelineStageFlags2 kDepthStage =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    constexpr VkAccessFlags2 kDepthAccess =
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+    for (const auto& c : io.color) {
+        // Multisampled: the pass draws into the twin; the resolve overwrites the declared
+        // image (its old contents are not needed), in the colour-output stage.
+        if (ms) barrier(cmd, msaa_twin(c.image), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage, kColorAccess,
+                        c.clear.has_value());
+        barrier(cmd, c.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage, kColorAccess,
+                ms || c.clear.has_value(), c.mip, 1);
+    }
+    if (!io.depth) return;
+    if (ms) {
+        barrier(cmd, msaa_twin(io.depth->image), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kDepthStage, kDepthAccess,
                 io.depth->clear.has_value());
+        // Resolves of depth also run in the colour-output stage with colour-attachment access.
+        barrier(cmd, io.depth->image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kColorStage | kDepthStage,
+                kColorAccess | kDepthAccess, true);
+    } else {
+        barrier(cmd, io.depth->image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kDepthStage, kDepthAccess,
+                io.depth->clear.has_value());
+    }
 }
 
 void RenderGraph::clear_history(VkCommandBuffer cmd) {
@@ -417,36 +531,73 @@ void RenderGraph::record_node(VkCommandBuffer cmd, const Node& node) {
         run(std::nullopt);
     } else {
         for (uint32_t eye = 0; eye < 2; ++eye) run(eye);
+        if (multisampled(node)) resolve_both_eyes(cmd, node, extent);
     }
 }
 
+void RenderGraph::resolve_both_eyes(VkCommandBuffer cmd, const Node& node, VkExtent2D extent) {
+    // The eyes' scopes stored their samples; this scope loads them (all layers) and resolves.
+    for (const auto& c : node.io.color)
+        barrier(cmd, msaa_twin(c.image), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, false);
+    barrier(cmd, msaa_twin(node.io.depth->image), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT |
+                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
+            false);
+    begin_rendering(cmd, node, extent, std::nullopt, Scope::ResolveOnly);
+    vkCmdEndRendering(cmd);
+}
+
 void RenderGraph::begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent,
-                                  std::optional<uint32_t> layer) {
+                                  std::optional<uint32_t> layer, Scope scope) {
+    const bool ms = multisampled(node);
+    // Multisampled: render into the twin and resolve into the declared image, at the end of
+    // the multiview scope, or in two-pass in a scope of its own after both eyes' (see
+    // resolve_both_eyes in the header): there the eyes' scopes store the samples.
+    const bool resolve = ms && (mode_ == StereoMode::Multiview || scope == Scope::ResolveOnly);
+    auto target = [&](VkRenderingAttachmentInfo& info, const std::string& image, uint32_t mip, VkImageLayout layout,
+                      VkResolveModeFlagBits mode) {
+        info.imageLayout = layout;
+        info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        if (!ms) {
+            info.imageView = attachment_view(image, mip, layer);
+            return;
+        }
+        const std::string twin = msaa_twin(image);
+        info.imageView = attachment_view(twin, 0, layer);
+        if (!stored_twins_.count(twin)) info.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        if (!resolve) return;
+        info.resolveMode = mode;
+        info.resolveImageView = attachment_view(image, mip, layer);
+        info.resolveImageLayout = layout;
+    };
+    const bool load_only = scope == Scope::ResolveOnly;
     std::vector<VkRenderingAttachmentInfo> colors;
     for (const auto& c : node.io.color) {
         VkRenderingAttachmentInfo info{};
         info.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-        info.imageView = attachment_view(c.image, c.mip, layer);
-        info.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        info.loadOp = c.clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-        info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        // The graph's colour formats are float or UNORM: the average is the pixel's coverage-weighted colour.
+        target(info, c.image, c.mip, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_RESOLVE_MODE_AVERAGE_BIT);
+        info.loadOp = c.clear && !load_only ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
         if (c.clear) std::copy(c.clear->begin(), c.clear->end(), info.clearValue.color.float32);
         colors.push_back(info);
     }
     VkRenderingAttachmentInfo depth{};
     depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
     if (node.io.depth) {
-        depth.imageView = attachment_view(node.io.depth->image, 0, layer);
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        depth.loadOp = node.io.depth->clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        target(depth, node.io.depth->image, 0, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depth_resolve_mode_);
+        depth.loadOp = node.io.depth->clear && !load_only ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
         depth.clearValue.depthStencil = {node.io.depth->clear.value_or(0.0f), 0};
     }
     VkRenderingInfo info{};
     info.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
     info.renderArea = {{0, 0}, extent};
-    info.layerCount = 1;
-    info.viewMask = layer ? 0u : 0b11u;
+    // A resolve-only scope covers both layers without multiview (its views are the arrays).
+    info.layerCount = load_only ? 2u : 1u;
+    info.viewMask = layer || load_only ? 0u : 0b11u;
     info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
     info.pColorAttachments = colors.data();
     info.pDepthAttachment = node.io.depth ? &depth : nullptr;

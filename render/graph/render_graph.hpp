@@ -19,10 +19,20 @@
 //   in render pixels, after a change of the resolution scale;
 // - read-backs (add_readback): small images copied to host-visible memory right after
 //   their writer, readable after the frame's fence (the exposure for the report).
+//
+// Multisampling (docs/rendering.md, "Anti-aliasing") is a property of the frame, not of a
+// pass: compile() takes the sample count. A pass that draws the scene's geometry — an eye
+// pass (per view, not late, not compute) with a depth attachment — then renders into
+// multisampled twins of its colour and depth attachments, which the graph creates
+// (transient where no later pass loads them) and resolves into the images the pass
+// declared at the end of its rendering scope: colour by the average, depth by
+// depth_resolve_mode(). Passes declare nothing new; they build their pipelines for
+// PassSetup::samples. Every later pass reads the resolved, single-sampled images.
 #include <array>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -119,6 +129,7 @@ enum class FramePhase { All, Scene, Composite };
 
 struct PassSetup {
     uint32_t view_mask = 0;  // pipeline view mask: 0b11 multiview, 0 two-pass
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the pass's attachments' (see the top)
     std::vector<VkFormat> color_formats;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     // Sampled inputs by name (array views), valid until the next compile.
@@ -158,6 +169,16 @@ struct FrameExtents {
     VkExtent2D panel_rendered() const;  // the panel viewport
 };
 
+// The sample counts this device renders colour and depth attachments at (1 always).
+std::vector<uint32_t> supported_sample_counts(const vk::VulkanContext& ctx);
+// How multisampled depth is resolved: the later passes that read depth (depth of field,
+// motion blur, the flare's occlusion test) want the nearest surface of the pixel, which in
+// reverse-Z is the largest value: MAX where the device offers it, else SAMPLE_ZERO (a depth
+// some surface really has, never an average of two; lavapipe offers only SAMPLE_ZERO and
+// AVERAGE).
+VkResolveModeFlagBits choose_depth_resolve_mode(VkPhysicalDevice device);
+const char* to_string(VkResolveModeFlagBits mode);
+
 class RenderGraph {
 public:
     explicit RenderGraph(vk::VulkanContext& ctx);
@@ -171,7 +192,8 @@ public:
     // fence), tightly packed.
     std::vector<uint8_t> readback(const std::string& image, uint32_t layer = 0) const;
 
-    void compile(const FrameExtents& extents, StereoMode mode);
+    // `samples`: the frame's MSAA count, one of supported_sample_counts().
+    void compile(const FrameExtents& extents, StereoMode mode, uint32_t samples = 1);
     // A new scale invalidates the history images measured in render pixels.
     void set_resolution_scale(float scale);
     // History images read as zero in the next frame (a time jump, a discontinuity).
@@ -184,6 +206,12 @@ public:
     const FrameExtents& extents() const { return extents_; }
     // The passes that run, in order (after culling).
     std::vector<std::string> pass_names() const;
+    uint32_t samples() const { return samples_; }
+    VkResolveModeFlagBits depth_resolve_mode() const { return depth_resolve_mode_; }
+    // The passes that render multisampled, and whether their transient twins got lazily
+    // allocated memory (false on lavapipe, which has no such memory type).
+    std::vector<std::string> multisampled_passes() const;
+    bool transient_lazily_allocated() const;
 
 private:
     struct ImageState {
@@ -202,6 +230,8 @@ private:
     };
 
     std::vector<Node> sort_and_cull() const;
+    bool multisampled(const Node& node) const;
+    void declare_multisampled_twins();
     void create_images();
     VkExtent2D extent_of(const GraphImageDesc& desc) const;
     VkExtent2D viewport_of(const Node& node) const;
@@ -214,8 +244,17 @@ private:
     void make_mip_views(const std::string& name, const vk::Image& image);
     void copy_readbacks(VkCommandBuffer cmd, const Node& node);
     VkImageView attachment_view(const std::string& name, uint32_t mip, std::optional<uint32_t> layer) const;
+    void attachment_barriers(VkCommandBuffer cmd, const Node& node);
     void record_node(VkCommandBuffer cmd, const Node& node);
-    void begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent, std::optional<uint32_t> layer);
+    // Draw: the pass's scope. ResolveOnly: a scope that only loads a multisampled pass's
+    // twins (both layers) and resolves them.
+    enum class Scope { Draw, ResolveOnly };
+    void begin_rendering(VkCommandBuffer cmd, const Node& node, VkExtent2D extent, std::optional<uint32_t> layer,
+                         Scope scope = Scope::Draw);
+    // Two-pass multisampling resolves both eyes in one scope after the eyes' scopes instead
+    // of each eye's scope resolving its own layer: lavapipe (Mesa 22.3) resolves from and
+    // into layer 0 whatever layer the views start at, which left the right eye unresolved.
+    void resolve_both_eyes(VkCommandBuffer cmd, const Node& node, VkExtent2D extent);
 
     vk::VulkanContext& ctx_;
     std::vector<RenderPass*> passes_;
@@ -234,6 +273,10 @@ private:
     bool reset_render_history_ = false;
     FrameExtents extents_;
     StereoMode mode_ = StereoMode::Multiview;
+    uint32_t samples_ = 1;
+    VkResolveModeFlagBits depth_resolve_mode_ = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+    std::set<std::string> twins_;         // the multisampled twins' names (msaa_twin())
+    std::set<std::string> stored_twins_;  // twins a later multisampled pass loads: kept, not transient
 };
 
 }  // namespace parallax

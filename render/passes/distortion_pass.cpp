@@ -1,12 +1,14 @@
 #include "render/passes/distortion_pass.hpp"
 
+#include <utility>
+
 #include "shaders/distortion.frag.spv.h"
 #include "shaders/distortion.vert.spv.h"
 
 namespace parallax {
 
-DistortionPass::DistortionPass(vk::VulkanContext& ctx, const FrameResources& frame, bool distort)
-    : FullscreenPass(ctx, frame, "display_color", distortion_frag_spv, distortion_vert_spv), distort_(distort) {}
+DistortionPass::DistortionPass(vk::VulkanContext& ctx, const FrameResources& frame, bool distort, std::string input)
+    : FullscreenPass(ctx, frame, std::move(input), distortion_frag_spv, distortion_vert_spv), distort_(distort) {}
 
 PassIO panel_pass_io(const std::string& input) {
     PassIO io;

@@ -15,7 +15,8 @@ PassIO panel_pass_io(const std::string& input);
 
 class DistortionPass final : public FullscreenPass {
 public:
-    DistortionPass(vk::VulkanContext& ctx, const FrameResources& frame, bool distort);
+    // `input`: the display-encoded eye images (display_color, or the post filter's output).
+    DistortionPass(vk::VulkanContext& ctx, const FrameResources& frame, bool distort, std::string input = "display_color");
 
     std::string name() const override { return distort_ ? "distortion" : "panel_resample"; }
     PassIO declare() const override;

@@ -107,8 +107,9 @@ void ForwardPass::prepare(const PassSetup& setup) {
     if (spot_shadowed_)
         vk::write_image_descriptor(ctx_.device(), frame_set_, 6, 0, setup.sampled.at(kSpotShadowMapImage),
                                    shadow_sampler_);
-    if (setup.view_mask == view_mask_) return;
+    if (setup.view_mask == view_mask_ && setup.samples == samples_) return;
     view_mask_ = setup.view_mask;
+    samples_ = setup.samples;
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = forward_vert_spv;
     desc.fragment_spirv = forward_frag_spv;
@@ -126,20 +127,28 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.depth_write = true;
     desc.depth_compare = VK_COMPARE_OP_GREATER;
     desc.view_mask = setup.view_mask;
+    desc.samples = setup.samples;  // the frame's MSAA count: the graph multisamples geometry passes
     // By constant_id: 0 SCENE_HAS_CASCADES and 1 SCENE_HAS_SPOT_SHADOW (no shadow code
     // without the maps, shaders/shadow_sampling.glsl), 2 SCENE_SHADING_MODELS (only the
     // models the materials use), 3 SCENE_HAS_ALPHA_MASK (no discard without a masked
     // material: depth can be tested before shading), 5 FORWARD_ABLATION (measurement
     // only; all in shaders/material.glsl), 4 SCENE_LIGHT_COUNT (shaders/shading.glsl: a
-    // constant light loop, the count FrameResources::set_lights writes).
+    // constant light loop, the count FrameResources::set_lights writes), 6
+    // ALPHA_TO_COVERAGE (masked materials' alpha becomes sample coverage: only with MSAA),
+    // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top).
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
+    const bool alpha_to_coverage =
+        alpha_mask && scene_.antialiasing.alpha_to_coverage && setup.samples != VK_SAMPLE_COUNT_1_BIT;
     desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials()),
-                           uint32_t(alpha_mask), light_count, ablation_};
+                           uint32_t(alpha_mask), light_count, ablation_, uint32_t(alpha_to_coverage),
+                           uint32_t(scene_.antialiasing.specular)};
     VkDevice device = ctx_.device();
+    desc.alpha_to_coverage = alpha_to_coverage;  // opaque materials write alpha 1: full coverage
     opaque_ = vk::make_graphics_pipeline(device, desc);
 
+    desc.alpha_to_coverage = false;
     desc.depth_write = false;
     desc.alpha_blend = true;
     blended_ = vk::make_graphics_pipeline(device, desc);

@@ -74,6 +74,7 @@ private:
     VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
     vk::Handle<VkPipelineLayout> layout_;
     uint32_t view_mask_ = ~0u;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     vk::Handle<VkPipeline> opaque_;
     vk::Handle<VkPipeline> blended_;
     vk::Handle<VkPipeline> sky_;

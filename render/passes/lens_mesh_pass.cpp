@@ -1,6 +1,7 @@
 #include "render/passes/lens_mesh_pass.hpp"
 
 #include <cstddef>
+#include <utility>
 
 #include "render/lens_mesh.hpp"
 #include "render/passes/distortion_pass.hpp"
@@ -9,8 +10,9 @@
 
 namespace parallax {
 
-LensMeshPass::LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells)
-    : FullscreenPass(ctx, frame, "display_color", lens_mesh_frag_spv, lens_mesh_vert_spv),
+LensMeshPass::LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
+                           std::string input)
+    : FullscreenPass(ctx, frame, std::move(input), lens_mesh_frag_spv, lens_mesh_vert_spv),
       cells_(cells),
       one_fetch_(hmd.distortion.chroma[0] == hmd.distortion.chroma[1] &&
                  hmd.distortion.chroma[1] == hmd.distortion.chroma[2]) {

@@ -13,7 +13,9 @@ namespace parallax {
 
 class LensMeshPass final : public FullscreenPass {
 public:
-    LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells);
+    // `input`: the display-encoded eye images (display_color, or the post filter's output).
+    LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
+                 std::string input = "display_color");
 
     std::string name() const override { return "lens_mesh"; }
     PassIO declare() const override;

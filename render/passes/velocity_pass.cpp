@@ -36,8 +36,9 @@ PassIO VelocityPass::declare() const {
 }
 
 void VelocityPass::prepare(const PassSetup& setup) {
-    if (setup.view_mask == view_mask_) return;
+    if (setup.view_mask == view_mask_ && setup.samples == samples_) return;
     view_mask_ = setup.view_mask;
+    samples_ = setup.samples;
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = velocity_vert_spv;
     desc.fragment_spirv = velocity_frag_spv;
@@ -49,6 +50,7 @@ void VelocityPass::prepare(const PassSetup& setup) {
     desc.depth_test = true;
     desc.depth_write = true;
     desc.view_mask = setup.view_mask;
+    desc.samples = setup.samples;  // the frame's MSAA count: the graph multisamples geometry passes
     desc.specialization = {head_motion_ ? 1u : 0u};
     pipeline_ = vk::make_graphics_pipeline(ctx_.device(), desc);
 }

@@ -48,6 +48,7 @@ private:
     FrameUniformSet frame_set_;
     vk::Handle<VkPipelineLayout> layout_;
     uint32_t view_mask_ = ~0u;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     vk::Handle<VkPipeline> pipeline_;
 };
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/scene/antialiasing.hpp"
 #include "render/scene/effects.hpp"
 
 namespace parallax {
@@ -75,6 +76,10 @@ struct Material {
     int emissive_texture = -1;
     ShadingModel model = ShadingModel::MetallicRoughness;
     ShadingRate rate = ShadingRate::PerPixel;
+    // Specular anti-aliasing (docs/rendering.md, "Anti-aliasing"): GGX roughness widened by
+    // the screen-space variance of the normal, so that highlights do not sparkle; per
+    // material, on unless the scene file's materials.NAME.specular_aa says false.
+    bool specular_aa = true;
     glm::vec3 reflectivity{0.04f};  // Pbs: fraction reflected at the surface, per channel
     float smoothness = 0.5f;        // Pbs: 1 = mirror; roughness = 1 − smoothness
     glm::vec3 specular{0.04f};      // LambertPhong: specular colour k_s (diffuse k_d = base colour)
@@ -165,6 +170,8 @@ struct Scene {
     Environment environment;
     glm::vec3 background{0.0f};
     Effects effects;  // post-processing the scene asks for (scene files only)
+    // Scene files only (absent: none, not even specular AA); --msaa replaces its sample count.
+    Antialiasing antialiasing = kNoAntialiasing;
 };
 
 }  // namespace parallax

@@ -42,6 +42,7 @@ public:
         }
         if (const json* m = o.optional("materials")) override_materials(*m, scene);
         if (const json* fx = o.optional("effects")) scene.effects = effects(*fx, "effects");
+        if (const json* aa = o.optional("antialiasing")) scene.antialiasing = antialiasing(*aa);
         o.finish();
         return scene;
     }
@@ -116,6 +117,27 @@ private:
         read(o, e);
         o.finish();
         return e;
+    }
+
+    // Whether the device has the sample count is the renderer's check (it knows the device).
+    Antialiasing antialiasing(const json& v) const {
+        strict::Object o(v, source_, "antialiasing");
+        Antialiasing aa;
+        if (const json* n = o.optional("msaa")) {
+            const int64_t samples = strict::integer_in(*n, source_, o.path("msaa"), 1, 64);
+            if ((samples & (samples - 1)) != 0)
+                strict::fail(source_, o.path("msaa"), "expected a power of two (1, 2, 4, 8, 16, 32 or 64)");
+            aa.msaa = uint32_t(samples);
+        }
+        boolean(o, "alpha_to_coverage", aa.alpha_to_coverage);
+        boolean(o, "specular", aa.specular);
+        if (const json* p = o.optional("post")) {
+            const std::string& post = strict::string(*p, source_, o.path("post"));
+            if (post == "fxaa") aa.post = PostFilter::Fxaa;
+            else if (post != "none") strict::fail(source_, o.path("post"), "expected \"none\" or \"fxaa\"");
+        }
+        o.finish();
+        return aa;
     }
 
     Effects effects(const json& v, const std::string& path) const {
@@ -233,6 +255,7 @@ private:
             else if (rate == "per_vertex") m.rate = ShadingRate::PerVertex;
             else strict::fail(source_, o.path("rate"), "expected \"per_pixel\" or \"per_vertex\"");
         }
+        boolean(o, "specular_aa", m.specular_aa);
         o.finish();
     }
 

@@ -30,7 +30,8 @@ bool is_depth_format(VkFormat format) {
            format == VK_FORMAT_D24_UNORM_S8_UINT || format == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
-Image::Image(VulkanContext& ctx, const ImageInfo& info) : info_(info) {
+Image::Image(VulkanContext& ctx, const ImageInfo& info, VkSampleCountFlagBits samples)
+    : info_(info), samples_(samples) {
     VkDevice device = ctx.device();
     VkImageCreateInfo create{};
     create.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
@@ -39,7 +40,7 @@ Image::Image(VulkanContext& ctx, const ImageInfo& info) : info_(info) {
     create.extent = {info.extent.width, info.extent.height, 1};
     create.mipLevels = info.mip_levels;
     create.arrayLayers = info.layers;
-    create.samples = VK_SAMPLE_COUNT_1_BIT;
+    create.samples = samples;
     create.tiling = VK_IMAGE_TILING_OPTIMAL;
     create.usage = info.usage;
     create.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -47,7 +48,14 @@ Image::Image(VulkanContext& ctx, const ImageInfo& info) : info_(info) {
     PX_VK(vkCreateImage(device, &create, nullptr, &image));
     image_ = Handle<VkImage>(image, [device](VkImage i) { vkDestroyImage(device, i, nullptr); });
 
-    memory_ = bind_new_memory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    VkMemoryPropertyFlags memory = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    if (info.usage & VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT) {
+        VkMemoryRequirements req;
+        vkGetImageMemoryRequirements(device, image, &req);
+        lazily_allocated_ = ctx.has_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_LAZILY_ALLOCATED_BIT);
+        if (lazily_allocated_) memory = VK_MEMORY_PROPERTY_LAZILY_ALLOCATED_BIT;
+    }
+    memory_ = bind_new_memory(ctx, image, memory);
 
     view_ = make_view(device, image, info, aspect(), 0, info.layers);
     for (uint32_t layer = 0; layer < info.layers && info.layers > 1; ++layer)

@@ -19,16 +19,23 @@ struct ImageInfo {
 class Image {
 public:
     Image() = default;
-    Image(VulkanContext& ctx, const ImageInfo& info);
+    // `samples` > 1: a multisampled attachment (one mip). With TRANSIENT_ATTACHMENT in the
+    // usage its memory is lazily allocated where the device offers such memory (a tiler
+    // then never backs it), device-local otherwise.
+    Image(VulkanContext& ctx, const ImageInfo& info, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
     VkImage get() const { return image_; }
     VkImageView view() const { return view_; }
     VkImageView layer_view(uint32_t layer) const { return layer_views_[layer]; }
     const ImageInfo& info() const { return info_; }
     VkImageAspectFlags aspect() const;
+    VkSampleCountFlagBits samples() const { return samples_; }
+    bool lazily_allocated() const { return lazily_allocated_; }
 
 private:
     ImageInfo info_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    bool lazily_allocated_ = false;
     Handle<VkDeviceMemory> memory_;
     Handle<VkImage> image_;
     Handle<VkImageView> view_;

@@ -27,6 +27,8 @@ struct GraphicsPipelineDesc {
     bool alpha_blend = false;
     bool additive_blend = false;  // destination + source (light added onto light: the lens flare)
     uint32_t view_mask = 0;  // 0b11 for multiview stereo
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' (PassSetup::samples)
+    bool alpha_to_coverage = false;  // output alpha → sample coverage (only with samples > 1)
     std::vector<uint32_t> specialization;  // constant_id i = specialization[i], both stages
 };
 

@@ -234,6 +234,12 @@ uint32_t VulkanContext::memory_type(uint32_t type_bits, VkMemoryPropertyFlags fl
     throw std::runtime_error("no Vulkan memory type with the requested properties");
 }
 
+bool VulkanContext::has_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+        if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return true;
+    return false;
+}
+
 std::vector<std::string> VulkanContext::validation_messages() const {
     std::lock_guard lock(messages_mutex_);
     return messages_;

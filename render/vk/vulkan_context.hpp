@@ -43,6 +43,9 @@ public:
     bool pipeline_statistics() const { return pipeline_statistics_; }
 
     uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+    // Whether some memory type of `type_bits` has all of `flags` (lazily allocated memory
+    // for transient attachments is optional: lavapipe has none).
+    bool has_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
 
     bool validation_enabled() const { return validation_; }
     uint32_t validation_message_count() const { return validation_messages_.load(); }

@@ -13,6 +13,7 @@
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
+#include "runtime/antialiasing_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/shading_rate_knob.hpp"
@@ -50,6 +51,7 @@ struct ViewFlags {
     double seconds = 0.0;  // 0: until the window closes (or the trace ends)
     float scale = 1.0f;
     std::string distortion = "mesh";
+    uint32_t msaa = 0;  // --msaa; 0: the scene's
     std::string report;
     DeviceFlags device;
 };
@@ -153,6 +155,7 @@ int run_view(const ViewFlags& flags) {
     check_flags(flags);
     RendererOptions renderer_options;
     apply_distortion_option(flags.distortion, renderer_options);
+    apply_msaa_option(flags.msaa, renderer_options);
     const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -258,6 +261,7 @@ int run_view(const ViewFlags& flags) {
                      feed.live_predictor ? feed.live_predictor->rejected_samples() : uint64_t{0}},
                     {"stereo", to_string(stereo.mode)},
                     {"device", ctx.device_name()},
+                    {"antialiasing", antialiasing_report(renderer)},
                     {"frame_budget_ms", 1e-6 * double(loop.frame_budget_ns())},
                     {"wall_s", wall_s},
                     {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)}};
@@ -280,6 +284,7 @@ void register_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--seconds", flags->seconds, "Stop after this long (default: when the window closes or the trace ends)");
     cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
     add_distortion_option(*cmd, flags->distortion);
+    add_msaa_option(*cmd, flags->msaa);
     cmd->add_option("--report", flags->report, "Also write the replay report JSON");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] { result.exit_code = run_view(*flags); });

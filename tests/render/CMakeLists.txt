@@ -86,3 +86,7 @@ parallax_add_test(render_camera_effects_test dof_test.cpp motion_blur_test.cpp g
 target_link_libraries(render_camera_effects_test PRIVATE parallax_render_testing)
 parallax_add_test(render_camera_effects_tradeoff_test camera_effects_tradeoff_test.cpp glare_testing.cpp)
 target_link_libraries(render_camera_effects_tradeoff_test PRIVATE parallax_render_testing parallax_commands)
+
+# Anti-aliasing: MSAA coverage and depth resolve, alpha to coverage (docs/rendering.md).
+parallax_add_test(render_antialiasing_test antialiasing_test.cpp)
+target_link_libraries(render_antialiasing_test PRIVATE parallax_render_testing)
