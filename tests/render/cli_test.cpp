@@ -217,3 +217,41 @@ TEST_F(CliTest, MalformedValidatorFiles) {
 }
 
 }  // namespace
+
+// Anti-aliasing from the scene file and --msaa: the report says what ran; a count the
+// device lacks is one line naming the counts it has, exit 2, nothing written.
+TEST_F(CliTest, MsaaAndThePostFilterAreReported) {
+    std::ofstream(dir_ / "aa.json") << R"({"background": [0.2, 0.2, 0.2],
+        "antialiasing": {"msaa": 1, "alpha_to_coverage": true, "specular": false, "post": "fxaa"}})";
+    const CliRun run = render((dir_ / "aa.json").string(), "--msaa 4 --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "fxaa", "lens_mesh"}));
+    const auto& aa = report["antialiasing"];
+    EXPECT_EQ(aa["msaa"], 4) << "--msaa replaces the scene's count";
+    EXPECT_EQ(aa["multisampled_passes"], (nlohmann::json{"forward"}));
+    EXPECT_TRUE(aa["depth_resolve"] == "sample_zero" || aa["depth_resolve"] == "max") << aa;
+    EXPECT_EQ(aa["specular"], false);
+    EXPECT_EQ(aa["post"], "fxaa");
+    EXPECT_EQ(aa["alpha_to_coverage"], false) << "no masked material in the scene";
+}
+
+TEST_F(CliTest, MsaaCountTheDeviceLacksExitsTwoNamingTheSupportedCounts) {
+    const CliRun run = render("", "--msaa 3 --report " + (dir_ / "report.json").string());
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_NE(run.err.find("--msaa 3"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("supports only 1"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+    std::ofstream(dir_ / "aa.json") << R"({"antialiasing": {"msaa": 6}})";
+    const CliRun file = render((dir_ / "aa.json").string());
+    EXPECT_EQ(file.exit_code, 2);
+    EXPECT_NE(file.err.find("aa.json: antialiasing.msaa: expected a power of two"), std::string::npos) << file.err;
+    std::ofstream(dir_ / "aa.json") << R"({"antialiasing": {"post": "taa"}})";
+    EXPECT_EQ(render((dir_ / "aa.json").string()).exit_code, 2);
+    std::ofstream(dir_ / "aa.json") << R"({"antialiasing": {"msaa": 4, "temporal": true}})";
+    const CliRun unknown = render((dir_ / "aa.json").string());
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_NE(unknown.err.find("antialiasing.temporal: unknown field"), std::string::npos) << unknown.err;
+}
