@@ -126,7 +126,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     composite_ = std::make_unique<CompositePass>(ctx, *frame_, tone_map_input_, scene.effects.tonemap,
                                                  kDisplayColorFormat, glare);
     if (scene.antialiasing.post == PostFilter::Fxaa) fxaa_ = std::make_unique<FxaaPass>(ctx, *frame_, "display_color");
-    panel_ = make_panel_pass(ctx, *frame_, hmd, options, fxaa_ ? kFxaaImage : "display_color");
+    panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image());
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
@@ -143,6 +143,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output(hdr_output_image());
     if (options.depth_output) graph_.add_output("depth");
+    if (options.display_output) graph_.add_output(display_image());
     if (exposure_) graph_.add_readback("exposure");
     if (options.work_counters) counters_ = std::make_unique<PassStatistics>(ctx, kMaxTimedPasses);
     uploaded_before_ = frame_->uploaded_bytes();
@@ -358,6 +359,8 @@ void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
     work.passes.push_back({"bloom_blur_y", quarter, kGlareFormat, blur, false});
 }
 
+const char* StereoRenderer::display_image() const { return fxaa_ ? kFxaaImage : "display_color"; }
+
 const char* StereoRenderer::hdr_output_image() const {
     return bloom_bright_ || flare_ || !camera_blur_image_.empty() ? kHdrEffectsImage : tone_map_input_.c_str();
 }
@@ -488,15 +491,17 @@ StereoImages StereoRenderer::read_back() {
     images.panel_width = panel.width;
     images.panel_height = panel.height;
     for (uint32_t eye = 0; eye < 2; ++eye) images.panel[eye] = read_layer(ctx_, graph_.image("panel"), eye, panel, 4);
+    const VkExtent2D render = ext.render();
+    images.hdr_width = render.width;  // of every render-resolution image: hdr, depth, display
+    images.hdr_height = render.height;
     if (options_.hdr_output) {
-        const VkExtent2D render = ext.render();
-        images.hdr_width = render.width;
-        images.hdr_height = render.height;
         for (uint32_t eye = 0; eye < 2; ++eye)
             images.hdr[eye] = halves_to_floats(read_layer(ctx_, graph_.image(hdr_output_image()), eye, render, 8));
     }
+    if (options_.display_output)
+        for (uint32_t eye = 0; eye < 2; ++eye)
+            images.display[eye] = read_layer(ctx_, graph_.image(display_image()), eye, render, 4);
     if (options_.depth_output) {
-        const VkExtent2D render = ext.render();
         for (uint32_t eye = 0; eye < 2; ++eye) {
             const std::vector<uint8_t> bytes = read_layer(ctx_, graph_.image("depth"), eye, render, 4);
             images.depth[eye].resize(bytes.size() / 4);

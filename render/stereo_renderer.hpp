@@ -54,6 +54,10 @@ struct RendererOptions {
     uint32_t lens_mesh_cells = kDefaultLensMeshCells;  // per axis per eye (lens_mesh.hpp)
     bool hdr_output = false;        // keep the HDR eye images for read_back()
     bool depth_output = false;      // keep the eye depth (resolved, reverse-Z) for read_back()
+    // Keep the display-encoded eye images (after the post filter, before the lens) for
+    // read_back(): what anti-aliasing changes, at render resolution (`tradeoff --knob
+    // antialiasing`).
+    bool display_output = false;
     float resolution_scale = 1.0f;  // of the eye resolution; the governor's first knob
     bool panel_follows_scale = false;  // scale the panel passes too (simulated displays only)
     // One cascade set per eye instead of one shared set: only to measure what sharing saves.
@@ -102,9 +106,11 @@ struct FrameStats {
 struct StereoImages {
     uint32_t panel_width = 0, panel_height = 0;
     std::array<std::vector<uint8_t>, 2> panel;  // RGBA8, sRGB-encoded, rows top to bottom
-    uint32_t hdr_width = 0, hdr_height = 0;
+    uint32_t hdr_width = 0, hdr_height = 0;     // the render resolution: of hdr, depth and display
     std::array<std::vector<float>, 2> hdr;      // linear RGBA, render resolution (if hdr_output)
     std::array<std::vector<float>, 2> depth;    // reverse-Z (0 far), render resolution (if depth_output)
+    // RGBA8, sRGB-encoded, render resolution (if display_output): the image the lens pass reads.
+    std::array<std::vector<uint8_t>, 2> display;
 };
 
 // One-off work done at set-up, before the first frame (not a render-graph pass).
@@ -182,6 +188,8 @@ private:
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
     // and flare when the scene has them).
     const char* hdr_output_image() const;
+    // The display-encoded eye image the panel pass reads: the post filter's, else composite's.
+    const char* display_image() const;
 
     vk::VulkanContext& ctx_;
     HmdProfile hmd_;

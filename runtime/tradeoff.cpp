@@ -10,6 +10,7 @@
 
 #include "base/input_error.hpp"
 #include "render/lens_density.hpp"
+#include "runtime/antialiasing_error.hpp"
 #include "runtime/frame/budget_governor.hpp"
 
 namespace parallax {
@@ -98,6 +99,18 @@ TradeoffSetting resolution_setting(double relative) {
     return s;
 }
 
+// Antialiasing: the scene's block with these options; `msaa` 1 and no specular AA and no
+// post filter is the frame without anti-aliasing that every cost is a ratio to.
+TradeoffSetting antialiasing_setting(const Scene& scene, uint32_t msaa, bool specular, PostFilter post) {
+    TradeoffSetting s;
+    s.antialiasing = scene.antialiasing;
+    s.antialiasing->msaa = msaa;
+    s.antialiasing->specular = specular;
+    s.antialiasing->post = post;
+    s.label = std::to_string(msaa) + "x MSAA" + (specular ? " +specular" : "") + (post == PostFilter::Fxaa ? " +FXAA" : "");
+    return s;
+}
+
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -120,6 +133,11 @@ struct Slot {
     TradeoffKnob knob = TradeoffKnob::Shadows;
     int64_t display_time_ns = 1'000'000'000;  // MotionBlur: the frames' predicted display times
     int64_t frame_ns = 11'111'111;            // one refresh of the headset
+    // Antialiasing: frames rendered so far (the turn's step), the last frame's display
+    // images (display-linear, at the test resolution) and the shimmer between frames.
+    int frame_index = 0;
+    std::array<std::vector<float>, 2> display;
+    ShimmerAccumulator shimmer;
 };
 
 // What the knob costs per frame: the passes it changes.
@@ -128,7 +146,9 @@ double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
         return pass_ms(stats, "bloom_bright") + pass_ms(stats, "bloom_blur_x") + pass_ms(stats, "bloom_blur_y");
     if (knob == TradeoffKnob::Dof) return pass_ms(stats, "dof");
     if (knob == TradeoffKnob::MotionBlur) return pass_ms(stats, "velocity") + pass_ms(stats, "motion_blur");
-    if (knob == TradeoffKnob::Resolution) return stats.gpu_ms;  // every pass at render size, and the panel's
+    // Resolution: every pass at render size, and the panel's; antialiasing: the geometry
+    // passes' samples, the resolve scopes and the post filter.
+    if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing) return stats.gpu_ms;
     return pass_ms(stats, "shadow") + pass_ms(stats, "forward");
 }
 
@@ -147,15 +167,27 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
         if (setting.dof) slot->scene->effects.dof = setting.dof;
         if (setting.motion_blur) slot->scene->effects.motion_blur = setting.motion_blur;
     }
+    if (run.knob == TradeoffKnob::Antialiasing) {
+        slot->scene = base;
+        slot->scene->antialiasing = *setting.antialiasing;
+    }
     slot->frame_ns = int64_t(std::llround(1e9 / hmd.refresh_hz));
     RendererOptions options;
+    options.display_output = run.knob == TradeoffKnob::Antialiasing;
+    options.depth_output = setting.supersample > 1;  // the reference's silhouettes
+    HmdProfile eye = hmd;
+    if (setting.supersample > 1) {
+        for (uint32_t& n : eye.eye_resolution) n *= setting.supersample;
+        options.distortion = false;
+        options.panel_follows_scale = true;
+    }
     options.stereo = run.stereo;
     options.hdr_output = true;
     options.resolution_scale = float(run.scale * setting.relative_scale);
     options.shadow_per_eye = setting.shadow_per_eye;
     if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
     options.per_vertex_beyond = setting.per_vertex_beyond;
-    slot->renderer = std::make_unique<StereoRenderer>(ctx, hmd, slot->scene ? *slot->scene : base, options);
+    slot->renderer = std::make_unique<StereoRenderer>(ctx, eye, slot->scene ? *slot->scene : base, options);
     slot->result.setting = setting;
     for (const SetupStep& step : slot->renderer->setup_steps())
         if (step.step == "ibl") {
@@ -177,6 +209,12 @@ void render_frame(Slot& slot, const Pose& pose, bool measured) {
         slot.display_time_ns += slot.frame_ns;
         stats = slot.renderer->render(pose, slot.display_time_ns);
         slot.display_time_ns += slot.frame_ns;
+    } else if (slot.knob == TradeoffKnob::Antialiasing) {
+        // The slow turn: one refresh's yaw further each frame.
+        const double yaw = glm::radians(kTradeoffShimmerTurnDegPerS) * double(slot.frame_ns) * 1e-9 * slot.frame_index++;
+        Pose turned = pose;
+        turned.orientation = pose.orientation * glm::angleAxis(yaw, glm::dvec3(0, 1, 0));
+        stats = slot.renderer->render(turned);
     } else {
         stats = slot.renderer->render(pose);
     }
@@ -203,6 +241,69 @@ EyeWeights lens_density_weights(const HmdProfile& hmd, const StereoImages& image
     for (int eye = 0; eye < 2; ++eye)
         weights[size_t(eye)] = lens_density_map(hmd, eye, images.hdr_width, images.hdr_height, render_scale).density;
     return weights;
+}
+
+// Antialiasing: a slot's display images, display-linear at the test resolution (the
+// supersampled reference box-averaged down by kSupersample).
+std::array<std::vector<float>, 2> display_linear(const StereoImages& images, uint32_t supersample) {
+    std::array<std::vector<float>, 2> out;
+    for (size_t eye = 0; eye < 2; ++eye) {
+        out[eye] = decode_srgb(images.display[eye]);
+        if (supersample > 1) out[eye] = box_downsample(out[eye], images.hdr_width, images.hdr_height, supersample);
+    }
+    return out;
+}
+
+// Antialiasing: each slot's frame just rendered, and the shimmer since its previous frame
+// against the reference's change over the same step of the turn. slots[0] is the reference.
+void observe_turn(std::vector<std::unique_ptr<Slot>>& slots) {
+    std::array<std::vector<float>, 2> reference_now = display_linear(slots[0]->renderer->read_back(), slots[0]->setting.supersample);
+    for (size_t i = 1; i < slots.size(); ++i) {
+        Slot& slot = *slots[i];
+        std::array<std::vector<float>, 2> now = display_linear(slot.renderer->read_back(), slot.setting.supersample);
+        if (!slot.display[0].empty())
+            for (size_t eye = 0; eye < 2; ++eye)
+                slot.shimmer.add(slots[0]->display[eye], reference_now[eye], slot.display[eye], now[eye]);
+        slot.display = std::move(now);
+    }
+    slots[0]->display = std::move(reference_now);
+}
+
+ImageError display_error(const std::array<std::vector<float>, 2>& reference, const std::array<std::vector<float>, 2>& test,
+                         const EyeWeights& weights = {}) {
+    ImageErrorAccumulator error;
+    for (size_t eye = 0; eye < 2; ++eye) error.add(reference[eye], test[eye], weights[eye]);
+    return error.result();
+}
+
+// Antialiasing: every slot's errors on the display images of the last frame of the turn.
+std::vector<SettingMeasurement> antialiasing_results(std::vector<std::unique_ptr<Slot>>& slots, const HmdProfile& hmd) {
+    const StereoImages reference = slots[0]->renderer->read_back();
+    const uint32_t factor = slots[0]->setting.supersample;
+    const uint32_t w = reference.hdr_width / factor, h = reference.hdr_height / factor;
+    EyeWeights silhouettes, density;
+    for (int eye = 0; eye < 2; ++eye) {
+        silhouettes[size_t(eye)] =
+            silhouette_mask(reference.depth[size_t(eye)], reference.hdr_width, reference.hdr_height, factor);
+        density[size_t(eye)] =
+            lens_density_map(hmd, eye, w, h, double(w) / double(hmd.eye_resolution[0])).density;
+    }
+    size_t silhouette_pixels = 0;
+    for (const auto& mask : silhouettes) silhouette_pixels += size_t(std::count(mask.begin(), mask.end(), 1.0f));
+    std::vector<SettingMeasurement> results;
+    for (auto& slot : slots) {
+        summarise(*slot, TradeoffKnob::Antialiasing);
+        SettingMeasurement& m = slot->result;
+        m.error = display_error(slots[0]->display, slot->display);
+        m.density_weighted_error = display_error(slots[0]->display, slot->display, density);
+        m.silhouette_pixels = silhouette_pixels;
+        if (silhouette_pixels > 0) m.silhouette_error = display_error(slots[0]->display, slot->display, silhouettes);
+        if (slot->shimmer.pixels() > 0) m.shimmer_rms = slot->shimmer.rms();
+        m.shimmer_still_pixels = slot->shimmer.still_pixels();
+        m.shimmer_pixels = slot->shimmer.pixels();
+        results.push_back(m);
+    }
+    return results;
 }
 
 ImageError error_against(const StereoImages& reference, const StereoImages& test, const EyeWeights& weights = {}) {
@@ -240,8 +341,9 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "dof") return TradeoffKnob::Dof;
     if (text == "motion_blur") return TradeoffKnob::MotionBlur;
     if (text == "resolution") return TradeoffKnob::Resolution;
-    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur or resolution, got '" + text +
-                     "'");
+    if (text == "antialiasing") return TradeoffKnob::Antialiasing;
+    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur, resolution or antialiasing, got '" +
+                     text + "'");
 }
 
 const char* to_string(TradeoffKnob knob) {
@@ -252,6 +354,7 @@ const char* to_string(TradeoffKnob knob) {
         case TradeoffKnob::Bloom: return "bloom";
         case TradeoffKnob::Dof: return "dof";
         case TradeoffKnob::MotionBlur: return "motion_blur";
+        case TradeoffKnob::Antialiasing: return "antialiasing";
         case TradeoffKnob::Resolution: break;
     }
     return "resolution";
@@ -264,6 +367,8 @@ void require_knob_target(TradeoffKnob knob, const Scene& scene) {
         throw InputError(scene.name + ": --knob ibl: the scene has no environment");
     if (knob == TradeoffKnob::ShadingRate && scene.instances.empty())
         throw InputError(scene.name + ": --knob shading_rate: the scene has no geometry");
+    if (knob == TradeoffKnob::Antialiasing && scene.instances.empty())
+        throw InputError(scene.name + ": --knob antialiasing: the scene has no geometry");
     if (knob == TradeoffKnob::Bloom && !scene.effects.bloom)
         throw InputError(scene.name + ": --knob bloom: the scene has no effects.bloom");
     if (knob == TradeoffKnob::Dof && !scene.effects.dof)
@@ -272,8 +377,19 @@ void require_knob_target(TradeoffKnob knob, const Scene& scene) {
         throw InputError(scene.name + ": --knob motion_blur: the scene has no effects.motion_blur");
 }
 
-std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene) {
+std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene,
+                                             const std::vector<uint32_t>& msaa_counts) {
     std::vector<TradeoffSetting> ladder;
+    if (knob == TradeoffKnob::Antialiasing) {
+        // Per count: without specular AA (1x: the frame every cost is a ratio to), with it,
+        // and with the post filter on top.
+        for (uint32_t n : msaa_counts) {
+            ladder.push_back(antialiasing_setting(scene, n, false, PostFilter::None));
+            ladder.push_back(antialiasing_setting(scene, n, true, PostFilter::None));
+            ladder.push_back(antialiasing_setting(scene, n, true, PostFilter::Fxaa));
+        }
+        return ladder;
+    }
     if (knob == TradeoffKnob::Ibl) {
         for (uint32_t n : {8u, 16u, 32u, 64u, 128u, 256u, 512u, 1024u}) ladder.push_back(ibl_setting(n));
         return ladder;
@@ -328,6 +444,15 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
         s.label = "reference " + s.label;
         return s;
     }
+    // Antialiasing: 16 samples per pixel — kSupersample² pixels without MSAA, post filter or
+    // specular AA, averaged down (runtime/antialiasing_error.hpp): the unfiltered shading
+    // integrated over each pixel, which specular AA's widened roughness only approximates.
+    if (knob == TradeoffKnob::Antialiasing) {
+        TradeoffSetting s = antialiasing_setting(scene, 1, false, PostFilter::None);
+        s.supersample = kSupersample;
+        s.label = "reference " + std::to_string(kSupersample * kSupersample) + " spp supersampled";
+        return s;
+    }
     // Resolution: the run's own scale.
     TradeoffSetting s = knob == TradeoffKnob::Shadows      ? shadow_setting(scene, 4, 8192, 2)
                         : knob == TradeoffKnob::Ibl        ? ibl_setting(4096)
@@ -347,13 +472,17 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
         slots.push_back(make_slot(ctx, hmd, scene, run, settings[i]));
         render_frame(*slots.back(), run.pose, false);  // warm-up: first-use costs stay out of the medians
     }
+    const bool turning = run.knob == TradeoffKnob::Antialiasing;
+    if (turning) observe_turn(slots);
     for (int round = 0; round < run.frames; ++round) {
         const auto t0 = std::chrono::steady_clock::now();
         for (auto& slot : slots) render_frame(*slot, run.pose, true);
+        if (turning) observe_turn(slots);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::fprintf(stderr, "\rtradeoff: round %d/%d (%zu settings, %.1f s)   ", round + 1, run.frames, slots.size(), s);
     }
     std::fprintf(stderr, "\n");
+    if (turning) return antialiasing_results(slots, hmd);
     // The pose is fixed, so the last frame's images are every frame's images.
     const StereoImages reference = slots.front()->renderer->read_back();
     const EyeWeights density = lens_density_weights(hmd, reference);
@@ -401,6 +530,17 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
                             {"turn_deg_per_s", kTradeoffTurnDegPerS}};
     } else if (knob == TradeoffKnob::Resolution) {
         j["relative_scale"] = m.setting.relative_scale;
+    } else if (knob == TradeoffKnob::Antialiasing) {
+        const Antialiasing& a = *m.setting.antialiasing;
+        j["antialiasing"] = {{"msaa", a.msaa}, {"specular", a.specular}, {"post", to_string(a.post)},
+                             {"samples_per_pixel", m.setting.supersample * m.setting.supersample * a.msaa}};
+        if (const auto& e = m.silhouette_error)
+            j["silhouette"] = {{"rmse", e->rmse},
+                               {"psnr_db", std::isfinite(e->psnr_db) ? nlohmann::json(e->psnr_db) : nlohmann::json(nullptr)},
+                               {"visible_fraction", e->visible_fraction}, {"pixels", m.silhouette_pixels}};
+        j["shimmer"] = {{"rms", m.shimmer_rms ? nlohmann::json(*m.shimmer_rms) : nlohmann::json(nullptr)},
+                        {"still_pixels", m.shimmer_still_pixels}, {"pixels", m.shimmer_pixels},
+                        {"turn_deg_per_s", kTradeoffShimmerTurnDegPerS}};
     } else if (knob == TradeoffKnob::ShadingRate) {
         const float d = m.setting.per_vertex_beyond;
         j["per_vertex_beyond_m"] = std::isinf(d) ? nlohmann::json(nullptr) : nlohmann::json(d);

@@ -12,6 +12,7 @@
 
 #include "render/hmd/hmd_profile.hpp"
 #include "render/ibl/environment_lighting.hpp"
+#include "render/scene/antialiasing.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_renderer.hpp"
 #include "runtime/image_error.hpp"
@@ -23,8 +24,9 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution };
-// "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur", "resolution"; else InputError
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing };
+// "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur", "resolution",
+// "antialiasing"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -43,17 +45,31 @@ struct TradeoffSetting {
     // Resolution: the render scale as a fraction of the run's --scale (the governor's
     // steps); the panel stays native, so images of every setting compare pixel for pixel.
     double relative_scale = 1.0;
+    // Antialiasing: replaces the scene's block (MSAA count, specular AA, post filter).
+    std::optional<Antialiasing> antialiasing;
+    // Antialiasing's reference: the headset's eye resolution × this per axis at the run's
+    // scale (runtime/antialiasing_error.hpp: kSupersample), its panel undistorted at the
+    // render size as nothing compares it — render images are never larger than the eye
+    // resolution, so supersampling enlarges the eye, not the scale.
+    uint32_t supersample = 1;
 };
 
 // MotionBlur: each measured frame follows one a refresh earlier with the head turned back
 // by this rate (yaw), so the blur has motion to follow; the ladder blurs head motion.
 constexpr double kTradeoffTurnDegPerS = 200.0;
+// Antialiasing: every frame (the warm-up's included) turns the head on by this rate (yaw)
+// for one refresh — a slow turn, the shared OptiTrack gameplay trace's median angular speed
+// rounded (11°/s) — so the shimmer measure sees edges crawl by a fraction of a pixel.
+constexpr double kTradeoffShimmerTurnDegPerS = 10.0;
 
 // InputError (one line) when the scene has nothing the knob changes: no shadow-casting
 // directional light, no environment, no geometry, or no effects.bloom / dof / motion_blur.
 void require_knob_target(TradeoffKnob knob, const Scene& scene);
-// Cheapest to dearest; fields the knob does not vary come from the scene.
-std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene);
+// Cheapest to dearest; fields the knob does not vary come from the scene. `msaa_counts`:
+// the counts the antialiasing ladder compares (the device's, supported_sample_counts();
+// by default only 1, which every device has).
+std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene,
+                                             const std::vector<uint32_t>& msaa_counts = {1});
 TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene);
 // Shadows only: the setting at which shared and per-eye cascade sets are compared.
 TradeoffSetting sharing_comparison_setting(const Scene& scene);
@@ -77,6 +93,12 @@ struct SettingMeasurement {
     // The same, each render pixel weighed by the panel pixels the lens gives it
     // (render/lens_density.hpp): the error as the panel shows it.
     ImageError density_weighted_error;
+    // Antialiasing only: the error at silhouette pixels (runtime/antialiasing_error.hpp),
+    // and the shimmer of the slow turn (pairs of consecutive measured frames).
+    std::optional<ImageError> silhouette_error;  // none when the frame has no silhouette
+    size_t silhouette_pixels = 0;
+    std::optional<double> shimmer_rms;
+    size_t shimmer_still_pixels = 0, shimmer_pixels = 0;
 };
 
 // Measures settings of one scene on one device. Every setting gets its own renderer, all

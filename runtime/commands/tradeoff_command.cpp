@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "render/graph/render_graph.hpp"
 #include "render/multiview_probe.hpp"
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/commands/command.hpp"
@@ -13,6 +14,7 @@
 #include "runtime/scene_setup.hpp"
 #include "runtime/tradeoff.hpp"
 #include "runtime/tradeoff_plot.hpp"
+#include "runtime/antialiasing_error.hpp"
 
 namespace parallax {
 namespace {
@@ -46,8 +48,9 @@ void check_flags(const TradeoffFlags& flags) {
 
 // Reference first, then the ladder, then (shadows) the sharing comparison: both on the
 // same setting and measured in the same rounds, so their ratio sees the same machine load.
-std::vector<TradeoffSetting> settings_to_measure(TradeoffKnob knob, const Scene& scene, int count) {
-    std::vector<TradeoffSetting> ladder = tradeoff_ladder(knob, scene);
+std::vector<TradeoffSetting> settings_to_measure(TradeoffKnob knob, const Scene& scene, int count,
+                                                const std::vector<uint32_t>& msaa_counts) {
+    std::vector<TradeoffSetting> ladder = tradeoff_ladder(knob, scene, msaa_counts);
     if (count > 0 && size_t(count) < ladder.size()) ladder.resize(size_t(count));
     ladder.insert(ladder.begin(), tradeoff_reference(knob, scene));
     if (knob == TradeoffKnob::Shadows) {
@@ -91,18 +94,45 @@ const char* cost_metric(TradeoffKnob knob) {
         case TradeoffKnob::MotionBlur:
             return "median of velocity + motion_blur GPU ms per frame (each after a frame with the head turned back)";
         case TradeoffKnob::Resolution: return "median of every pass's GPU ms per frame (the panel passes at native size)";
+        case TradeoffKnob::Antialiasing:
+            return "median of every pass's GPU ms per frame; cost_over_no_antialiasing: its ratio to the 1x setting "
+                   "without specular AA or post filter, measured in the same rounds";
         case TradeoffKnob::Shadows:
         case TradeoffKnob::ShadingRate: break;
     }
     return "median of shadow + forward GPU ms per frame";
 }
 
+const char* error_images(TradeoffKnob knob) {
+    if (knob == TradeoffKnob::Resolution)
+        return "both eyes' panel images (sRGB-decoded to linear RGB), native panel: render sizes differ";
+    if (knob == TradeoffKnob::Antialiasing)
+        return "both eyes' display images (after the post filter, sRGB-decoded to linear RGB), render resolution; the "
+               "reference's 4x4 supersampled pixels averaged; the last frame of the slow turn";
+    return "both eyes' HDR images (linear RGB), render resolution";
+}
+
+// Antialiasing: what the extra measures mean, and each setting's cost as a ratio to the
+// frame without anti-aliasing (the ladder's first setting, measured in the same rounds).
+void add_antialiasing_json(const TradeoffResult& r, nlohmann::json& report) {
+    report["error_metric"]["silhouette"] = {
+        {"pixels", "the pixels whose footprint in the reference's depth spans a distance step above 10%"},
+        {"distance_step", kSilhouetteDistanceStep}};
+    report["error_metric"]["shimmer"] = {
+        {"what", "RMS over R, G, B of each frame-to-frame change of the slow turn, at the pixels where the reference's "
+                 "luminance changes by less than still_luminance_change"},
+        {"still_luminance_change", kStillLuminanceChange},
+        {"turn_deg_per_s", kTradeoffShimmerTurnDegPerS}};
+    if (r.settings.empty() || !(r.settings.front().cost_ms > 0.0)) return;
+    const double base = r.settings.front().cost_ms;
+    for (size_t i = 0; i < r.settings.size(); ++i)
+        report["settings"][i]["cost_over_no_antialiasing"] = r.settings[i].cost_ms / base;
+}
+
 nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {
     nlohmann::json report = run;
     report["error_metric"] = {
-        {"images", knob == TradeoffKnob::Resolution
-                       ? "both eyes' panel images (sRGB-decoded to linear RGB), native panel: render sizes differ"
-                       : "both eyes' HDR images (linear RGB), render resolution"},
+        {"images", error_images(knob)},
         {"rmse", "over R, G, B of every pixel"},
         {"psnr_peak", kPsnrPeak},
         {"visible", {{"relative_luminance_error", kVisibleRelativeError}, {"luminance_floor", kVisibleLuminanceFloor}}}};
@@ -111,7 +141,16 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
     report["settings"] = nlohmann::json::array();
     for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
     if (r.shared && r.per_eye) report["shadow_sharing"] = sharing_json(*r.shared, *r.per_eye);
+    if (knob == TradeoffKnob::Antialiasing) add_antialiasing_json(r, report);
     return report;
+}
+
+// Bloom: one curve per tap scheme; antialiasing: one per MSAA count (the legend names each
+// point's setting in full).
+std::string series(const TradeoffSetting& s) {
+    if (s.bloom) return s.bloom->importance_sampled ? "importance-sampled taps" : "uniform taps";
+    if (s.antialiasing) return std::to_string(s.antialiasing->msaa) + "x MSAA";
+    return "";
 }
 
 std::vector<CurvePoint> curve(const TradeoffResult& r) {
@@ -120,10 +159,7 @@ std::vector<CurvePoint> curve(const TradeoffResult& r) {
     for (const SettingMeasurement& m : r.settings)
         if (std::isfinite(m.error.psnr_db))
             // Bloom: one curve per tap scheme (the legend names each point's setting in full).
-            points.push_back({m.setting.label, m.cost_ms, m.error.psnr_db,
-                              m.setting.bloom ? (m.setting.bloom->importance_sampled ? "importance-sampled taps"
-                                                                                     : "uniform taps")
-                                              : ""});
+            points.push_back({m.setting.label, m.cost_ms, m.error.psnr_db, series(m.setting)});
     return points;
 }
 
@@ -137,10 +173,11 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::Bloom      ? "bloom passes GPU ms (median)"
                 : knob == TradeoffKnob::Dof        ? "dof pass GPU ms (median)"
                 : knob == TradeoffKnob::MotionBlur ? "velocity + motion_blur GPU ms (median)"
-                : knob == TradeoffKnob::Resolution ? "whole frame GPU ms (median)"
+                : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing ? "whole frame GPU ms (median)"
                                                    : "shadow + forward GPU ms (median)";
-    o.y_label = knob == TradeoffKnob::Resolution ? "PSNR dB (peak 1, native panel, both eyes)"
-                                                 : "PSNR dB (peak 1, HDR, both eyes)";
+    o.y_label = knob == TradeoffKnob::Resolution     ? "PSNR dB (peak 1, native panel, both eyes)"
+                : knob == TradeoffKnob::Antialiasing ? "PSNR dB (peak 1, display-linear, both eyes)"
+                                                     : "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
 
@@ -171,6 +208,11 @@ void print_table(const TradeoffResult& r) {
         row(*r.shared);
         row(*r.per_eye);
     }
+    if (!r.reference.setting.antialiasing) return;
+    std::printf("\n%-26s %14s %12s\n", "setting", "silhouette rmse", "shimmer rms");
+    for (const SettingMeasurement& m : r.settings)
+        std::printf("%-26s %14.6f %12.6f\n", m.setting.label.c_str(), m.silhouette_error ? m.silhouette_error->rmse : 0.0,
+                    m.shimmer_rms.value_or(0.0));
 }
 
 void run_tradeoff(const TradeoffFlags& flags) {
@@ -191,7 +233,8 @@ void run_tradeoff(const TradeoffFlags& flags) {
     const StereoDecision stereo = decide_stereo_mode(ctx, stereo_choice);
     run.stereo = stereo.mode;
     const TradeoffResult result =
-        split(knob, measure_settings(ctx, hmd, scene, run, settings_to_measure(knob, scene, flags.settings)));
+        split(knob, measure_settings(ctx, hmd, scene, run,
+                                     settings_to_measure(knob, scene, flags.settings, supported_sample_counts(ctx))));
     require_silent_validation(ctx);
 
     const glm::dvec3& p = run.pose.position;
@@ -212,7 +255,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) or resolution (the governor's render scales below --scale, compared at the native panel)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel) or antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

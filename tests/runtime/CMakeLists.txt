@@ -32,7 +32,8 @@ add_dependencies(view_tests parallax)
 
 # `parallax tradeoff`: the image metrics on known images, and the command as a user runs
 # it (lavapipe, validation on): tiny runs of each knob, refusals.
-parallax_add_test(image_error_test image_error_test.cpp tradeoff_plot_test.cpp contact_sheet_test.cpp lens_density_test.cpp)
+parallax_add_test(image_error_test image_error_test.cpp tradeoff_plot_test.cpp contact_sheet_test.cpp lens_density_test.cpp
+                  antialiasing_error_test.cpp)
 target_link_libraries(image_error_test PRIVATE parallax_commands)
 
 parallax_add_test(tradeoff_cli_test tradeoff_cli_test.cpp)

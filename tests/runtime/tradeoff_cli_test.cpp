@@ -192,6 +192,45 @@ TEST(TradeoffCli, TinyResolutionRunComparesThePanelsOfEveryScale) {
     EXPECT_NE(json["error_metric"]["images"].get<std::string>().find("panel"), std::string::npos);
 }
 
+// The antialiasing knob over a slow turn, the whole ladder on the tiny headset (1 and 4
+// samples on lavapipe): against the 16-spp supersampled frame, 4x MSAA has a smaller error
+// along the silhouettes and less shimmer than 1x; costs are ratios to the plain 1x frame;
+// the display images are compared at render resolution.
+TEST(TradeoffCli, AntialiasingRunMeasuresSilhouettesAndShimmerAgainstASupersampledFrame) {
+    const fs::path dir = fresh_dir("tradeoff_cli_antialiasing");
+    const CliRun run = run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" +
+                                        tiny_hmd_file(dir).string() +
+                                        "' --knob antialiasing --pose 0,1.6,0,0,0,0,1 --frames 2 --scale 1 --json '" +
+                                        (dir / "t.json").string() + "' --plot '" + (dir / "t.png").string() + "'",
+                                    dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(is_png(dir / "t.png"));
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "antialiasing");
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_EQ(json["reference"]["antialiasing"]["samples_per_pixel"], 16);
+    EXPECT_NE(json["error_metric"]["images"].get<std::string>().find("display"), std::string::npos);
+    const nlohmann::json& settings = json["settings"];
+    ASSERT_GE(settings.size(), 6u);
+    const nlohmann::json *plain = nullptr, *msaa4 = nullptr;
+    for (const nlohmann::json& m : settings) {
+        expect_measurement(m);
+        const nlohmann::json& a = m["antialiasing"];
+        if (a["msaa"] == 1 && a["specular"] == false && a["post"] == "none") plain = &m;
+        if (a["msaa"] == 4 && a["specular"] == false && a["post"] == "none") msaa4 = &m;
+        EXPECT_GT(m["silhouette"]["pixels"].get<int>(), 0) << m["label"];
+        EXPECT_EQ(m["shimmer"]["pixels"].get<int>(), 2 * 2 * 64 * 64) << m["label"];  // two frame pairs, both eyes
+        EXPECT_GT(m["shimmer"]["still_pixels"].get<int>(), 0) << m["label"];
+        EXPECT_GT(m["cost_over_no_antialiasing"].get<double>(), 0.0) << m["label"];
+    }
+    ASSERT_TRUE(plain && msaa4);
+    EXPECT_EQ((*plain)["cost_over_no_antialiasing"], 1.0);
+    EXPECT_GT((*plain)["silhouette"]["rmse"].get<double>(), 0.0);
+    EXPECT_LT((*msaa4)["silhouette"]["rmse"].get<double>(), 0.7 * (*plain)["silhouette"]["rmse"].get<double>());
+    EXPECT_LT((*msaa4)["shimmer"]["rms"].get<double>(), (*plain)["shimmer"]["rms"].get<double>());
+    EXPECT_LT((*msaa4)["rmse"].get<double>(), (*plain)["rmse"].get<double>());
+}
+
 void expect_refused(const fs::path& dir, const CliRun& run, const std::string& message) {
     EXPECT_EQ(run.exit_code, 2) << run.err;
     EXPECT_EQ(line_count(run.err), 1) << run.err;
@@ -220,6 +259,13 @@ TEST(TradeoffCli, SceneWithoutGeometryIsRefusedForShadingRate) {
     const fs::path file = dir / "empty.json";
     std::ofstream(file) << R"({"environment": {"constant": [0.2, 0.2, 0.2]}})";
     expect_refused(dir, tiny_run(dir, file.string(), "shading_rate"), "no geometry");
+}
+
+TEST(TradeoffCli, SceneWithoutGeometryIsRefusedForAntialiasing) {
+    const fs::path dir = fresh_dir("tradeoff_cli_no_geometry_aa");
+    const fs::path file = dir / "empty.json";
+    std::ofstream(file) << R"({"environment": {"constant": [0.2, 0.2, 0.2]}})";
+    expect_refused(dir, tiny_run(dir, file.string(), "antialiasing"), "no geometry");
 }
 
 TEST(TradeoffCli, UnknownKnobIsRefused) {
