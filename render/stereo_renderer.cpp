@@ -79,7 +79,7 @@ uint32_t frame_samples(const vk::VulkanContext& ctx, const Scene& scene, const R
 }
 
 // `input`: the display-encoded eye images the panel pass resamples.
-std::unique_ptr<RenderPass> make_panel_pass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd,
+std::unique_ptr<FullscreenPass> make_panel_pass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd,
                                             const RendererOptions& options, const std::string& input) {
     if (options.distortion && options.distortion_path == DistortionPath::Mesh)
         return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells, input);
@@ -126,6 +126,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     composite_ = std::make_unique<CompositePass>(ctx, *frame_, tone_map_input_, scene.effects.tonemap,
                                                  kDisplayColorFormat, glare);
     if (scene.antialiasing.post == PostFilter::Fxaa) fxaa_ = std::make_unique<FxaaPass>(ctx, *frame_, "display_color");
+    post_filter_on_ = fxaa_ != nullptr;
     panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image());
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
@@ -359,7 +360,41 @@ void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
     work.passes.push_back({"bloom_blur_y", quarter, kGlareFormat, blur, false});
 }
 
-const char* StereoRenderer::display_image() const { return fxaa_ ? kFxaaImage : "display_color"; }
+const char* StereoRenderer::display_image() const { return post_filter_on_ ? kFxaaImage : "display_color"; }
+
+void StereoRenderer::set_msaa(uint32_t samples) {
+    const std::vector<uint32_t> counts = supported_sample_counts(ctx_);
+    if (std::find(counts.begin(), counts.end(), samples) == counts.end())
+        throw std::logic_error("set_msaa: " + std::to_string(samples) + " samples per pixel are not supported");
+    pending_samples_ = samples;
+}
+
+PostFilter StereoRenderer::post_filter() const { return post_filter_on_ ? PostFilter::Fxaa : PostFilter::None; }
+
+void StereoRenderer::set_post_filter(PostFilter post) {
+    const bool on = post == PostFilter::Fxaa;
+    if (on == post_filter_on_) return;
+    if (on && !fxaa_) throw std::logic_error("set_post_filter: the scene asked for no post filter");
+    if (options_.display_output) throw std::logic_error("set_post_filter: the display image is read back");
+    pending_post_filter_on_ = on;
+}
+
+// Between frames only: a frame whose scene half ran on the old graph composites on it too.
+void StereoRenderer::apply_antialiasing_changes() {
+    bool changed = false;
+    if (pending_samples_ && *pending_samples_ != samples_) {
+        samples_ = *pending_samples_;
+        changed = true;
+    }
+    if (pending_post_filter_on_ && *pending_post_filter_on_ != post_filter_on_) {
+        post_filter_on_ = *pending_post_filter_on_;
+        panel_->set_input(display_image());  // the graph culls the filter nobody reads
+        changed = true;
+    }
+    pending_samples_.reset();
+    pending_post_filter_on_.reset();
+    if (changed) compile();
+}
 
 const char* StereoRenderer::hdr_output_image() const {
     return bloom_bright_ || flare_ || !camera_blur_image_.empty() ? kHdrEffectsImage : tone_map_input_.c_str();
@@ -400,11 +435,13 @@ FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
 }
 
 FrameStats StereoRenderer::render(const Pose& head, std::optional<int64_t> display_time_ns) {
+    apply_antialiasing_changes();
     advance_time(display_time_ns);
     return draw(head, FramePhase::All);
 }
 
 FrameStats StereoRenderer::render_scene(const Pose& render_pose, std::optional<int64_t> display_time_ns) {
+    apply_antialiasing_changes();
     advance_time(display_time_ns);
     return draw(render_pose, FramePhase::Scene);
 }

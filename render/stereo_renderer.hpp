@@ -39,6 +39,7 @@ class DofPass;
 class VelocityPass;
 class MotionBlurPass;
 class FxaaPass;
+class FullscreenPass;
 
 // How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
 // (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
@@ -146,6 +147,17 @@ public:
     void set_stereo_mode(StereoMode mode);
     void set_per_vertex_beyond(float metres) { options_.per_vertex_beyond = metres; }
     float per_vertex_beyond() const { return options_.per_vertex_beyond; }
+    // The governor's anti-aliasing knobs (runtime/antialiasing_knobs.hpp), taking effect
+    // at the next render()/render_scene(). Each change recompiles the graph — new
+    // attachments and pipelines, history images restarted — so it is a hitch frame, not a
+    // uniform: for a governor with hysteresis, not per frame. `samples` must be one of
+    // supported_sample_counts() (std::logic_error otherwise).
+    void set_msaa(uint32_t samples);
+    // The post filter the scene asked for, on or off: off, the panel pass reads composite's
+    // image and the graph culls the filter. Turning on a filter the scene did not ask for,
+    // or any change while display_output is read back, is a std::logic_error.
+    void set_post_filter(PostFilter post);
+    PostFilter post_filter() const;  // what runs now (the reports' "antialiasing.post")
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
     // A pause longer than this resets the history images (5 τ of the slower adaptation).
     double time_jump_s() const;
@@ -169,11 +181,11 @@ public:
     VkResolveModeFlagBits depth_resolve_mode() const { return graph_.depth_resolve_mode(); }
     bool transient_lazily_allocated() const { return graph_.transient_lazily_allocated(); }
     bool alpha_to_coverage() const;
-    PostFilter post_filter() const { return scene_.antialiasing.post; }
     bool specular_antialiasing() const { return scene_.antialiasing.specular; }
 
 private:
     void compile();
+    void apply_antialiasing_changes();
     FrameStats draw(const Pose& head, FramePhase phase);
     void prepare_frame(const Pose& head, FrameStats& stats);
     void update_shadows(const std::array<EyeView, 2>& eyes);
@@ -220,7 +232,10 @@ private:
     std::unique_ptr<FlarePass> flare_;  // only with a flare and a directional light
     std::unique_ptr<CompositePass> composite_;
     std::unique_ptr<FxaaPass> fxaa_;  // only with antialiasing.post = "fxaa"
-    std::unique_ptr<RenderPass> panel_;  // lens_mesh, distortion or panel_resample
+    bool post_filter_on_ = false;     // fxaa_ feeds the panel pass
+    std::optional<uint32_t> pending_samples_;     // set_msaa, applied between frames
+    std::optional<bool> pending_post_filter_on_;  // set_post_filter, likewise
+    std::unique_ptr<FullscreenPass> panel_;  // lens_mesh, distortion or panel_resample
     RenderGraph graph_;
     GpuTimer timer_;
     std::unique_ptr<PassStatistics> counters_;  // only with RendererOptions::work_counters

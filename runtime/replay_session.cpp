@@ -12,6 +12,7 @@
 #include "runtime/frame/frame_spool.hpp"
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/scene_setup.hpp"
+#include "runtime/antialiasing_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
 
 namespace parallax {
@@ -103,6 +104,8 @@ ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_
     renderer_ = std::make_unique<StereoRenderer>(ctx_, in_.hmd, in_.scene, options);
     start_ = initial_pose(in_.scene, in_.hmd, spec.scene, std::nullopt);
     per_vertex_beyond_ = renderer_->per_vertex_beyond();
+    msaa_samples_ = renderer_->msaa_samples();
+    post_filter_ = renderer_->post_filter();
     // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
     // frame costs and would only teach the governor something false.
     renderer_->render(start_);
@@ -116,11 +119,22 @@ std::string ReplaySession::scene_label() const {
 
 ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     renderer_->set_per_vertex_beyond(per_vertex_beyond_);  // a previous run's governor may have moved it
+    if (renderer_->msaa_samples() != msaa_samples_ || renderer_->post_filter() != post_filter_) {
+        renderer_->set_msaa(msaa_samples_);
+        renderer_->set_post_filter(post_filter_);
+        renderer_->render(start_);  // the recompile's first-use costs stay out of the run, as at set-up
+    }
     SteadyClock clock;
     SimulatedDisplay display(simulated_display_config(in_.refresh_hz, in_.hmd.photon_latency_ms), clock);
     BudgetGovernor governor(governor_config(in_.spec));
     ShadingRateKnob shading_rate(*renderer_);
-    if (governor_acts()) governor.add_knob(shading_rate);  // fixed quality means fixed
+    PostFilterKnob post_filter(*renderer_, post_filter_);
+    MsaaKnob msaa(*renderer_, supported_sample_counts(ctx_), msaa_samples_);
+    // Fixed quality means fixed. Cheapest error first after the resolution: shading rate,
+    // then the post filter (which does not lower shimmer anyway), MSAA last.
+    if (governor_acts())
+        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa})
+            if (knob->level_count() > 1) governor.add_knob(*knob);
 
     ReplayWorkConfig work_config;
     work_config.predictor = in_.spec.predictor;

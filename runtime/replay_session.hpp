@@ -119,6 +119,8 @@ private:
     std::unique_ptr<StereoRenderer> renderer_;
     Pose start_;
     float per_vertex_beyond_ = 0.0f;  // as built: each run starts from it
+    uint32_t msaa_samples_ = 1;              // likewise
+    PostFilter post_filter_ = PostFilter::None;
 };
 
 }  // namespace parallax

@@ -37,6 +37,9 @@ public:
 
     void prepare(const PassSetup& setup) override;
     void record(const PassContext& ctx) override;
+    // Reads another image as the first input from the next compile on (declare() and
+    // prepare() take the name from here): how a renderer reroutes around a pass it drops.
+    void set_input(std::string image) { config_.inputs.front().image = std::move(image); }
 
 protected:
     const std::string& input() const { return config_.inputs.front().image; }

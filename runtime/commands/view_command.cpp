@@ -16,6 +16,7 @@
 #include "runtime/antialiasing_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/antialiasing_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
@@ -199,7 +200,11 @@ int run_view(const ViewFlags& flags) {
     PresentingWork work(*feed.work, renderer, swapchain, window);
     BudgetGovernor governor(governor_config(flags.scale));
     ShadingRateKnob shading_rate(renderer);
-    governor.add_knob(shading_rate);
+    PostFilterKnob post_filter(renderer, renderer.post_filter());
+    MsaaKnob msaa(renderer, supported_sample_counts(ctx), renderer.msaa_samples());
+    // As in replays (runtime/replay_session.cpp): shading rate, post filter, MSAA last.
+    for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa})
+        if (knob->level_count() > 1) governor.add_knob(*knob);
 
     FrameLoopConfig loop_config;
     loop_config.duration_ns = loop_duration_ns(flags, feed);

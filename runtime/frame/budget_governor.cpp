@@ -43,6 +43,8 @@ void BudgetGovernor::add_knob(QualityKnob& knob) {
     knobs_.push_back(&knob);
     knob.set_level(0);
     plan();
+    // The initial entry lists the knobs too, so a report shows what the governor may turn.
+    if (changes_.size() == 1) changes_.front().knobs.emplace_back(knob.name(), knob.level());
 }
 
 void BudgetGovernor::plan() {

@@ -12,6 +12,7 @@
 
 #include "base/input_error.hpp"
 #include "render/graph/render_graph.hpp"
+#include "runtime/antialiasing_knobs.hpp"
 #include "tests/render/render_testing.hpp"
 
 namespace parallax::testing {
@@ -368,6 +369,78 @@ TEST_F(AntialiasingTest, PostFilterSoftensAHardEdge) {
             EXPECT_EQ(fxaa.panel[eye][0], 255);
         }
     }
+}
+
+bool runs_pass(const StereoRenderer& renderer, const char* pass) {
+    const auto passes = renderer.pass_names();
+    return std::find(passes.begin(), passes.end(), pass) != passes.end();
+}
+
+// The governor's MSAA knob (runtime/antialiasing_knobs.hpp): its levels are the device's
+// counts up to the start, dearest first; a level takes effect at the next frame (not
+// before: a frame half rendered keeps its graph), and the frame is then the one a renderer
+// built at that count draws, bit for bit, both ways.
+TEST_F(AntialiasingTest, TheMsaaKnobRendersAsARendererBuiltAtItsCount) {
+    const Scene scene = tilted_quad_scene();
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        const StereoImages one = render_once(ctx(), quad_hmd(), scene, Pose{}, panel_options(mode));
+        RendererOptions four_options = panel_options(mode);
+        four_options.msaa = 4;
+        StereoRenderer renderer(ctx(), quad_hmd(), scene, four_options);
+        renderer.render(Pose{});
+        const StereoImages four = renderer.read_back();
+        MsaaKnob knob(renderer, supported_sample_counts(ctx()), 4);
+        ASSERT_EQ(knob.level_count(), 2);  // lavapipe: 4, 1
+        EXPECT_EQ(knob.samples(0), 4u);
+        knob.set_level(1);
+        EXPECT_EQ(renderer.msaa_samples(), 4u) << "applied before the next frame";
+        renderer.render(Pose{});
+        EXPECT_EQ(renderer.msaa_samples(), 1u);
+        const StereoImages lowered = renderer.read_back();
+        knob.set_level(0);
+        renderer.render(Pose{});
+        const StereoImages raised = renderer.read_back();
+        for (int eye : judged_eyes(ctx(), mode)) {
+            EXPECT_GT(max_channel_difference(one.panel[eye], four.panel[eye]), 0) << "eye " << eye << ": MSAA changes the edge";
+            EXPECT_EQ(max_channel_difference(one.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
+            EXPECT_EQ(max_channel_difference(four.panel[eye], raised.panel[eye]), 0) << "eye " << eye;
+        }
+    }
+}
+
+// The post-filter knob: off, the graph culls the fxaa pass (the panel reads composite's
+// image) and the frame is the unfiltered scene's; on again, the filtered one's.
+TEST_F(AntialiasingTest, ThePostFilterKnobDropsTheFilterFromTheGraph) {
+    const Scene scene = tilted_quad_scene();
+    Scene filtered = scene;
+    filtered.antialiasing.post = PostFilter::Fxaa;
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        const StereoImages plain = render_once(ctx(), quad_hmd(), scene, Pose{}, panel_options(mode));
+        StereoRenderer renderer(ctx(), quad_hmd(), filtered, panel_options(mode));
+        renderer.render(Pose{});
+        const StereoImages fxaa = renderer.read_back();
+        PostFilterKnob knob(renderer, renderer.post_filter());
+        ASSERT_EQ(knob.level_count(), 2);
+        knob.set_level(1);
+        renderer.render(Pose{});
+        EXPECT_FALSE(runs_pass(renderer, "fxaa"));
+        EXPECT_EQ(renderer.post_filter(), PostFilter::None);
+        const StereoImages off = renderer.read_back();
+        knob.set_level(0);
+        renderer.render(Pose{});
+        EXPECT_TRUE(runs_pass(renderer, "fxaa"));
+        const StereoImages on = renderer.read_back();
+        for (int eye : judged_eyes(ctx(), mode)) {
+            EXPECT_GT(max_channel_difference(plain.panel[eye], fxaa.panel[eye]), 0) << "eye " << eye;
+            EXPECT_EQ(max_channel_difference(plain.panel[eye], off.panel[eye]), 0) << "eye " << eye;
+            EXPECT_EQ(max_channel_difference(fxaa.panel[eye], on.panel[eye]), 0) << "eye " << eye;
+        }
+    }
+    StereoRenderer unfiltered(ctx(), quad_hmd(), scene, panel_options(StereoMode::TwoPass));
+    EXPECT_EQ(PostFilterKnob(unfiltered, unfiltered.post_filter()).level_count(), 1) << "nothing to lower";
+    EXPECT_THROW(unfiltered.set_post_filter(PostFilter::Fxaa), std::logic_error);
 }
 
 // Specular AA under a slow head turn: a glossy metal sphere whose highlight is narrower than

@@ -114,6 +114,36 @@ TEST(ReplayCli, PanelFollowScaleIsReportedAndShrinksThePanel) {
     EXPECT_EQ(nlohmann::json::parse(slurp(dir / "timeline.json"))["otherData"]["panel"], "follow-scale");
 }
 
+// The governor's anti-aliasing knobs join its ladder only when the scene starts with
+// something to lower (runtime/antialiasing_knobs.hpp): the first governor entry lists every
+// registered knob at level 0.
+TEST(ReplayCli, TheGovernorTakesTheSceneAntialiasingAsKnobs) {
+    const fs::path dir = fresh_dir("replay_cli_aa_knobs");
+    const fs::path scene = dir / "aa.json";
+    std::ofstream(scene) << R"({"environment": {"constant": [0.2, 0.2, 0.2]},
+        "lights": [{"type": "directional", "direction": [0, -1, -0.5], "intensity": 3}],
+        "antialiasing": {"msaa": 4, "post": "fxaa"}})";
+    const auto knobs_of = [&](const std::string& extra) {
+        const fs::path report = dir / "report.json";
+        const CliRun run = run_parallax("replay --realtime --quiet --seconds 0.2 --hmd '" + tiny_hmd_file(dir).string() +
+                                            "' --scene '" + scene.string() + "' " + extra + " --report '" +
+                                            report.string() + "'",
+                                        dir);
+        EXPECT_EQ(run.exit_code, 0) << run.err;
+        const nlohmann::json json = nlohmann::json::parse(slurp(report));
+        EXPECT_TRUE(json["governor_enabled"].get<bool>());
+        std::vector<std::string> names;
+        for (const auto& [name, level] : json["governor"][0]["knobs"].items()) {
+            EXPECT_EQ(level, 0) << name;
+            names.push_back(name);
+        }
+        return names;
+    };
+    // The report's knobs are a JSON object: names sorted.
+    EXPECT_EQ(knobs_of(""), (std::vector<std::string>{"msaa", "post_filter", "shading_rate"}));
+    EXPECT_EQ(knobs_of("--msaa 1"), (std::vector<std::string>{"post_filter", "shading_rate"}));
+}
+
 TEST(ReplayCli, UnknownPanelModeExitsTwoForReplayAndPlainParallax) {
     const fs::path dir = fresh_dir("replay_cli_bad_panel");
     const CliRun replay = run_parallax("replay --panel half --report '" + (dir / "r.json").string() + "'", dir);
