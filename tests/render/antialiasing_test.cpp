@@ -449,12 +449,34 @@ TEST_F(AntialiasingTest, ThePostFilterKnobDropsTheFilterFromTheGraph) {
 // highlight instead flickers as its peak falls on and off pixel centres. The relative
 // frame-to-frame change of that energy must drop with specular AA on (docs/rendering.md
 // "Anti-aliasing" has the figures).
-double highlight_flicker(vk::VulkanContext& ctx, bool specular_aa, double* mean_energy) {
+// A tangent-space normal map of bumps: `bumps` sine ridges around and over the sphere,
+// tilting the normal by up to atan(0.35) ≈ 19°, finer than a pixel at the test's 64² eye.
+int add_bump_normal_map(Scene& scene, int bumps) {
+    TextureImage image;
+    image.width = 512;
+    image.height = 256;
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width; ++x) {
+            const double u = (x + 0.5) / image.width, v = (y + 0.5) / image.height;
+            const glm::dvec3 n = glm::normalize(glm::dvec3(0.35 * std::sin(2.0 * M_PI * bumps * u),
+                                                           0.35 * std::sin(2.0 * M_PI * bumps * 0.5 * v), 1.0));
+            for (int c = 0; c < 3; ++c) image.rgba8.push_back(uint8_t(std::lround((0.5 * n[c] + 0.5) * 255.0)));
+            image.rgba8.push_back(255);
+        }
+    scene.images.push_back(std::move(image));
+    Texture texture;
+    texture.image = int(scene.images.size()) - 1;
+    scene.textures.push_back(texture);
+    return int(scene.textures.size()) - 1;
+}
+
+double highlight_flicker(vk::VulkanContext& ctx, bool specular_aa, double* mean_energy, bool normal_mapped = false) {
     Scene scene;
     Material glossy;
     glossy.base_color_factor = glm::vec4(1.0f);
     glossy.metallic_factor = 1.0f;
     glossy.roughness_factor = 0.06f;
+    if (normal_mapped) glossy.normal_texture = add_bump_normal_map(scene, 96);
     add_sphere(scene, glm::vec3(0.0f), 1.0f, glossy);
     Light light;
     light.direction = glm::normalize(glm::vec3(-0.4f, -0.5f, -1.0f));
@@ -492,6 +514,21 @@ TEST_F(AntialiasingTest, SpecularAntialiasingSteadiesAHighlightUnderASlowTurn) {
     EXPECT_LT(filtered, 0.5 * plain);
     // Widening keeps the highlight's energy roughly (it is not dimmed away).
     EXPECT_NEAR(filtered_energy / plain_energy, 1.0, 0.35);
+}
+
+// The same on a normal-mapped sphere: bumps finer than a pixel make many sub-pixel
+// highlights, which sparkle under the turn; the normal's screen-space variance now comes
+// from the fetched normals (docs/rendering.md has the figures).
+TEST_F(AntialiasingTest, SpecularAntialiasingSteadiesANormalMappedSphereUnderASlowTurn) {
+    double plain_energy = 0.0, filtered_energy = 0.0;
+    const double plain = highlight_flicker(ctx(), false, &plain_energy, true);
+    const double filtered = highlight_flicker(ctx(), true, &filtered_energy, true);
+    RecordProperty("flicker_without", std::to_string(plain));
+    RecordProperty("flicker_with", std::to_string(filtered));
+    std::printf("normal-mapped: highlight frame-to-frame change / mean energy: without specular AA %.4f, with %.4f "
+                "(ratio %.3f); mean energy %.1f vs %.1f\n", plain, filtered, filtered / plain, plain_energy, filtered_energy);
+    ASSERT_GT(plain_energy, 0.0);
+    EXPECT_LT(filtered, 0.5 * plain);
 }
 
 // With every camera effect on, the passes that draw geometry (forward, and velocity for
