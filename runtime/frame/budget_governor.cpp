@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -65,6 +66,7 @@ void BudgetGovernor::plan() {
     }
     ladder_ = by_trade_ ? plan_pareto_ladder(curves_) : fixed_order_ladder(curves_);
     memory_.assign(ladder_.size(), LevelMemory{});
+    step_ratio_.assign(ladder_.size() - 1, std::nullopt);
     level_ = std::min(level_, level_count() - 1);
 }
 
@@ -78,12 +80,44 @@ double BudgetGovernor::model_cost_factor(int level) const {
     return joint_cost(curves_, ladder_[static_cast<size_t>(level)]);
 }
 
+std::optional<double> BudgetGovernor::measured_step_ratio(int step) const {
+    if (step < 0 || step >= static_cast<int>(step_ratio_.size())) return std::nullopt;
+    return step_ratio_[static_cast<size_t>(step)];
+}
+
+double BudgetGovernor::step_ratio(int step) const {
+    if (const auto measured = step_ratio_[static_cast<size_t>(step)]) return *measured;
+    return model_cost_factor(step + 1) / model_cost_factor(step);
+}
+
+// Once per stay, when the current level's cost has first settled: if the level before it
+// was a neighbour, measured up to the change (so both costs come from the same fraction of
+// a second and, as far as anyone can tell, the same load), the step between them is
+// measured. Later in the stay the load may have moved, so the pair would no longer match.
+void BudgetGovernor::measure_step_ratios() {
+    if (step_measured_ || !came_from_) return;
+    step_measured_ = true;
+    const int neighbour = *came_from_;
+    if (std::abs(neighbour - level_) != 1) return;
+    const LevelMemory& other = memory_[static_cast<size_t>(neighbour)];
+    if (!other.valid || other.at_ns < changed_at_ns_ - config_.settle_ns) return;
+    const int step = std::min(level_, neighbour);
+    const double lower = memory_[static_cast<size_t>(step + 1)].cost_ns;
+    const double upper = memory_[static_cast<size_t>(step)].cost_ns;
+    if (upper > 0.0 && lower > 0.0) step_ratio_[static_cast<size_t>(step)] = lower / upper;
+}
+
 double BudgetGovernor::predicted_cost_ns(int level, int64_t now_ns) const {
     const LevelMemory& memory = memory_[static_cast<size_t>(level)];
     if (level != level_ && memory.valid && now_ns - memory.at_ns <= config_.memory_ns) {
         return memory.cost_ns;
     }
-    return cost_.value * model_cost_factor(level) / model_cost_factor(level_);
+    // From the current cost along the ladder, step by step: measured ratios where there
+    // are, the model's elsewhere.
+    double cost = cost_.value;
+    for (int step = level_; step < level; ++step) cost *= step_ratio(step);
+    for (int step = level_ - 1; step >= level; --step) cost /= step_ratio(step);
+    return cost;
 }
 
 bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns,
@@ -105,6 +139,7 @@ bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_
     if (samples_ < config_.min_samples || now_ns - changed_at_ns_ < config_.settle_ns) {
         return false;
     }
+    measure_step_ratios();
 
     const double budget = static_cast<double>(budget_ns);
     const double cost = cost_.value;
@@ -157,6 +192,8 @@ void BudgetGovernor::set_level(int64_t frame_index, int level, const std::string
 }
 
 void BudgetGovernor::apply(int64_t frame_index, int level, std::string reason, int64_t now_ns) {
+    came_from_ = level_;
+    step_measured_ = false;
     level_ = level;
     const JointLevels& setting = ladder_[static_cast<size_t>(level)];
     for (size_t k = 0; k < knobs_.size(); ++k) knobs_[k]->set_level(setting[k + 1]);

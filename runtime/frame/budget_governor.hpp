@@ -9,6 +9,7 @@
 // when the smoothed frame time approaches the budget and raises only when the level above
 // is predicted to fit with room to spare, for a sustained time; see docs/frame-loop.md.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -92,6 +93,10 @@ public:
     const std::vector<JointLevels>& ladder() const { return ladder_; }
     // True when the ladder follows the measured trade, false for the fixed order.
     bool ordered_by_measured_trade() const { return by_trade_; }
+    // The cost ratio of ladder step `step` (level step+1 over level step) as measured while
+    // running, once both levels have been measured within memory_ns of each other; nullopt
+    // until then (the model's ratio is used).
+    std::optional<double> measured_step_ratio(int step) const;
 
 private:
     struct LevelMemory {
@@ -115,6 +120,15 @@ private:
     int level_ = 0;
     std::vector<GovernorChange> changes_;
     std::vector<LevelMemory> memory_;
+    // Per ladder step, its measured cost ratio (see measured_step_ratio): an absolute cost
+    // goes stale when the load changes, a ratio between neighbours much less so, and the
+    // model's ratio (scale² × knob factors) overstates what a step saves whenever part of
+    // the frame does not scale — after a long stay low it would never raise again.
+    std::vector<std::optional<double>> step_ratio_;
+    void measure_step_ratios();
+    std::optional<int> came_from_;  // the level before the last change
+    bool step_measured_ = true;
+    double step_ratio(int step) const;
 
     SmoothedValue cost_;  // at the current level, restarted on every change
     int frames_since_change_ = 0;

@@ -119,6 +119,34 @@ TEST(BudgetGovernor, RaisesAgainWhenHeadroomReturns) {
     EXPECT_EQ(count_missed(result, 90), 0);
 }
 
+// Most of this frame does not scale with the pixels (7 of 9 ms at full size), so the model
+// (cost ∝ scale²) says the one step, 1.0 → 0.5, saves 75% where it saves 16%. Full size is
+// over the lowering line (9.5 of a 9.11 ms budget): it lowers at once. Lighter from 15 s
+// on, long after its measurement of full size has gone stale: full size would now fit
+// (6.35 ms, under the raising line of 7.1), but by the model alone it would cost 4× the
+// current frame and the governor would never raise; having measured the step as it ran, it
+// predicts it within a few percent and raises.
+TEST(BudgetGovernor, RaisesByTheStepCostItMeasuredAsItRanNotByTheModel) {
+    LoopRig rig(90.0, [](int64_t index, double scale) {
+        const double load = index < 90 * 15 ? 1.0 : 0.65;
+        return ScriptedCost{kMs / 2, static_cast<int64_t>(load * (7.0 + 2.0 * scale * scale) * 1e6)};
+    });
+    BudgetGovernorConfig config;
+    config.resolution_scales = {1.0, 0.5};
+    BudgetGovernor governor(config);
+    EXPECT_FALSE(governor.measured_step_ratio(0));
+    const FrameLoopResult result = rig.run(90 * 25, &governor);
+    ASSERT_GE(result.governor.size(), 3u);
+    EXPECT_EQ(result.governor[1].level, 1);
+    EXPECT_LT(result.governor[1].frame, 90);
+    ASSERT_TRUE(governor.measured_step_ratio(0));
+    // (7.5 + 0.5) / (9 + 0.5): the true ratio, not the model's 0.25.
+    EXPECT_NEAR(*governor.measured_step_ratio(0), 8.0 / 9.5, 0.03);
+    EXPECT_EQ(governor.level(), 0);
+    EXPECT_GT(result.governor.back().frame, 90 * 15);
+    EXPECT_EQ(reversals(result.governor), 1);
+}
+
 TEST(BudgetGovernor, LogsEveryChangeStartingWithTheInitialLevel) {
     BudgetGovernor governor;
     ASSERT_EQ(governor.changes().size(), 1u);
