@@ -80,13 +80,32 @@ uint32_t frame_samples(const vk::VulkanContext& ctx, const Scene& scene, const R
 
 // `input`: the display-encoded eye images the panel pass resamples.
 std::unique_ptr<FullscreenPass> make_panel_pass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd,
-                                            const RendererOptions& options, const std::string& input) {
+                                                const RendererOptions& options, const std::string& input,
+                                                std::optional<LensMeshInset> inset) {
     if (options.distortion && options.distortion_path == DistortionPath::Mesh)
-        return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells, input);
+        return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells, input, std::move(inset));
     return std::make_unique<DistortionPass>(ctx, frame, options.distortion, input);
 }
 
+// The foveated frame's inset images (docs/rendering.md, "Foveated rendering").
+constexpr const char* kInsetColor = "hdr_color_inset";
+constexpr const char* kInsetDepth = "depth_inset";
+constexpr const char* kInsetDisplay = "display_color_inset";
+
+std::optional<Foveation> chosen_foveation(const Scene& scene, const RendererOptions& options) {
+    if (options.foveation == FoveationChoice::Off) return std::nullopt;
+    if (options.foveation == FoveationChoice::Scene && !scene.foveation) return std::nullopt;
+    if (options.foveation_settings) return options.foveation_settings;
+    return scene.foveation.value_or(Foveation{});
+}
+
 }  // namespace
+
+FoveationChoice parse_foveation_choice(const std::string& text) {
+    if (text == "off") return FoveationChoice::Off;
+    if (text == "fixed") return FoveationChoice::Fixed;
+    throw InputError("--foveation: expected off or fixed, got '" + text + "'");
+}
 
 const char* to_string(DistortionPath path) { return path == DistortionPath::Mesh ? "mesh" : "per-pixel"; }
 
@@ -104,6 +123,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                const RendererOptions& options)
     : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), samples_(frame_samples(ctx, scene, options)),
       graph_(ctx), timer_(ctx, kMaxTimedPasses) {
+    foveation_ = chosen_foveation(scene, options);
+    check_foveation_supported();
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
     frame_ = std::make_unique<FrameResources>(ctx, scene, options.ibl ? *options.ibl : default_ibl_settings());
     if (const auto light = shadowed_light(scene))
@@ -127,10 +148,16 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                                  kDisplayColorFormat, glare);
     if (scene.antialiasing.post == PostFilter::Fxaa) fxaa_ = std::make_unique<FxaaPass>(ctx, *frame_, "display_color");
     post_filter_on_ = fxaa_ != nullptr;
-    panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image());
+    std::optional<LensMeshInset> inset;
+    if (foveation_) {
+        add_inset_passes();
+        inset = LensMeshInset{kInsetDisplay, {insets_[0].uv_from_field, insets_[1].uv_from_field}, foveation_->blend};
+    }
+    panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image(), std::move(inset));
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
+    if (forward_inset_) graph_.add_pass(forward_inset_.get());
     for (RenderPass* pass : std::initializer_list<RenderPass*>{dof_.get(), velocity_.get(), motion_blur_.get()})
         if (pass) graph_.add_pass(pass);
     if (luminance_) graph_.add_pass(luminance_.get());
@@ -139,6 +166,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                                                bloom_blur_y_.get(), flare_.get()})
         if (pass) graph_.add_pass(pass);
     graph_.add_pass(composite_.get());
+    if (composite_inset_) graph_.add_pass(composite_inset_.get());
     if (fxaa_) graph_.add_pass(fxaa_.get());
     graph_.add_pass(panel_.get());
     graph_.add_output("panel");
@@ -185,7 +213,7 @@ void StereoRenderer::compile() {
     FrameExtents extents;
     extents.render_full = {hmd_.eye_resolution[0], hmd_.eye_resolution[1]};
     extents.panel = extents.render_full;
-    extents.resolution_scale = options_.resolution_scale;
+    extents.resolution_scale = options_.resolution_scale * periphery_scale();
     extents.panel_follows_scale = options_.panel_follows_scale;
     vkDeviceWaitIdle(ctx_.device());
     graph_.compile(extents, options_.stereo, samples_);  // history images restart
@@ -195,7 +223,48 @@ void StereoRenderer::compile() {
 
 void StereoRenderer::set_resolution_scale(float scale) {
     options_.resolution_scale = std::clamp(scale, 0.05f, 1.0f);
-    graph_.set_resolution_scale(options_.resolution_scale);
+    graph_.set_resolution_scale(options_.resolution_scale * periphery_scale());
+}
+
+// Foveated rendering by an inset (docs/rendering.md, "Foveated rendering"): the forward
+// pass and the composite run again on each eye's inset, a fixed-size sub-frustum at the
+// full resolution; the lens-mesh pass blends it over the whole field. What else reads the
+// eye image (the meter, bloom, camera blur, FXAA) would need the inset too: refused.
+void StereoRenderer::check_foveation_supported() const {
+    if (!foveation_) return;
+    const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
+    if (!options_.distortion || options_.distortion_path != DistortionPath::Mesh)
+        throw InputError(where + ": needs the lens-mesh panel pass (--distortion mesh, distortion on)");
+    const Effects& fx = scene_.effects;
+    const char* effect = fx.bloom ? "bloom" : fx.flare ? "flare" : fx.dof ? "dof" : fx.motion_blur ? "motion_blur" : nullptr;
+    if (effect)
+        throw InputError(where + ": not supported with effects." + effect +
+                         " (the inset runs the forward pass and the composite only)");
+    if (scene_.antialiasing.post != PostFilter::None)
+        throw InputError(where + ": not supported with antialiasing.post \"" + to_string(scene_.antialiasing.post) + "\"");
+    if (samples_ > 1) throw InputError(where + ": not supported with MSAA (" + std::to_string(samples_) + " samples)");
+}
+
+void StereoRenderer::add_inset_passes() {
+    for (int e = 0; e < 2; ++e) insets_[size_t(e)] = inset_region(hmd_, e, foveation_->inset);
+    // Both eyes' insets share one two-layer image: the eyes have the same resolution, so
+    // their insets the same size (only their position and sub-frustum differ).
+    const VkExtent2D size{insets_[0].width, insets_[0].height};
+    inset_uniforms_ = std::make_unique<InsetUniforms>(ctx_);
+    forward_inset_ = std::make_unique<ForwardPass>(
+        ctx_, scene_, *scene_gpu_, *frame_, options_.forward_ablation,
+        ForwardTarget{"forward_inset", kInsetColor, kInsetDepth, size, inset_uniforms_->buffer()});
+    composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, kInsetColor, scene_.effects.tonemap,
+                                                       kDisplayColorFormat, CompositeGlare{},
+                                                       CompositeTarget{"composite_inset", kInsetDisplay, size});
+}
+
+ShadedPixels StereoRenderer::shaded_pixels(int eye) const {
+    const VkExtent2D render = graph_.extents().render();
+    ShadedPixels pixels;
+    pixels.periphery = uint64_t(render.width) * render.height;
+    if (foveation_) pixels.centre = uint64_t(insets_[size_t(eye)].width) * insets_[size_t(eye)].height;
+    return pixels;
 }
 
 void StereoRenderer::set_stereo_mode(StereoMode mode) {
@@ -210,6 +279,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
                                      options_.per_vertex_beyond, opaque_order(options_.forward_ablation));
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
+    if (forward_inset_) forward_inset_->set_draws(draws);
     forward_->set_draws(std::move(draws));
     update_shadows(eyes);
     update_spot_shadow();
@@ -219,6 +289,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     if (motion_blur_) update_motion(eyes);
     frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
                    float(render.height) / ext.render_full.height);
+    if (inset_uniforms_) inset_uniforms_->update(frame_->data(), inset_views(eyes, insets_));
     rendered_pose_ = head;
 }
 
@@ -276,8 +347,9 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
         stats.gpu_ms += p.gpu_ms;
     }
     if (counters_) stats.pass_counters = counters_->read();
-    stats.uploaded_bytes = frame_->uploaded_bytes() - uploaded_before_;
-    uploaded_before_ = frame_->uploaded_bytes();
+    const uint64_t uploaded = frame_->uploaded_bytes() + (inset_uniforms_ ? inset_uniforms_->uploaded_bytes() : 0);
+    stats.uploaded_bytes = uploaded - uploaded_before_;
+    uploaded_before_ = uploaded;
     if (exposure_ && phase != FramePhase::Composite) {
         const std::vector<uint8_t> texel = graph_.readback("exposure");
         float values[2];
@@ -366,6 +438,7 @@ void StereoRenderer::set_msaa(uint32_t samples) {
     const std::vector<uint32_t> counts = supported_sample_counts(ctx_);
     if (std::find(counts.begin(), counts.end(), samples) == counts.end())
         throw std::logic_error("set_msaa: " + std::to_string(samples) + " samples per pixel are not supported");
+    if (foveation_ && samples > 1) throw std::logic_error("set_msaa: foveated frames run without MSAA");
     pending_samples_ = samples;
 }
 
@@ -428,9 +501,12 @@ FrameStats StereoRenderer::draw(const Pose& head, FramePhase phase) {
     prepare_frame(head, stats);
     stats.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     submit(phase, stats);
-    stats.draw_calls = forward_->recorded().draw_calls;
-    stats.descriptor_binds = forward_->recorded().descriptor_binds;
-    stats.pipeline_binds = forward_->recorded().pipeline_binds;
+    for (const ForwardPass* pass : {forward_.get(), forward_inset_.get()}) {
+        if (!pass) continue;
+        stats.draw_calls += pass->recorded().draw_calls;
+        stats.descriptor_binds += pass->recorded().descriptor_binds;
+        stats.pipeline_binds += pass->recorded().pipeline_binds;
+    }
     return stats;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/foveation.hpp"
 #include "render/graph/gpu_timer.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/hmd/hmd_profile.hpp"
@@ -48,6 +49,15 @@ enum class DistortionPath { Mesh, PerPixel };
 const char* to_string(DistortionPath path);
 DistortionPath parse_distortion_path(const std::string& text);
 
+// Which foveation a frame runs (`--foveation`; docs/rendering.md, "Foveated rendering").
+enum class FoveationChoice {
+    Scene,  // the scene's "foveation" block, none without one
+    Off,    // every pixel at the eye resolution, whatever the scene says
+    Fixed,  // the scene's block, or Foveation's defaults without one
+};
+// "off", "fixed"; parse throws InputError naming `--foveation` for anything else.
+FoveationChoice parse_foveation_choice(const std::string& text);
+
 struct RendererOptions {
     StereoMode stereo = StereoMode::Multiview;
     bool distortion = true;  // false: the undistorted `panel_resample` pass
@@ -78,6 +88,17 @@ struct RendererOptions {
     // Samples per pixel of the geometry passes (`--msaa`); nullopt: the scene's
     // antialiasing.msaa. A count the device lacks is an InputError naming the ones it has.
     std::optional<uint32_t> msaa;
+    FoveationChoice foveation = FoveationChoice::Scene;
+    // Replaces the scene's settings when foveation runs (`parallax tradeoff --knob foveation`).
+    std::optional<Foveation> foveation_settings;
+};
+
+// Pixels one eye shades in the forward pass and the HDR chain: the whole field (at the
+// periphery's scale when foveated) and the inset (0 without foveation).
+struct ShadedPixels {
+    uint64_t periphery = 0;
+    uint64_t centre = 0;
+    uint64_t total() const { return periphery + centre; }
 };
 
 // What the report's "distortion" field says: "mesh", "per-pixel" or "off".
@@ -182,6 +203,10 @@ public:
     bool transient_lazily_allocated() const { return graph_.transient_lazily_allocated(); }
     bool alpha_to_coverage() const;
     bool specular_antialiasing() const { return scene_.antialiasing.specular; }
+    // The foveation the frames run (nullopt: none) and, when they do, each eye's inset.
+    const std::optional<Foveation>& foveation() const { return foveation_; }
+    const std::array<InsetRegion, 2>& inset_regions() const { return insets_; }
+    ShadedPixels shaded_pixels(int eye) const;
 
 private:
     void compile();
@@ -197,6 +222,9 @@ private:
     void reset_motion_history();
     void add_glare_passes(const Scene& scene);
     void add_bloom_roofline_work(RooflineWork& work) const;
+    void check_foveation_supported() const;
+    void add_inset_passes();
+    float periphery_scale() const { return foveation_ ? foveation_->periphery_scale : 1.0f; }
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
     // and flare when the scene has them).
     const char* hdr_output_image() const;
@@ -236,6 +264,12 @@ private:
     std::optional<uint32_t> pending_samples_;     // set_msaa, applied between frames
     std::optional<bool> pending_post_filter_on_;  // set_post_filter, likewise
     std::unique_ptr<FullscreenPass> panel_;  // lens_mesh, distortion or panel_resample
+    // Foveated rendering (only with foveation_): the inset's uniforms and passes.
+    std::optional<Foveation> foveation_;
+    std::array<InsetRegion, 2> insets_{};
+    std::unique_ptr<InsetUniforms> inset_uniforms_;
+    std::unique_ptr<ForwardPass> forward_inset_;
+    std::unique_ptr<CompositePass> composite_inset_;
     RenderGraph graph_;
     GpuTimer timer_;
     std::unique_ptr<PassStatistics> counters_;  // only with RendererOptions::work_counters

@@ -6,6 +6,7 @@
 #include "base/input_error.hpp"
 #include "render/vk/vulkan_context.hpp"
 #include "runtime/antialiasing_flag.hpp"
+#include "runtime/foveation_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/frame/clock.hpp"
@@ -101,6 +102,7 @@ ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_
     options.panel_follows_scale = spec.panel == "follow-scale";
     options.work_counters = spec.work_counters;
     apply_msaa_option(spec.msaa, options);
+    apply_foveation_option(spec.foveation, options);
     renderer_ = std::make_unique<StereoRenderer>(ctx_, in_.hmd, in_.scene, options);
     start_ = initial_pose(in_.scene, in_.hmd, spec.scene, std::nullopt);
     per_vertex_beyond_ = renderer_->per_vertex_beyond();

@@ -47,6 +47,7 @@ struct ReplaySpec {
     std::string stereo = "auto";
     std::string distortion = "mesh";
     uint32_t msaa = 0;  // --msaa; 0: the scene's
+    std::string foveation;  // --foveation; empty: the scene's
     bool work_counters = false;  // pipeline statistics per pass (RendererOptions::work_counters)
     // Replaces the scene's "effects" block (a budget case's "effects"); nullopt: the scene's.
     std::optional<Effects> effects;

@@ -2,21 +2,35 @@
 // Per fragment: the interpolated, already timewarped direction of each channel, divided
 // onto the render's image plane, then one fetch per channel (one in all when the lens has
 // no chromatic aberration). Black where a channel's direction leaves the rendered image,
-// exactly as distortion.frag does.
+// exactly as distortion.frag does. A foveated frame (docs/rendering.md, "Foveated
+// rendering") also fetches the full-resolution inset where the direction falls inside it,
+// weighted up linearly from 0 at the inset's border to 1 at `blend` of its extent inside.
 layout(constant_id = 0) const bool kOneFetch = false;
+layout(constant_id = 1) const bool kFoveated = false;
 
 layout(set = 0, binding = 1) uniform sampler2DArray display_color;
+layout(set = 0, binding = 2) uniform sampler2DArray display_color_inset;  // foveated only
 layout(location = 0) noperspective in vec3 in_dir_r;
 layout(location = 1) noperspective in vec3 in_dir_g;
 layout(location = 2) noperspective in vec3 in_dir_b;
 layout(location = 3) flat in vec4 in_uv_map;
 layout(location = 4) flat in vec3 in_scale_layer;
+layout(location = 5) flat in vec4 in_inset_map;  // inset uv = field uv · xy + zw
+layout(location = 6) flat in float in_blend;
 layout(location = 0) out vec4 out_color;
 
 vec4 fetch(vec3 d) {
     vec2 uv = d.xy / max(-d.z, 1e-6) * in_uv_map.xy + in_uv_map.zw;
     float inside = float(d.z < 0.0 && uv == clamp(uv, 0.0, 1.0));
-    return textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+    vec4 color = textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+    if (kFoveated) {
+        vec2 uv_inset = uv * in_inset_map.xy + in_inset_map.zw;
+        vec2 edge = min(uv_inset, 1.0 - uv_inset);  // to the inset's nearer border, in its extents
+        float w = clamp(min(edge.x, edge.y) / max(in_blend, 1e-6), 0.0, 1.0) * inside;
+        // mix() at w = 1 is the inset's value exactly: the centre equals the full-resolution frame.
+        if (w > 0.0) color = mix(color, textureLod(display_color_inset, vec3(uv_inset, in_scale_layer.z), 0.0), w);
+    }
+    return color;
 }
 
 void main() {

@@ -9,7 +9,14 @@
 // varyings (a uniform read per fragment is costly on lavapipe, distortion.vert).
 #include "frame.glsl"
 
-layout(push_constant) uniform Draw { uint eye_base; } draw;
+// Mirrors LensMeshPush (render/passes/lens_mesh_pass.cpp); the inset's part is read only
+// when foveated (lens_mesh.frag's kFoveated).
+layout(push_constant) uniform Draw {
+    uint eye_base;
+    float blend;
+    uint pad0, pad1;
+    vec4 inset_map[2];  // per eye: inset uv = field uv · xy + zw
+} draw;
 layout(location = 0) in vec2 in_panel;    // panel uv, (0, 0) top-left
 layout(location = 1) in vec2 in_tangent;  // the panel point's tangent position
 layout(location = 2) in vec3 in_depth;    // per channel: the direction's z
@@ -19,6 +26,8 @@ layout(location = 1) noperspective out vec3 out_dir_g;
 layout(location = 2) noperspective out vec3 out_dir_b;
 layout(location = 3) flat out vec4 out_uv_map;   // uv = s·xy + zw, s on the plane z = -1
 layout(location = 4) flat out vec3 out_scale_layer;  // xy render scale, z layer
+layout(location = 5) flat out vec4 out_inset_map;
+layout(location = 6) flat out float out_blend;
 
 void main() {
     uint eye = gl_ViewIndex + draw.eye_base;
@@ -32,6 +41,8 @@ void main() {
     vec2 a = vec2(1.0 / (tf.y - tf.x), -1.0 / (tf.z - tf.w));
     out_uv_map = vec4(a, -tf.x * a.x, -tf.z * a.y);
     out_scale_layer = vec3(frame.render_scale.xy, float(eye));
+    out_inset_map = draw.inset_map[eye];
+    out_blend = draw.blend;
     // Multiview draws both eyes' triangles in each view: the other eye's collapse to a point.
     bool own = uint(in_eye) == eye;
     gl_Position = own ? vec4(in_panel * 2.0 - 1.0, 0.0, 1.0) : vec4(-2.0, -2.0, 0.0, 1.0);

@@ -248,6 +248,12 @@ VkExtent2D RenderGraph::viewport_of(const Node& node) const {
             return fraction_of(extent_of(c.desc), 1u << c.mip);
         }
     }
+    // An eye pass into fixed-size images (a foveated frame's inset) renders all of them:
+    // the governor's scale is not theirs.
+    if (!node.io.color.empty() && node.io.color.front().desc.fixed_extent) {
+        const ColorWrite& c = node.io.color.front();
+        return fraction_of(*c.desc.fixed_extent, 1u << c.mip);
+    }
     const VkExtent2D base = node.io.extent == SizeClass::Panel ? extents_.panel_rendered() : extents_.render();
     if (node.io.color.empty()) return base;
     // A fraction image (or one level of a chain) renders the same fraction of the scaled size.

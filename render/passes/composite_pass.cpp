@@ -29,13 +29,15 @@ vk::Image make_sampled_standin(vk::VulkanContext& ctx, uint32_t layers) {
 
 CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
                              const std::optional<TonemapEffect>& tonemap, VkFormat output_format,
-                             CompositeGlare glare)
-    : CompositePass(ctx, frame, std::move(input), tonemap, output_format, glare, make_sampled_standin(ctx),
+                             CompositeGlare glare, CompositeTarget target)
+    : CompositePass(ctx, frame, std::move(input), tonemap, output_format, glare, std::move(target),
+                    make_sampled_standin(ctx),
                     make_sampled_standin(ctx, 2)) {}
 
 CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
                              const std::optional<TonemapEffect>& tonemap, VkFormat output_format,
-                             CompositeGlare glare, vk::Image standin, vk::Image glare_standin)
+                             CompositeGlare glare, CompositeTarget target, vk::Image standin,
+                             vk::Image glare_standin)
     : FullscreenPass(ctx, frame, composite_frag_spv,
                      FullscreenConfig{{FullscreenInput{std::move(input)}, FullscreenInput{"exposure", standin.view()},
                                        FullscreenInput{"glare", glare_standin.view()},
@@ -49,6 +51,7 @@ CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame
       exposure_standin_(std::move(standin)),
       glare_standin_(std::move(glare_standin)),
       glare_(glare),
+      target_(std::move(target)),
       tonemap_(tonemap),
       output_format_(output_format) {}
 
@@ -61,7 +64,8 @@ PassIO CompositePass::declare() const {
         io.sampled.push_back(glare_.camera_blur);
         io.sampled.push_back("depth");
     }
-    io.color.push_back({"display_color", {output_format_, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
+    io.color.push_back({target_.output, {output_format_, SizeClass::Render, 2, target_.fixed_extent},
+                        std::array<float, 4>{0, 0, 0, 1}});
     if (glare_.hdr_output)
         io.color.push_back({kHdrEffectsImage, {VK_FORMAT_R16G16B16A16_SFLOAT, SizeClass::Render, 2},
                             std::array<float, 4>{0, 0, 0, 1}});

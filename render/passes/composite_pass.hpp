@@ -25,25 +25,34 @@ struct CompositeGlare {
     std::string camera_blur;
 };
 
+// Where the composite writes: the eye images (the default), or a foveated frame's inset
+// (its own display image at the inset's fixed size).
+struct CompositeTarget {
+    std::string pass = "composite";
+    std::string output = "display_color";
+    std::optional<VkExtent2D> fixed_extent;  // nullopt: the render size
+};
+
 class CompositePass final : public FullscreenPass {
 public:
     // `output_format`: the display image's; tests read the encoded values in float.
     CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
                   const std::optional<TonemapEffect>& tonemap, VkFormat output_format = kDisplayColorFormat,
-                  CompositeGlare glare = {});
+                  CompositeGlare glare = {}, CompositeTarget target = {});
 
-    std::string name() const override { return "composite"; }
+    std::string name() const override { return target_.pass; }
     PassIO declare() const override;
 
 private:
     CompositePass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
                   const std::optional<TonemapEffect>& tonemap, VkFormat output_format, CompositeGlare glare,
-                  vk::Image standin, vk::Image glare_standin);
+                  CompositeTarget target, vk::Image standin, vk::Image glare_standin);
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
 
     vk::Image exposure_standin_;  // bound when there is no tone mapping (never read then)
     vk::Image glare_standin_;     // bound when there is no glare (never read then)
     CompositeGlare glare_;
+    CompositeTarget target_;
     std::optional<TonemapEffect> tonemap_;
     VkFormat output_format_;
 };

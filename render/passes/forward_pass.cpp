@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 #include "render/ibl/environment_lighting.hpp"
 #include "render/passes/shadow_pass.hpp"
@@ -48,8 +49,8 @@ vk::Handle<VkSampler> make_shadow_sampler(VkDevice device) {
 }  // namespace
 
 ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
-                         uint32_t ablation)
-    : ctx_(ctx), scene_(scene), gpu_(gpu), frame_(frame), ablation_(ablation) {
+                         uint32_t ablation, ForwardTarget target)
+    : ctx_(ctx), scene_(scene), gpu_(gpu), frame_(frame), ablation_(ablation), target_(std::move(target)) {
     VkDevice device = ctx.device();
     const vk::DescriptorBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
@@ -64,7 +65,8 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     frame_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
     frame_set_ = vk::allocate_set(device, pool_, frame_layout_);
-    vk::write_buffer_descriptor(device, frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.uniforms(),
+    vk::write_buffer_descriptor(device, frame_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                target_.uniforms != VK_NULL_HANDLE ? target_.uniforms : frame.uniforms(),
                                 sizeof(FrameUniforms));
     vk::write_image_descriptor(device, frame_set_, 1, 0, frame.environment_view(), frame.environment_sampler());
     vk::write_image_descriptor(device, frame_set_, 2, 0, frame.irradiance_view(), frame.ibl_sampler());
@@ -95,8 +97,10 @@ PassIO ForwardPass::declare() const {
     PassIO io;
     if (shadowed_) io.sampled.push_back(kShadowMapImage);
     if (spot_shadowed_) io.sampled.push_back(kSpotShadowMapImage);
-    io.color.push_back({"hdr_color", {kHdrColorFormat, SizeClass::Render, 2}, std::array<float, 4>{0, 0, 0, 1}});
-    io.depth = DepthWrite{"depth", {kDepthFormat, SizeClass::Render, 2}, 0.0f};  // reverse-Z: far = 0
+    io.color.push_back({target_.color, {kHdrColorFormat, SizeClass::Render, 2, target_.fixed_extent},
+                        std::array<float, 4>{0, 0, 0, 1}});
+    // reverse-Z: far = 0
+    io.depth = DepthWrite{target_.depth, {kDepthFormat, SizeClass::Render, 2, target_.fixed_extent}, 0.0f};
     return io;
 }
 

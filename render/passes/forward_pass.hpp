@@ -4,6 +4,9 @@
 // cascaded shadow map when the scene has a shadow-casting directional light, the spot
 // shadow map when it has a shadow-casting spot light (only then: otherwise nobody reads
 // that shadow pass and the graph drops it).
+#include <optional>
+#include <string>
+
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
@@ -31,12 +34,23 @@ inline OpaqueOrder opaque_order(uint32_t ablation) {
     return (ablation & kUndoFrontToBack) ? OpaqueOrder::Scene : OpaqueOrder::FrontToBack;
 }
 
+// Where a forward pass draws: the eye images (the default), or a foveated frame's inset
+// (render/foveation.hpp): its own images at a fixed size, its own uniform block (the
+// frame's with the inset's sub-frustum eyes).
+struct ForwardTarget {
+    std::string pass = "forward";
+    std::string color = "hdr_color";
+    std::string depth = "depth";
+    std::optional<VkExtent2D> fixed_extent;  // nullopt: the render size (and the governor's scale)
+    VkBuffer uniforms = VK_NULL_HANDLE;      // null: the frame's
+};
+
 class ForwardPass final : public RenderPass {
 public:
     ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
-                uint32_t ablation = 0);
+                uint32_t ablation = 0, ForwardTarget target = {});
 
-    std::string name() const override { return "forward"; }
+    std::string name() const override { return target_.pass; }
     PassIO declare() const override;
     void prepare(const PassSetup& setup) override;
     void record(const PassContext& ctx) override;
@@ -67,6 +81,7 @@ private:
     const SceneGpu& gpu_;
     const FrameResources& frame_;
     uint32_t ablation_ = 0;  // ForwardAblation bits
+    ForwardTarget target_;
     DrawList draws_;
     RecordedCommands recorded_;
     vk::Handle<VkDescriptorSetLayout> frame_layout_;

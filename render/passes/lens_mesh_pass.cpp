@@ -1,18 +1,43 @@
 #include "render/passes/lens_mesh_pass.hpp"
 
 #include <cstddef>
+#include <cstring>
 #include <utility>
 
 #include "render/lens_mesh.hpp"
+#include "render/passes/composite_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
 #include "shaders/lens_mesh.frag.spv.h"
 #include "shaders/lens_mesh.vert.spv.h"
 
 namespace parallax {
 
+namespace {
+
+// Mirrors `Draw` in shaders/lens_mesh.vert.
+struct LensMeshPush {
+    uint32_t eye_base;
+    float blend;
+    uint32_t pad[2];
+    glm::vec4 inset_map[2];
+};
+
+}  // namespace
+
 LensMeshPass::LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
-                           std::string input)
-    : FullscreenPass(ctx, frame, std::move(input), lens_mesh_frag_spv, lens_mesh_vert_spv),
+                           std::string input, std::optional<LensMeshInset> inset)
+    : LensMeshPass(ctx, frame, hmd, cells, std::move(input), std::move(inset), make_sampled_standin(ctx, 2)) {}
+
+LensMeshPass::LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
+                           std::string input, std::optional<LensMeshInset> inset, vk::Image standin)
+    : FullscreenPass(ctx, frame, lens_mesh_frag_spv,
+                     FullscreenConfig{{FullscreenInput{std::move(input)},
+                                       FullscreenInput{inset ? inset->image : "display_color_inset", standin.view()}},
+                                      sizeof(LensMeshPush),
+                                      {},
+                                      lens_mesh_vert_spv}),
+      inset_standin_(std::move(standin)),
+      inset_(std::move(inset)),
       cells_(cells),
       one_fetch_(hmd.distortion.chroma[0] == hmd.distortion.chroma[1] &&
                  hmd.distortion.chroma[1] == hmd.distortion.chroma[2]) {
@@ -32,7 +57,20 @@ LensMeshPass::LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, 
                                        VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 }
 
-PassIO LensMeshPass::declare() const { return panel_pass_io(input()); }
+PassIO LensMeshPass::declare() const {
+    PassIO io = panel_pass_io(input());
+    if (inset_) io.sampled.push_back(inset_->image);
+    return io;
+}
+
+std::vector<uint8_t> LensMeshPass::push_constants(const PassContext& ctx) const {
+    LensMeshPush push{ctx.eye_base, inset_ ? inset_->blend : 0.0f, {0, 0}, {glm::vec4(0.0f), glm::vec4(0.0f)}};
+    if (inset_)
+        for (size_t e = 0; e < 2; ++e) push.inset_map[e] = inset_->uv_from_field[e];
+    std::vector<uint8_t> bytes(sizeof push);
+    std::memcpy(bytes.data(), &push, sizeof push);
+    return bytes;
+}
 
 void LensMeshPass::describe(vk::GraphicsPipelineDesc& desc) const {
     desc.vertex_bindings = {{0, sizeof(LensMeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -42,7 +80,7 @@ void LensMeshPass::describe(vk::GraphicsPipelineDesc& desc) const {
         {2, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(LensMeshVertex, depth)},
         {3, 0, VK_FORMAT_R32_SFLOAT, offsetof(LensMeshVertex, eye)},
     };
-    desc.specialization = {one_fetch_ ? 1u : 0u};
+    desc.specialization = {one_fetch_ ? 1u : 0u, inset_ ? 1u : 0u};
 }
 
 void LensMeshPass::draw(const PassContext& ctx) {

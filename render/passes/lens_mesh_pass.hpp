@@ -5,17 +5,30 @@
 // per frame only the timewarp rotation in the uniforms changes. Panel pixels outside the
 // lens's view of the eye image are covered by no triangle: cleared black, never shaded.
 // The per-pixel formula it approximates stays as DistortionPass (`--distortion per-pixel`).
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
 #include "render/hmd/hmd_profile.hpp"
 #include "render/passes/fullscreen_pass.hpp"
 #include "render/vk/buffer.hpp"
 
 namespace parallax {
 
+// A foveated frame's inset (render/foveation.hpp), which the pass blends over the eye image.
+struct LensMeshInset {
+    std::string image;                        // the inset's display-encoded images
+    std::array<glm::vec4, 2> uv_from_field;   // per eye: InsetRegion::uv_from_field
+    float blend = 0.1f;                       // Foveation::blend
+};
+
 class LensMeshPass final : public FullscreenPass {
 public:
     // `input`: the display-encoded eye images (display_color, or the post filter's output).
     LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
-                 std::string input = "display_color");
+                 std::string input = "display_color", std::optional<LensMeshInset> inset = std::nullopt);
 
     std::string name() const override { return "lens_mesh"; }
     PassIO declare() const override;
@@ -25,8 +38,14 @@ public:
 protected:
     void describe(vk::GraphicsPipelineDesc& desc) const override;
     void draw(const PassContext& ctx) override;
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
 
 private:
+    LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
+                 std::string input, std::optional<LensMeshInset> inset, vk::Image standin);
+
+    vk::Image inset_standin_;  // bound at binding 2 when not foveated (never read then)
+    std::optional<LensMeshInset> inset_;
     uint32_t cells_;
     uint32_t triangles_ = 0;
     bool one_fetch_;  // no chromatic aberration: every channel samples the same point

@@ -3,6 +3,7 @@
 // baked into instance matrices), one shared vertex/index pool, decoded textures.
 // Loaders (gltf_loader, scene_file, default_scene) produce it; the renderer uploads it.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "render/scene/antialiasing.hpp"
 #include "render/scene/effects.hpp"
+#include "render/scene/foveation.hpp"
 
 namespace parallax {
 
@@ -172,6 +174,8 @@ struct Scene {
     Effects effects;  // post-processing the scene asks for (scene files only)
     // Scene files only (absent: none, not even specular AA); --msaa replaces its sample count.
     Antialiasing antialiasing = kNoAntialiasing;
+    // Scene files only (absent: every pixel at the eye resolution); --foveation off|fixed overrides.
+    std::optional<Foveation> foveation;
 };
 
 }  // namespace parallax

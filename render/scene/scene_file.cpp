@@ -43,6 +43,7 @@ public:
         if (const json* m = o.optional("materials")) override_materials(*m, scene);
         if (const json* fx = o.optional("effects")) scene.effects = effects(*fx, "effects");
         if (const json* aa = o.optional("antialiasing")) scene.antialiasing = antialiasing(*aa);
+        if (const json* f = o.optional("foveation")) scene.foveation = foveation(*f);
         o.finish();
         return scene;
     }
@@ -138,6 +139,17 @@ private:
         }
         o.finish();
         return aa;
+    }
+
+    // Foveated rendering (render/scene/foveation.hpp): every field optional, bounds checked here.
+    Foveation foveation(const json& v) const {
+        strict::Object o(v, source_, "foveation");
+        Foveation f;
+        number(o, "inset", f.inset, kMinFoveationInset, kMaxFoveationInset);
+        number(o, "periphery_scale", f.periphery_scale, kMinPeripheryScale, kMaxPeripheryScale);
+        number(o, "blend", f.blend, 0.0, kMaxFoveationBlend);
+        o.finish();
+        return f;
     }
 
     Effects effects(const json& v, const std::string& path) const {

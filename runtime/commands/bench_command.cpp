@@ -18,6 +18,7 @@
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/antialiasing_flag.hpp"
+#include "runtime/foveation_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
@@ -36,6 +37,7 @@ struct BenchFlags {
     bool shadow_per_eye = false;  // the comparison variant: one cascade set per eye
     float per_vertex_beyond = -1.0f;  // < 0: off (every material as it asks)
     uint32_t msaa = 0;  // --msaa; 0: the scene's
+    std::string foveation;  // --foveation; empty: the scene's
     std::string distortion = "mesh";  // or per-pixel, or both (adds distortion_comparison)
     uint32_t lens_mesh_cells = kDefaultLensMeshCells;
     bool roofline = false;  // also measure each pass's bound (render/roofline.hpp)
@@ -229,6 +231,7 @@ void run_bench(const BenchFlags& flags) {
         throw InputError("--lens-mesh-cells: expected 1 to 1024 cells per axis");
     options.lens_mesh_cells = flags.lens_mesh_cells;
     apply_msaa_option(flags.msaa, options);
+    apply_foveation_option(flags.foveation, options);
     vk::VulkanContext ctx(context_options(flags.device));
     options.resolution_scale = flags.scale;
     options.shadow_per_eye = flags.shadow_per_eye;
@@ -254,6 +257,7 @@ void run_bench(const BenchFlags& flags) {
                              {"resolution_scale", flags.scale}, {"shadow_per_eye", flags.shadow_per_eye},
                              {"distortion", distortion_label(options)},
                              {"antialiasing", antialiasing_report(renderer)},
+                             {"foveation", foveation_report(renderer)},
                              {"forward_ablation", flags.forward_ablation},
                              {"per_vertex_beyond_m", flags.per_vertex_beyond >= 0.0f ? nlohmann::json(flags.per_vertex_beyond) : nlohmann::json(nullptr)},
                              {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale),
@@ -321,6 +325,7 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--shadow-per-eye", flags->shadow_per_eye,
                   "One shadow cascade set per eye instead of one shared set (to measure what sharing saves)");
     add_msaa_option(*cmd, flags->msaa);
+    add_foveation_option(*cmd, flags->foveation);
     add_distortion_option(*cmd, flags->distortion,
                           "both: also time lens_mesh against distortion, interleaved (distortion_comparison)");
     cmd->add_option("--lens-mesh-cells", flags->lens_mesh_cells,

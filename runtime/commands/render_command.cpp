@@ -11,6 +11,7 @@
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/antialiasing_flag.hpp"
+#include "runtime/foveation_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
@@ -29,6 +30,7 @@ struct RenderFlags {
     bool no_distortion = false;
     std::string distortion = "mesh";
     uint32_t msaa = 0;  // 0: the scene's
+    std::string foveation;  // --foveation; empty: the scene's
     float scale = 1.0f;
     std::string stereo = "auto";
     DeviceFlags device;
@@ -64,7 +66,8 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
             {"resolution_scale", renderer.options().resolution_scale},
             {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
             {"device", ctx.device_name()},
-            {"antialiasing", antialiasing_report(renderer)}};
+            {"antialiasing", antialiasing_report(renderer)},
+            {"foveation", foveation_report(renderer)}};
     // A single image is a first frame: the adapted luminance equals the frame's.
     if (stats.exposure)
         report["exposure"] = {{"frame_luminance", stats.exposure->frame_luminance},
@@ -78,6 +81,7 @@ void run_render(const RenderFlags& flags) {
     RendererOptions options;
     apply_distortion_option(flags.distortion, options);
     apply_msaa_option(flags.msaa, options);
+    apply_foveation_option(flags.foveation, options);
     HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -133,6 +137,7 @@ void register_render_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--no-distortion", flags->no_distortion, "Write undistorted panel images");
     add_distortion_option(*cmd, flags->distortion);
     add_msaa_option(*cmd, flags->msaa);
+    add_foveation_option(*cmd, flags->foveation);
     cmd->add_option("--scale", flags->scale, "Render-resolution scale of the eye resolution, (0, 1]")->capture_default_str();
     cmd->add_option("--stereo", flags->stereo, "auto (multiview where the device renders it correctly), multiview or two-pass")->capture_default_str();
     add_device_flags(*cmd, flags->device);

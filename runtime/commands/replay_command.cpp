@@ -20,6 +20,7 @@
 #include "runtime/contact_sheet.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/antialiasing_flag.hpp"
+#include "runtime/foveation_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/shading_rate_knob.hpp"
@@ -279,6 +280,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"stereo_reason", session.stereo().reason},
                     {"device", ctx.device_name()},
                     {"antialiasing", antialiasing_report(renderer)},
+                    {"foveation", foveation_report(renderer)},
                     {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
                     {"full_quality_scale", spec.scale},
                     {"settled_resolution_scale", settled_scale(result.frames)},
@@ -390,6 +392,7 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--stereo", flags->spec.stereo, "auto, multiview or two-pass")->capture_default_str();
     add_distortion_option(*cmd, flags->spec.distortion);
     add_msaa_option(*cmd, flags->spec.msaa);
+    add_foveation_option(*cmd, flags->spec.foveation);
     cmd->add_option("--report", flags->report, "Report JSON file")->required();
     cmd->add_option("--plot", flags->plot, "Also write a frame-time plot PNG");
     cmd->add_option("--timeline", flags->timeline, "Also write a Chrome trace-event timeline JSON (Perfetto, chrome://tracing)");

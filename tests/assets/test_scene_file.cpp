@@ -281,6 +281,38 @@ TEST_F(SceneFile, EffectsAreStrict) {
     }
 }
 
+// The "foveation" block (render/scene/foveation.hpp): the issue's example, defaults for
+// absent fields, and one line naming the file and field for unknown fields and bad values.
+TEST_F(SceneFile, FoveationParsesStrictly) {
+    json j = example();
+    EXPECT_FALSE(load_scene(write(j)).foveation.has_value());
+    j["foveation"] = json::parse(R"({"inset": 0.4, "periphery_scale": 0.6, "blend": 0.2})");
+    const Scene scene = load_scene(write(j));
+    ASSERT_TRUE(scene.foveation.has_value());
+    EXPECT_FLOAT_EQ(scene.foveation->inset, 0.4f);
+    EXPECT_FLOAT_EQ(scene.foveation->periphery_scale, 0.6f);
+    EXPECT_FLOAT_EQ(scene.foveation->blend, 0.2f);
+    j["foveation"] = json::object();
+    const Foveation defaults = *load_scene(write(j)).foveation;
+    EXPECT_FLOAT_EQ(defaults.inset, 0.5f);
+    EXPECT_FLOAT_EQ(defaults.periphery_scale, 0.5f);
+    EXPECT_FLOAT_EQ(defaults.blend, 0.1f);
+    j["foveation"] = json::parse(R"({"inset": 0.5, "radius": 1})");
+    EXPECT_EQ(error_of(j), "scene.json: foveation.radius: unknown field");
+    const std::vector<std::pair<std::string, json>> wrong = {
+        {"inset", 0.0}, {"inset", 1.5}, {"inset", "half"}, {"periphery_scale", 0.0}, {"periphery_scale", 2},
+        {"blend", -0.1}, {"blend", 0.6}, {"blend", true},
+    };
+    for (const auto& [field, value] : wrong) {
+        j["foveation"] = json::object({{field, value}});
+        const std::string e = error_of(j);
+        EXPECT_EQ(e.rfind("scene.json: foveation." + field + ": ", 0), 0u) << field << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+    j["foveation"] = 0.5;
+    EXPECT_EQ(error_of(j).rfind("scene.json: foveation: ", 0), 0u) << error_of(j);
+}
+
 TEST_F(SceneFile, UnknownFieldsAndMissingRequired) {
     json j = example();
     j["ligths"] = json::array();

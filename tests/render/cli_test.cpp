@@ -255,3 +255,60 @@ TEST_F(CliTest, MsaaCountTheDeviceLacksExitsTwoNamingTheSupportedCounts) {
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("antialiasing.temporal: unknown field"), std::string::npos) << unknown.err;
 }
+
+// Foveation from the scene file and --foveation (docs/rendering.md, "Foveated rendering"):
+// the report says what ran and how many pixels each eye shaded; bad input is one line
+// naming the file or flag, exit 2, nothing written.
+TEST_F(CliTest, FoveationIsReportedWithTheShadedPixelsPerEye) {
+    std::ofstream(dir_ / "fov.json") << R"({"background": [0.2, 0.2, 0.2],
+        "foveation": {"inset": 0.5, "periphery_scale": 0.5, "blend": 0.1}})";
+    const CliRun run = render((dir_ / "fov.json").string(), "--report " + (dir_ / "report.json").string());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "forward_inset", "composite", "composite_inset", "lens_mesh"}));
+    const auto& f = report["foveation"];
+    EXPECT_EQ(f["mode"], "fixed");
+    EXPECT_EQ(f["full_resolution_pixels_per_eye"], 64 * 64);
+    ASSERT_EQ(f["eyes"].size(), 2u);
+    for (const auto& eye : f["eyes"]) {
+        EXPECT_EQ(eye["shaded_pixels"]["periphery"], 32 * 32) << eye;
+        EXPECT_EQ(eye["shaded_pixels"]["centre"], 32 * 32) << eye;
+        EXPECT_EQ(eye["shaded_pixels"]["total"], 2 * 32 * 32) << eye;
+        EXPECT_EQ(eye["centre"]["width"], 32);
+        EXPECT_EQ(eye["centre"]["height"], 32);
+    }
+    const CliRun off = render((dir_ / "fov.json").string(), "--foveation off --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(off.exit_code, 0) << off.err;
+    report = nlohmann::json::parse(slurp(dir_ / "report.json"));
+    EXPECT_EQ(report["foveation"]["mode"], "off");
+    EXPECT_EQ(report["foveation"]["eyes"][0]["shaded_pixels"]["total"], 64 * 64);
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "lens_mesh"}));
+    const CliRun fixed = render("", "--foveation fixed --report " + (dir_ / "report.json").string());
+    ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "report.json"))["foveation"]["inset"], 0.5) << "the defaults";
+}
+
+TEST_F(CliTest, FoveationBadInputExitsTwoWithOneLine) {
+    const CliRun flag = render("", "--foveation dynamic --report " + (dir_ / "report.json").string());
+    EXPECT_EQ(flag.exit_code, 2);
+    EXPECT_EQ(lines(flag.err), 1) << flag.err;
+    EXPECT_NE(flag.err.find("--foveation: expected off or fixed"), std::string::npos) << flag.err;
+    EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+    std::ofstream(dir_ / "fov.json") << R"({"foveation": {"inset": 0.5, "shape": "round"}})";
+    const CliRun unknown = render((dir_ / "fov.json").string());
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_EQ(lines(unknown.err), 1) << unknown.err;
+    EXPECT_NE(unknown.err.find("fov.json: foveation.shape: unknown field"), std::string::npos) << unknown.err;
+    std::ofstream(dir_ / "fov.json") << R"({"foveation": {"periphery_scale": 0}})";
+    const CliRun zero = render((dir_ / "fov.json").string());
+    EXPECT_EQ(zero.exit_code, 2);
+    EXPECT_NE(zero.err.find("fov.json: foveation.periphery_scale"), std::string::npos) << zero.err;
+    std::ofstream(dir_ / "fov.json") << R"({"foveation": {}, "effects": {"bloom": {}}})";
+    const CliRun bloom = render((dir_ / "fov.json").string());
+    EXPECT_EQ(bloom.exit_code, 2);
+    EXPECT_EQ(lines(bloom.err), 1) << bloom.err;
+    EXPECT_NE(bloom.err.find("fov.json: foveation: not supported with effects.bloom"), std::string::npos) << bloom.err;
+    const CliRun per_pixel = render((dir_ / "fov.json").string(), "--foveation fixed --distortion per-pixel");
+    EXPECT_EQ(per_pixel.exit_code, 2);
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));
+}

@@ -1,0 +1,318 @@
+// Fixed foveated rendering by an inset (render/foveation.*, the inset passes of
+// render/stereo_renderer.cpp, shaders/lens_mesh.*) on lavapipe, validation on: foveation
+// off is the unfoveated frame byte for byte; the centre's panel pixels equal the
+// full-resolution frame's; across the seam the error ramps as the stated linear blend
+// allows; the shaded-pixel counts are the configured regions' (and the GPU's own count of
+// the composite's fragments). Both eyes, both stereo modes. Which panel pixels lie in the
+// inset, the seam band or the periphery is computed here from the lens formula, apart from
+// the renderer, so a wrong inset position cannot agree with itself.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "base/input_error.hpp"
+#include "render/foveation.hpp"
+#include "tests/render/render_testing.hpp"
+
+namespace parallax {
+namespace {
+
+using testing::VulkanTest;
+
+// vive-90 (asymmetric fovs, k1/k2, chroma) at 2/5 of its panel, no IPD.
+HmdProfile test_headset() {
+    HmdProfile hmd = resolve_hmd("vive-90");
+    hmd.eye_resolution = {432, 480};
+    hmd.ipd_m = 0.0f;
+    return hmd;
+}
+
+// The lit boxes (shadowed sun, constant environment) plus a grid of small bright squares
+// of about 2 render pixels across the seams: fine detail the half-resolution periphery
+// cannot hold, so the periphery differs from the full-resolution frame where it shows.
+Scene detailed_scene() {
+    Scene scene = testing::lit_boxes_scene();
+    for (double y = -0.45; y <= 0.45; y += 0.03)
+        for (double x = -1.0; x <= 1.0; x += 0.03)
+            testing::add_emissive_square(scene, glm::vec3(4.0 * x, 4.0 * y, -4.0), 0.05f, glm::vec3(3.0f));
+    return scene;
+}
+
+RendererOptions options_for(StereoMode mode) {
+    RendererOptions options;
+    options.stereo = mode;
+    return options;
+}
+
+RendererOptions foveated(StereoMode mode, const Foveation& settings) {
+    RendererOptions options = options_for(mode);
+    options.foveation = FoveationChoice::Fixed;
+    options.foveation_settings = settings;
+    return options;
+}
+
+struct Tangents {
+    double left, right, up, down;
+    explicit Tangents(const EyeFov& f)
+        : left(std::tan(double(f.angle_left))), right(std::tan(double(f.angle_right))),
+          up(std::tan(double(f.angle_up))), down(std::tan(double(f.angle_down))) {}
+};
+
+// Where panel pixel (col, row) of `eye` falls relative to the inset, per channel (the lens
+// formula, written out again): the signed distance to the inset's nearer border in units of
+// its extent (negative outside), and whether the field shows the direction at all.
+struct PanelPlace {
+    double edge[3];
+    bool inside_field = true;
+};
+
+PanelPlace panel_place(const HmdProfile& hmd, int eye, const Foveation& f, uint32_t col, uint32_t row) {
+    const Tangents tan(hmd.fov[eye]);
+    const uint32_t w = hmd.eye_resolution[0], h = hmd.eye_resolution[1];
+    // The inset's pixel rectangle, as the renderer must place it: round(inset × size)
+    // pixels centred on the lens axis (tangent 0) and kept inside the image.
+    const auto span = [&](uint32_t pixels, double axis_px) {
+        const double size = std::max(1.0, std::round(pixels * double(f.inset)));
+        const double first = std::clamp(std::round(axis_px - 0.5 * size), 0.0, pixels - size);
+        return std::pair{first, size};
+    };
+    const auto [x0, iw] = span(w, -tan.left / (tan.right - tan.left) * w);
+    const auto [y0, ih] = span(h, tan.up / (tan.up - tan.down) * h);
+    const glm::dvec2 t{tan.left + (tan.right - tan.left) * (col + 0.5) / w, tan.up + (tan.down - tan.up) * (row + 0.5) / h};
+    const double r2 = t.x * t.x + t.y * t.y;
+    PanelPlace place;
+    for (int c = 0; c < 3; ++c) {
+        const glm::dvec2 q =
+            t * ((1.0 + hmd.distortion.k1 * r2 + hmd.distortion.k2 * r2 * r2) * double(hmd.distortion.chroma[c]));
+        const double u = (q.x - tan.left) / (tan.right - tan.left), v = (tan.up - q.y) / (tan.up - tan.down);
+        if (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0) place.inside_field = false;
+        const double iu = (u * w - x0) / iw, iv = (v * h - y0) / ih;
+        place.edge[c] = std::min(std::min(iu, 1.0 - iu), std::min(iv, 1.0 - iv));
+    }
+    return place;
+}
+
+double min_edge(const PanelPlace& p) { return std::min({p.edge[0], p.edge[1], p.edge[2]}); }
+double max_edge(const PanelPlace& p) { return std::max({p.edge[0], p.edge[1], p.edge[2]}); }
+
+// Mean over RGB of |a − b| at one pixel, in 1/255 steps.
+double rgb_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, size_t pixel) {
+    double sum = 0.0;
+    for (int c = 0; c < 3; ++c) sum += std::abs(int(a[4 * pixel + c]) - int(b[4 * pixel + c]));
+    return sum / 3.0;
+}
+
+using ModeEye = std::tuple<StereoMode, int>;
+
+class FoveationRender : public VulkanTest, public ::testing::WithParamInterface<ModeEye> {
+protected:
+    // Multiview's right eye is judged only where the device renders view 1 correctly.
+    bool skip_eye(StereoMode mode, int eye, std::string& reason) {
+        if (mode != StereoMode::Multiview || eye != 1) return false;
+        const auto why = testing::multiview_view1_skip_reason(ctx());
+        if (why) reason = *why;
+        return why.has_value();
+    }
+};
+
+// A render pixel's worth of the inset's extent, beyond which the lens mesh's approximation
+// of the formula (well under a pixel, lens_mesh.hpp) cannot move a pixel across a region.
+constexpr double kMargin = 3.0 / 216.0;
+
+TEST_P(FoveationRender, CentreEqualsTheFullResolutionFrameAndThePeripheryDoesNot) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Foveation settings{0.5f, 0.5f, 0.1f};
+    const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode));
+    const StereoImages fov = testing::render_once(ctx(), hmd, scene, Pose{}, foveated(mode, settings));
+    testing::save_panels(fov, std::string("foveation_") + to_string(mode));
+    ASSERT_EQ(full.panel[eye].size(), fov.panel[eye].size());
+    int centre_worst = 0;
+    double periphery_worst = 0.0;
+    size_t centre_pixels = 0, periphery_pixels = 0;
+    for (uint32_t row = 0; row < full.panel_height; ++row)
+        for (uint32_t col = 0; col < full.panel_width; ++col) {
+            const PanelPlace place = panel_place(hmd, eye, settings, col, row);
+            if (!place.inside_field) continue;
+            const size_t i = size_t(row) * full.panel_width + col;
+            if (min_edge(place) >= settings.blend + kMargin) {
+                ++centre_pixels;
+                for (int c = 0; c < 3; ++c)
+                    centre_worst = std::max(centre_worst, std::abs(int(full.panel[eye][4 * i + c]) - int(fov.panel[eye][4 * i + c])));
+            } else if (max_edge(place) < -kMargin) {
+                ++periphery_pixels;
+                periphery_worst = std::max(periphery_worst, rgb_difference(full.panel[eye], fov.panel[eye], i));
+            }
+        }
+    std::printf("%s eye %d: centre %zu px worst %d/255, periphery %zu px worst %.1f/255\n", to_string(mode), eye,
+                centre_pixels, centre_worst, periphery_pixels, periphery_worst);
+    EXPECT_GT(centre_pixels, 20000u);
+    EXPECT_LE(centre_worst, 1) << "the inset's pixels are not the full-resolution frame's";
+    // The measurement means something only if the periphery really is at half resolution.
+    EXPECT_GT(periphery_pixels, 20000u);
+    EXPECT_GT(periphery_worst, 32.0) << "the periphery looks like the full-resolution frame";
+}
+
+// Across the seam the foveated frame B moves from the periphery P (the frame at the
+// periphery's scale) to the full-resolution F. With the blend weight w rising linearly
+// from 0 at the inset's border to 1 at `blend` inside, B − F = (1 − w)(P − F): measured
+// in bands of the distance to the border, the mean |B − F| of each band is (1 − w) times
+// its mean |P − F|, and the step between neighbouring bands no larger than that ramp's.
+// A hard seam (or a blend narrower than stated) jumps by all of |P − F| in one band.
+TEST_P(FoveationRender, SeamRampsAsTheBlendAllows) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Foveation settings{0.5f, 0.5f, 0.2f};
+    RendererOptions periphery_only = options_for(mode);
+    periphery_only.resolution_scale = settings.periphery_scale;
+    const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode));
+    const StereoImages periphery = testing::render_once(ctx(), hmd, scene, Pose{}, periphery_only);
+    const StereoImages blended = testing::render_once(ctx(), hmd, scene, Pose{}, foveated(mode, settings));
+    // Bands of blend/8 from 2 bands outside the border to 2 beyond the blend.
+    constexpr int kBands = 12;
+    const double band = settings.blend / 8.0, first = -2.0 * band;
+    struct Band {
+        double blended_error = 0.0, periphery_error = 0.0, weight = 0.0;
+        size_t pixels = 0;
+    };
+    std::vector<Band> bands(kBands);
+    for (uint32_t row = 0; row < full.panel_height; ++row)
+        for (uint32_t col = 0; col < full.panel_width; ++col) {
+            const PanelPlace place = panel_place(hmd, eye, settings, col, row);
+            if (!place.inside_field) continue;
+            const int b = int(std::floor((place.edge[1] - first) / band));
+            if (b < 0 || b >= kBands) continue;
+            const size_t i = size_t(row) * full.panel_width + col;
+            bands[b].blended_error += rgb_difference(blended.panel[eye], full.panel[eye], i);
+            bands[b].periphery_error += rgb_difference(periphery.panel[eye], full.panel[eye], i);
+            bands[b].weight += std::clamp(place.edge[1] / settings.blend, 0.0, 1.0);
+            ++bands[b].pixels;
+        }
+    std::vector<double> measured, expected;
+    for (int b = 0; b < kBands; ++b) {
+        Band& s = bands[b];
+        ASSERT_GT(s.pixels, 500u) << "band " << b;
+        s.blended_error /= s.pixels;
+        s.periphery_error /= s.pixels;
+        s.weight /= s.pixels;
+        measured.push_back(s.blended_error);
+        expected.push_back((1.0 - s.weight) * s.periphery_error);
+        std::printf("%s eye %d band %2d (edge %+.3f): w %.3f  |B-F| %.3f  (1-w)|P-F| %.3f  |P-F| %.3f  (%zu px)\n",
+                    to_string(mode), eye, b, first + (b + 0.5) * band, s.weight, measured.back(), expected.back(),
+                    s.periphery_error, s.pixels);
+        // 8-bit rounding of both images, and the mesh's fraction of a pixel.
+        EXPECT_NEAR(measured.back(), expected.back(), 0.5 + 0.15 * s.periphery_error) << "band " << b;
+    }
+    EXPECT_GT(bands[0].periphery_error, 2.0) << "no detail at the seam to measure it on";
+    double step = 0.0, allowed = 0.0;
+    for (int b = 0; b + 1 < kBands; ++b) {
+        step = std::max(step, std::abs(measured[b + 1] - measured[b]));
+        allowed = std::max(allowed, std::abs(expected[b + 1] - expected[b]));
+    }
+    std::printf("%s eye %d: largest step between bands %.3f/255, the blend allows %.3f/255, a hard seam %.3f/255\n",
+                to_string(mode), eye, step, allowed, bands[1].periphery_error);
+    EXPECT_LE(step, allowed + 0.5);
+    EXPECT_LT(step, 0.5 * bands[1].periphery_error) << "the seam is as hard as no blend";
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModesBothEyes, FoveationRender,
+                         ::testing::Combine(::testing::Values(StereoMode::TwoPass, StereoMode::Multiview),
+                                            ::testing::Values(0, 1)),
+                         [](const ::testing::TestParamInfo<ModeEye>& info) {
+                             return std::string(std::get<0>(info.param) == StereoMode::TwoPass ? "TwoPass" : "Multiview") +
+                                    (std::get<1>(info.param) == 0 ? "Left" : "Right");
+                         });
+
+class FoveationFrame : public VulkanTest {};
+
+// `--foveation off` with a scene that asks for it renders exactly the scene without it:
+// the same passes, the same bytes, in both modes.
+TEST_F(FoveationFrame, OffIsTheUnfoveatedFrameByteForByte) {
+    const HmdProfile hmd = test_headset();
+    const Scene plain = detailed_scene();
+    Scene asking = plain;
+    asking.foveation = Foveation{0.4f, 0.5f, 0.1f};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        RendererOptions off = options_for(mode);
+        off.foveation = FoveationChoice::Off;
+        StereoRenderer a(ctx(), hmd, plain, options_for(mode));
+        StereoRenderer b(ctx(), hmd, asking, off);
+        a.render(Pose{});
+        b.render(Pose{});
+        EXPECT_EQ(a.pass_names(), b.pass_names());
+        const StereoImages ia = a.read_back(), ib = b.read_back();
+        for (int e = 0; e < 2; ++e) EXPECT_TRUE(ia.panel[e] == ib.panel[e]) << to_string(mode) << " eye " << e;
+        // The scene's block (FoveationChoice::Scene) does turn it on.
+        StereoRenderer c(ctx(), hmd, asking, options_for(mode));
+        const auto names = c.pass_names();
+        EXPECT_NE(std::find(names.begin(), names.end(), "forward_inset"), names.end());
+        EXPECT_NE(std::find(names.begin(), names.end(), "composite_inset"), names.end());
+        EXPECT_FALSE(b.foveation().has_value());
+        EXPECT_EQ(b.shaded_pixels(0).centre, 0u);
+    }
+}
+
+// The report's counts are the configured regions: the periphery round(size × scale), the
+// inset round(size × inset), per eye; and the GPU's own count of fragments the composites
+// shaded (one per pixel, both eyes, plus lavapipe's quad overhead) agrees with them.
+TEST_F(FoveationFrame, ShadedPixelsAreTheConfiguredRegions) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        RendererOptions options = foveated(mode, Foveation{0.4f, 0.6f, 0.1f});
+        options.work_counters = true;
+        StereoRenderer renderer(ctx(), hmd, scene, options);
+        const FrameStats stats = renderer.render(Pose{});
+        const uint64_t periphery = uint64_t(std::lround(432 * 0.6)) * uint64_t(std::lround(480 * 0.6));
+        const uint64_t centre = uint64_t(std::lround(432 * 0.4)) * uint64_t(std::lround(480 * 0.4));
+        for (int e = 0; e < 2; ++e) {
+            EXPECT_EQ(renderer.shaded_pixels(e).periphery, periphery) << to_string(mode);
+            EXPECT_EQ(renderer.shaded_pixels(e).centre, centre) << to_string(mode);
+            const InsetRegion& r = renderer.inset_regions()[size_t(e)];
+            // The lens axis (tangent 0) lies inside the inset.
+            const Tangents tan(hmd.fov[e]);
+            const double axis_col = -tan.left / (tan.right - tan.left) * 432.0;
+            const double axis_row = tan.up / (tan.up - tan.down) * 480.0;
+            EXPECT_LE(r.x, axis_col);
+            EXPECT_GE(r.x + r.width, axis_col);
+            EXPECT_LE(r.y, axis_row);
+            EXPECT_GE(r.y + r.height, axis_row);
+        }
+            // lavapipe shades whole quads along the quad's diagonal and the viewport's odd edges:
+        // a few per cent above one fragment per pixel, never below.
+        const auto expect_fragments = [&](const PassCounters& counters, uint64_t pixels) {
+            const double ratio = double(counters.fragment_shader_invocations) / double(2 * pixels);
+            std::printf("%s %s: %llu fragments for 2 x %llu pixels (x%.4f)\n", to_string(mode), counters.pass.c_str(),
+                        static_cast<unsigned long long>(counters.fragment_shader_invocations),
+                        static_cast<unsigned long long>(pixels), ratio);
+            EXPECT_GE(ratio, 1.0) << counters.pass;
+            EXPECT_LE(ratio, 1.08) << counters.pass;
+        };
+        int found = 0;
+        for (const PassCounters& counters : stats.pass_counters) {
+            if (counters.pass == "composite") expect_fragments(counters, periphery), ++found;
+            if (counters.pass == "composite_inset") expect_fragments(counters, centre), ++found;
+        }
+        EXPECT_EQ(found, 2);
+    }
+}
+
+TEST_F(FoveationFrame, RefusesWhatTheInsetCannotRun) {
+    const HmdProfile hmd = test_headset();
+    Scene scene = detailed_scene();
+    RendererOptions per_pixel = foveated(StereoMode::TwoPass, Foveation{});
+    per_pixel.distortion_path = DistortionPath::PerPixel;
+    EXPECT_THROW(StereoRenderer(ctx(), hmd, scene, per_pixel), InputError);
+    scene.effects.bloom = BloomEffect{};
+    EXPECT_THROW(StereoRenderer(ctx(), hmd, scene, foveated(StereoMode::TwoPass, Foveation{})), InputError);
+}
+
+}  // namespace
+}  // namespace parallax
