@@ -111,6 +111,16 @@ TradeoffSetting antialiasing_setting(const Scene& scene, uint32_t msaa, bool spe
     return s;
 }
 
+// Foveation: one inset × periphery point (at the run's scale; the periphery below it).
+TradeoffSetting foveation_setting(float inset, float periphery_scale) {
+    TradeoffSetting s;
+    s.foveation = Foveation{inset, periphery_scale, Foveation{}.blend};
+    char label[48];
+    std::snprintf(label, sizeof label, "inset %.2f periph %.2f", inset, periphery_scale);
+    s.label = label;
+    return s;
+}
+
 struct FrameSamples {
     std::vector<double> frame_ms, cost_ms;
     std::map<std::string, std::vector<double>> pass_ms;
@@ -146,9 +156,10 @@ double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
         return pass_ms(stats, "bloom_bright") + pass_ms(stats, "bloom_blur_x") + pass_ms(stats, "bloom_blur_y");
     if (knob == TradeoffKnob::Dof) return pass_ms(stats, "dof");
     if (knob == TradeoffKnob::MotionBlur) return pass_ms(stats, "velocity") + pass_ms(stats, "motion_blur");
-    // Resolution: every pass at render size, and the panel's; antialiasing: the geometry
-    // passes' samples, the resolve scopes and the post filter.
-    if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing) return stats.gpu_ms;
+    // Resolution, foveation: every pass at render size, and the panel's; antialiasing: the
+    // geometry passes' samples, the resolve scopes and the post filter.
+    if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing || knob == TradeoffKnob::Foveation)
+        return stats.gpu_ms;
     return pass_ms(stats, "shadow") + pass_ms(stats, "forward");
 }
 
@@ -187,6 +198,10 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
     options.shadow_per_eye = setting.shadow_per_eye;
     if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
     options.per_vertex_beyond = setting.per_vertex_beyond;
+    if (run.knob == TradeoffKnob::Foveation) {
+        options.foveation = setting.foveation ? FoveationChoice::Fixed : FoveationChoice::Off;
+        options.foveation_settings = setting.foveation;
+    }
     slot->renderer = std::make_unique<StereoRenderer>(ctx, eye, slot->scene ? *slot->scene : base, options);
     slot->result.setting = setting;
     for (const SetupStep& step : slot->renderer->setup_steps())
@@ -325,10 +340,40 @@ std::vector<float> linear_panel(const std::vector<uint8_t>& rgba8) {
 
 // Resolution: render images of different sizes compare only on the panel (native for every
 // setting), where each panel pixel counts once — already the density-weighted view.
-ImageError panel_error_against(const StereoImages& reference, const StereoImages& test) {
+// `weights`: per eye, per panel pixel (empty: every panel pixel once).
+ImageError panel_error_against(const StereoImages& reference, const StereoImages& test, const EyeWeights& weights = {}) {
     ImageErrorAccumulator error;
-    for (size_t eye = 0; eye < 2; ++eye) error.add(linear_panel(reference.panel[eye]), linear_panel(test.panel[eye]));
+    for (size_t eye = 0; eye < 2; ++eye)
+        error.add(linear_panel(reference.panel[eye]), linear_panel(test.panel[eye]), weights[eye]);
     return error.result();
+}
+
+// Foveation: per eye, one weight per panel pixel: the render pixels (at full resolution) the
+// lens gives it, 1 / the density where its direction falls (green channel; 0 outside the
+// field). Weighing panel errors by it spreads them evenly over the eye image, as the
+// other knobs' unweighted HDR error does; the plain panel error is the density-weighted one.
+EyeWeights panel_unweighting(const HmdProfile& hmd) {
+    EyeWeights weights;
+    const uint32_t w = hmd.eye_resolution[0], h = hmd.eye_resolution[1];
+    for (int eye = 0; eye < 2; ++eye) {
+        const LensDensityMap density = lens_density_map(hmd, eye, w, h, 1.0);
+        const EyeFov& f = hmd.fov[size_t(eye)];
+        const double l = std::tan(f.angle_left), r = std::tan(f.angle_right);
+        const double u = std::tan(f.angle_up), d = std::tan(f.angle_down);
+        std::vector<float>& out = weights[size_t(eye)];
+        out.assign(size_t(w) * h, 0.0f);
+        for (uint32_t row = 0; row < h; ++row)
+            for (uint32_t col = 0; col < w; ++col) {
+                const double tx = l + (r - l) * (col + 0.5) / w, ty = u + (d - u) * (row + 0.5) / h;
+                const double r2 = tx * tx + ty * ty;
+                const double k = (1.0 + hmd.distortion.k1 * r2 + hmd.distortion.k2 * r2 * r2) * hmd.distortion.chroma[1];
+                const double sx = (tx * k - l) / (r - l) * w, sy = (u - ty * k) / (u - d) * h;
+                if (sx < 0.0 || sy < 0.0 || sx >= w || sy >= h) continue;
+                const float rho = density.density[size_t(sy) * w + size_t(sx)];
+                out[size_t(row) * w + col] = rho > 0.0f ? 1.0f / rho : 0.0f;
+            }
+    }
+    return weights;
 }
 
 }  // namespace
@@ -342,8 +387,9 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "motion_blur") return TradeoffKnob::MotionBlur;
     if (text == "resolution") return TradeoffKnob::Resolution;
     if (text == "antialiasing") return TradeoffKnob::Antialiasing;
-    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur, resolution or antialiasing, got '" +
-                     text + "'");
+    if (text == "foveation") return TradeoffKnob::Foveation;
+    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur, resolution, antialiasing or "
+                     "foveation, got '" + text + "'");
 }
 
 const char* to_string(TradeoffKnob knob) {
@@ -355,6 +401,7 @@ const char* to_string(TradeoffKnob knob) {
         case TradeoffKnob::Dof: return "dof";
         case TradeoffKnob::MotionBlur: return "motion_blur";
         case TradeoffKnob::Antialiasing: return "antialiasing";
+        case TradeoffKnob::Foveation: return "foveation";
         case TradeoffKnob::Resolution: break;
     }
     return "resolution";
@@ -414,6 +461,14 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
         for (int n : {2, 3, 4, 6, 8, 12, 16, 32}) ladder.push_back(motion_blur_setting(scene, n));
         return ladder;
     }
+    if (knob == TradeoffKnob::Foveation) {
+        // Inset × periphery, then the uniform scales below full: the curve the claim compares to.
+        for (float inset : {0.35f, 0.5f, 0.65f})
+            for (float periphery : {0.35f, 0.5f, 0.7f}) ladder.push_back(foveation_setting(inset, periphery));
+        const std::vector<double> scales = default_resolution_scales();
+        for (size_t i = scales.size() - 1; i > 0; --i) ladder.push_back(resolution_setting(scales[i]));
+        return ladder;
+    }
     if (knob == TradeoffKnob::Resolution) {
         // The governor's resolution steps below full (runtime/frame/budget_governor.hpp),
         // cheapest first: the curve its ladder is planned from.
@@ -456,7 +511,7 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
     // Resolution: the run's own scale.
     TradeoffSetting s = knob == TradeoffKnob::Shadows      ? shadow_setting(scene, 4, 8192, 2)
                         : knob == TradeoffKnob::Ibl        ? ibl_setting(4096)
-                        : knob == TradeoffKnob::Resolution ? resolution_setting(1.0)
+                        : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Foveation ? resolution_setting(1.0)
                                                            : shading_rate_setting(std::numeric_limits<float>::infinity());
     s.label = "reference " + s.label;
     return s;
@@ -486,11 +541,15 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
     // The pose is fixed, so the last frame's images are every frame's images.
     const StereoImages reference = slots.front()->renderer->read_back();
     const EyeWeights density = lens_density_weights(hmd, reference);
+    const EyeWeights unweighting = run.knob == TradeoffKnob::Foveation ? panel_unweighting(hmd) : EyeWeights{};
     std::vector<SettingMeasurement> results;
     for (auto& slot : slots) {
         summarise(*slot, run.knob);
         const StereoImages images = slot->renderer->read_back();
-        if (run.knob == TradeoffKnob::Resolution) {
+        if (run.knob == TradeoffKnob::Foveation) {
+            slot->result.density_weighted_error = panel_error_against(reference, images);
+            slot->result.error = panel_error_against(reference, images, unweighting);
+        } else if (run.knob == TradeoffKnob::Resolution) {
             slot->result.error = slot->result.density_weighted_error = panel_error_against(reference, images);
         } else {
             slot->result.error = error_against(reference, images);
@@ -541,6 +600,11 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
         j["shimmer"] = {{"rms", m.shimmer_rms ? nlohmann::json(*m.shimmer_rms) : nlohmann::json(nullptr)},
                         {"still_pixels", m.shimmer_still_pixels}, {"pixels", m.shimmer_pixels},
                         {"turn_deg_per_s", kTradeoffShimmerTurnDegPerS}};
+    } else if (knob == TradeoffKnob::Foveation) {
+        j["relative_scale"] = m.setting.relative_scale;
+        const auto& f = m.setting.foveation;
+        j["foveation"] = f ? nlohmann::json{{"inset", f->inset}, {"periphery_scale", f->periphery_scale}, {"blend", f->blend}}
+                           : nlohmann::json(nullptr);
     } else if (knob == TradeoffKnob::ShadingRate) {
         const float d = m.setting.per_vertex_beyond;
         j["per_vertex_beyond_m"] = std::isinf(d) ? nlohmann::json(nullptr) : nlohmann::json(d);

@@ -24,9 +24,9 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing };
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing, Foveation };
 // "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur", "resolution",
-// "antialiasing"; else InputError
+// "antialiasing", "foveation"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -52,6 +52,9 @@ struct TradeoffSetting {
     // render size as nothing compares it — render images are never larger than the eye
     // resolution, so supersampling enlarges the eye, not the scale.
     uint32_t supersample = 1;
+    // Foveation (docs/rendering.md, "Foveated rendering"): the inset and periphery; nullopt:
+    // a uniform-scale point (relative_scale) of the curve the foveated points are judged against.
+    std::optional<Foveation> foveation;
 };
 
 // MotionBlur: each measured frame follows one a refresh earlier with the head turned back

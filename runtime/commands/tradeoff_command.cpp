@@ -1,5 +1,6 @@
 // parallax tradeoff: the cost/error curve of one quality knob (shadow maps or the IBL
 // pre-filter) on one scene: JSON with cost and error per setting, and a PNG of the curve.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -97,6 +98,8 @@ const char* cost_metric(TradeoffKnob knob) {
         case TradeoffKnob::Antialiasing:
             return "median of every pass's GPU ms per frame; cost_over_no_antialiasing: its ratio to the 1x setting "
                    "without specular AA or post filter, measured in the same rounds";
+        case TradeoffKnob::Foveation:
+            return "median of every pass's GPU ms per frame (both inset passes included; the panel passes at native size)";
         case TradeoffKnob::Shadows:
         case TradeoffKnob::ShadingRate: break;
     }
@@ -104,7 +107,7 @@ const char* cost_metric(TradeoffKnob knob) {
 }
 
 const char* error_images(TradeoffKnob knob) {
-    if (knob == TradeoffKnob::Resolution)
+    if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Foveation)
         return "both eyes' panel images (sRGB-decoded to linear RGB), native panel: render sizes differ";
     if (knob == TradeoffKnob::Antialiasing)
         return "both eyes' display images (after the post filter, sRGB-decoded to linear RGB), render resolution; the "
@@ -129,6 +132,34 @@ void add_antialiasing_json(const TradeoffResult& r, nlohmann::json& report) {
         report["settings"][i]["cost_over_no_antialiasing"] = r.settings[i].cost_ms / base;
 }
 
+// Foveation: each foveated setting against the uniform-scale curve at the same cost (its
+// density-weighted PSNR linearly interpolated between the two uniform points around that
+// cost; null outside the uniform curve's range). The claim, point by point.
+nlohmann::json same_cost_comparison(const TradeoffResult& r) {
+    std::vector<const SettingMeasurement*> uniform;
+    for (const SettingMeasurement& m : r.settings)
+        if (!m.setting.foveation) uniform.push_back(&m);
+    std::sort(uniform.begin(), uniform.end(), [](auto* a, auto* b) { return a->cost_ms < b->cost_ms; });
+    nlohmann::json out = nlohmann::json::array();
+    for (const SettingMeasurement& m : r.settings) {
+        if (!m.setting.foveation) continue;
+        nlohmann::json row{{"label", m.setting.label}, {"cost_ms", m.cost_ms},
+                           {"density_weighted_psnr_db", m.density_weighted_error.psnr_db},
+                           {"uniform_density_weighted_psnr_db", nullptr}, {"gain_db", nullptr}};
+        for (size_t i = 0; i + 1 < uniform.size(); ++i) {
+            const SettingMeasurement &a = *uniform[i], &b = *uniform[i + 1];
+            if (m.cost_ms < a.cost_ms || m.cost_ms > b.cost_ms || b.cost_ms <= a.cost_ms) continue;
+            const double t = (m.cost_ms - a.cost_ms) / (b.cost_ms - a.cost_ms);
+            const double psnr = a.density_weighted_error.psnr_db + t * (b.density_weighted_error.psnr_db - a.density_weighted_error.psnr_db);
+            row["uniform_density_weighted_psnr_db"] = psnr;
+            row["gain_db"] = m.density_weighted_error.psnr_db - psnr;
+            break;
+        }
+        out.push_back(row);
+    }
+    return out;
+}
+
 nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {
     nlohmann::json report = run;
     report["error_metric"] = {
@@ -142,6 +173,13 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
     for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
     if (r.shared && r.per_eye) report["shadow_sharing"] = sharing_json(*r.shared, *r.per_eye);
     if (knob == TradeoffKnob::Antialiasing) add_antialiasing_json(r, report);
+    if (knob == TradeoffKnob::Foveation) {
+        report["error_metric"]["density_weighted"] = "every panel pixel once (the lens's density is already in the panel)";
+        report["error_metric"]["unweighted"] =
+            "each panel pixel weighed by the render pixels the lens gives it (1 / density): the error spread evenly over "
+            "the eye image, the other knobs' plain HDR error";
+        report["same_cost_comparison"] = same_cost_comparison(r);
+    }
     return report;
 }
 
@@ -153,8 +191,22 @@ std::string series(const TradeoffSetting& s) {
     return "";
 }
 
-std::vector<CurvePoint> curve(const TradeoffResult& r) {
+std::vector<CurvePoint> curve(const TradeoffResult& r, TradeoffKnob knob) {
     std::vector<CurvePoint> points;
+    if (knob == TradeoffKnob::Foveation) {
+        // Two curves on the density-weighted error: the uniform scales, then the foveated points
+        // (by cost, so the line reads as a frontier).
+        std::vector<const SettingMeasurement*> foveated;
+        for (const SettingMeasurement& m : r.settings) {
+            if (!std::isfinite(m.density_weighted_error.psnr_db)) continue;
+            if (m.setting.foveation) foveated.push_back(&m);
+            else points.push_back({m.setting.label, m.cost_ms, m.density_weighted_error.psnr_db, "uniform scale"});
+        }
+        std::sort(foveated.begin(), foveated.end(), [](auto* a, auto* b) { return a->cost_ms < b->cost_ms; });
+        for (const SettingMeasurement* m : foveated)
+            points.push_back({m->setting.label, m->cost_ms, m->density_weighted_error.psnr_db, "foveated (inset)"});
+        return points;
+    }
     // The reference's PSNR against itself is infinite: it is the curve's asymptote, not a point.
     for (const SettingMeasurement& m : r.settings)
         if (std::isfinite(m.error.psnr_db))
@@ -173,10 +225,12 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::Bloom      ? "bloom passes GPU ms (median)"
                 : knob == TradeoffKnob::Dof        ? "dof pass GPU ms (median)"
                 : knob == TradeoffKnob::MotionBlur ? "velocity + motion_blur GPU ms (median)"
-                : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing ? "whole frame GPU ms (median)"
-                                                   : "shadow + forward GPU ms (median)";
+                : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing || knob == TradeoffKnob::Foveation
+                    ? "whole frame GPU ms (median)"
+                    : "shadow + forward GPU ms (median)";
     o.y_label = knob == TradeoffKnob::Resolution     ? "PSNR dB (peak 1, native panel, both eyes)"
                 : knob == TradeoffKnob::Antialiasing ? "PSNR dB (peak 1, display-linear, both eyes)"
+                : knob == TradeoffKnob::Foveation    ? "density-weighted PSNR dB (native panel)"
                                                      : "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
@@ -219,14 +273,20 @@ void run_tradeoff(const TradeoffFlags& flags) {
     check_flags(flags);
     const TradeoffKnob knob = parse_tradeoff_knob(flags.knob);
     const StereoChoice stereo_choice = parse_stereo_choice(flags.stereo);
-    const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
+    HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
+    if (knob == TradeoffKnob::Foveation) {
+        // The inset is in whole eye pixels at the eye resolution, which no render scale
+        // shrinks: the knob measures the headset with its eye images (and panel) at --scale,
+        // every setting rendered at that full resolution.
+        for (uint32_t& v : hmd.eye_resolution) v = std::max(1u, uint32_t(std::lround(v * flags.scale)));
+    }
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
     require_knob_target(knob, scene);
     TradeoffRun run;
     run.knob = knob;
     run.pose = initial_pose(scene, hmd, flags.scene, flags.pose);
-    run.scale = flags.scale;
+    run.scale = knob == TradeoffKnob::Foveation ? 1.0f : flags.scale;
     run.frames = flags.frames;
 
     vk::VulkanContext ctx(context_options(flags.device));
@@ -242,10 +302,10 @@ void run_tradeoff(const TradeoffFlags& flags) {
     const nlohmann::json info = {
         {"knob", to_string(knob)}, {"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
         {"stereo", to_string(stereo.mode)}, {"resolution_scale", flags.scale}, {"frames_per_setting", flags.frames},
-        {"render_resolution", {std::lround(hmd.eye_resolution[0] * flags.scale), std::lround(hmd.eye_resolution[1] * flags.scale)}},
+        {"render_resolution", {std::lround(hmd.eye_resolution[0] * run.scale), std::lround(hmd.eye_resolution[1] * run.scale)}},
         {"pose", {p.x, p.y, p.z, q.x, q.y, q.z, q.w}}};
     print_table(result);
-    write_outputs(flags, report_json(result, knob, info), curve(result), plot_options(knob, scene, flags.scale));
+    write_outputs(flags, report_json(result, knob, info), curve(result, knob), plot_options(knob, scene, flags.scale));
 }
 
 }  // namespace
@@ -255,7 +315,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel) or antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel), antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn) or foveation (inset x periphery scale against uniform scales, the eye images at --scale, density-weighted panel error)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

@@ -231,6 +231,48 @@ TEST(TradeoffCli, AntialiasingRunMeasuresSilhouettesAndShimmerAgainstASupersampl
     EXPECT_LT((*msaa4)["rmse"].get<double>(), (*plain)["rmse"].get<double>());
 }
 
+// The foveation knob: inset × periphery points and the uniform scales, every panel compared
+// with the full-resolution frame's; the density-weighted error (each panel pixel once) and
+// the unweighted one (each weighed by the render pixels behind it) differ, the periphery's
+// errors weighing more in the unweighted one (the lens squeezes it); each foveated point is
+// set against the uniform curve at its cost.
+TEST(TradeoffCli, TinyFoveationRunSetsInsetsAgainstUniformScales) {
+    const fs::path dir = fresh_dir("tradeoff_cli_foveation");
+    HmdProfile hmd;  // a barrel lens: the density falls from the centre
+    hmd.name = "tiny-barrel";
+    hmd.eye_resolution = {64, 64};
+    hmd.distortion.k1 = 0.5f;
+    const fs::path hmd_file = dir / "barrel.json";
+    std::ofstream(hmd_file) << to_json(hmd).dump(2);
+    const CliRun run = run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" +
+                                        hmd_file.string() +
+                                        "' --knob foveation --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --json '" +
+                                        (dir / "t.json").string() + "' --plot '" + (dir / "t.png").string() + "'",
+                                    dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "foveation");
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_TRUE(json["reference"]["foveation"].is_null());
+    int foveated = 0, uniform = 0;
+    for (const nlohmann::json& m : json["settings"]) {
+        expect_measurement(m);
+        if (m["foveation"].is_null()) {
+            ++uniform;
+            continue;
+        }
+        ++foveated;
+        const double weighted = m["density_weighted"]["rmse"].get<double>(), plain = m["rmse"].get<double>();
+        EXPECT_GT(weighted, 0.0) << m["label"];
+        EXPECT_LT(weighted, plain) << m["label"] << ": the periphery's errors should weigh more unweighted";
+        EXPECT_GT(m["pass_gpu_ms"].count("forward_inset"), 0u) << m["label"];
+    }
+    EXPECT_EQ(foveated, 9);
+    EXPECT_EQ(uniform, 8);
+    ASSERT_EQ(json["same_cost_comparison"].size(), 9u);
+    EXPECT_TRUE(is_png(dir / "t.png"));
+}
+
 void expect_refused(const fs::path& dir, const CliRun& run, const std::string& message) {
     EXPECT_EQ(run.exit_code, 2) << run.err;
     EXPECT_EQ(line_count(run.err), 1) << run.err;
