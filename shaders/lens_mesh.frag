@@ -22,14 +22,15 @@ layout(location = 0) out vec4 out_color;
 vec4 fetch(vec3 d) {
     vec2 uv = d.xy / max(-d.z, 1e-6) * in_uv_map.xy + in_uv_map.zw;
     float inside = float(d.z < 0.0 && uv == clamp(uv, 0.0, 1.0));
-    vec4 color = textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
-    if (kFoveated) {
-        vec2 uv_inset = uv * in_inset_map.xy + in_inset_map.zw;
-        vec2 edge = min(uv_inset, 1.0 - uv_inset);  // to the inset's nearer border, in its extents
-        float w = clamp(min(edge.x, edge.y) / max(in_blend, 1e-6), 0.0, 1.0) * inside;
-        // mix() at w = 1 is the inset's value exactly: the centre equals the full-resolution frame.
-        if (w > 0.0) color = mix(color, textureLod(display_color_inset, vec3(uv_inset, in_scale_layer.z), 0.0), w);
-    }
+    if (!kFoveated) return textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+    vec2 uv_inset = uv * in_inset_map.xy + in_inset_map.zw;
+    vec2 edge = min(uv_inset, 1.0 - uv_inset);  // to the inset's nearer border, in its extents
+    float w = clamp(min(edge.x, edge.y) / max(in_blend, 1e-6), 0.0, 1.0) * inside;
+    // The periphery only where it shows (not in the centre: one fetch per channel there);
+    // mix() at w = 1 is the inset's value exactly: the centre equals the full-resolution frame.
+    vec4 color = vec4(0.0);
+    if (w < 1.0) color = textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+    if (w > 0.0) color = mix(color, textureLod(display_color_inset, vec3(uv_inset, in_scale_layer.z), 0.0), w);
     return color;
 }
 
