@@ -8,6 +8,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
+#include "render/passes/block_sum_pass.hpp"
 #include "render/passes/bloom_pass.hpp"
 #include "render/passes/composite_pass.hpp"
 #include "render/passes/distortion_pass.hpp"
@@ -20,6 +21,7 @@
 #include "render/passes/luminance_pass.hpp"
 #include "render/passes/motion_blur_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
+#include "render/passes/shafts_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "render/passes/velocity_pass.hpp"
 #include "render/scene/scene_bounds.hpp"
@@ -113,6 +115,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
         spot_shadow_ = std::make_unique<SpotShadowPass>(ctx, scene, *scene_gpu_, *frame_,
                                                         spot_shadow_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_, options.forward_ablation);
+    tone_map_input_ = kForwardColor;
+    add_shafts_passes(scene);
     add_camera_passes(scene);
     if (const auto& tonemap = scene.effects.tonemap) {
         luminance_ = std::make_unique<LuminancePass>(ctx, *frame_, tone_map_input_, tonemap->center_weight);
@@ -131,6 +135,9 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     graph_.add_pass(forward_.get());
+    for (RenderPass* pass : std::initializer_list<RenderPass*>{shafts_.get(), shafts_sum_x_.get(), shafts_sum_y_.get(),
+                                                               shafts_apply_.get()})
+        if (pass) graph_.add_pass(pass);
     for (RenderPass* pass : std::initializer_list<RenderPass*>{dof_.get(), velocity_.get(), motion_blur_.get()})
         if (pass) graph_.add_pass(pass);
     if (luminance_) graph_.add_pass(luminance_.get());
@@ -291,17 +298,44 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
 // image into the render-size HDR image (camera_blur_image_). The meter and the bloom read
 // the render-size image before the blur (docs/rendering.md, "Depth of field and motion blur").
 void StereoRenderer::add_camera_passes(const Scene& scene) {
-    tone_map_input_ = kForwardColor;
     if (const auto& dof = scene.effects.dof) {
-        dof_ = std::make_unique<DofPass>(ctx_, *frame_, kForwardColor, *dof);
+        dof_ = std::make_unique<DofPass>(ctx_, *frame_, tone_map_input_, *dof);
         camera_blur_image_ = kDofImage;
     }
     if (const auto& blur = scene.effects.motion_blur) {
         velocity_ = std::make_unique<VelocityPass>(ctx_, scene, *scene_gpu_, *frame_, blur->head_motion);
-        motion_blur_ = std::make_unique<MotionBlurPass>(ctx_, *frame_, dof_ ? kDofImage : kForwardColor, *blur,
+        motion_blur_ = std::make_unique<MotionBlurPass>(ctx_, *frame_, dof_ ? kDofImage : tone_map_input_, *blur,
                                                         dof_ != nullptr);
         camera_blur_image_ = kMotionBlurImage;
     }
+}
+
+// Light shafts (section 4.5), only with a medium: the march (at the effect's fraction of
+// the render size), with interleaving the two block-sum passes, and the merge into
+// hdr_shafts, which every later pass of the chain reads instead of the forward colour
+// (docs/rendering.md, "Light shafts"). effects.shafts only tunes them.
+void StereoRenderer::add_shafts_passes(const Scene& scene) {
+    if (!scene.medium) return;
+    const Medium& medium = *scene.medium;
+    const ShaftsEffect shafts = scene.effects.shafts.value_or(ShaftsEffect{});
+    const bool block_sum = shafts_block_sum(shafts);
+    shafts_ = std::make_unique<ShaftsPass>(ctx_, *frame_, scene, medium, shafts,
+                                           block_sum ? kShaftsMarchImage : kShaftsLightImage);
+    if (block_sum) {
+        BlockSumConfig config;
+        config.block = shafts.block;
+        config.divisor = shafts.divisor;
+        config.far_m = medium.far_m;
+        config.format = kShaftsFormat;
+        config.input = kShaftsMarchImage;
+        config.output = "shafts_sum_x";
+        shafts_sum_x_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_x", config, BlockSumPass::Axis::X);
+        config.input = config.output;
+        config.output = kShaftsLightImage;
+        shafts_sum_y_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_y", config, BlockSumPass::Axis::Y);
+    }
+    shafts_apply_ = std::make_unique<ShaftsApplyPass>(ctx_, *frame_, scene, tone_map_input_, medium, shafts);
+    tone_map_input_ = kShaftsImage;
 }
 
 // Motion blur's history (docs/rendering.md, "Depth of field and motion blur"): the

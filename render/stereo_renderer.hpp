@@ -40,6 +40,9 @@ class VelocityPass;
 class MotionBlurPass;
 class FxaaPass;
 class FullscreenPass;
+class ShaftsPass;
+class ShaftsApplyPass;
+class BlockSumPass;
 
 // How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
 // (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
@@ -192,6 +195,7 @@ private:
     void update_spot_shadow();
     void submit(FramePhase phase, FrameStats& stats);
     void advance_time(std::optional<int64_t> display_time_ns);
+    void add_shafts_passes(const Scene& scene);
     void add_camera_passes(const Scene& scene);
     void update_motion(const std::array<EyeView, 2>& eyes);
     void reset_motion_history();
@@ -213,13 +217,18 @@ private:
     std::unique_ptr<ShadowPass> shadow_;  // only with a shadow-casting directional light
     std::unique_ptr<SpotShadowPass> spot_shadow_;  // only with a shadow-casting spot light
     std::unique_ptr<ForwardPass> forward_;
+    std::unique_ptr<ShaftsPass> shafts_;  // these only with a medium (light shafts)
+    std::unique_ptr<BlockSumPass> shafts_sum_x_;  // these two only when interleaved with M > 1
+    std::unique_ptr<BlockSumPass> shafts_sum_y_;
+    std::unique_ptr<ShaftsApplyPass> shafts_apply_;
     std::unique_ptr<DofPass> dof_;  // only with depth of field
     std::unique_ptr<VelocityPass> velocity_;  // these two only with motion blur
     std::unique_ptr<MotionBlurPass> motion_blur_;
     // Motion blur's history: empty on a first frame (after compile or a time jump).
     std::optional<std::array<glm::mat4, 2>> previous_view_projection_;
     std::vector<glm::mat4> previous_world_;
-    // The render-size image the meter, the bloom and the composite read (the forward colour).
+    // The render-size image the meter, the bloom and the composite read (the forward
+    // colour, or with a medium the light shafts' hdr_shafts).
     std::string tone_map_input_;
     // The half-size image of the last camera effect (DoF, motion blur) the composite merges; empty: none.
     std::string camera_blur_image_;

@@ -46,12 +46,28 @@ struct MotionBlurEffect {
     bool head_motion = false;  // blur from head rotation too (off: timewarp and comfort)
 };
 
+// Light shafts (section 4.5 of the algorithms digest; render/passes/shafts_pass.hpp): the
+// march through the scene's medium. They run whenever the scene has a medium; this block
+// only tunes them (and is an error without one).
+enum class ShaftsPattern {
+    Interleaved,  // M×M blocks, each pixel a different N/M² subset, then the block sum
+    Independent,  // N/M² jittered offsets per pixel, random per pixel (noise)
+    Identical,    // the same N/M² offsets in every pixel (banding)
+};
+struct ShaftsEffect {
+    int samples = 64;  // N: the march's samples of the full estimate
+    int block = 4;     // M
+    ShaftsPattern pattern = ShaftsPattern::Interleaved;
+    int divisor = 1;   // the march's resolution: 1, 2 or 4 (scale 1, ½, ¼ per axis)
+};
+
 struct Effects {
     std::optional<TonemapEffect> tonemap;
     std::optional<BloomEffect> bloom;
     std::optional<FlareEffect> flare;
     std::optional<DofEffect> dof;
     std::optional<MotionBlurEffect> motion_blur;
+    std::optional<ShaftsEffect> shafts;
 };
 
 }  // namespace parallax

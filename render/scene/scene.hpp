@@ -12,6 +12,7 @@
 
 #include "render/scene/antialiasing.hpp"
 #include "render/scene/effects.hpp"
+#include "render/scene/medium.hpp"
 
 namespace parallax {
 
@@ -170,6 +171,7 @@ struct Scene {
     Environment environment;
     glm::vec3 background{0.0f};
     Effects effects;  // post-processing the scene asks for (scene files only)
+    std::optional<Medium> medium;  // scene files only; absent: no light shafts
     // Scene files only (absent: none, not even specular AA); --msaa replaces its sample count.
     Antialiasing antialiasing = kNoAntialiasing;
 };

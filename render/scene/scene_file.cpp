@@ -43,6 +43,9 @@ public:
         if (const json* m = o.optional("materials")) override_materials(*m, scene);
         if (const json* fx = o.optional("effects")) scene.effects = effects(*fx, "effects");
         if (const json* aa = o.optional("antialiasing")) scene.antialiasing = antialiasing(*aa);
+        if (const json* m = o.optional("medium")) scene.medium = medium(*m);
+        if (scene.effects.shafts && !scene.medium)
+            strict::fail(source_, "effects.shafts", "light shafts need a \"medium\" in the scene");
         o.finish();
         return scene;
     }
@@ -171,8 +174,42 @@ private:
             integer(e, "samples", blur.samples, 1, 64);
             boolean(e, "head_motion", blur.head_motion);
         });
+        fx.shafts = effect<ShaftsEffect>(o, "shafts", [&](strict::Object& e, ShaftsEffect& shafts) { read_shafts(e, shafts); });
         o.finish();
         return fx;
+    }
+
+    // Light shafts (render/passes/shafts_pass.hpp).
+    void read_shafts(strict::Object& e, ShaftsEffect& shafts) const {
+        integer(e, "samples", shafts.samples, 1, 1024);
+        integer(e, "block", shafts.block, 1, 8);
+        if (const json* p = e.optional("pattern")) {
+            const std::string& pattern = strict::string(*p, source_, e.path("pattern"));
+            if (pattern == "interleaved") shafts.pattern = ShaftsPattern::Interleaved;
+            else if (pattern == "independent") shafts.pattern = ShaftsPattern::Independent;
+            else if (pattern == "identical") shafts.pattern = ShaftsPattern::Identical;
+            else strict::fail(source_, e.path("pattern"), "expected \"interleaved\", \"independent\" or \"identical\"");
+        }
+        if (const json* sc = e.optional("scale")) {
+            const double scale = strict::number(*sc, source_, e.path("scale"));
+            if (scale == 1.0) shafts.divisor = 1;
+            else if (scale == 0.5) shafts.divisor = 2;
+            else if (scale == 0.25) shafts.divisor = 4;
+            else strict::fail(source_, e.path("scale"), "expected 1, 0.5 or 0.25");
+        }
+    }
+
+    Medium medium(const json& v) const {
+        strict::Object o(v, source_, "medium");
+        Medium m;
+        number(o, "sigma_t", m.sigma_t, 0.0, 1e3);
+        number(o, "sigma_s", m.sigma_s, 0.0, 1e3);
+        number(o, "g", m.g, -0.99, 0.99);
+        number(o, "far_m", m.far_m, 0.01, 1e4);
+        if (m.sigma_s > m.sigma_t)
+            strict::fail(source_, o.path("sigma_s"), "must not exceed sigma_t (a medium scatters at most what it extinguishes)");
+        o.finish();
+        return m;
     }
 
     TonemapEffect tonemap(const json& v, const std::string& path) const {

@@ -90,3 +90,7 @@ target_link_libraries(render_camera_effects_tradeoff_test PRIVATE parallax_rende
 # Anti-aliasing: MSAA coverage and depth resolve, alpha to coverage (docs/rendering.md).
 parallax_add_test(render_antialiasing_test antialiasing_test.cpp)
 target_link_libraries(render_antialiasing_test PRIVATE parallax_render_testing)
+
+# Light shafts and the interleaved block sum (docs/rendering.md, "Light shafts").
+parallax_add_test(render_shafts_test shafts_test.cpp glare_testing.cpp)
+target_link_libraries(render_shafts_test PRIVATE parallax_render_testing)

@@ -1,0 +1,50 @@
+#include "render/passes/block_sum_pass.hpp"
+
+#include <cstring>
+
+#include "shaders/block_sum.frag.spv.h"
+
+namespace parallax {
+namespace {
+
+// Mirrors `Params` in shaders/block_sum.frag.
+struct BlockSumPush {
+    uint32_t eye_base;
+    float far_m;
+    float same_fraction;
+    uint32_t pad;
+    uint32_t render_extent[2];
+    uint32_t extent[2];
+};
+
+}  // namespace
+
+BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string name,
+                           const BlockSumConfig& config, Axis axis)
+    : FullscreenPass(ctx, frame, block_sum_frag_spv,
+                     FullscreenConfig{{FullscreenInput{config.input, VK_NULL_HANDLE, true},
+                                       FullscreenInput{"depth", VK_NULL_HANDLE, true}},
+                                      sizeof(BlockSumPush),
+                                      {uint32_t(config.block), axis == Axis::Y ? 1u : 0u, uint32_t(config.divisor)},
+                                      {}}),
+      name_(std::move(name)),
+      config_(config) {}
+
+PassIO BlockSumPass::declare() const {
+    PassIO io;
+    io.sampled = {config_.input, "depth"};
+    GraphImageDesc desc{config_.format, SizeClass::Render, 2};
+    desc.divisor = uint32_t(config_.divisor);
+    io.color.push_back({config_.output, desc, std::nullopt});  // every rendered texel is written
+    return io;
+}
+
+std::vector<uint8_t> BlockSumPass::push_constants(const PassContext& ctx) const {
+    const BlockSumPush push{ctx.eye_base, config_.far_m, kBlockSumSameSurface, 0u,
+                            {ctx.render.width, ctx.render.height}, {ctx.extent.width, ctx.extent.height}};
+    std::vector<uint8_t> bytes(sizeof push);
+    std::memcpy(bytes.data(), &push, sizeof push);
+    return bytes;
+}
+
+}  // namespace parallax

@@ -1,0 +1,40 @@
+#pragma once
+// The interleaved-sampling block sum (sections 4.5 and 4.6 of the algorithms digest;
+// docs/rendering.md, "Light shafts"): one axis of the separable M×M sum of (value, weight)
+// texels, depth-aware so it does not sum across silhouettes (shaders/block_sum.frag).
+// Two of them (X then Y) turn each texel's N/M² subset into the full N-sample estimate,
+// Σ value / Σ weight. For any interleaved screen effect: light shafts now, obscurance later.
+#include "render/passes/fullscreen_pass.hpp"
+
+namespace parallax {
+
+// Two texels' representative pixels see the same surface when their view depths are
+// within this fraction of the larger (shaders/shafts.glsl same_surface): 10 % — the
+// in-scattering grows about linearly with distance, so a neighbour 10 % nearer or farther
+// is at most ~10 % off, while a silhouette's jump is usually far more.
+constexpr float kBlockSumSameSurface = 0.1f;
+
+struct BlockSumConfig {
+    std::string input, output;
+    int block = 4;    // M
+    int divisor = 1;  // the images are 1/divisor of the render size per axis
+    float far_m = 100.0f;  // depths beyond (and the sky) count as this far
+    VkFormat format = VK_FORMAT_R16G16_SFLOAT;  // (value, weight)
+};
+
+class BlockSumPass final : public FullscreenPass {
+public:
+    enum class Axis { X, Y };
+    BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string name, const BlockSumConfig& config,
+                 Axis axis);
+
+    std::string name() const override { return name_; }
+    PassIO declare() const override;
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    std::string name_;
+    BlockSumConfig config_;
+};
+
+}  // namespace parallax

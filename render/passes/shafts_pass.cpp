@@ -1,0 +1,130 @@
+#include "render/passes/shafts_pass.hpp"
+
+#include <cstring>
+
+#include "render/passes/block_sum_pass.hpp"
+#include "render/passes/composite_pass.hpp"
+#include "render/passes/forward_pass.hpp"
+#include "render/passes/shadow_pass.hpp"
+#include "shaders/shafts.frag.spv.h"
+#include "shaders/shafts_apply.frag.spv.h"
+
+namespace parallax {
+namespace {
+
+// Mirrors `Params` in shaders/shafts.frag.
+struct ShaftsPush {
+    uint32_t eye_base;
+    float sigma_t;
+    float far_m;
+    uint32_t pad;
+    uint32_t render_extent[2];
+};
+
+// Mirrors `Params` in shaders/shafts_apply.frag.
+struct ShaftsApplyPush {
+    uint32_t eye_base;
+    float sigma_t;
+    float sigma_s;
+    float g;
+    float far_m;
+    float same_fraction;
+    uint32_t light;
+    uint32_t pad;
+    uint32_t render_extent[2];
+    uint32_t extent[2];
+};
+
+template <class Push>
+std::vector<uint8_t> bytes_of(const Push& push) {
+    std::vector<uint8_t> bytes(sizeof push);
+    std::memcpy(bytes.data(), &push, sizeof push);
+    return bytes;
+}
+
+uint32_t pattern_id(ShaftsPattern pattern) {
+    switch (pattern) {
+        case ShaftsPattern::Interleaved: return 0;
+        case ShaftsPattern::Independent: return 1;
+        case ShaftsPattern::Identical: break;
+    }
+    return 2;
+}
+
+}  // namespace
+
+std::optional<size_t> shafts_sun(const Scene& scene) {
+    if (const auto shadowed = shadowed_light(scene)) return shadowed;
+    for (size_t i = 0; i < scene.lights.size() && i < kMaxLights; ++i)
+        if (scene.lights[i].type == Light::Type::Directional) return i;
+    return std::nullopt;
+}
+
+bool shafts_block_sum(const ShaftsEffect& shafts) {
+    return shafts.pattern == ShaftsPattern::Interleaved && shafts.block > 1;
+}
+
+ShaftsPass::ShaftsPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, const Medium& medium,
+                       const ShaftsEffect& shafts, std::string output)
+    : ShaftsPass(ctx, frame, scene, medium, shafts, std::move(output), make_sampled_standin(ctx, 2)) {}
+
+
+ShaftsPass::ShaftsPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, const Medium& medium,
+                       const ShaftsEffect& shafts, std::string output, vk::Image standin)
+    : FullscreenPass(ctx, frame, shafts_frag_spv,
+                     FullscreenConfig{{FullscreenInput{"depth", VK_NULL_HANDLE, true},
+                                       FullscreenInput{kShadowMapImage, standin.view(), true}},
+                                      sizeof(ShaftsPush),
+                                      {uint32_t(shafts.samples), uint32_t(shafts.block), pattern_id(shafts.pattern),
+                                       uint32_t(shafts.divisor)},
+                                      {}}),
+      shadow_standin_(std::move(standin)),
+      medium_(medium),
+      shafts_(shafts),
+      cascades_(shadowed_light(scene).has_value()),
+      output_(std::move(output)) {}
+
+PassIO ShaftsPass::declare() const {
+    PassIO io;
+    io.sampled = {"depth"};
+    if (cascades_) io.sampled.push_back(kShadowMapImage);
+    GraphImageDesc desc{kShaftsFormat, SizeClass::Render, 2};
+    desc.divisor = uint32_t(shafts_.divisor);
+    io.color.push_back({output_, desc, std::nullopt});  // every rendered texel is written
+    return io;
+}
+
+std::vector<uint8_t> ShaftsPass::push_constants(const PassContext& ctx) const {
+    return bytes_of(ShaftsPush{ctx.eye_base, medium_.sigma_t, medium_.far_m, 0u, {ctx.render.width, ctx.render.height}});
+}
+
+ShaftsApplyPass::ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene,
+                                 std::string input, const Medium& medium, const ShaftsEffect& shafts)
+    : FullscreenPass(ctx, frame, shafts_apply_frag_spv,
+                     FullscreenConfig{{FullscreenInput{std::move(input), VK_NULL_HANDLE, true},
+                                       FullscreenInput{"depth", VK_NULL_HANDLE, true},
+                                       FullscreenInput{kShaftsLightImage, VK_NULL_HANDLE, true}},
+                                      sizeof(ShaftsApplyPush),
+                                      {uint32_t(shafts.divisor)},
+                                      {}}),
+      medium_(medium),
+      shafts_(shafts),
+      sun_(shafts_sun(scene)) {}
+
+PassIO ShaftsApplyPass::declare() const {
+    PassIO io;
+    io.sampled = {input(), "depth", kShaftsLightImage};
+    io.color.push_back({kShaftsImage, GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2}, std::nullopt});
+    return io;
+}
+
+std::vector<uint8_t> ShaftsApplyPass::push_constants(const PassContext& ctx) const {
+    const VkExtent2D lit = fraction_of(ctx.render, uint32_t(shafts_.divisor));
+    // Without a directional light nothing scatters into the ray: σ_s = 0 (light 0 is then never read).
+    const float sigma_s = sun_ ? medium_.sigma_s : 0.0f;
+    return bytes_of(ShaftsApplyPush{ctx.eye_base, medium_.sigma_t, sigma_s, medium_.g, medium_.far_m,
+                                    kBlockSumSameSurface, uint32_t(sun_.value_or(0)), 0u,
+                                    {ctx.render.width, ctx.render.height}, {lit.width, lit.height}});
+}
+
+}  // namespace parallax

@@ -1,0 +1,71 @@
+#pragma once
+// Light shafts (section 4.5 of the algorithms digest; docs/rendering.md, "Light shafts"):
+// single scattering of the sun in the scene's homogeneous medium, on both eyes, added to
+// the HDR image before anything of the chain reads it. Only with a "medium" in the scene.
+//   shafts        depth + shadow_map -> shafts_march (1/D size, RG16F): the march's lit
+//                 transmittance Σ V ∫ e^{−σ_t l} dl, each texel at its pattern's offsets
+//                 (shaders/shafts.frag)
+//   shafts_sum_x, shafts_sum_y (block_sum_pass.hpp; interleaved with M > 1 only):
+//                 the depth-aware M×M block sum -> shafts_light
+//   shafts_apply  hdr_color + depth + shafts_light -> hdr_shafts (render size):
+//                 e^{−σ_t s}·L + σ_s·E·p(θ)·T_lit, upsampled depth-aware (shaders/shafts_apply.frag)
+// The cascades are the forward pass's (one set for both eyes), so the eyes agree on
+// which parts of the medium are lit.
+#include <optional>
+
+#include "render/passes/fullscreen_pass.hpp"
+#include "render/scene/effects.hpp"
+#include "render/scene/medium.hpp"
+#include "render/scene/scene.hpp"
+#include "render/vk/image.hpp"
+
+namespace parallax {
+
+constexpr const char* kShaftsMarchImage = "shafts_march";
+constexpr const char* kShaftsLightImage = "shafts_light";  // after the block sum
+constexpr const char* kShaftsImage = "hdr_shafts";         // the HDR image the chain reads
+// The march's images: (lit transmittance in metres, weight), block_sum.frag's (value, weight).
+constexpr VkFormat kShaftsFormat = VK_FORMAT_R16G16_SFLOAT;
+
+// The light that scatters: the shadowed directional light (the cascades' light), else
+// the first directional light; nullopt: nothing scatters (the medium only extinguishes).
+std::optional<size_t> shafts_sun(const Scene& scene);
+// Whether the march's output needs the block sum: interleaved with M > 1.
+bool shafts_block_sum(const ShaftsEffect& shafts);
+
+class ShaftsPass final : public FullscreenPass {
+public:
+    // `output`: kShaftsLightImage when no block sum follows, else kShaftsMarchImage.
+    ShaftsPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, const Medium& medium,
+               const ShaftsEffect& shafts, std::string output);
+
+    std::string name() const override { return "shafts"; }
+    PassIO declare() const override;
+
+private:
+    ShaftsPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, const Medium& medium,
+               const ShaftsEffect& shafts, std::string output, vk::Image standin);
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    vk::Image shadow_standin_;  // bound without cascades (never read: the count is 0)
+    Medium medium_;
+    ShaftsEffect shafts_;
+    bool cascades_;
+    std::string output_;
+};
+
+class ShaftsApplyPass final : public FullscreenPass {
+public:
+    ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, std::string input,
+                    const Medium& medium, const ShaftsEffect& shafts);
+
+    std::string name() const override { return "shafts_apply"; }
+    PassIO declare() const override;
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    Medium medium_;
+    ShaftsEffect shafts_;
+    std::optional<size_t> sun_;
+};
+
+}  // namespace parallax

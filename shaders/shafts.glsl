@@ -1,0 +1,44 @@
+// Light shafts (section 4.5 of the algorithms digest; render/passes/shafts_pass.hpp): what
+// the march (shafts.frag), the depth-aware block sum (block_sum.frag) and the merge into
+// the HDR image (shafts_apply.frag) agree on. Needs frame.glsl.
+
+// A texel of an image at 1/D of the render size per axis stands for render pixel D·t + D/2
+// (the middle of its D×D footprint; t itself at D = 1): the march starts at that pixel's
+// surface, and the block sum and the upsampling compare that pixel's depth.
+ivec2 fraction_pixel(ivec2 texel, int divisor, ivec2 last_pixel) {
+    return min(divisor * texel + divisor / 2, last_pixel);
+}
+
+// The view ray through a render pixel: unit world direction, and the distance along it to
+// the visible surface, capped at the medium's far distance (the sky, reverse-Z 0, is there).
+// The near-plane point (reverse-Z 1, view depth b) is b from the eye in view depth, and
+// depth along the ray scales with view depth, so the surface at reverse-Z Z (view depth b/Z)
+// is |p_near − eye| / Z away: exact, no unprojection of a far point (no w → 0).
+struct ViewRay {
+    vec3 origin;
+    vec3 direction;
+    float distance;
+};
+ViewRay view_ray(uint eye, ivec2 pixel, vec2 render_extent, float z, float far_m) {
+    vec2 ndc = (vec2(pixel) + 0.5) / render_extent * 2.0 - 1.0;
+    vec4 near_h = frame.eyes[eye].inverse_view_projection * vec4(ndc, 1.0, 1.0);
+    vec3 origin = frame.eyes[eye].position.xyz;
+    vec3 to_near = near_h.xyz / near_h.w - origin;
+    float near_distance = length(to_near);
+    ViewRay ray;
+    ray.origin = origin;
+    ray.direction = to_near / near_distance;
+    ray.distance = z > near_distance / far_m ? near_distance / z : far_m;  // also NaN depth → far
+    return ray;
+}
+
+// Two representative pixels see one surface when their view depths (b/Z; the sky and
+// everything beyond the medium's end count as its far distance) are within this fraction
+// of the larger: render/passes/block_sum_pass.hpp kBlockSumSameSurface.
+float linear_depth(uint eye, float z, float far_m) {
+    float b = frame.eyes[eye].projection[3][2];
+    return z > b / far_m ? b / z : far_m;
+}
+bool same_surface(float depth_a, float depth_b, float fraction) {
+    return abs(depth_a - depth_b) <= fraction * max(depth_a, depth_b);
+}
