@@ -89,6 +89,25 @@ TradeoffSetting motion_blur_setting(const Scene& scene, int samples) {
     return s;
 }
 
+const char* pattern_name(ShaftsPattern pattern) {
+    switch (pattern) {
+        case ShaftsPattern::Interleaved: return "interleaved";
+        case ShaftsPattern::Independent: return "independent";
+        case ShaftsPattern::Identical: break;
+    }
+    return "identical";
+}
+
+// Shafts: N samples, M×M blocks, one pattern, at 1/divisor of the render size.
+TradeoffSetting shafts_setting(int samples, int block, ShaftsPattern pattern, int divisor) {
+    TradeoffSetting s;
+    s.shafts = ShaftsEffect{samples, block, pattern, divisor};
+    char label[64];
+    std::snprintf(label, sizeof label, "N %d M %d %s 1/%d", samples, block, pattern_name(pattern), divisor);
+    s.label = label;
+    return s;
+}
+
 // Resolution: the render scale at `relative` × the run's scale.
 TradeoffSetting resolution_setting(double relative) {
     TradeoffSetting s;
@@ -149,6 +168,9 @@ double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
     // Resolution: every pass at render size, and the panel's; antialiasing: the geometry
     // passes' samples, the resolve scopes and the post filter.
     if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing) return stats.gpu_ms;
+    if (knob == TradeoffKnob::Shafts)
+        return pass_ms(stats, "shafts") + pass_ms(stats, "shafts_sum_x") + pass_ms(stats, "shafts_sum_y") +
+               pass_ms(stats, "shafts_apply");
     return pass_ms(stats, "shadow") + pass_ms(stats, "forward");
 }
 
@@ -161,8 +183,10 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
         slot->scene = base;
         slot->scene->lights[*shadow_target(base)].shadow = setting.shadow;
     }
-    if (run.knob == TradeoffKnob::Bloom || run.knob == TradeoffKnob::Dof || run.knob == TradeoffKnob::MotionBlur) {
+    if (run.knob == TradeoffKnob::Bloom || run.knob == TradeoffKnob::Dof || run.knob == TradeoffKnob::MotionBlur ||
+        run.knob == TradeoffKnob::Shafts) {
         slot->scene = base;
+        if (setting.shafts) slot->scene->effects.shafts = setting.shafts;
         if (setting.bloom) slot->scene->effects.bloom = setting.bloom;
         if (setting.dof) slot->scene->effects.dof = setting.dof;
         if (setting.motion_blur) slot->scene->effects.motion_blur = setting.motion_blur;
@@ -331,7 +355,39 @@ ImageError panel_error_against(const StereoImages& reference, const StereoImages
     return error.result();
 }
 
+// Shafts: the luminance error e = Y(test) − Y(reference) per eye, split by a 5×5 box
+// filter (clamped at the edges) into its smooth part (banding and blotches survive it) and
+// the rest (per-pixel noise): the RMS of each over both eyes.
+void error_split(const StereoImages& reference, const StereoImages& test, double& structured, double& noise) {
+    const int w = int(reference.hdr_width), h = int(reference.hdr_height);
+    double smooth_sum = 0.0, rest_sum = 0.0;
+    size_t n = 0;
+    for (size_t eye = 0; eye < 2; ++eye) {
+        std::vector<double> e(size_t(w) * size_t(h));
+        for (size_t i = 0; i < e.size(); ++i)
+            e[i] = relative_luminance(&test.hdr[eye][4 * i]) - relative_luminance(&reference.hdr[eye][4 * i]);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                double box = 0.0;
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx)
+                        box += e[size_t(std::clamp(y + dy, 0, h - 1)) * size_t(w) + size_t(std::clamp(x + dx, 0, w - 1))];
+                box /= 25.0;
+                const double rest = e[size_t(y) * size_t(w) + size_t(x)] - box;
+                smooth_sum += box * box;
+                rest_sum += rest * rest;
+                ++n;
+            }
+    }
+    structured = n ? std::sqrt(smooth_sum / double(n)) : 0.0;
+    noise = n ? std::sqrt(rest_sum / double(n)) : 0.0;
+}
+
 }  // namespace
+
+std::string shafts_series(const ShaftsEffect& shafts) {
+    return std::string(pattern_name(shafts.pattern)) + (shafts.divisor == 1 ? "" : " 1/" + std::to_string(shafts.divisor));
+}
 
 TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "shadows") return TradeoffKnob::Shadows;
@@ -342,7 +398,8 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "motion_blur") return TradeoffKnob::MotionBlur;
     if (text == "resolution") return TradeoffKnob::Resolution;
     if (text == "antialiasing") return TradeoffKnob::Antialiasing;
-    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur, resolution or antialiasing, got '" +
+    if (text == "shafts") return TradeoffKnob::Shafts;
+    throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur, resolution, antialiasing or shafts, got '" +
                      text + "'");
 }
 
@@ -355,6 +412,7 @@ const char* to_string(TradeoffKnob knob) {
         case TradeoffKnob::Dof: return "dof";
         case TradeoffKnob::MotionBlur: return "motion_blur";
         case TradeoffKnob::Antialiasing: return "antialiasing";
+        case TradeoffKnob::Shafts: return "shafts";
         case TradeoffKnob::Resolution: break;
     }
     return "resolution";
@@ -375,6 +433,8 @@ void require_knob_target(TradeoffKnob knob, const Scene& scene) {
         throw InputError(scene.name + ": --knob dof: the scene has no effects.dof");
     if (knob == TradeoffKnob::MotionBlur && !scene.effects.motion_blur)
         throw InputError(scene.name + ": --knob motion_blur: the scene has no effects.motion_blur");
+    if (knob == TradeoffKnob::Shafts && !scene.medium)
+        throw InputError(scene.name + ": --knob shafts: the scene has no medium");
 }
 
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene,
@@ -414,6 +474,17 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
         for (int n : {2, 3, 4, 6, 8, 12, 16, 32}) ladder.push_back(motion_blur_setting(scene, n));
         return ladder;
     }
+    if (knob == TradeoffKnob::Shafts) {
+        // Interleaved over M and N at full size; the ½ and ¼ sizes and the two other
+        // patterns at the N = 64 (and M = 1, 2, 4, 8: their N/M² per pixel).
+        for (int block : {1, 2, 4, 8})
+            for (int n : {16, 64, 256}) ladder.push_back(shafts_setting(n, block, ShaftsPattern::Interleaved, 1));
+        for (int divisor : {2, 4})
+            for (int block : {1, 4}) ladder.push_back(shafts_setting(64, block, ShaftsPattern::Interleaved, divisor));
+        for (ShaftsPattern pattern : {ShaftsPattern::Independent, ShaftsPattern::Identical})
+            for (int block : {2, 4, 8}) ladder.push_back(shafts_setting(64, block, pattern, 1));
+        return ladder;
+    }
     if (knob == TradeoffKnob::Resolution) {
         // The governor's resolution steps below full (runtime/frame/budget_governor.hpp),
         // cheapest first: the curve its ladder is planned from.
@@ -441,6 +512,12 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
         TradeoffSetting s = knob == TradeoffKnob::Bloom ? bloom_setting(scene, 255, false)
                             : knob == TradeoffKnob::Dof ? dof_setting(scene, 256)
                                                         : motion_blur_setting(scene, 64);
+        s.label = "reference " + s.label;
+        return s;
+    }
+    // Shafts: 1024 samples (the most a scene may ask) per pixel, no interleaving, full size.
+    if (knob == TradeoffKnob::Shafts) {
+        TradeoffSetting s = shafts_setting(1024, 1, ShaftsPattern::Interleaved, 1);
         s.label = "reference " + s.label;
         return s;
     }
@@ -496,6 +573,8 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
             slot->result.error = error_against(reference, images);
             slot->result.density_weighted_error = error_against(reference, images, density);
         }
+        if (run.knob == TradeoffKnob::Shafts)
+            error_split(reference, images, slot->result.structured_rmse, slot->result.noise_rmse);
         results.push_back(slot->result);
         slot.reset();  // frees its images and shadow maps before the next read-back
     }
@@ -528,6 +607,13 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
         const MotionBlurEffect& b = *m.setting.motion_blur;
         j["motion_blur"] = {{"samples", b.samples}, {"exposure_s", b.exposure_s}, {"head_motion", b.head_motion},
                             {"turn_deg_per_s", kTradeoffTurnDegPerS}};
+    } else if (knob == TradeoffKnob::Shafts) {
+        const ShaftsEffect& f = *m.setting.shafts;
+        j["shafts"] = {{"samples", f.samples}, {"block", f.block}, {"pattern", pattern_name(f.pattern)},
+                       {"scale", 1.0 / f.divisor}, {"samples_per_pixel", f.pattern == ShaftsPattern::Interleaved && f.samples >= f.block * f.block
+                                                                                ? double(f.samples) / (f.block * f.block)
+                                                                                : std::max(1, f.samples / (f.block * f.block))},
+                       {"structured_rmse", m.structured_rmse}, {"noise_rmse", m.noise_rmse}};
     } else if (knob == TradeoffKnob::Resolution) {
         j["relative_scale"] = m.setting.relative_scale;
     } else if (knob == TradeoffKnob::Antialiasing) {

@@ -24,9 +24,9 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing };
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing, Shafts };
 // "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur", "resolution",
-// "antialiasing"; else InputError
+// "antialiasing", "shafts"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -42,6 +42,8 @@ struct TradeoffSetting {
     // Dof, MotionBlur: replace the scene's (samples; the rest is the scene's).
     std::optional<DofEffect> dof;
     std::optional<MotionBlurEffect> motion_blur;
+    // Shafts: replaces the scene's effects.shafts (samples, block, pattern, scale).
+    std::optional<ShaftsEffect> shafts;
     // Resolution: the render scale as a fraction of the run's --scale (the governor's
     // steps); the panel stays native, so images of every setting compare pixel for pixel.
     double relative_scale = 1.0;
@@ -99,7 +101,13 @@ struct SettingMeasurement {
     size_t silhouette_pixels = 0;
     std::optional<double> shimmer_rms;
     size_t shimmer_still_pixels = 0, shimmer_pixels = 0;
+    // Shafts: the luminance error split by scale (tradeoff.cpp error_split): what a 5×5
+    // box filter keeps (structure: banding, blotches) and what it removes (pixel noise).
+    double structured_rmse = 0.0, noise_rmse = 0.0;
 };
+
+// The label of a shafts setting's series in the plot: its pattern and scale.
+std::string shafts_series(const ShaftsEffect& shafts);
 
 // Measures settings of one scene on one device. Every setting gets its own renderer, all
 // alive at once, and the frames go round-robin (one frame of each setting per round), so a

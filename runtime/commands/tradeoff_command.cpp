@@ -97,6 +97,7 @@ const char* cost_metric(TradeoffKnob knob) {
         case TradeoffKnob::Antialiasing:
             return "median of every pass's GPU ms per frame; cost_over_no_antialiasing: its ratio to the 1x setting "
                    "without specular AA or post filter, measured in the same rounds";
+        case TradeoffKnob::Shafts: return "median of shafts + shafts_sum_x + shafts_sum_y + shafts_apply GPU ms per frame";
         case TradeoffKnob::Shadows:
         case TradeoffKnob::ShadingRate: break;
     }
@@ -150,6 +151,7 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
 std::string series(const TradeoffSetting& s) {
     if (s.bloom) return s.bloom->importance_sampled ? "importance-sampled taps" : "uniform taps";
     if (s.antialiasing) return std::to_string(s.antialiasing->msaa) + "x MSAA";
+    if (s.shafts) return shafts_series(*s.shafts);
     return "";
 }
 
@@ -174,6 +176,7 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::Dof        ? "dof pass GPU ms (median)"
                 : knob == TradeoffKnob::MotionBlur ? "velocity + motion_blur GPU ms (median)"
                 : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing ? "whole frame GPU ms (median)"
+                : knob == TradeoffKnob::Shafts     ? "shafts passes GPU ms (median)"
                                                    : "shadow + forward GPU ms (median)";
     o.y_label = knob == TradeoffKnob::Resolution     ? "PSNR dB (peak 1, native panel, both eyes)"
                 : knob == TradeoffKnob::Antialiasing ? "PSNR dB (peak 1, display-linear, both eyes)"
@@ -255,7 +258,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel) or antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel), antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn) or shafts (light-shaft samples, interleaving block, pattern, scale)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

@@ -281,6 +281,55 @@ TEST_F(SceneFile, EffectsAreStrict) {
     }
 }
 
+// Light shafts: the medium and the effect that tunes them (render/passes/shafts_pass.hpp).
+TEST_F(SceneFile, MediumAndShafts) {
+    json j = example();
+    EXPECT_FALSE(load_scene(write(j)).medium) << "no medium: clear air, no shafts";
+    j["medium"] = json::parse(R"({"sigma_t": 0.1, "sigma_s": 0.08, "g": 0.3, "far_m": 250})");
+    j["effects"] = json::parse(R"({"shafts": {"samples": 32, "block": 8, "pattern": "identical", "scale": 0.25}})");
+    const Scene scene = load_scene(write(j));
+    ASSERT_TRUE(scene.medium && scene.effects.shafts);
+    EXPECT_FLOAT_EQ(scene.medium->sigma_t, 0.1f);
+    EXPECT_FLOAT_EQ(scene.medium->sigma_s, 0.08f);
+    EXPECT_FLOAT_EQ(scene.medium->g, 0.3f);
+    EXPECT_FLOAT_EQ(scene.medium->far_m, 250.0f);
+    EXPECT_EQ(scene.effects.shafts->samples, 32);
+    EXPECT_EQ(scene.effects.shafts->block, 8);
+    EXPECT_EQ(scene.effects.shafts->pattern, ShaftsPattern::Identical);
+    EXPECT_EQ(scene.effects.shafts->divisor, 4);
+    j["medium"] = json::object();
+    j["effects"] = json::parse(R"({"shafts": {}})");
+    const Scene d = load_scene(write(j));
+    EXPECT_FLOAT_EQ(d.medium->sigma_t, 0.05f);
+    EXPECT_FLOAT_EQ(d.medium->sigma_s, 0.04f);
+    EXPECT_FLOAT_EQ(d.medium->g, 0.0f);
+    EXPECT_EQ(d.effects.shafts->samples, 64);
+    EXPECT_EQ(d.effects.shafts->block, 4);
+    EXPECT_EQ(d.effects.shafts->pattern, ShaftsPattern::Interleaved);
+    EXPECT_EQ(d.effects.shafts->divisor, 1);
+
+    const std::vector<std::pair<std::string, json>> wrong = {
+        {"/medium/density", 1},          {"/medium/sigma_t", -0.1},       {"/medium/sigma_s", 0.5},
+        {"/medium/g", 1.0},              {"/medium/far_m", 0},            {"/effects/shafts/taps", 1},
+        {"/effects/shafts/samples", 0},  {"/effects/shafts/block", 16},   {"/effects/shafts/pattern", "random"},
+        {"/effects/shafts/scale", 0.3},  {"/effects/shafts/scale", "half"},
+    };
+    for (const auto& [pointer, value] : wrong) {
+        json k = j;
+        k[json::json_pointer(pointer)] = value;
+        const std::string e = error_of(k);
+        const std::string field = pointer.substr(1, pointer.find('/', 1) - 1);
+        EXPECT_EQ(e.rfind("scene.json: " + field, 0), 0u) << pointer << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << pointer << ": " << e;
+    }
+    json k = j;
+    k["medium"]["sigma_s"] = 0.5;  // more than sigma_t's 0.05
+    EXPECT_EQ(error_of(k), "scene.json: medium.sigma_s: must not exceed sigma_t (a medium scatters at most what it extinguishes)");
+    k = j;
+    k.erase("medium");
+    EXPECT_EQ(error_of(k), "scene.json: effects.shafts: light shafts need a \"medium\" in the scene");
+}
+
 TEST_F(SceneFile, UnknownFieldsAndMissingRequired) {
     json j = example();
     j["ligths"] = json::array();

@@ -233,6 +233,9 @@ TEST_P(ShaftsTest, InterleavedConvergesToTheFullEstimate) {
     // is the reference's own sampling and the block sum's 4×4 average of the shafts' edges.
     for (size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]) << "N step " << i;
     EXPECT_LE(errors.back(), 0.2 * errors.front());
+    // At the same N/M² = 4 samples per pixel the interleaved sets and the block sum beat the
+    // same 4 offsets everywhere (banding): the point of interleaving.
+    EXPECT_LT(errors[1], rmse(render(shafts(64, 4, ShaftsPattern::Identical)), reference));
 }
 
 INSTANTIATE_TEST_SUITE_P(Stereo, ShaftsTest, ::testing::Values(StereoMode::TwoPass, StereoMode::Multiview), mode_name);
