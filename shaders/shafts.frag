@@ -46,26 +46,24 @@ layout(location = 0) out vec2 out_lit;  // (Σ V ∫ e^{−σ_t l} dl in metres,
 
 // The sun's visibility at a point of the medium: one nearest tap of the cascade that
 // serves its view depth (along eye 0's axis, as the forward pass picks it, so both eyes
-// agree), with the cascade's depth bias; beyond the last cascade, lit; the light's
-// shadow strength as in shadow_sampling.glsl.
-float sun_visibility(vec3 p) {
-    int count = int(frame.shadows.params.x + 0.5);
-    if (count == 0) return 1.0;
-    uint eye = gl_ViewIndex + params.eye_base;
-    int set = frame.shadows.sets.x > 1.5 ? int(eye) : 0;
+// agree), with the cascade's depth bias; beyond the last cascade or outside its map, lit;
+// the light's shadow strength as in shadow_sampling.glsl. Branch-free cascade choice (the
+// number of splits nearer than the point) and no return inside a loop: the march runs this
+// N/M² times per texel, and lavapipe pays for divergent loops and early returns.
+float sun_visibility(vec3 p, int set, int count) {
     float view_depth = -(frame.eyes[0].view * vec4(p, 1.0)).z;
-    for (int c = 0; c < count; ++c) {
-        if (view_depth > frame.shadows.split_far[c]) continue;
-        int layer = set * count + c;
-        vec4 clip = frame.shadows.cascades[layer] * vec4(p, 1.0);
-        vec3 ndc = clip.xyz / clip.w;
-        vec2 uv = ndc.xy * 0.5 + 0.5;
-        if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
-        float bias = frame.shadows.filtering.x * frame.shadows.texel[set][c] * frame.shadows.depth_per_metre[set][c];
-        float stored = textureLod(shadow_map, vec3(uv, float(layer)), 0.0).r;
-        return mix(1.0, ndc.z - bias <= stored ? 1.0 : 0.0, frame.shadows.params.z);
-    }
-    return 1.0;
+    // 1 for each of the `count` cascades that ends before p (unused split_far entries masked).
+    vec4 nearer = step(frame.shadows.split_far, vec4(view_depth)) * vec4(lessThan(ivec4(0, 1, 2, 3), ivec4(count)));
+    int c = int(dot(nearer, vec4(1.0)) + 0.5);
+    if (c >= count) return 1.0;
+    int layer = set * count + c;
+    vec4 clip = frame.shadows.cascades[layer] * vec4(p, 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    bool inside = all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0))) && ndc.z <= 1.0;
+    float bias = frame.shadows.filtering.x * frame.shadows.texel[set][c] * frame.shadows.depth_per_metre[set][c];
+    float stored = textureLod(shadow_map, vec3(uv, float(layer)), 0.0).r;
+    return inside && ndc.z - bias > stored ? 1.0 - frame.shadows.params.z : 1.0;
 }
 
 // ∫_a^b e^{−σ_t l} dl, finite for σ_t = 0 (b − a) and for any density (underflows to 0).
@@ -99,11 +97,13 @@ void main() {
         offset = (float(j) + 0.5) / float(cells);
     }
     float dl = ray.distance / float(strata);
+    int count = int(frame.shadows.params.x + 0.5);  // 0: no cascades, every point lit
+    int set = frame.shadows.sets.x > 1.5 ? int(eye) : 0;
     float lit = 0.0;  // Σ V · ∫ e^{−σ_t l} dl over the strata
     for (uint k = 0u; k < strata; ++k) {
         float at = kPattern == 1u ? hash01(uvec3(uvec2(texel), eye * 1024u + k)) : offset;
         float a = float(k) * dl;
-        lit += sun_visibility(ray.origin + ray.direction * (a + at * dl)) * segment_transmittance(a, a + dl);
+        lit += sun_visibility(ray.origin + ray.direction * (a + at * dl), set, count) * segment_transmittance(a, a + dl);
     }
     out_lit = vec2(min(lit, kMaxRadiance), 1.0);
 }
