@@ -233,9 +233,13 @@ TEST_P(ShaftsTest, InterleavedConvergesToTheFullEstimate) {
     // is the reference's own sampling and the block sum's 4×4 average of the shafts' edges.
     for (size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]) << "N step " << i;
     EXPECT_LE(errors.back(), 0.2 * errors.front());
-    // At the same N/M² = 4 samples per pixel the interleaved sets and the block sum beat the
-    // same 4 offsets everywhere (banding): the point of interleaving.
-    EXPECT_LT(errors[1], rmse(render(shafts(64, 4, ShaftsPattern::Identical)), reference));
+    // At the same N/M² samples per pixel the interleaved sets and the block sum beat the
+    // same offsets everywhere (banding): the point of interleaving. At N = 16, M = 4 that is
+    // one sample per pixel: 16 offsets over each block against one.
+    const double identical = rmse(render(shafts(16, 4, ShaftsPattern::Identical)), reference);
+    // Measured (two-pass): 0.050 against 0.228; with every texel at offset ½ (the
+    // interleaving broken, the block sum kept) 0.204.
+    EXPECT_LT(errors[0], 0.7 * identical) << "interleaved " << errors[0] << ", identical " << identical;
 }
 
 INSTANTIATE_TEST_SUITE_P(Stereo, ShaftsTest, ::testing::Values(StereoMode::TwoPass, StereoMode::Multiview), mode_name);
