@@ -386,7 +386,11 @@ void error_split(const StereoImages& reference, const StereoImages& test, double
 }  // namespace
 
 std::string shafts_series(const ShaftsEffect& shafts) {
-    return std::string(pattern_name(shafts.pattern)) + (shafts.divisor == 1 ? "" : " 1/" + std::to_string(shafts.divisor));
+    // Full-size interleaved: one curve per M over N; the rest one curve per pattern and size over M.
+    if (shafts.pattern == ShaftsPattern::Interleaved && shafts.divisor == 1)
+        return "interleaved M " + std::to_string(shafts.block) + " (N varies)";
+    return std::string(pattern_name(shafts.pattern)) + (shafts.divisor == 1 ? "" : " 1/" + std::to_string(shafts.divisor)) +
+           " (M varies)";
 }
 
 TradeoffKnob parse_tradeoff_knob(const std::string& text) {

@@ -106,7 +106,8 @@ struct SettingMeasurement {
     double structured_rmse = 0.0, noise_rmse = 0.0;
 };
 
-// The label of a shafts setting's series in the plot: its pattern and scale.
+// The label of a shafts setting's series in the plot: full-size interleaved by M (a curve
+// over N), the other patterns and sizes by pattern and size (a curve over M).
 std::string shafts_series(const ShaftsEffect& shafts);
 
 // Measures settings of one scene on one device. Every setting gets its own renderer, all
