@@ -178,6 +178,7 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing ? "whole frame GPU ms (median)"
                 : knob == TradeoffKnob::Shafts     ? "shafts passes GPU ms (median)"
                                                    : "shadow + forward GPU ms (median)";
+    if (knob == TradeoffKnob::Shafts) o.height = 780;  // 22 settings and 8 curves in the legend
     o.y_label = knob == TradeoffKnob::Resolution     ? "PSNR dB (peak 1, native panel, both eyes)"
                 : knob == TradeoffKnob::Antialiasing ? "PSNR dB (peak 1, display-linear, both eyes)"
                                                      : "PSNR dB (peak 1, HDR, both eyes)";
