@@ -502,33 +502,29 @@ double highlight_flicker(vk::VulkanContext& ctx, bool specular_aa, double* mean_
     return change / mean;
 }
 
-TEST_F(AntialiasingTest, SpecularAntialiasingSteadiesAHighlightUnderASlowTurn) {
+// Specular AA must cut the flicker to under half and keep the highlight's energy within
+// 35 % (widening spreads it, it does not dim it away). Records and prints the figures.
+void expect_specular_aa_steadies(vk::VulkanContext& ctx, bool normal_mapped) {
     double plain_energy = 0.0, filtered_energy = 0.0;
-    const double plain = highlight_flicker(ctx(), false, &plain_energy);
-    const double filtered = highlight_flicker(ctx(), true, &filtered_energy);
-    RecordProperty("flicker_without", std::to_string(plain));
-    RecordProperty("flicker_with", std::to_string(filtered));
-    std::printf("highlight frame-to-frame change / mean energy: without specular AA %.4f, with %.4f (ratio %.3f); "
-                "mean energy %.1f vs %.1f\n", plain, filtered, filtered / plain, plain_energy, filtered_energy);
+    const double plain = highlight_flicker(ctx, false, &plain_energy, normal_mapped);
+    const double filtered = highlight_flicker(ctx, true, &filtered_energy, normal_mapped);
+    ::testing::Test::RecordProperty("flicker_without", std::to_string(plain));
+    ::testing::Test::RecordProperty("flicker_with", std::to_string(filtered));
+    std::printf("%shighlight frame-to-frame change / mean energy: without specular AA %.4f, with %.4f (ratio %.3f); "
+                "mean energy %.1f vs %.1f\n", normal_mapped ? "normal-mapped: " : "", plain, filtered, filtered / plain,
+                plain_energy, filtered_energy);
     ASSERT_GT(plain_energy, 0.0);
     EXPECT_LT(filtered, 0.5 * plain);
-    // Widening keeps the highlight's energy roughly (it is not dimmed away).
     EXPECT_NEAR(filtered_energy / plain_energy, 1.0, 0.35);
 }
+
+TEST_F(AntialiasingTest, SpecularAntialiasingSteadiesAHighlightUnderASlowTurn) { expect_specular_aa_steadies(ctx(), false); }
 
 // The same on a normal-mapped sphere: bumps finer than a pixel make many sub-pixel
 // highlights, which sparkle under the turn; the normal's screen-space variance now comes
 // from the fetched normals (docs/rendering.md has the figures).
 TEST_F(AntialiasingTest, SpecularAntialiasingSteadiesANormalMappedSphereUnderASlowTurn) {
-    double plain_energy = 0.0, filtered_energy = 0.0;
-    const double plain = highlight_flicker(ctx(), false, &plain_energy, true);
-    const double filtered = highlight_flicker(ctx(), true, &filtered_energy, true);
-    RecordProperty("flicker_without", std::to_string(plain));
-    RecordProperty("flicker_with", std::to_string(filtered));
-    std::printf("normal-mapped: highlight frame-to-frame change / mean energy: without specular AA %.4f, with %.4f "
-                "(ratio %.3f); mean energy %.1f vs %.1f\n", plain, filtered, filtered / plain, plain_energy, filtered_energy);
-    ASSERT_GT(plain_energy, 0.0);
-    EXPECT_LT(filtered, 0.5 * plain);
+    expect_specular_aa_steadies(ctx(), true);
 }
 
 // With every camera effect on, the passes that draw geometry (forward, and velocity for
