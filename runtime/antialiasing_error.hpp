@@ -23,7 +23,8 @@ inline constexpr double kSilhouetteDistanceStep = 0.1;
 // about one 8-bit step in the mid-tones.
 inline constexpr double kStillLuminanceChange = 0.005;
 
-// RGBA8 sRGB → linear RGBA floats (alpha linear, as stored).
+// RGBA8 sRGB → linear RGBA floats (alpha linear, as stored): every tradeoff knob that
+// compares display-encoded images (panel or display) decodes with it.
 std::vector<float> decode_srgb(std::span<const uint8_t> rgba8);
 
 // factor × factor box average of a linear RGBA image; width and height must be multiples

@@ -217,7 +217,7 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
         options.panel_follows_scale = true;
     }
     options.stereo = run.stereo;
-    options.hdr_output = true;
+    options.hdr_output = run.knob != TradeoffKnob::Antialiasing;  // that knob compares display images only
     options.resolution_scale = float(run.scale * setting.relative_scale);
     options.shadow_per_eye = setting.shadow_per_eye;
     if (run.knob == TradeoffKnob::Ibl) options.ibl = setting.ibl;
@@ -351,24 +351,13 @@ ImageError error_against(const StereoImages& reference, const StereoImages& test
     return error.result();
 }
 
-// The panel image as linear RGBA floats (sRGB-decoded): what the wearer sees, in the same
-// units as the HDR error of the other knobs (clamped to display white by the encoding).
-std::vector<float> linear_panel(const std::vector<uint8_t>& rgba8) {
-    std::vector<float> out(rgba8.size());
-    for (size_t i = 0; i < rgba8.size(); ++i) {
-        const double v = rgba8[i] / 255.0;
-        out[i] = i % 4 == 3 ? float(v) : float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
-    }
-    return out;
-}
-
 // Resolution: render images of different sizes compare only on the panel (native for every
 // setting), where each panel pixel counts once — already the density-weighted view.
 // `weights`: per eye, per panel pixel (empty: every panel pixel once).
 ImageError panel_error_against(const StereoImages& reference, const StereoImages& test, const EyeWeights& weights = {}) {
     ImageErrorAccumulator error;
     for (size_t eye = 0; eye < 2; ++eye)
-        error.add(linear_panel(reference.panel[eye]), linear_panel(test.panel[eye]), weights[eye]);
+        error.add(decode_srgb(reference.panel[eye]), decode_srgb(test.panel[eye]), weights[eye]);
     return error.result();
 }
 

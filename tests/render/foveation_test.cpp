@@ -22,13 +22,7 @@ namespace {
 
 using testing::VulkanTest;
 
-// vive-90 (asymmetric fovs, k1/k2, chroma) at 2/5 of its panel, no IPD.
-HmdProfile test_headset() {
-    HmdProfile hmd = resolve_hmd("vive-90");
-    hmd.eye_resolution = {432, 480};
-    hmd.ipd_m = 0.0f;
-    return hmd;
-}
+HmdProfile test_headset() { return testing::vive_at_two_fifths(); }
 
 // The lit boxes (shadowed sun, constant environment) plus a grid of small bright squares
 // of about 2 render pixels across the seams: fine detail the half-resolution periphery

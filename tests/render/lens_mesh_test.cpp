@@ -21,14 +21,7 @@ namespace {
 
 using testing::VulkanTest;
 
-// vive-90's asymmetric per-eye fovs and lens at 2/5 of its panel (432×480 per eye), no IPD
-// so that both eyes look at a feature along the same direction.
-HmdProfile test_headset() {
-    HmdProfile hmd = resolve_hmd("vive-90");
-    hmd.eye_resolution = {432, 480};
-    hmd.ipd_m = 0.0f;
-    return hmd;
-}
+HmdProfile test_headset() { return testing::vive_at_two_fifths(); }
 
 RendererOptions options_for(DistortionPath path) {
     RendererOptions options;

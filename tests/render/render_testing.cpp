@@ -37,6 +37,13 @@ void VulkanTest::TearDown() {
 
 bool multiview_renders_correctly(vk::VulkanContext& ctx) { return probe_multiview(ctx).multiview_correct; }
 
+HmdProfile vive_at_two_fifths() {
+    HmdProfile hmd = resolve_hmd("vive-90");
+    hmd.eye_resolution = {432, 480};
+    hmd.ipd_m = 0.0f;
+    return hmd;
+}
+
 HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd) {
     HmdProfile hmd;
     hmd.name = "test";

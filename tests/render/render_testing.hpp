@@ -40,6 +40,9 @@ bool multiview_renders_correctly(vk::VulkanContext& ctx);
 
 // A small headset: `width`×`height` per eye, the given per-eye fovs, no distortion.
 HmdProfile small_hmd(uint32_t width, uint32_t height, const EyeFov& left, const EyeFov& right, float ipd = 0.064f);
+// vive-90 (asymmetric per-eye fovs, k1/k2, chroma) at 2/5 of its panel (432×480 per eye),
+// no IPD, so that both eyes look at a feature along the same direction.
+HmdProfile vive_at_two_fifths();
 
 // A square of side `size` in the plane z = centre.z (parallel to an unrotated eye's image
 // plane), emitting `radiance`; added as its own primitive and instance.

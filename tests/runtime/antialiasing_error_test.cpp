@@ -7,16 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/runtime/image_testing.hpp"
+
 #include "runtime/antialiasing_error.hpp"
 
 namespace parallax {
 namespace {
 
-std::vector<float> grey(size_t pixels, float v) {
-    std::vector<float> image(pixels * 4, v);
-    for (size_t i = 3; i < image.size(); i += 4) image[i] = 1.0f;
-    return image;
-}
+using testing::grey;
 
 TEST(AntialiasingError, SrgbDecodeHitsTheEndpointsAndTheMidGrey) {
     const std::vector<float> d = decode_srgb(std::vector<uint8_t>{0, 188, 255, 128});

@@ -6,16 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/runtime/image_testing.hpp"
+
 #include "runtime/image_error.hpp"
 
 namespace parallax {
 namespace {
 
-std::vector<float> grey(size_t pixels, float v) {
-    std::vector<float> image(pixels * 4, v);
-    for (size_t i = 3; i < image.size(); i += 4) image[i] = 1.0f;
-    return image;
-}
+using testing::grey;
 
 ImageError error_of(const std::vector<float>& reference, const std::vector<float>& test) {
     ImageErrorAccumulator acc;
