@@ -11,6 +11,7 @@
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_spool.hpp"
+#include "runtime/frame/measured_knob.hpp"
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/scene_setup.hpp"
 #include "runtime/antialiasing_knobs.hpp"
@@ -49,6 +50,14 @@ LoadedTrace still_trace(double seconds) {
     return {std::move(trace), "still: the scene's start pose"};
 }
 
+const GovernorCurve& curve_for(const GovernorCurves& curves, const std::string& source, const std::string& knob) {
+    const auto it = curves.knobs.find(knob);
+    if (it == curves.knobs.end())
+        throw InputError(source + ": no curve for the governor's knob " + knob +
+                         " (parallax tradeoff --curve measures resolution and shading_rate)");
+    return it->second;
+}
+
 }  // namespace
 
 void check_replay_spec(const ReplaySpec& s) {
@@ -61,6 +70,9 @@ void check_replay_spec(const ReplaySpec& s) {
     if (s.still && !s.trace.empty()) throw InputError("a still pose and a trace exclude each other");
     if (s.still && s.seconds <= 0.0 && s.max_frames <= 0)
         throw InputError("a still pose needs a duration or a frame count");
+    if (!s.ladder.empty() && s.ladder != "trade" && s.ladder != "fixed")
+        throw InputError("--ladder: expected trade or fixed, got '" + s.ladder + "'");
+    if (s.ladder == "trade" && s.curves.empty()) throw InputError("--ladder trade: needs --curves (the measured trade)");
 }
 
 ReplayInputs load_replay_inputs(const ReplaySpec& spec) {
@@ -69,10 +81,14 @@ ReplayInputs load_replay_inputs(const ReplaySpec& spec) {
     RendererOptions ignored;
     apply_distortion_option(spec.distortion, ignored);
     ReplayInputs in{spec, resolve_hmd(spec.hmd.empty() ? default_hmd_name() : spec.hmd),
-                    load_scene_or_default(spec.scene), {}, 0.0, 0.0};
+                    load_scene_or_default(spec.scene), {}, 0.0, 0.0, std::nullopt};
     light_if_unlit(in.scene, spec.scene);
     if (spec.effects) in.scene.effects = *spec.effects;
     in.refresh_hz = spec.rate > 0.0 ? spec.rate : in.hmd.refresh_hz;
+    if (!spec.curves.empty()) {
+        in.curves = load_governor_curves(spec.curves);
+        require_curves_match(*in.curves, spec.curves, curves_scene_name(spec.scene, in.scene.name), in.hmd.name, spec.scale);
+    }
     if (spec.still) {
         const double frames_s = spec.max_frames > 0 ? double(spec.max_frames) / in.refresh_hz + kStillMarginS : 0.0;
         in.trace = still_trace(std::max(spec.seconds, frames_s));
@@ -119,24 +135,61 @@ std::string ReplaySession::scene_label() const {
     return in_.spec.scene.empty() ? "embedded:" + in_.scene.name : in_.spec.scene;
 }
 
-ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
-    renderer_->set_per_vertex_beyond(per_vertex_beyond_);  // a previous run's governor may have moved it
+// A previous run's governor (or a reference frame) may have moved the settings.
+void ReplaySession::restore_start_settings() {
+    renderer_->set_per_vertex_beyond(per_vertex_beyond_);
+    renderer_->set_resolution_scale(in_.spec.scale);
     if (renderer_->msaa_samples() != msaa_samples_ || renderer_->post_filter() != post_filter_) {
         renderer_->set_msaa(msaa_samples_);
         renderer_->set_post_filter(post_filter_);
         renderer_->render(start_);  // the recompile's first-use costs stay out of the run, as at set-up
     }
+}
+
+StereoImages ReplaySession::render_full_quality(const Pose& render_pose, const Pose& display_pose, int64_t display_ns) {
+    restore_start_settings();
+    renderer_->render_scene(render_pose, display_ns);
+    renderer_->composite(display_pose);
+    return renderer_->read_back();
+}
+
+ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
+    restore_start_settings();
     SteadyClock clock;
     SimulatedDisplay display(simulated_display_config(in_.refresh_hz, in_.hmd.photon_latency_ms), clock);
-    BudgetGovernor governor(governor_config(in_.spec));
+    BudgetGovernorConfig config = governor_config(in_.spec);
+    if (in_.curves && governor_acts()) {
+        const GovernorCurve& resolution = curve_for(*in_.curves, in_.spec.curves, "resolution");
+        if (resolution.cost.size() != config.resolution_scales.size())
+            throw InputError(in_.spec.curves + ": knobs.resolution has " + std::to_string(resolution.cost.size()) +
+                             " levels, the governor " + std::to_string(config.resolution_scales.size()));
+        config.resolution_cost = resolution.cost;
+        config.resolution_error = resolution.error;
+        config.plan_by_trade = ladder_by_trade();
+    }
+    BudgetGovernor governor(config);
     ShadingRateKnob shading_rate(*renderer_);
     PostFilterKnob post_filter(*renderer_, post_filter_);
     MsaaKnob msaa(*renderer_, supported_sample_counts(ctx_), msaa_samples_);
     // Fixed quality means fixed. Cheapest error first after the resolution: shading rate,
-    // then the post filter (which does not lower shimmer anyway), MSAA last.
+    // then the post filter (which does not lower shimmer anyway), MSAA last. With curves,
+    // each knob reports its measured cost and error (the ladder is then planned from them,
+    // or kept in this order with --ladder fixed).
+    std::vector<std::unique_ptr<MeasuredKnob>> measured;
     if (governor_acts())
-        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa})
-            if (knob->level_count() > 1) governor.add_knob(*knob);
+        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa}) {
+            if (knob->level_count() <= 1) continue;
+            if (!in_.curves) {
+                governor.add_knob(*knob);
+                continue;
+            }
+            const GovernorCurve& curve = curve_for(*in_.curves, in_.spec.curves, knob->name());
+            if (curve.cost.size() != size_t(knob->level_count()))
+                throw InputError(in_.spec.curves + ": knobs." + knob->name() + " has " + std::to_string(curve.cost.size()) +
+                                 " levels, the knob " + std::to_string(knob->level_count()));
+            measured.push_back(std::make_unique<MeasuredKnob>(*knob, to_knob_curve(knob->name(), curve)));
+            governor.add_knob(*measured.back());
+        }
 
     ReplayWorkConfig work_config;
     work_config.predictor = in_.spec.predictor;
@@ -182,6 +235,8 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     run.counters = work.work_counters();
     run.frame_budget_ns = loop.frame_budget_ns();
     run.predictor = work.predictor_name();
+    run.ladder_by_trade = governor.ordered_by_measured_trade();
+    run.ladder = governor.ladder();
     return run;
 }
 

@@ -17,6 +17,7 @@
 #include "render/scene/scene.hpp"
 #include "render/stereo_renderer.hpp"
 #include "runtime/frame/frame_loop.hpp"
+#include "runtime/governor_curves.hpp"
 #include "runtime/replay_work.hpp"
 
 namespace parallax {
@@ -49,6 +50,12 @@ struct ReplaySpec {
     uint32_t msaa = 0;  // --msaa; 0: the scene's
     std::string foveation;  // --foveation; empty: the scene's
     bool work_counters = false;  // pipeline statistics per pass (RendererOptions::work_counters)
+    // The governor's measured curves (runtime/governor_curves.hpp); empty: none, and the
+    // ladder is the fixed order.
+    std::string curves;
+    // "trade" (with curves: the ladder by the measured trade), "fixed" (the fixed order even
+    // with curves: the comparison); empty: trade when there are curves.
+    std::string ladder;
     // Replaces the scene's "effects" block (a budget case's "effects"); nullopt: the scene's.
     std::optional<Effects> effects;
 };
@@ -64,6 +71,8 @@ struct ReplayLoopRun {
     double wall_s = 0.0;
     int64_t frame_budget_ns = 0;
     std::string predictor;
+    bool ladder_by_trade = false;   // the governor's ladder was planned from measured curves
+    std::vector<JointLevels> ladder;  // the governor's rungs: resolution index, then each knob's level
 };
 
 // What a replay reads from files, loaded and checked before any device exists, so that bad
@@ -75,6 +84,7 @@ struct ReplayInputs {
     LoadedTrace trace;
     double seconds = 0.0;     // how much of the trace plays
     double refresh_hz = 0.0;
+    std::optional<GovernorCurves> curves;  // spec.curves, checked against the scene, headset and scale
 };
 // Throws InputError on bad input (check_replay_spec, the files, a trace too short).
 ReplayInputs load_replay_inputs(const ReplaySpec& spec);
@@ -112,8 +122,17 @@ public:
     // break identical images); nor does a fixed scale (--no-governor).
     bool governor_acts() const { return !in_.spec.no_governor && !in_.spec.offline; }
     bool divisor_lock_acts() const { return !in_.spec.no_divisor_lock && !in_.spec.offline; }
+    // True when the governor's ladder is planned from the measured curves.
+    bool ladder_by_trade() const { return in_.curves && in_.spec.ladder != "fixed" && governor_acts(); }
+
+    // The frame at the session's full quality (its start scale, every knob at level 0) for
+    // these poses: a replay's reference (runtime/replay_quality.hpp). Leaves the renderer
+    // so; the next run() starts from it anyway.
+    StereoImages render_full_quality(const Pose& render_pose, const Pose& display_pose, int64_t display_ns);
 
 private:
+    void restore_start_settings();
+
     vk::VulkanContext& ctx_;
     ReplayInputs in_;  // the renderer keeps in_.scene by reference: declared before it
     StereoDecision stereo_;

@@ -130,7 +130,9 @@ FrameErrors ReplayWork::present(const DisplayedFrame& frame) {
     errors.exposure = exposure_;
     if (capture_ && config_.capture_interval_ns > 0 &&
         frame.display_ns - frame_.run_start_ns >= next_capture_ns_) {
-        capture_(frame.index, renderer_.read_back());
+        const StereoImages images = renderer_.read_back();
+        capture_({frame.index, images, to_scene(anchor_, predicted_), to_scene(anchor_, warp_target_),
+                  frame_.predicted_display_ns});
         const int64_t since_start = frame.display_ns - frame_.run_start_ns;
         next_capture_ns_ = (since_start / config_.capture_interval_ns + 1) * config_.capture_interval_ns;
     }

@@ -68,8 +68,16 @@ struct FrameWorkCounters {
     uint64_t uploaded_bytes = 0;
 };
 
-// A captured frame: the panel images that were shown.
-using FrameCapture = std::function<void(int64_t index, const StereoImages& images)>;
+// A captured frame: the panel images that were shown, and what they were rendered for —
+// enough to render the same frame again at another quality (runtime/replay_quality.hpp).
+struct CapturedFrame {
+    int64_t index = 0;
+    const StereoImages& images;
+    Pose render_pose;   // scene space: the predicted pose the eyes were rendered for
+    Pose display_pose;  // scene space: the late pose the panel was warped to
+    int64_t predicted_display_ns = 0;
+};
+using FrameCapture = std::function<void(const CapturedFrame& frame)>;
 
 class ReplayWork final : public FrameWork {
 public:

@@ -12,6 +12,7 @@
 #include "render/lens_density.hpp"
 #include "runtime/antialiasing_error.hpp"
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/panel_error.hpp"
 
 namespace parallax {
 namespace {
@@ -141,7 +142,7 @@ TradeoffSetting foveation_setting(float inset, float periphery_scale) {
 }
 
 struct FrameSamples {
-    std::vector<double> frame_ms, cost_ms;
+    std::vector<double> frame_ms, cost_ms, gpu_ms;
     std::map<std::string, std::vector<double>> pass_ms;
 };
 
@@ -261,12 +262,14 @@ void render_frame(Slot& slot, const Pose& pose, bool measured) {
     if (!measured) return;
     slot.samples.frame_ms.push_back(ms);
     slot.samples.cost_ms.push_back(knob_cost_ms(stats, slot.knob));
+    slot.samples.gpu_ms.push_back(stats.gpu_ms);
     for (const PassTime& p : stats.passes) slot.samples.pass_ms[p.pass].push_back(p.gpu_ms);
 }
 
 void summarise(Slot& slot, TradeoffKnob knob) {
     SettingMeasurement& m = slot.result;
     m.frame_ms = median(slot.samples.frame_ms);
+    m.gpu_ms = median(slot.samples.gpu_ms);
     for (const auto& [name, ms] : slot.samples.pass_ms) m.pass_gpu_ms[name] = median(ms);
     m.cost_ms = knob == TradeoffKnob::Ibl ? m.precompute_ms : median(slot.samples.cost_ms);
 }
@@ -351,15 +354,6 @@ ImageError error_against(const StereoImages& reference, const StereoImages& test
     return error.result();
 }
 
-// Resolution: render images of different sizes compare only on the panel (native for every
-// setting), where each panel pixel counts once — already the density-weighted view.
-// `weights`: per eye, per panel pixel (empty: every panel pixel once).
-ImageError panel_error_against(const StereoImages& reference, const StereoImages& test, const EyeWeights& weights = {}) {
-    ImageErrorAccumulator error;
-    for (size_t eye = 0; eye < 2; ++eye)
-        error.add(decode_srgb(reference.panel[eye]), decode_srgb(test.panel[eye]), weights[eye]);
-    return error.result();
-}
 
 // Foveation: per eye, one weight per panel pixel: the render pixels (at full resolution) the
 // lens gives it, 1 / the density where its direction falls (green channel; 0 outside the
@@ -617,14 +611,17 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
         summarise(*slot, run.knob);
         const StereoImages images = slot->renderer->read_back();
         if (run.knob == TradeoffKnob::Foveation) {
-            slot->result.density_weighted_error = panel_error_against(reference, images);
-            slot->result.error = panel_error_against(reference, images, unweighting);
+            slot->result.density_weighted_error = panel_error(reference, images);
+            slot->result.error = panel_error(reference, images, unweighting);
         } else if (run.knob == TradeoffKnob::Resolution) {
-            slot->result.error = slot->result.density_weighted_error = panel_error_against(reference, images);
+            slot->result.error = slot->result.density_weighted_error = panel_error(reference, images);
         } else {
             slot->result.error = error_against(reference, images);
             slot->result.density_weighted_error = error_against(reference, images, density);
         }
+        // Every knob's error on the native panel too: the one space the governor's curves
+        // add errors in (runtime/governor_curves.hpp).
+        slot->result.panel_error = run.knob == TradeoffKnob::Resolution ? slot->result.error : panel_error(reference, images);
         if (run.knob == TradeoffKnob::Shafts)
             error_split(reference, images, slot->result.structured_rmse, slot->result.noise_rmse);
         results.push_back(slot->result);
@@ -640,6 +637,11 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
     // JSON has no infinity: an image identical to the reference has "psnr_db": null.
     j["psnr_db"] = std::isfinite(m.error.psnr_db) ? nlohmann::json(m.error.psnr_db) : nlohmann::json(nullptr);
     const ImageError& w = m.density_weighted_error;
+    const ImageError& panel = m.panel_error;
+    j["panel"] = {{"rmse", panel.rmse},
+                  {"psnr_db", std::isfinite(panel.psnr_db) ? nlohmann::json(panel.psnr_db) : nlohmann::json(nullptr)},
+                  {"visible_fraction", panel.visible_fraction}};
+    j["gpu_ms"] = m.gpu_ms;
     j["density_weighted"] = {{"rmse", w.rmse},
                              {"psnr_db", std::isfinite(w.psnr_db) ? nlohmann::json(w.psnr_db) : nlohmann::json(nullptr)},
                              {"visible_fraction", w.visible_fraction}};

@@ -98,6 +98,10 @@ struct SettingMeasurement {
     // The same, each render pixel weighed by the panel pixels the lens gives it
     // (render/lens_density.hpp): the error as the panel shows it.
     ImageError density_weighted_error;
+    // On both eyes' native panels (runtime/panel_error.hpp), whatever the knob: the space the
+    // governor's curves are measured in. Not for antialiasing (its frames turn).
+    ImageError panel_error;
+    double gpu_ms = 0.0;  // median of the whole frame's GPU ms
     // Antialiasing only: the error at silhouette pixels (runtime/antialiasing_error.hpp),
     // and the shimmer of the slow turn (pairs of consecutive measured frames).
     std::optional<ImageError> silhouette_error;  // none when the frame has no silhouette

@@ -69,8 +69,8 @@ int run_budget(const BudgetFlags& flags) {
             if (file.cases[i].image_hashes) {
                 // Every displayed frame read back (an interval shorter than any refresh).
                 std::vector<uint64_t>& frames = hashes[i].emplace_back();
-                hooks.capture = [&frames](int64_t, const StereoImages& images) {
-                    frames.push_back(panel_image_hash(images));
+                hooks.capture = [&frames](const CapturedFrame& frame) {
+                    frames.push_back(panel_image_hash(frame.images));
                 };
                 hooks.capture_interval_ns = 1;
             }

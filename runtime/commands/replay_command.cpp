@@ -32,6 +32,7 @@
 #include "runtime/frame/trace_event_timeline.hpp"
 #include "base/input_error.hpp"
 #include "runtime/output_files.hpp"
+#include "runtime/replay_quality.hpp"
 #include "runtime/replay_session.hpp"
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"
@@ -68,6 +69,7 @@ struct ReplayFlags {
     std::string timeline;
     std::string contact_sheet;
     bool quiet = false;
+    bool quality_error = false;  // --quality-error: the captured frames against full quality
     DeviceFlags device;
 };
 
@@ -86,6 +88,8 @@ void check_flags(const ReplayFlags& f) {
     if (f.realtime && f.spec.offline) throw InputError("--realtime and --offline exclude each other");
     check_replay_spec(f.spec);
     if (!(f.frames_every_s > 0.0)) throw InputError("--frames-every: expected a positive interval in seconds");
+    if (f.quality_error && f.spec.panel != "native")
+        throw InputError("--quality-error: compares native panels (not with --panel " + f.spec.panel + ")");
 }
 
 // What the report says about the governor: offline never consults it (its decisions would
@@ -94,6 +98,13 @@ std::string governor_note(const ReplaySpec& s) {
     if (s.no_governor) return "off (--no-governor): fixed scale";
     if (s.offline) return "off: --offline keeps full quality (--scale) so every run renders identical images";
     return "on";
+}
+
+// Which ladder the governor walked, and its rungs (resolution index, each knob's level).
+nlohmann::json ladder_json(const ReplaySpec& spec, const ReplayLoopRun& run) {
+    return {{"order", run.ladder_by_trade ? "measured trade" : "fixed"},
+            {"curves", spec.curves.empty() ? nlohmann::json(nullptr) : nlohmann::json(spec.curves)},
+            {"rungs", run.ladder}};
 }
 
 // Panel PNGs go to a hidden staging folder while the loop runs (holding native panels in
@@ -239,8 +250,13 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     const double refresh_hz = session.refresh_hz();
     FrameStore store(out.frames_dir, !out.frames_dir.empty());
     ReplaySession::Hooks hooks;
-    if (!out.frames_dir.empty() || !out.contact_sheet.empty()) {
-        hooks.capture = [&store](int64_t index, const StereoImages& images) { store.capture(index, images); };
+    ReplayQualityProbe quality;
+    const bool store_frames = !out.frames_dir.empty() || !out.contact_sheet.empty();
+    if (store_frames || flags.quality_error) {
+        hooks.capture = [&store, &quality, &flags, store_frames](const CapturedFrame& frame) {
+            if (store_frames) store.capture(frame.index, frame.images);
+            if (flags.quality_error) quality.capture(frame);
+        };
         hooks.capture_interval_ns = std::llround(flags.frames_every_s * 1e9);
     }
     Progress progress(flags.quiet);
@@ -249,6 +265,12 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     const FrameLoopResult& result = loop_run.result;
     const double wall_s = loop_run.wall_s;
     progress.finish();
+    std::vector<QualitySample> quality_samples;
+    if (flags.quality_error) {
+        if (!flags.quiet)
+            std::fprintf(stderr, "replay: %zu captured frames again at full quality\n", quality.captured());
+        quality_samples = quality.measure(session, result.frames);
+    }
     require_silent_validation(ctx);
 
     ReplayRun run;
@@ -287,7 +309,9 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"frame_budget_ms", 1e-6 * double(loop_run.frame_budget_ns)},
                     {"pass_gpu_ms", loop_run.mean_pass_gpu_ms},
                     {"wall_s", wall_s},
-                    {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)}};
+                    {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)},
+                    {"governor_ladder", ladder_json(spec, loop_run)}};
+    if (flags.quality_error) report.extra["quality_error"] = quality_json(quality_samples);
 
     OutputFiles files;
     files.add(out.report, [&](const std::filesystem::path& p) { write_replay_report(p, report); });
@@ -390,6 +414,14 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--scale", flags->spec.scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
     cmd->add_option("--predictor", flags->spec.predictor, "Pose predictor model (default: parallax predict's default)");
     cmd->add_option("--stereo", flags->spec.stereo, "auto, multiview or two-pass")->capture_default_str();
+    cmd->add_option("--curves", flags->spec.curves,
+                    "The governor's measured curves for this scene, headset and --scale (replays/curves/; parallax "
+                    "tradeoff --curve): its ladder is planned by the measured trade");
+    cmd->add_option("--ladder", flags->spec.ladder,
+                    "trade (the default with --curves) or fixed (the fixed order, even with --curves: the comparison)");
+    cmd->add_flag("--quality-error", flags->quality_error,
+                  "Render each frame captured every --frames-every seconds again at full quality after the run and "
+                  "report the panel RMSE against it (quality_error)");
     add_distortion_option(*cmd, flags->spec.distortion);
     add_msaa_option(*cmd, flags->spec.msaa);
     add_foveation_option(*cmd, flags->spec.foveation);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "render/graph/render_graph.hpp"
@@ -16,6 +17,8 @@
 #include "runtime/tradeoff.hpp"
 #include "runtime/tradeoff_plot.hpp"
 #include "runtime/antialiasing_error.hpp"
+#include "runtime/governor_curves.hpp"
+#include "runtime/shading_rate_knob.hpp"
 
 namespace parallax {
 namespace {
@@ -31,6 +34,7 @@ struct TradeoffFlags {
     std::string stereo = "auto";
     std::string json = "out/tradeoff.json";
     std::string plot;  // default: the JSON's name with .png
+    std::string curve;  // the governor's curves file to put this knob's curve in; empty: none
     DeviceFlags device;
 };
 
@@ -45,6 +49,12 @@ void check_flags(const TradeoffFlags& flags) {
     if (!(flags.scale > 0.0f && flags.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
     if (flags.settings < 0) throw InputError("--settings: expected 0 (all) or more");
     if (flags.json.empty()) throw InputError("--json: expected a file name");
+    if (!flags.curve.empty()) {
+        const TradeoffKnob knob = parse_tradeoff_knob(flags.knob);
+        if (knob != TradeoffKnob::Resolution && knob != TradeoffKnob::ShadingRate)
+            throw InputError("--curve: the governor has no " + flags.knob + " knob with a curve (resolution, shading_rate)");
+        if (flags.settings != 0) throw InputError("--curve: needs every level of the ladder (no --settings)");
+    }
 }
 
 // Reference first, then the ladder, then (shadows) the sharing comparison: both on the
@@ -273,6 +283,47 @@ void print_table(const TradeoffResult& r) {
                     m.shimmer_rms.value_or(0.0));
 }
 
+std::string utc_date() {
+    const std::time_t now = std::time(nullptr);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    return text;
+}
+
+// The governor's curve of the knob just measured: its levels dearest first (level 0 the
+// reference), each level's whole-frame GPU time over level 0's — measured in the same
+// rounds — and its native-panel error.
+GovernorCurve governor_curve(const TradeoffResult& r, TradeoffKnob knob, const std::string& device, int frames) {
+    std::vector<const SettingMeasurement*> levels{&r.reference};
+    if (knob == TradeoffKnob::Resolution) {
+        for (auto it = r.settings.rbegin(); it != r.settings.rend(); ++it) levels.push_back(&*it);
+    } else {
+        for (size_t l = 1; l < ShadingRateKnob::kPerVertexBeyond.size(); ++l)
+            for (const SettingMeasurement& m : r.settings)
+                if (m.setting.per_vertex_beyond == ShadingRateKnob::kPerVertexBeyond[l]) levels.push_back(&m);
+    }
+    GovernorCurve curve;
+    for (const SettingMeasurement* m : levels) {
+        const bool full = m == &r.reference;
+        curve.levels.push_back(m->setting.label);
+        curve.cost.push_back(full ? 1.0 : m->gpu_ms / r.reference.gpu_ms);
+        curve.error.push_back(full ? 0.0 : m->panel_error.rmse);
+    }
+    curve.measured = "parallax tradeoff --knob " + std::string(to_string(knob)) + " on " + device + ", " +
+                     std::to_string(frames) + " frames per level, " + utc_date();
+    return curve;
+}
+
+void write_curve(const TradeoffFlags& flags, const TradeoffResult& result, TradeoffKnob knob, const HmdProfile& hmd,
+                 const Scene& scene, const std::string& device) {
+    if (!(result.reference.gpu_ms > 0.0)) throw InputError("--curve: the device reported no GPU time");
+    const GovernorCurves identity{curves_scene_name(flags.scene, scene.name), hmd.name, flags.scale, {}};
+    const std::string name = knob == TradeoffKnob::Resolution ? "resolution" : "shading_rate";
+    save_governor_curves(flags.curve, merge_governor_curve(flags.curve, identity, name,
+                                                           governor_curve(result, knob, device, flags.frames)));
+    std::printf("  %s (%s)\n", flags.curve.c_str(), name.c_str());
+}
+
 void run_tradeoff(const TradeoffFlags& flags) {
     check_flags(flags);
     const TradeoffKnob knob = parse_tradeoff_knob(flags.knob);
@@ -310,6 +361,7 @@ void run_tradeoff(const TradeoffFlags& flags) {
         {"pose", {p.x, p.y, p.z, q.x, q.y, q.z, q.w}}};
     print_table(result);
     write_outputs(flags, report_json(result, knob, info), curve(result, knob), plot_options(knob, scene, flags.scale));
+    if (!flags.curve.empty()) write_curve(flags, result, knob, hmd, scene, ctx.device_name());
 }
 
 }  // namespace
@@ -327,6 +379,9 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--stereo", flags->stereo, "auto, multiview or two-pass")->capture_default_str();
     cmd->add_option("--json", flags->json, "Output JSON file")->capture_default_str();
     cmd->add_option("--plot", flags->plot, "Output PNG (default: the JSON file's name with .png)");
+    cmd->add_option("--curve", flags->curve,
+                    "Also put the knob's governor curve (per level: frame GPU cost over full quality, native-panel "
+                    "RMSE) into this curves file for parallax replay --curves (resolution and shading_rate)");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_tradeoff(*flags);

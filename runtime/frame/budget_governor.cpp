@@ -35,6 +35,8 @@ BudgetGovernor::BudgetGovernor(const BudgetGovernorConfig& config) : config_(con
     }
     if (!config_.resolution_error.empty() && config_.resolution_error.size() != scales.size())
         throw std::invalid_argument("governor: resolution_error needs one value per resolution scale");
+    if (!config_.resolution_cost.empty() && config_.resolution_cost.size() != scales.size())
+        throw std::invalid_argument("governor: resolution_cost needs one value per resolution scale");
     plan();
     level_ = std::clamp(config_.initial_level, 0, level_count() - 1);
     changes_.push_back({0, level_, resolution_scale(), "initial level", {}});
@@ -49,17 +51,22 @@ void BudgetGovernor::add_knob(QualityKnob& knob) {
 }
 
 void BudgetGovernor::plan() {
-    // Cost taken as proportional to the pixel count: it overstates what a step up costs
-    // when part of the frame is fixed, which errs on the side of not raising.
-    KnobCurve resolution{"resolution", {}, config_.resolution_error};
-    for (double s : config_.resolution_scales) resolution.cost.push_back(s * s);
-    by_trade_ = !resolution.error.empty();
+    // Without measured costs, cost is taken as proportional to the pixel count: it
+    // overstates what a step up costs when part of the frame is fixed, which errs on the
+    // side of not raising.
+    KnobCurve resolution{"resolution", config_.resolution_cost, config_.resolution_error};
+    if (resolution.cost.empty())
+        for (double s : config_.resolution_scales) resolution.cost.push_back(s * s);
+    by_trade_ = config_.plan_by_trade && !resolution.error.empty();
     if (resolution.error.empty()) resolution.error.assign(resolution.cost.size(), 0.0);
     curves_ = {resolution};
     for (const QualityKnob* knob : knobs_) {
-        KnobCurve curve{knob->name(), {}, knob->error_per_level()};
+        KnobCurve curve{knob->name(), knob->cost_per_level(), knob->error_per_level()};
         const int levels = std::max(1, knob->level_count());
-        for (int l = 0; l < levels; ++l) curve.cost.push_back(std::pow(knob->cost_factor_per_level(), l));
+        if (curve.cost.size() != size_t(levels)) {
+            curve.cost.clear();
+            for (int l = 0; l < levels; ++l) curve.cost.push_back(std::pow(knob->cost_factor_per_level(), l));
+        }
         by_trade_ = by_trade_ && curve.error.size() == curve.cost.size();
         if (curve.error.size() != curve.cost.size()) curve.error.assign(curve.cost.size(), 0.0);
         curves_.push_back(curve);

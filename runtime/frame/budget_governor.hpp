@@ -29,6 +29,13 @@ struct BudgetGovernorConfig {
     // The measured error of each resolution scale against full resolution (one value per
     // scale); empty: not measured, and the ladder keeps the fixed order.
     std::vector<double> resolution_error;
+    // The measured frame-cost factor of each resolution scale relative to the first (one
+    // value per scale, [0] = 1); empty: the model, scale² (the pixel count).
+    std::vector<double> resolution_cost;
+    // With every error measured, plan the ladder by the measured trade; false keeps the
+    // fixed order anyway (`parallax replay --ladder fixed`: the comparison the trade is
+    // measured against).
+    bool plan_by_trade = true;
     // Lower when the smoothed frame time exceeds this share of the budget for lower_hold:
     // long enough that a one-off spike (the pacer's business) does not cost quality, short
     // against the seconds a user would watch a stuttering image.

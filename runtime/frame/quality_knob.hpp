@@ -24,6 +24,9 @@ public:
     // every knob and the resolution have errors does the governor order its ladder by the
     // measured trade (runtime/frame/pareto_ladder.hpp) instead of the fixed order.
     virtual std::vector<double> error_per_level() const { return {}; }
+    // Measured frame-cost factor of each level relative to level 0 (level_count() values,
+    // [0] = 1), from the same curves; empty: cost_factor_per_level()^level is the model.
+    virtual std::vector<double> cost_per_level() const { return {}; }
 };
 
 }  // namespace parallax

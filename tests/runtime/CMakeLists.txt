@@ -36,6 +36,11 @@ parallax_add_test(image_error_test image_error_test.cpp tradeoff_plot_test.cpp c
                   antialiasing_error_test.cpp)
 target_link_libraries(image_error_test PRIVATE parallax_commands)
 
+# The governor's curves file and its measured knobs (no device).
+parallax_add_test(governor_curves_test governor_curves_test.cpp)
+target_link_libraries(governor_curves_test PRIVATE parallax_commands)
+target_compile_definitions(governor_curves_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+
 parallax_add_test(tradeoff_cli_test tradeoff_cli_test.cpp)
 target_link_libraries(tradeoff_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
 target_compile_definitions(tradeoff_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")

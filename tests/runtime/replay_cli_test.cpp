@@ -164,5 +164,76 @@ TEST(ReplayCli, MissingTraceExitsTwoNamingTheFile) {
     EXPECT_NE(run.err.find("no_such_trace.csv"), std::string::npos) << run.err;
 }
 
+// A curves file for the embedded scene on the tiny headset at --scale 1: nine resolution
+// levels (5 % saved a step for 0.01 RMSE) and a shading rate whose first step saves half
+// the frame for 0.02 (runtime/governor_curves.hpp).
+fs::path write_curves(const fs::path& dir, const std::string& scene = "embedded:default") {
+    nlohmann::json resolution = {{"levels", nlohmann::json::array()}, {"cost", nlohmann::json::array()},
+                                 {"error", nlohmann::json::array()}};
+    for (int i = 0; i < 9; ++i) {
+        resolution["levels"].push_back(std::to_string(i));
+        resolution["cost"].push_back(1.0 - 0.05 * i);
+        resolution["error"].push_back(0.01 * i);
+    }
+    const nlohmann::json file = {
+        {"scene", scene}, {"hmd", "tiny-64"}, {"scale", 1.0},
+        {"knobs", {{"resolution", resolution},
+                   {"shading_rate", {{"levels", {"a", "b", "c"}}, {"cost", {1.0, 0.5, 0.45}}, {"error", {0.0, 0.02, 0.05}}}}}}};
+    const fs::path path = dir / "curves.json";
+    std::ofstream(path) << file.dump(2);
+    return path;
+}
+
+// With --curves the governor's ladder is planned by the measured trade: its first step is
+// the shading rate's (half the frame for 0.02), not the first resolution step the fixed
+// order takes, and --ladder fixed keeps the fixed order with the same file. --quality-error
+// renders the captured frames again at full quality: at a fixed full-quality scale every
+// one is identical (0).
+TEST(ReplayCli, CurvesPlanTheLadderByTheMeasuredTradeAndFixedKeepsTheOrder) {
+    const fs::path dir = fresh_dir("replay_cli_curves");
+    const fs::path curves = write_curves(dir), report = dir / "report.json";
+    const auto ladder_of = [&](const std::string& extra) {
+        const CliRun run = run_parallax("replay --realtime --quiet --seconds 0.2 --hmd '" + tiny_hmd_file(dir).string() +
+                                            "' --curves '" + curves.string() + "' " + extra + " --report '" +
+                                            report.string() + "'",
+                                        dir);
+        EXPECT_EQ(run.exit_code, 0) << run.err;
+        return nlohmann::json::parse(slurp(report))["governor_ladder"];
+    };
+    const nlohmann::json trade = ladder_of("");
+    EXPECT_EQ(trade["order"], "measured trade");
+    EXPECT_EQ(trade["rungs"][1], nlohmann::json({0, 1}));
+    const nlohmann::json fixed = ladder_of("--ladder fixed");
+    EXPECT_EQ(fixed["order"], "fixed");
+    EXPECT_EQ(fixed["rungs"][1], nlohmann::json({1, 0}));
+
+    const CliRun quality = run_parallax("replay --offline --quiet --seconds 0.4 --frames-every 0.1 --quality-error --hmd '" +
+                                            tiny_hmd_file(dir).string() + "' --report '" + report.string() + "'",
+                                        dir);
+    ASSERT_EQ(quality.exit_code, 0) << quality.err;
+    const nlohmann::json q = nlohmann::json::parse(slurp(report))["quality_error"];
+    EXPECT_GE(q["frames"].get<int>(), 3);
+    EXPECT_EQ(q["mean_rmse"].get<double>(), 0.0);
+    EXPECT_EQ(q["samples"].size(), q["frames"].get<size_t>());
+}
+
+TEST(ReplayCli, CurvesOfAnotherSceneAndALadderWithoutCurvesAreRefused) {
+    const fs::path dir = fresh_dir("replay_cli_bad_curves");
+    const fs::path report = dir / "r.json";
+    const std::string hmd = " --hmd '" + tiny_hmd_file(dir).string() + "' --report '" + report.string() + "'";
+    const CliRun other = run_parallax("replay --curves '" + write_curves(dir, "shafts.json").string() + "'" + hmd, dir);
+    EXPECT_EQ(other.exit_code, 2) << other.err;
+    EXPECT_NE(other.err.find("curves.json: measured for scene shafts.json, not embedded:default"), std::string::npos)
+        << other.err;
+    EXPECT_EQ(other.err.find('\n'), other.err.size() - 1) << "more than one line: " << other.err;
+    const CliRun ladder = run_parallax("replay --ladder trade" + hmd, dir);
+    EXPECT_EQ(ladder.exit_code, 2) << ladder.err;
+    EXPECT_NE(ladder.err.find("--ladder"), std::string::npos) << ladder.err;
+    const CliRun follow = run_parallax("replay --quality-error --panel follow-scale" + hmd, dir);
+    EXPECT_EQ(follow.exit_code, 2) << follow.err;
+    EXPECT_NE(follow.err.find("--quality-error"), std::string::npos) << follow.err;
+    EXPECT_FALSE(fs::exists(report));
+}
+
 }  // namespace
 }  // namespace parallax

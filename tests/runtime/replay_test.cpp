@@ -11,6 +11,8 @@
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/frame/replay_report.hpp"
 #include "runtime/frame/simulated_display.hpp"
+#include "runtime/replay_quality.hpp"
+#include "runtime/replay_session.hpp"
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"
 #include "tests/render/render_testing.hpp"
@@ -115,9 +117,9 @@ protected:
         config.predictor = s.predictor;
         ReplayResult result;
         ReplayWork work(clock, renderer, trace, anchor_trace(trace.samples.front().pose, default_head_pose()), config,
-                        [&](int64_t index, const StereoImages& images) {
-                            result.captured.push_back(images);
-                            result.captured_index.push_back(index);
+                        [&](const CapturedFrame& frame) {
+                            result.captured.push_back(frame.images);
+                            result.captured_index.push_back(frame.index);
                         });
         FrameLoopConfig loop_config;
         loop_config.mode = s.mode;
@@ -381,6 +383,45 @@ TEST_F(ReplayTest, DivisorLockIsReportedPerFrameAndInTheCadenceFigures) {
     EXPECT_EQ(counted, int64_t(per_frame.size()));
     // One display error per refresh, repeats included.
     EXPECT_EQ(int64_t(r.refresh_error_deg.size()), refreshes);
+}
+
+// A replay's quality error compares real pixels: the frames a session showed, rendered again
+// by the same session at its full quality, are identical (error exactly 0, even after the
+// run's governor moved its scale); against a session whose full quality is twice the scale
+// they differ. Offline, at a fixed scale: every frame's images are known.
+class ReplayQualityTest : public testing::VulkanTest {
+protected:
+    std::unique_ptr<ReplaySession> session(float scale) {
+        ReplaySpec spec;
+        spec.offline = true;
+        spec.scale = scale;
+        spec.stereo = "two-pass";
+        ReplayInputs in{spec, tiny_hmd(), load_scene_or_default(""), {synth("look-around", 1.0), "synth"}, 0.5, 90.0,
+                        std::nullopt};
+        return std::make_unique<ReplaySession>(ctx(), std::move(in));
+    }
+};
+
+TEST_F(ReplayQualityTest, FramesRenderedAgainAtTheirOwnQualityMatchExactlyAndNotAtAnother) {
+    const auto half = session(0.5f);
+    ReplayQualityProbe probe;
+    ReplaySession::Hooks hooks;
+    hooks.capture = [&probe](const CapturedFrame& frame) { probe.capture(frame); };
+    hooks.capture_interval_ns = 100 * kMs;
+    const ReplayLoopRun run = half->run(hooks);
+    ASSERT_GE(probe.captured(), 4u);
+    half->renderer().set_resolution_scale(0.25f);  // as a governor would leave it
+    for (const QualitySample& s : probe.measure(*half, run.result.frames)) {
+        EXPECT_EQ(s.error.rmse, 0.0) << "frame " << s.frame;
+        EXPECT_DOUBLE_EQ(s.resolution_scale, 0.5);
+    }
+    const auto full = session(1.0f);
+    const std::vector<QualitySample> against_full = probe.measure(*full, run.result.frames);
+    ASSERT_EQ(against_full.size(), probe.captured());
+    for (const QualitySample& s : against_full) EXPECT_GT(s.error.rmse, 1e-4) << "frame " << s.frame;
+    const nlohmann::json j = quality_json(against_full);
+    EXPECT_EQ(j["frames"], probe.captured());
+    EXPECT_GT(j["mean_rmse"].get<double>(), 1e-4);
 }
 
 }  // namespace

@@ -281,6 +281,54 @@ void expect_refused(const fs::path& dir, const CliRun& run, const std::string& m
     EXPECT_FALSE(fs::exists(dir / "t.png"));
 }
 
+// --curve puts the knob's governor curve into a curves file (runtime/governor_curves.hpp):
+// per governor level (0 the reference) the whole frame's GPU time over level 0's and the
+// native-panel error, which is what the tradeoff JSON says of each setting; a second knob
+// joins the same file. Knobs the governor does not have, and part of a ladder, are refused.
+TEST(TradeoffCli, CurveWritesTheGovernorsLevelsFromTheMeasuredSettings) {
+    const fs::path dir = fresh_dir("tradeoff_cli_curve");
+    const fs::path curves = dir / "curves.json";
+    const auto run_knob = [&](const char* knob, const char* extra = "") {
+        return run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" + tiny_hmd_file(dir).string() +
+                                "' --knob " + knob + " --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --json '" +
+                                (dir / "t.json").string() + "' --curve '" + curves.string() + "' " + extra,
+                            dir);
+    };
+    const CliRun shading = run_knob("shading_rate");
+    ASSERT_EQ(shading.exit_code, 0) << shading.err;
+    const nlohmann::json tradeoff = read_json(dir / "t.json");
+    const nlohmann::json file = read_json(curves);
+    EXPECT_EQ(file["scene"], "sun_shadows.json");
+    EXPECT_EQ(file["hmd"], "tiny-64");
+    EXPECT_EQ(file["scale"], 1.0);
+    const nlohmann::json& curve = file["knobs"]["shading_rate"];
+    ASSERT_EQ(curve["levels"].size(), 3u);  // per pixel, beyond 2 m, everything per vertex
+    EXPECT_EQ(curve["cost"][0], 1.0);
+    EXPECT_EQ(curve["error"][0], 0.0);
+    // Level 2 (everything per vertex) is the ladder's first setting: its panel error and
+    // its GPU time over the reference's.
+    const nlohmann::json& all = tradeoff["settings"][0];
+    ASSERT_EQ(all["per_vertex_beyond_m"], 0.0);
+    EXPECT_DOUBLE_EQ(curve["error"][2].get<double>(), all["panel"]["rmse"].get<double>());
+    EXPECT_GT(curve["error"][2].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(curve["cost"][2].get<double>(), all["gpu_ms"].get<double>() / tradeoff["reference"]["gpu_ms"].get<double>());
+    // The tiny headset's panel is the render image through a flat lens: not the HDR error.
+    EXPECT_NE(all["panel"]["rmse"].get<double>(), all["rmse"].get<double>());
+
+    const CliRun resolution = run_knob("resolution");
+    ASSERT_EQ(resolution.exit_code, 0) << resolution.err;
+    const nlohmann::json both = read_json(curves);
+    ASSERT_EQ(both["knobs"]["resolution"]["levels"].size(), 9u);  // the governor's nine scales
+    EXPECT_EQ(both["knobs"]["shading_rate"], curve);                 // kept
+    const nlohmann::json& res = both["knobs"]["resolution"]["error"];
+    EXPECT_GT(res[8].get<double>(), res[1].get<double>());  // a quarter's error above 0.84's
+
+    for (const CliRun& refused : {run_knob("shadows"), run_knob("resolution", "--settings 2")}) {
+        EXPECT_EQ(refused.exit_code, 2) << refused.err;
+        EXPECT_NE(refused.err.find("--curve"), std::string::npos) << refused.err;
+    }
+}
+
 TEST(TradeoffCli, SceneWithoutShadowsIsRefused) {
     const fs::path dir = fresh_dir("tradeoff_cli_no_shadows");
     const fs::path file = dir / "unshadowed.json";
