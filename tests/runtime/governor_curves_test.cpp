@@ -11,6 +11,7 @@
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/frame/measured_knob.hpp"
 #include "runtime/governor_curves.hpp"
+#include "runtime/shading_rate_knob.hpp"
 
 namespace parallax {
 namespace {
@@ -127,6 +128,26 @@ TEST(GovernorCurves, TheGovernorPlansByTheMeasuredKnobsCostsAndErrors) {
 TEST(GovernorCurves, AMeasuredKnobNeedsOneValuePerLevel) {
     LevelKnob knob;
     EXPECT_THROW(MeasuredKnob(knob, {"samples", {1.0, 0.5}, {0.0, 0.1}}), std::invalid_argument);
+}
+
+// The curves the project ships (replays/curves/) load, and have one value per level of the
+// governor's knobs as they are today: a change to the resolution steps or the shading
+// rate's levels that would leave them stale fails here, not in a user's replay.
+TEST(GovernorCurves, TheShippedCurvesFitTheGovernorsLevels) {
+    size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(PARALLAX_SOURCE_DIR) / "replays/curves")) {
+        if (entry.path().extension() != ".json") continue;
+        ++files;
+        const GovernorCurves curves = load_governor_curves(entry.path());
+        ASSERT_EQ(curves.knobs.count("resolution"), 1u) << entry.path();
+        EXPECT_EQ(curves.knobs.at("resolution").cost.size(), default_resolution_scales().size()) << entry.path();
+        if (curves.knobs.count("shading_rate")) {
+            EXPECT_EQ(curves.knobs.at("shading_rate").cost.size(), ShadingRateKnob::kPerVertexBeyond.size()) << entry.path();
+        }
+        const auto& error = curves.knobs.at("resolution").error;
+        EXPECT_GT(error.back(), error[1]) << entry.path() << ": a quarter of the pixels is not worse than 0.84x?";
+    }
+    EXPECT_GE(files, 2u);
 }
 
 }  // namespace
