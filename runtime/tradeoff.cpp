@@ -12,6 +12,7 @@
 #include "render/lens_density.hpp"
 #include "runtime/antialiasing_error.hpp"
 #include "runtime/frame/budget_governor.hpp"
+#include "runtime/inter_eye_difference.hpp"
 #include "runtime/panel_error.hpp"
 
 namespace parallax {
@@ -210,7 +211,8 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
     slot->frame_ns = int64_t(std::llround(1e9 / hmd.refresh_hz));
     RendererOptions options;
     options.display_output = run.knob == TradeoffKnob::Antialiasing;
-    options.depth_output = setting.supersample > 1;  // the reference's silhouettes
+    // The antialiasing reference's silhouettes; the shafts' inter-eye difference.
+    options.depth_output = setting.supersample > 1 || run.knob == TradeoffKnob::Shafts;
     HmdProfile eye = hmd;
     if (setting.supersample > 1) {
         for (uint32_t& n : eye.eye_resolution) n *= setting.supersample;
@@ -354,6 +356,18 @@ ImageError error_against(const StereoImages& reference, const StereoImages& test
     return error.result();
 }
 
+
+// Shafts: the inter-eye difference of each eye's error against the reference
+// (runtime/inter_eye_difference.hpp): view-dependent shading cancels (the reference has it
+// too), what is left is how differently the two eyes' estimates miss. Independent errors
+// give √2 × the per-eye RMSE, errors that agree on the surface 0.
+InterEyeDifference inter_eye_error(const StereoImages& reference, const StereoImages& test,
+                                   const std::array<EyeView, 2>& eyes) {
+    std::array<std::vector<float>, 2> error = test.hdr;
+    for (size_t eye = 0; eye < 2; ++eye)
+        for (size_t i = 0; i < error[eye].size(); ++i) error[eye][i] -= reference.hdr[eye][i];
+    return inter_eye_difference(error, test.depth, test.hdr_width, test.hdr_height, eyes);
+}
 
 // Foveation: per eye, one weight per panel pixel: the render pixels (at full resolution) the
 // lens gives it, 1 / the density where its direction falls (green channel; 0 outside the
@@ -622,8 +636,10 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
         // Every knob's error on the native panel too: the one space the governor's curves
         // add errors in (runtime/governor_curves.hpp).
         slot->result.panel_error = run.knob == TradeoffKnob::Resolution ? slot->result.error : panel_error(reference, images);
-        if (run.knob == TradeoffKnob::Shafts)
+        if (run.knob == TradeoffKnob::Shafts) {
             error_split(reference, images, slot->result.structured_rmse, slot->result.noise_rmse);
+            slot->result.inter_eye = inter_eye_error(reference, images, eye_views(hmd, run.pose));
+        }
         results.push_back(slot->result);
         slot.reset();  // frees its images and shadow maps before the next read-back
     }
@@ -668,6 +684,8 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
                                                                                 ? double(f.samples) / (f.block * f.block)
                                                                                 : std::max(1, f.samples / (f.block * f.block))},
                        {"structured_rmse", m.structured_rmse}, {"noise_rmse", m.noise_rmse}};
+        if (const auto& d = m.inter_eye)
+            j["inter_eye"] = {{"rmse", d->rmse}, {"matched_pixels", d->matched}, {"geometry_pixels", d->geometry}};
     } else if (knob == TradeoffKnob::Resolution) {
         j["relative_scale"] = m.setting.relative_scale;
     } else if (knob == TradeoffKnob::Antialiasing) {

@@ -16,6 +16,7 @@
 #include "render/scene/scene.hpp"
 #include "render/stereo_renderer.hpp"
 #include "runtime/image_error.hpp"
+#include "runtime/inter_eye_difference.hpp"
 #include "tracking/pose.hpp"
 
 namespace parallax {
@@ -111,6 +112,9 @@ struct SettingMeasurement {
     // Shafts: the luminance error split by scale (tradeoff.cpp error_split): what a 5×5
     // box filter keeps (structure: banding, blotches) and what it removes (pixel noise).
     double structured_rmse = 0.0, noise_rmse = 0.0;
+    // Shafts: how far the two eyes disagree where they see the same surface
+    // (runtime/inter_eye_difference.hpp); read against the reference's.
+    std::optional<InterEyeDifference> inter_eye;
 };
 
 // The label of a shafts setting's series in the plot: full-size interleaved by M (a curve

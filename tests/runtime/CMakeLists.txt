@@ -36,6 +36,10 @@ parallax_add_test(image_error_test image_error_test.cpp tradeoff_plot_test.cpp c
                   antialiasing_error_test.cpp)
 target_link_libraries(image_error_test PRIVATE parallax_commands)
 
+# The inter-eye difference on a real stereo frame (lavapipe, validation on).
+parallax_add_test(inter_eye_test inter_eye_test.cpp)
+target_link_libraries(inter_eye_test PRIVATE parallax_commands parallax_render_testing)
+
 # The governor's curves file and its measured knobs (no device).
 parallax_add_test(governor_curves_test governor_curves_test.cpp)
 target_link_libraries(governor_curves_test PRIVATE parallax_commands)
