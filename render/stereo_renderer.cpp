@@ -124,6 +124,7 @@ const char* distortion_label(const RendererOptions& options) {
 StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
                                const RendererOptions& options)
     : ctx_(ctx), hmd_(hmd), scene_(scene), options_(options), samples_(frame_samples(ctx, scene, options)),
+      effects_(scene.effects),
       graph_(ctx), timer_(ctx, kMaxTimedPasses) {
     foveation_ = chosen_foveation(scene, options);
     check_foveation_supported();
@@ -502,6 +503,7 @@ void StereoRenderer::apply_antialiasing_changes() {
     }
     pending_samples_.reset();
     pending_post_filter_on_.reset();
+    if (apply_effect_sample_changes()) changed = true;
     if (changed) compile();
 }
 

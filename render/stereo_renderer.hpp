@@ -12,6 +12,7 @@
 #include "render/foveation.hpp"
 #include "render/graph/gpu_timer.hpp"
 #include "render/graph/render_graph.hpp"
+#include "render/effect_samples.hpp"
 #include "render/hmd/hmd_profile.hpp"
 #include "render/lens_mesh.hpp"
 #include "render/ibl/environment_lighting.hpp"
@@ -182,6 +183,13 @@ public:
     // or any change while display_output is read back, is a std::logic_error.
     void set_post_filter(PostFilter post);
     PostFilter post_filter() const;  // what runs now (the reports' "antialiasing.post")
+    // The governor's effect knobs (runtime/effect_knobs.hpp): the effects' sample counts,
+    // applied like set_msaa at the next render()/render_scene() by rebuilding the passes
+    // whose count changed and recompiling (a hitch frame, history images restarted).
+    // A field of 0 leaves that effect as it is (so several knobs can each set their own);
+    // a count for an effect the scene does not have, or below 0, is a std::logic_error.
+    void set_effect_samples(const EffectSamples& samples);
+    EffectSamples effect_samples() const;  // what runs now
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
     // A pause longer than this resets the history images (5 τ of the slower adaptation).
     double time_jump_s() const;
@@ -272,6 +280,9 @@ private:
     bool post_filter_on_ = false;     // fxaa_ feeds the panel pass
     std::optional<uint32_t> pending_samples_;     // set_msaa, applied between frames
     std::optional<bool> pending_post_filter_on_;  // set_post_filter, likewise
+    std::optional<EffectSamples> pending_effect_samples_;  // set_effect_samples, likewise
+    Effects effects_;  // the scene's effects with the governor's sample counts
+    bool apply_effect_sample_changes();  // true when a pass was rebuilt
     std::unique_ptr<FullscreenPass> panel_;  // lens_mesh, distortion or panel_resample
     // Foveated rendering (only with foveation_): the inset's uniforms and passes.
     std::optional<Foveation> foveation_;

@@ -15,6 +15,7 @@
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/scene_setup.hpp"
 #include "runtime/antialiasing_knobs.hpp"
+#include "runtime/effect_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
 
 namespace parallax {
@@ -124,6 +125,7 @@ ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_
     per_vertex_beyond_ = renderer_->per_vertex_beyond();
     msaa_samples_ = renderer_->msaa_samples();
     post_filter_ = renderer_->post_filter();
+    effect_samples_ = renderer_->effect_samples();
     // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
     // frame costs and would only teach the governor something false.
     renderer_->render(start_);
@@ -139,7 +141,8 @@ std::string ReplaySession::scene_label() const {
 void ReplaySession::restore_start_settings() {
     renderer_->set_per_vertex_beyond(per_vertex_beyond_);
     renderer_->set_resolution_scale(in_.spec.scale);
-    if (renderer_->msaa_samples() != msaa_samples_ || renderer_->post_filter() != post_filter_) {
+    renderer_->set_effect_samples(effect_samples_);
+    if (renderer_->effect_samples() != effect_samples_ || renderer_->msaa_samples() != msaa_samples_ || renderer_->post_filter() != post_filter_) {
         renderer_->set_msaa(msaa_samples_);
         renderer_->set_post_filter(post_filter_);
         renderer_->render(start_);  // the recompile's first-use costs stay out of the run, as at set-up
@@ -171,13 +174,18 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     ShadingRateKnob shading_rate(*renderer_);
     PostFilterKnob post_filter(*renderer_, post_filter_);
     MsaaKnob msaa(*renderer_, supported_sample_counts(ctx_), msaa_samples_);
+    using Effect = EffectSamplesKnob::Effect;
+    EffectSamplesKnob shafts(*renderer_, Effect::Shafts), dof(*renderer_, Effect::Dof),
+        motion_blur(*renderer_, Effect::MotionBlur), bloom(*renderer_, Effect::Bloom);
     // Fixed quality means fixed. Cheapest error first after the resolution: shading rate,
-    // then the post filter (which does not lower shimmer anyway), MSAA last. With curves,
+    // the effects' samples (each only when the scene has the effect), the post filter
+    // (which does not lower shimmer anyway), MSAA last. With curves,
     // each knob reports its measured cost and error (the ladder is then planned from them,
     // or kept in this order with --ladder fixed).
     std::vector<std::unique_ptr<MeasuredKnob>> measured;
     if (governor_acts())
-        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa}) {
+        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &shafts, &dof, &motion_blur, &bloom,
+                                                                    &post_filter, &msaa}) {
             if (knob->level_count() <= 1) continue;
             if (!in_.curves) {
                 governor.add_knob(*knob);

@@ -99,6 +99,12 @@ RenderGraph::RenderGraph(vk::VulkanContext& ctx)
 
 void RenderGraph::add_pass(RenderPass* pass) { passes_.push_back(pass); }
 
+void RenderGraph::replace_pass(const RenderPass* old, RenderPass* now) {
+    const auto it = std::find(passes_.begin(), passes_.end(), old);
+    if (it == passes_.end()) throw std::logic_error("replace_pass: the pass is not in the graph");
+    *it = now;
+}
+
 void RenderGraph::add_output(const std::string& image) { outputs_.push_back(image); }
 
 void RenderGraph::add_readback(const std::string& image) { readback_names_.push_back(image); }

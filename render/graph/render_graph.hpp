@@ -184,6 +184,9 @@ public:
     explicit RenderGraph(vk::VulkanContext& ctx);
 
     void add_pass(RenderPass* pass);  // not owned; kept alive by the renderer
+    // The same pass rebuilt with other settings (a governor knob): `now` takes `old`'s place;
+    // takes effect at the next compile(). std::logic_error when `old` is not in the graph.
+    void replace_pass(const RenderPass* old, RenderPass* now);
     // An image the caller reads after the frame (left in TRANSFER_SRC layout).
     void add_output(const std::string& image);
     // A small image (a 1×1 exposure) copied to host memory after its writer each frame.

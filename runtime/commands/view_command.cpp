@@ -17,6 +17,7 @@
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/antialiasing_knobs.hpp"
+#include "runtime/effect_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
@@ -202,8 +203,12 @@ int run_view(const ViewFlags& flags) {
     ShadingRateKnob shading_rate(renderer);
     PostFilterKnob post_filter(renderer, renderer.post_filter());
     MsaaKnob msaa(renderer, supported_sample_counts(ctx), renderer.msaa_samples());
-    // As in replays (runtime/replay_session.cpp): shading rate, post filter, MSAA last.
-    for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa})
+    using Effect = EffectSamplesKnob::Effect;
+    EffectSamplesKnob shafts(renderer, Effect::Shafts), dof(renderer, Effect::Dof),
+        motion_blur(renderer, Effect::MotionBlur), bloom(renderer, Effect::Bloom);
+    // As in replays (runtime/replay_session.cpp): shading rate, effect samples, post filter, MSAA last.
+    for (QualityKnob* knob :
+         std::initializer_list<QualityKnob*>{&shading_rate, &shafts, &dof, &motion_blur, &bloom, &post_filter, &msaa})
         if (knob->level_count() > 1) governor.add_knob(*knob);
 
     FrameLoopConfig loop_config;
