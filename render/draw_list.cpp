@@ -45,4 +45,23 @@ DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::
     return list;
 }
 
+DrawList cull_draw_list(const DrawList& draws, const Scene& scene, const Frustum& frustum) {
+    DrawList list;
+    list.culled = draws.culled;
+    const auto keep = [&](const std::vector<DrawItem>& from, std::vector<DrawItem>& to) {
+        for (const DrawItem& item : from) {
+            const Instance& inst = scene.instances[item.instance];
+            const Primitive& prim = scene.primitives[inst.primitive];
+            if (intersects(frustum, inst.world, prim.bounds_min, prim.bounds_max)) {
+                to.push_back(item);
+            } else {
+                ++list.culled;
+            }
+        }
+    };
+    keep(draws.opaque, list.opaque);
+    keep(draws.blended, list.blended);
+    return list;
+}
+
 }  // namespace parallax

@@ -34,6 +34,11 @@ DrawList build_draw_list(const Scene& scene, const Frustum& frustum, const glm::
                          float per_vertex_beyond = std::numeric_limits<float>::infinity(),
                          OpaqueOrder order = OpaqueOrder::FrontToBack);
 
+// The draws of `draws` whose instance bounds intersect `frustum`, in the same order with
+// the same shading rates (a sub-frustum's pass, e.g. a foveated frame's inset, draws the
+// same pixels as the whole list would); `culled` adds the instances it drops.
+DrawList cull_draw_list(const DrawList& draws, const Scene& scene, const Frustum& frustum);
+
 // Distance from `point` to the world-space box around an instance's local bounds (0 inside).
 float distance_to_bounds(const glm::mat4& world, const glm::vec3& bounds_min, const glm::vec3& bounds_max,
                          const glm::vec3& point);

@@ -9,6 +9,7 @@
 
 #include "render/frame_uniforms.hpp"
 #include "render/hmd/hmd_profile.hpp"
+#include "render/lens_mesh.hpp"
 #include "render/scene/foveation.hpp"
 #include "render/stereo_views.hpp"
 #include "render/vk/buffer.hpp"
@@ -28,6 +29,26 @@ struct InsetRegion {
 };
 
 InsetRegion inset_region(const HmdProfile& hmd, int eye, float inset);
+
+// Which of lens_mesh.frag's variants (kRegion) a lens-mesh triangle of a foveated frame
+// needs: every point of it samples only the periphery's image (the inset's weight 0), only
+// the inset's (weight 1), or the blend band in between (both images).
+enum class LensRegion : uint8_t { Periphery = 0, Band = 1, Inset = 2 };
+constexpr size_t kLensRegions = 3;
+
+// The largest timewarp rotation (radians) for which lens_triangle_regions() stays true: a
+// triangle is Periphery or Inset only if it stays so for every rotation up to this. A
+// frame warped further draws every triangle with the blend (LensMeshPass::draw).
+constexpr double kLensRegionWarpTolerance = 0.035;  // 2°
+
+// Per emitted triangle of `mesh` (the order of mesh.indices), its region for the eyes'
+// insets (InsetRegion::uv_from_field) and the seam's `blend`. A triangle's directions are
+// linear across it (noperspective), so on the image plane it is the triangle of its
+// vertices' points: bounded by their box over the three channels, widened by what a
+// rotation up to kLensRegionWarpTolerance moves them (≤ θ·(1 + |s|²) per axis, to first
+// order, at tangent position s; a factor 1.5 covers the rest).
+std::vector<LensRegion> lens_triangle_regions(const HmdProfile& hmd, const LensMesh& mesh,
+                                              const std::array<glm::vec4, 2>& uv_from_field, float blend);
 
 // The inset's eye views: the eyes' poses with their inset's projection.
 std::array<EyeView, 2> inset_views(const std::array<EyeView, 2>& eyes, const std::array<InsetRegion, 2>& regions,

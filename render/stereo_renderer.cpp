@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <utility>
 
 #include <glm/gtc/packing.hpp>
 
@@ -155,7 +156,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     std::optional<LensMeshInset> inset;
     if (foveation_) {
         add_inset_passes();
-        inset = LensMeshInset{kInsetDisplay, {insets_[0].uv_from_field, insets_[1].uv_from_field}, foveation_->blend};
+        inset = LensMeshInset{kInsetDisplay, {insets_[0].uv_from_field, insets_[1].uv_from_field}, foveation_->blend,
+                              options.lens_mesh_split};
     }
     panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image(), std::move(inset));
     if (shadow_) graph_.add_pass(shadow_.get());
@@ -268,12 +270,45 @@ void StereoRenderer::add_inset_passes() {
                                                        CompositeTarget{"composite_inset", kInsetDisplay, size});
 }
 
+// The inset's forward pass draws only the instances its sub-frustum sees (docs/rendering.md,
+// "Foveated rendering"): a multiview scope draws one list for both eyes, culled to the
+// frustum around both insets; the two-pass fallback culls each eye to its own inset. The
+// culled list keeps the full list's order and shading rates, so the inset's pixels are the
+// unculled ones.
+void StereoRenderer::set_inset_draws(const DrawList& draws, const std::array<EyeView, 2>& eyes, const Pose& head,
+                                     FrameStats& stats) {
+    const auto count = [](const DrawList& d) { return uint32_t(d.opaque.size() + d.blended.size()); };
+    if (!options_.inset_cull) {
+        stats.inset_draws = {count(draws), count(draws)};
+        forward_inset_->set_draws(draws);
+        return;
+    }
+    const std::array<EyeView, 2> insets = inset_views(eyes, insets_);
+    if (options_.stereo == StereoMode::Multiview) {
+        DrawList list = cull_draw_list(draws, scene_, stereo_cull_frustum(insets, head));
+        stats.inset_draws = {count(list), count(list)};
+        forward_inset_->set_draws(std::move(list));
+        return;
+    }
+    std::array<DrawList, 2> lists;
+    for (size_t e = 0; e < 2; ++e) {
+        lists[e] = cull_draw_list(draws, scene_, stereo_cull_frustum({insets[e], insets[e]}, head));
+        stats.inset_draws[e] = count(lists[e]);
+    }
+    forward_inset_->set_eye_draws(std::move(lists));
+}
+
 ShadedPixels StereoRenderer::shaded_pixels(int eye) const {
     const VkExtent2D render = graph_.extents().render();
     ShadedPixels pixels;
     pixels.periphery = uint64_t(render.width) * render.height;
     if (foveation_) pixels.centre = uint64_t(insets_[size_t(eye)].width) * insets_[size_t(eye)].height;
     return pixels;
+}
+
+std::optional<std::array<uint32_t, kLensRegions>> StereoRenderer::lens_region_triangles() const {
+    if (const auto* mesh = dynamic_cast<const LensMeshPass*>(panel_.get())) return mesh->region_triangles();
+    return std::nullopt;
 }
 
 void StereoRenderer::set_stereo_mode(StereoMode mode) {
@@ -288,7 +323,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
                                      options_.per_vertex_beyond, opaque_order(options_.forward_ablation));
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
-    if (forward_inset_) forward_inset_->set_draws(draws);
+    if (forward_inset_) set_inset_draws(draws, eyes, head, stats);
     forward_->set_draws(std::move(draws));
     update_shadows(eyes);
     update_spot_shadow();
@@ -488,9 +523,43 @@ void StereoRenderer::set_post_filter(PostFilter post) {
     pending_post_filter_on_ = on;
 }
 
+void StereoRenderer::set_periphery_scale(float scale) {
+    if (!foveation_) throw std::logic_error("set_periphery_scale: the frames are not foveated");
+    if (!(scale >= kMinPeripheryScale && scale <= kMaxPeripheryScale))
+        throw std::logic_error("set_periphery_scale: " + std::to_string(scale) + " is outside the scene file's bounds");
+    pending_periphery_scale_ = scale;
+}
+
+void StereoRenderer::set_inset(float inset) {
+    if (!foveation_) throw std::logic_error("set_inset: the frames are not foveated");
+    if (!(inset >= kMinFoveationInset && inset <= kMaxFoveationInset))
+        throw std::logic_error("set_inset: " + std::to_string(inset) + " is outside the scene file's bounds");
+    pending_inset_ = inset;
+}
+
+// The periphery's scale is the graph's render scale (the governor's × the periphery's),
+// which the graph changes without new images; a new inset size is new inset images (the
+// passes' fixed extents), a new sub-frustum and new lens-mesh regions.
+bool StereoRenderer::apply_foveation_changes() {
+    const std::optional<float> periphery = std::exchange(pending_periphery_scale_, std::nullopt);
+    const std::optional<float> inset = std::exchange(pending_inset_, std::nullopt);
+    if (periphery && *periphery != foveation_->periphery_scale) {
+        foveation_->periphery_scale = *periphery;
+        graph_.set_resolution_scale(options_.resolution_scale * periphery_scale());
+    }
+    if (!inset || *inset == foveation_->inset) return false;
+    foveation_->inset = *inset;
+    for (int e = 0; e < 2; ++e) insets_[size_t(e)] = inset_region(hmd_, e, foveation_->inset);
+    const VkExtent2D size{insets_[0].width, insets_[0].height};
+    forward_inset_->set_fixed_extent(size);
+    composite_inset_->set_fixed_extent(size);
+    static_cast<LensMeshPass&>(*panel_).set_inset_map({insets_[0].uv_from_field, insets_[1].uv_from_field});
+    return true;
+}
+
 // Between frames only: a frame whose scene half ran on the old graph composites on it too.
 void StereoRenderer::apply_antialiasing_changes() {
-    bool changed = false;
+    bool changed = foveation_ && apply_foveation_changes();
     if (pending_samples_ && *pending_samples_ != samples_) {
         samples_ = *pending_samples_;
         changed = true;

@@ -44,6 +44,7 @@ class FullscreenPass;
 class ShaftsPass;
 class ShaftsApplyPass;
 class BlockSumPass;
+struct DrawList;
 
 // How the panel pass distorts (docs/rendering.md, "Lens mesh"): the static lens mesh
 // (pass `lens_mesh`, the default) or the per-pixel formula (pass `distortion`, the reference).
@@ -94,6 +95,12 @@ struct RendererOptions {
     FoveationChoice foveation = FoveationChoice::Scene;
     // Replaces the scene's settings when foveation runs (`parallax tradeoff --knob foveation`).
     std::optional<Foveation> foveation_settings;
+    // Measurement and tests only: false draws the whole draw list into a foveated frame's
+    // inset instead of the instances its sub-frustum sees (the unculled reference).
+    bool inset_cull = true;
+    // Measurement and tests only: false draws every lens-mesh triangle of a foveated frame
+    // with the blend shader (both images fetched everywhere) instead of its region's variant.
+    bool lens_mesh_split = true;
 };
 
 // Pixels one eye shades in the forward pass and the HDR chain: the whole field (at the
@@ -121,6 +128,9 @@ struct FrameStats {
     double cpu_record_ms = 0.0;    // culling, uniforms, command recording
     uint32_t draws = 0;             // instances in the draw list
     uint32_t culled = 0;
+    // Foveated only: instances the inset's forward pass drew, per eye (multiview draws one
+    // list for both eyes, the same count twice).
+    std::array<uint32_t, 2> inset_draws{};
     uint32_t draw_calls = 0;        // vkCmdDraw* the forward pass recorded (every view scope)
     uint32_t descriptor_binds = 0;  // vkCmdBindDescriptorSets the forward pass recorded
     uint32_t pipeline_binds = 0;    // vkCmdBindPipeline the forward pass recorded
@@ -182,6 +192,13 @@ public:
     // or any change while display_output is read back, is a std::logic_error.
     void set_post_filter(PostFilter post);
     PostFilter post_filter() const;  // what runs now (the reports' "antialiasing.post")
+    // The governor's foveation knobs (runtime/foveation_knobs.hpp), from the next
+    // render()/render_scene(): the periphery's scale only resizes the graph's render area
+    // (as set_resolution_scale does); the inset's size resizes the inset's images and
+    // reclassifies the lens mesh's regions, a recompile (a hitch frame, as set_msaa).
+    // std::logic_error without foveation or outside the scene file's bounds.
+    void set_periphery_scale(float scale);
+    void set_inset(float inset);
     std::vector<std::string> pass_names() const { return graph_.pass_names(); }
     // A pause longer than this resets the history images (5 τ of the slower adaptation).
     double time_jump_s() const;
@@ -210,10 +227,14 @@ public:
     const std::optional<Foveation>& foveation() const { return foveation_; }
     const std::array<InsetRegion, 2>& inset_regions() const { return insets_; }
     ShadedPixels shaded_pixels(int eye) const;
+    // The lens-mesh pass's triangles per LensRegion (render/foveation.hpp), both eyes;
+    // nullopt when the panel pass is not the lens mesh.
+    std::optional<std::array<uint32_t, kLensRegions>> lens_region_triangles() const;
 
 private:
     void compile();
     void apply_antialiasing_changes();
+    bool apply_foveation_changes();  // true: the graph needs a compile
     FrameStats draw(const Pose& head, FramePhase phase);
     void prepare_frame(const Pose& head, FrameStats& stats);
     void update_shadows(const std::array<EyeView, 2>& eyes);
@@ -228,6 +249,7 @@ private:
     void add_bloom_roofline_work(RooflineWork& work) const;
     void check_foveation_supported() const;
     void add_inset_passes();
+    void set_inset_draws(const DrawList& draws, const std::array<EyeView, 2>& eyes, const Pose& head, FrameStats& stats);
     float periphery_scale() const { return foveation_ ? foveation_->periphery_scale : 1.0f; }
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
     // and flare when the scene has them).
@@ -272,6 +294,7 @@ private:
     bool post_filter_on_ = false;     // fxaa_ feeds the panel pass
     std::optional<uint32_t> pending_samples_;     // set_msaa, applied between frames
     std::optional<bool> pending_post_filter_on_;  // set_post_filter, likewise
+    std::optional<float> pending_periphery_scale_, pending_inset_;  // set_periphery_scale, set_inset
     std::unique_ptr<FullscreenPass> panel_;  // lens_mesh, distortion or panel_resample
     // Foveated rendering (only with foveation_): the inset's uniforms and passes.
     std::optional<Foveation> foveation_;

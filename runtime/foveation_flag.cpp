@@ -34,6 +34,10 @@ nlohmann::json foveation_report(const StereoRenderer& renderer) {
         report["periphery_scale"] = f->periphery_scale;
         report["blend"] = f->blend;
     }
+    if (const auto regions = renderer.lens_region_triangles(); regions && renderer.foveation())
+        report["lens_mesh_triangles"] = {{"periphery", (*regions)[size_t(LensRegion::Periphery)]},
+                                         {"band", (*regions)[size_t(LensRegion::Band)]},
+                                         {"inset", (*regions)[size_t(LensRegion::Inset)]}};
     return report;
 }
 

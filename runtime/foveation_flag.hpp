@@ -17,7 +17,7 @@ void add_foveation_option(CLI::App& command, std::string& value);
 void apply_foveation_option(const std::string& value, RendererOptions& options);
 // {"mode": "off"|"fixed", "inset", "periphery_scale", "blend", "eyes": [{"centre": {x, y,
 //  width, height}, "shaded_pixels": {"periphery", "centre", "total"}}, ...],
-//  "full_resolution_pixels_per_eye"}
+//  "full_resolution_pixels_per_eye", "lens_mesh_triangles": {"periphery", "band", "inset"}}
 nlohmann::json foveation_report(const StereoRenderer& renderer);
 
 }  // namespace parallax

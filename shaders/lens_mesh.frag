@@ -5,8 +5,11 @@
 // exactly as distortion.frag does. A foveated frame (docs/rendering.md, "Foveated
 // rendering") also fetches the full-resolution inset where the direction falls inside it,
 // weighted up linearly from 0 at the inset's border to 1 at `blend` of its extent inside.
+// The pass draws each triangle with the variant its region needs (render/foveation.hpp,
+// LensRegion): lavapipe runs both sides of a branch for every pixel of a block, so a blend
+// shader run everywhere pays both images' fetches everywhere.
 layout(constant_id = 0) const bool kOneFetch = false;
-layout(constant_id = 1) const bool kFoveated = false;
+layout(constant_id = 1) const int kRegion = 0;  // LensRegion: 0 periphery only, 1 blend band, 2 inset only
 
 layout(set = 0, binding = 1) uniform sampler2DArray display_color;
 layout(set = 0, binding = 2) uniform sampler2DArray display_color_inset;  // foveated only
@@ -19,17 +22,27 @@ layout(location = 5) flat in vec4 in_inset_map;  // inset uv = field uv · xy + 
 layout(location = 6) flat in float in_blend;
 layout(location = 0) out vec4 out_color;
 
+// The eye image's texel position of field uv: scaled into the rendered part (the
+// governor's and the periphery's scale) and kept half a texel inside it, so the bilinear
+// footprint at the field's edge never reaches texels this frame did not render (at scale 1
+// the sampler's clamp to edge does the same; below it they hold stale or uninitialised data).
+vec3 field_texel(vec2 uv) {
+    vec2 half_texel = 0.5 / vec2(textureSize(display_color, 0).xy);
+    return vec3(clamp(uv * in_scale_layer.xy, half_texel, in_scale_layer.xy - half_texel), in_scale_layer.z);
+}
+
 vec4 fetch(vec3 d) {
     vec2 uv = d.xy / max(-d.z, 1e-6) * in_uv_map.xy + in_uv_map.zw;
     float inside = float(d.z < 0.0 && uv == clamp(uv, 0.0, 1.0));
-    if (!kFoveated) return textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+    if (kRegion == 0) return textureLod(display_color, field_texel(uv), 0.0) * inside;
     vec2 uv_inset = uv * in_inset_map.xy + in_inset_map.zw;
+    if (kRegion == 2) return textureLod(display_color_inset, vec3(uv_inset, in_scale_layer.z), 0.0) * inside;
     vec2 edge = min(uv_inset, 1.0 - uv_inset);  // to the inset's nearer border, in its extents
     float w = clamp(min(edge.x, edge.y) / max(in_blend, 1e-6), 0.0, 1.0) * inside;
     // The periphery only where it shows (not in the centre: one fetch per channel there);
     // mix() at w = 1 is the inset's value exactly: the centre equals the full-resolution frame.
     vec4 color = vec4(0.0);
-    if (w < 1.0) color = textureLod(display_color, vec3(uv * in_scale_layer.xy, in_scale_layer.z), 0.0) * inside;
+    if (w < 1.0) color = textureLod(display_color, field_texel(uv), 0.0) * inside;
     if (w > 0.0) color = mix(color, textureLod(display_color_inset, vec3(uv_inset, in_scale_layer.z), 0.0), w);
     return color;
 }

@@ -10,7 +10,7 @@
 #include "frame.glsl"
 
 // Mirrors LensMeshPush (render/passes/lens_mesh_pass.cpp); the inset's part is read only
-// when foveated (lens_mesh.frag's kFoveated).
+// when foveated (lens_mesh.frag's kRegion above 0).
 layout(push_constant) uniform Draw {
     uint eye_base;
     float blend;

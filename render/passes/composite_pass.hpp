@@ -41,6 +41,8 @@ public:
                   CompositeGlare glare = {}, CompositeTarget target = {});
 
     std::string name() const override { return target_.pass; }
+    // A fixed-size target's new size, from the next compile (a foveated frame's inset).
+    void set_fixed_extent(VkExtent2D extent) { target_.fixed_extent = extent; }
     PassIO declare() const override;
 
 private:

@@ -236,13 +236,14 @@ void ForwardPass::bind_scene_geometry(VkCommandBuffer cmd) const {
 }
 
 void ForwardPass::record(const PassContext& ctx) {
+    const DrawList& draws = draws_[view_mask_ == 0 ? std::min<uint32_t>(ctx.eye_base, 1) : 0];
     vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &frame_set_, 0, nullptr);
     ++recorded_.descriptor_binds;
-    if (!draws_.opaque.empty()) {
+    if (!draws.opaque.empty()) {
         bind_scene_geometry(ctx.cmd);
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_);
         ++recorded_.pipeline_binds;
-        draw_items(ctx, draws_.opaque);
+        draw_items(ctx, draws.opaque);
     }
     // Background before blended geometry, so transparent surfaces blend over the sky.
     ForwardPushConstants pc{};
@@ -253,11 +254,11 @@ void ForwardPass::record(const PassContext& ctx) {
     vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
     frame_.fullscreen_quad().draw(ctx.cmd);
     ++recorded_.draw_calls;
-    if (!draws_.blended.empty()) {
+    if (!draws.blended.empty()) {
         bind_scene_geometry(ctx.cmd);  // the sky's quad took vertex binding 0
         vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended_);
         ++recorded_.pipeline_binds;
-        draw_items(ctx, draws_.blended);
+        draw_items(ctx, draws.blended);
     }
 }
 

@@ -4,6 +4,7 @@
 // cascaded shadow map when the scene has a shadow-casting directional light, the spot
 // shadow map when it has a shadow-casting spot light (only then: otherwise nobody reads
 // that shadow pass and the graph drops it).
+#include <array>
 #include <optional>
 #include <string>
 
@@ -51,11 +52,20 @@ public:
                 uint32_t ablation = 0, ForwardTarget target = {});
 
     std::string name() const override { return target_.pass; }
+    // A fixed-size target's new size, from the next compile (a foveated frame's inset).
+    void set_fixed_extent(VkExtent2D extent) { target_.fixed_extent = extent; }
     PassIO declare() const override;
     void prepare(const PassSetup& setup) override;
     void record(const PassContext& ctx) override;
 
+    // One list for every view (multiview draws both eyes at once).
     void set_draws(DrawList draws) {
+        draws_ = {draws, std::move(draws)};
+        recorded_ = {};
+    }
+    // One list per eye, for the two-pass fallback (a foveated frame's inset, culled to each
+    // eye's own sub-frustum); a multiview scope draws eye 0's, so it must hold both eyes'.
+    void set_eye_draws(std::array<DrawList, 2> draws) {
         draws_ = std::move(draws);
         recorded_ = {};
     }
@@ -82,7 +92,7 @@ private:
     const FrameResources& frame_;
     uint32_t ablation_ = 0;  // ForwardAblation bits
     ForwardTarget target_;
-    DrawList draws_;
+    std::array<DrawList, 2> draws_;  // per eye (the same list twice unless set_eye_draws)
     RecordedCommands recorded_;
     vk::Handle<VkDescriptorSetLayout> frame_layout_;
     vk::Handle<VkDescriptorPool> pool_;

@@ -1,6 +1,7 @@
 #include "render/passes/fullscreen_pass.hpp"
 
 #include <cstring>
+#include <utility>
 
 #include "shaders/fullscreen.vert.spv.h"
 
@@ -49,6 +50,20 @@ void FullscreenPass::prepare(const PassSetup& setup) {
     FullscreenQuad::describe(desc);
     describe(desc);
     pipeline_ = vk::make_graphics_pipeline(ctx_.device(), desc);
+    variant_pipelines_.clear();
+    for (const std::vector<uint32_t>& specialization : variants_) {
+        desc.specialization = specialization;
+        variant_pipelines_.push_back(vk::make_graphics_pipeline(ctx_.device(), desc));
+    }
+}
+
+size_t FullscreenPass::add_variant(std::vector<uint32_t> specialization) {
+    variants_.push_back(std::move(specialization));
+    return variants_.size();
+}
+
+void FullscreenPass::bind_variant(VkCommandBuffer cmd, size_t variant) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, variant == 0 ? pipeline_.get() : variant_pipelines_.at(variant - 1).get());
 }
 
 std::vector<uint8_t> FullscreenPass::push_constants(const PassContext& ctx) const {

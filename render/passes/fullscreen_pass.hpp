@@ -48,6 +48,13 @@ protected:
     // After the pipeline, set and eye are bound: the quad covering the viewport.
     virtual void draw(const PassContext& ctx);
     bool multiview() const { return view_mask_ != 0; }
+    // A further pipeline, the same but for this specialisation (before the first prepare):
+    // for a pass that draws parts of its geometry with different shader variants (the lens
+    // mesh). Returns its number for bind_variant.
+    size_t add_variant(std::vector<uint32_t> specialization);
+    // Binds pipeline `variant`: 0 the pass's own, i > 0 the i-th add_variant's (the same
+    // layout, so the set and the push constants stay bound).
+    void bind_variant(VkCommandBuffer cmd, size_t variant) const;
     // The push-constant bytes for one recording; the first 4 are the eye_base.
     virtual std::vector<uint8_t> push_constants(const PassContext& ctx) const;
 
@@ -63,6 +70,8 @@ private:
     uint32_t view_mask_ = ~0u;
     std::vector<VkFormat> color_formats_;
     vk::Handle<VkPipeline> pipeline_;
+    std::vector<std::vector<uint32_t>> variants_;            // add_variant's specialisations
+    std::vector<vk::Handle<VkPipeline>> variant_pipelines_;  // and their pipelines
 };
 
 }  // namespace parallax

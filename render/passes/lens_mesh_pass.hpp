@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "render/foveation.hpp"
 #include "render/hmd/hmd_profile.hpp"
 #include "render/passes/fullscreen_pass.hpp"
 #include "render/vk/buffer.hpp"
@@ -22,6 +23,10 @@ struct LensMeshInset {
     std::string image;                        // the inset's display-encoded images
     std::array<glm::vec4, 2> uv_from_field;   // per eye: InsetRegion::uv_from_field
     float blend = 0.1f;                       // Foveation::blend
+    // Draw each triangle with the shader variant its region needs (render/foveation.hpp,
+    // LensRegion): the periphery's image only outside the inset, the inset's only inside
+    // the band, both in the band. false: every triangle blends (measurement and tests only).
+    bool split = true;
 };
 
 class LensMeshPass final : public FullscreenPass {
@@ -34,6 +39,12 @@ public:
     PassIO declare() const override;
     uint32_t cells() const { return cells_; }
     uint32_t triangles() const { return triangles_; }
+    // Triangles per LensRegion, both eyes (a foveated, split pass; all Band when not split,
+    // all Periphery without foveation).
+    std::array<uint32_t, kLensRegions> region_triangles() const;
+    // A foveated frame's new inset (its uv maps): the regions are classified again and the
+    // index buffer rebuilt (the caller recompiles: the inset's images change size too).
+    void set_inset_map(const std::array<glm::vec4, 2>& uv_from_field);
 
 protected:
     void describe(vk::GraphicsPipelineDesc& desc) const override;
@@ -43,13 +54,20 @@ protected:
 private:
     LensMeshPass(vk::VulkanContext& ctx, const FrameResources& frame, const HmdProfile& hmd, uint32_t cells,
                  std::string input, std::optional<LensMeshInset> inset, vk::Image standin);
+    void upload_mesh();
+    void draw_region(const PassContext& ctx, size_t region);
 
     vk::Image inset_standin_;  // bound at binding 2 when not foveated (never read then)
     std::optional<LensMeshInset> inset_;
     uint32_t cells_;
+    size_t periphery_variant_ = 0, inset_variant_ = 0;  // bind_variant's numbers (split only)
     uint32_t triangles_ = 0;
-    bool one_fetch_;  // no chromatic aberration: every channel samples the same point
-    std::array<uint32_t, 2> first_index_{}, index_count_{};
+    vk::VulkanContext& ctx_;
+    HmdProfile hmd_;
+    const FrameResources& frame_;  // its timewarp decides whether the regions hold (draw)
+    // Per LensRegion, per eye: the index range. The buffer holds the regions in order, each
+    // eye 0's triangles then eye 1's, so one multiview draw covers a region's both eyes.
+    std::array<std::array<uint32_t, 2>, kLensRegions> first_index_{}, index_count_{};
     vk::Buffer vertices_;
     vk::Buffer indices_;
 };

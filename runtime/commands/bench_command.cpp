@@ -1,6 +1,7 @@
 // parallax bench: N offline stereo frames with multiview and with the two-pass fallback,
 // in one run so that their ratio is fair; median/p99 frame time and per-pass GPU time.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +42,7 @@ struct BenchFlags {
     std::string distortion = "mesh";  // or per-pixel, or both (adds distortion_comparison)
     uint32_t lens_mesh_cells = kDefaultLensMeshCells;
     bool roofline = false;  // also measure each pass's bound (render/roofline.hpp)
+    bool foveation_comparison = false;  // also time the foveated frame without its cull and split
     std::vector<std::string> forward_ablation;  // names of ForwardAblation bits (measurement only)
     DeviceFlags device;
 };
@@ -131,6 +133,12 @@ std::vector<FrameRecord> plot_records(const ModeResult& multiview, const ModeRes
     return records;
 }
 
+double pass_ms(const FrameStats& stats, const std::string& pass) {
+    for (const PassTime& p : stats.passes)
+        if (p.pass == pass) return p.gpu_ms;
+    throw std::logic_error("bench: no " + pass + " pass in the frame");
+}
+
 // The two panel passes side by side: one renderer each, frames interleaved so that both
 // see the same machine load, in the stereo mode `mode`.
 nlohmann::json compare_distortion(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
@@ -141,15 +149,10 @@ nlohmann::json compare_distortion(vk::VulkanContext& ctx, const HmdProfile& hmd,
     options.distortion_path = DistortionPath::PerPixel;
     StereoRenderer per_pixel(ctx, hmd, scene, options);
     std::vector<double> mesh_ms, per_pixel_ms;
-    auto panel_ms = [](const FrameStats& stats, const std::string& pass) {
-        for (const PassTime& p : stats.passes)
-            if (p.pass == pass) return p.gpu_ms;
-        throw std::logic_error("bench: no " + pass + " pass in the frame");
-    };
     for (int i = -2; i < frames; ++i) {
         const Pose pose = frame_pose(start, i);
-        const double m = panel_ms(mesh.render(pose), "lens_mesh");
-        const double p = panel_ms(per_pixel.render(pose), "distortion");
+        const double m = pass_ms(mesh.render(pose), "lens_mesh");
+        const double p = pass_ms(per_pixel.render(pose), "distortion");
         if (i < 0) continue;
         mesh_ms.push_back(m);
         per_pixel_ms.push_back(p);
@@ -165,6 +168,48 @@ nlohmann::json compare_distortion(vk::VulkanContext& ctx, const HmdProfile& hmd,
             {"lens_mesh_gpu_ms", {{"median", m50}, {"p99", percentile(mesh_ms, 0.99)}}},
             {"distortion_gpu_ms", {{"median", p50}, {"p99", percentile(per_pixel_ms, 0.99)}}},
             {"lens_mesh_over_distortion", m50 / std::max(1e-9, p50)}};
+}
+
+// A foveated frame as built (the inset's draws culled to its frustum, the lens mesh split
+// by region) against the same frame with neither (every draw in the inset, every lens-mesh
+// triangle blending both images): one renderer each, frames interleaved, in `mode`.
+nlohmann::json compare_foveation(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& scene,
+                                 RendererOptions options, StereoMode mode, const Pose& start, int frames) {
+    options.stereo = mode;
+    StereoRenderer built(ctx, hmd, scene, options);
+    if (!built.foveation()) throw InputError("--foveation-comparison: needs foveation (--foveation fixed)");
+    options.inset_cull = false;
+    options.lens_mesh_split = false;
+    StereoRenderer plain(ctx, hmd, scene, options);
+    const std::array<std::string, 2> passes{"lens_mesh", "forward_inset"};
+    std::map<std::string, std::array<std::vector<double>, 2>> ms;  // pass (or "frame"): built, plain
+    std::array<std::vector<double>, 2> inset_draws;
+    for (int i = -2; i < frames; ++i) {
+        const Pose pose = frame_pose(start, i);
+        const FrameStats a = built.render(pose), b = plain.render(pose);
+        if (i < 0) continue;
+        for (const std::string& pass : passes) {
+            ms[pass][0].push_back(pass_ms(a, pass));
+            ms[pass][1].push_back(pass_ms(b, pass));
+        }
+        ms["frame"][0].push_back(a.gpu_ms);
+        ms["frame"][1].push_back(b.gpu_ms);
+        inset_draws[0].push_back(a.inset_draws[0]);
+        inset_draws[1].push_back(b.inset_draws[0]);
+        if ((i + 1) % 10 == 0 || i + 1 == frames)
+            std::fprintf(stderr, "\rfoveation comparison: frame %d/%d   ", i + 1, frames);
+    }
+    std::fprintf(stderr, "\n");
+    nlohmann::json out = {{"stereo", to_string(mode)}, {"frames", frames}};
+    for (const auto& [name, pair] : ms) {
+        const double a = percentile(pair[0], 0.5), b = percentile(pair[1], 0.5);
+        out[name + "_gpu_ms"] = {{"culled_and_split", a}, {"unculled_unsplit", b}, {"ratio", a / std::max(1e-9, b)}};
+    }
+    out["inset_draws_left_eye"] = {{"culled_and_split", percentile(inset_draws[0], 0.5)},
+                                   {"unculled_unsplit", percentile(inset_draws[1], 0.5)}};
+    const auto regions = *built.lens_region_triangles();
+    out["lens_mesh_triangles"] = {{"periphery", regions[0]}, {"band", regions[1]}, {"inset", regions[2]}};
+    return out;
 }
 
 nlohmann::json summary(const ModeResult& r) {
@@ -247,6 +292,10 @@ void run_bench(const BenchFlags& flags) {
         roofline = measure_roofline(ctx, renderer.roofline_work(start), repeats);
     }
     const ModeResult two_pass = run_mode(renderer, StereoMode::TwoPass, start, flags.frames);
+    nlohmann::json foveation_comparison = nullptr;
+    if (flags.foveation_comparison)
+        foveation_comparison = compare_foveation(ctx, hmd, scene, options,
+                                                 decide_stereo_mode(ctx, StereoChoice::Auto).mode, start, flags.frames);
     nlohmann::json comparison = nullptr;
     if (compare)
         comparison = compare_distortion(ctx, hmd, scene, options, decide_stereo_mode(ctx, StereoChoice::Auto).mode,
@@ -265,6 +314,7 @@ void run_bench(const BenchFlags& flags) {
                              {"multiview", summary(multiview)}, {"two_pass", summary(two_pass)}};
     report["pass_gpu_ms"] = report["multiview"]["pass_gpu_ms"];
     if (compare) report["distortion_comparison"] = comparison;
+    if (flags.foveation_comparison) report["foveation_comparison"] = foveation_comparison;
     if (roofline) report["roofline"] = roofline_json(*roofline, multiview, two_pass, repeats);
     const MultiviewProbe probe = probe_multiview(ctx);
     report["multiview_correct_on_device"] = probe.multiview_correct;
@@ -338,6 +388,9 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--roofline", flags->roofline,
                   "Also measure each pass's bound on this device (fullscreen, fetches, triangles depth-only) "
                   "and write its ratio to it");
+    cmd->add_flag("--foveation-comparison", flags->foveation_comparison,
+                  "With foveation: also time the frame without the inset's cull and the lens mesh's split, "
+                  "interleaved (foveation_comparison)");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
         run_bench(*flags);

@@ -298,6 +298,75 @@ TEST_F(FoveationFrame, ShadedPixelsAreTheConfiguredRegions) {
     }
 }
 
+// The inset's forward pass draws only what its sub-frustum sees: on the detailed scene
+// (squares across the whole field, most outside the inset) it draws fewer instances than
+// the frame's list, and its frame is the one that draws the whole list into the inset.
+TEST_F(FoveationFrame, InsetDrawsOnlyWhatItsFrustumSees) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Pose turned{glm::dvec3(0.0, 0.0, 0.0), glm::angleAxis(0.2, glm::normalize(glm::dvec3(0.3, 1.0, 0.0)))};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview})
+        for (const Pose& head : {Pose{}, turned}) {
+            RendererOptions unculled = foveated(mode, Foveation{0.4f, 0.5f, 0.1f});
+            unculled.inset_cull = false;
+            StereoRenderer a(ctx(), hmd, scene, foveated(mode, Foveation{0.4f, 0.5f, 0.1f}));
+            StereoRenderer b(ctx(), hmd, scene, unculled);
+            const FrameStats culled_stats = a.render(head), unculled_stats = b.render(head);
+            const StereoImages culled = a.read_back(), whole = b.read_back();
+            for (int e = 0; e < 2; ++e) {
+                std::printf("%s eye %d: the inset draws %u of the frame's %u instances\n", to_string(mode), e,
+                            culled_stats.inset_draws[e], culled_stats.draws);
+                EXPECT_EQ(unculled_stats.inset_draws[e], unculled_stats.draws);
+                EXPECT_GT(culled_stats.inset_draws[e], 0u);
+                EXPECT_LT(culled_stats.inset_draws[e], culled_stats.draws / 2) << to_string(mode) << " eye " << e;
+                EXPECT_LE(testing::max_channel_difference(culled.panel[e], whole.panel[e]), 1)
+                    << to_string(mode) << " eye " << e << ": culling changed the inset's pixels";
+            }
+            // Two-pass culls each eye to its own inset; multiview one list for both.
+            if (mode == StereoMode::Multiview) {
+                EXPECT_EQ(culled_stats.inset_draws[0], culled_stats.inset_draws[1]);
+            }
+        }
+}
+
+// The lens mesh draws each triangle with its region's variant (periphery only, blend band,
+// inset only) and its frame is the one the blend shader draws on every triangle: with no
+// timewarp, with one inside the regions' tolerance (their margin holds) and with one
+// beyond it (every triangle blends again). The band is a minority of the triangles.
+TEST_F(FoveationFrame, SplitLensMeshIsTheBlendEverywhere) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Foveation settings{0.5f, 0.5f, 0.1f};
+    const auto warped = [](double degrees) {
+        return Pose{glm::dvec3(0.0), glm::angleAxis(glm::radians(degrees), glm::normalize(glm::dvec3(1.0, 1.0, 0.3)))};
+    };
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        RendererOptions unsplit = foveated(mode, settings);
+        unsplit.lens_mesh_split = false;
+        StereoRenderer a(ctx(), hmd, scene, foveated(mode, settings));
+        StereoRenderer b(ctx(), hmd, scene, unsplit);
+        const auto regions = a.lens_region_triangles();
+        ASSERT_TRUE(regions.has_value());
+        const uint32_t total = (*regions)[0] + (*regions)[1] + (*regions)[2];
+        std::printf("%s: lens-mesh triangles periphery %u, band %u, inset %u\n", to_string(mode), (*regions)[0],
+                    (*regions)[1], (*regions)[2]);
+        EXPECT_GT((*regions)[size_t(LensRegion::Periphery)], total / 4);
+        EXPECT_GT((*regions)[size_t(LensRegion::Inset)], total / 20);
+        EXPECT_LT((*regions)[size_t(LensRegion::Band)], total / 2);
+        EXPECT_EQ(b.lens_region_triangles()->at(size_t(LensRegion::Band)), total);
+        for (double degrees : {0.0, 1.9, 6.0}) {
+            for (StereoRenderer* r : {&a, &b}) {
+                r->render_scene(Pose{});
+                r->composite(warped(degrees));
+            }
+            const StereoImages split = a.read_back(), blended = b.read_back();
+            for (int e = 0; e < 2; ++e)
+                EXPECT_LE(testing::max_channel_difference(split.panel[e], blended.panel[e]), 1)
+                    << to_string(mode) << " eye " << e << ", timewarp " << degrees << " degrees";
+        }
+    }
+}
+
 TEST_F(FoveationFrame, RefusesWhatTheInsetCannotRun) {
     const HmdProfile hmd = test_headset();
     Scene scene = detailed_scene();
