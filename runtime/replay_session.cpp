@@ -15,6 +15,7 @@
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/scene_setup.hpp"
 #include "runtime/antialiasing_knobs.hpp"
+#include "runtime/foveation_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
 
 namespace parallax {
@@ -124,6 +125,7 @@ ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_
     per_vertex_beyond_ = renderer_->per_vertex_beyond();
     msaa_samples_ = renderer_->msaa_samples();
     post_filter_ = renderer_->post_filter();
+    foveation_ = renderer_->foveation();
     // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
     // frame costs and would only teach the governor something false.
     renderer_->render(start_);
@@ -139,9 +141,15 @@ std::string ReplaySession::scene_label() const {
 void ReplaySession::restore_start_settings() {
     renderer_->set_per_vertex_beyond(per_vertex_beyond_);
     renderer_->set_resolution_scale(in_.spec.scale);
-    if (renderer_->msaa_samples() != msaa_samples_ || renderer_->post_filter() != post_filter_) {
+    const bool foveation_moved = foveation_ && (renderer_->foveation()->inset != foveation_->inset ||
+                                                renderer_->foveation()->periphery_scale != foveation_->periphery_scale);
+    if (renderer_->msaa_samples() != msaa_samples_ || renderer_->post_filter() != post_filter_ || foveation_moved) {
         renderer_->set_msaa(msaa_samples_);
         renderer_->set_post_filter(post_filter_);
+        if (foveation_moved) {
+            renderer_->set_periphery_scale(foveation_->periphery_scale);
+            renderer_->set_inset(foveation_->inset);
+        }
         renderer_->render(start_);  // the recompile's first-use costs stay out of the run, as at set-up
     }
 }
@@ -190,6 +198,16 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
             measured.push_back(std::make_unique<MeasuredKnob>(*knob, to_knob_curve(knob->name(), curve)));
             governor.add_knob(*measured.back());
         }
+    // Foveated frames only: the periphery before the inset, so the centre goes last (no
+    // curves file holds them yet: their own cost factors and errors, runtime/foveation_knobs.hpp).
+    std::optional<PeripheryScaleKnob> periphery;
+    std::optional<InsetKnob> inset;
+    if (governor_acts() && renderer_->foveation()) {
+        periphery.emplace(*renderer_);
+        inset.emplace(*renderer_);
+        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&*periphery, &*inset})
+            if (knob->level_count() > 1) governor.add_knob(*knob);
+    }
 
     ReplayWorkConfig work_config;
     work_config.predictor = in_.spec.predictor;

@@ -141,6 +141,7 @@ private:
     float per_vertex_beyond_ = 0.0f;  // as built: each run starts from it
     uint32_t msaa_samples_ = 1;              // likewise
     PostFilter post_filter_ = PostFilter::None;
+    std::optional<Foveation> foveation_;  // likewise (the foveation knobs move it)
 };
 
 }  // namespace parallax

@@ -14,9 +14,11 @@
 #include "runtime/commands/command.hpp"
 #include "runtime/device_setup.hpp"
 #include "runtime/antialiasing_flag.hpp"
+#include "runtime/foveation_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
 #include "runtime/antialiasing_knobs.hpp"
+#include "runtime/foveation_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
@@ -53,6 +55,7 @@ struct ViewFlags {
     float scale = 1.0f;
     std::string distortion = "mesh";
     uint32_t msaa = 0;  // --msaa; 0: the scene's
+    std::string foveation;  // --foveation; empty: the scene's
     std::string report;
     DeviceFlags device;
 };
@@ -157,6 +160,7 @@ int run_view(const ViewFlags& flags) {
     RendererOptions renderer_options;
     apply_distortion_option(flags.distortion, renderer_options);
     apply_msaa_option(flags.msaa, renderer_options);
+    apply_foveation_option(flags.foveation, renderer_options);
     const HmdProfile hmd = resolve_hmd(flags.hmd.empty() ? default_hmd_name() : flags.hmd);
     Scene scene = load_scene_or_default(flags.scene);
     light_if_unlit(scene, flags.scene);
@@ -205,6 +209,14 @@ int run_view(const ViewFlags& flags) {
     // As in replays (runtime/replay_session.cpp): shading rate, post filter, MSAA last.
     for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &post_filter, &msaa})
         if (knob->level_count() > 1) governor.add_knob(*knob);
+    std::optional<PeripheryScaleKnob> periphery;  // foveated only, the periphery before the inset
+    std::optional<InsetKnob> inset;
+    if (renderer.foveation()) {
+        periphery.emplace(renderer);
+        inset.emplace(renderer);
+        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&*periphery, &*inset})
+            if (knob->level_count() > 1) governor.add_knob(*knob);
+    }
 
     FrameLoopConfig loop_config;
     loop_config.duration_ns = loop_duration_ns(flags, feed);
@@ -290,6 +302,7 @@ void register_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--scale", flags->scale, "Resolution scale at full quality, (0, 1]; the governor steps down from it")->capture_default_str();
     add_distortion_option(*cmd, flags->distortion);
     add_msaa_option(*cmd, flags->msaa);
+    add_foveation_option(*cmd, flags->foveation);
     cmd->add_option("--report", flags->report, "Also write the replay report JSON");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] { result.exit_code = run_view(*flags); });

@@ -15,6 +15,7 @@
 
 #include "base/input_error.hpp"
 #include "render/foveation.hpp"
+#include "runtime/foveation_knobs.hpp"
 #include "tests/render/render_testing.hpp"
 
 namespace parallax {
@@ -365,6 +366,68 @@ TEST_F(FoveationFrame, SplitLensMeshIsTheBlendEverywhere) {
                     << to_string(mode) << " eye " << e << ", timewarp " << degrees << " degrees";
         }
     }
+}
+
+// The governor's foveation knobs (runtime/foveation_knobs.hpp): their levels are the start
+// and the tradeoff grid's points below it; every pair of levels renders, from the next
+// frame on, what a renderer built with that setting renders, byte for byte, both modes.
+TEST_F(FoveationFrame, TheFoveationKnobsRenderAsRenderersBuiltAtTheirLevels) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Foveation start{0.5f, 0.7f, 0.1f};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        std::vector<int> eyes{0};
+        if (mode == StereoMode::TwoPass || !testing::multiview_view1_skip_reason(ctx())) eyes.push_back(1);
+        StereoRenderer renderer(ctx(), hmd, scene, foveated(mode, start));
+        renderer.render(Pose{});
+        PeripheryScaleKnob periphery(renderer);
+        InsetKnob inset(renderer);
+        ASSERT_EQ(periphery.level_count(), 3);
+        ASSERT_EQ(inset.level_count(), 2);
+        EXPECT_FLOAT_EQ(periphery.scale(2), 0.35f);
+        EXPECT_FLOAT_EQ(inset.inset(1), 0.35f);
+        for (int p : {1, 2, 0})
+            for (int i : {1, 0}) {
+                periphery.set_level(p);
+                inset.set_level(i);
+                renderer.render(Pose{});
+                EXPECT_FLOAT_EQ(renderer.foveation()->periphery_scale, periphery.scale(p));
+                EXPECT_FLOAT_EQ(renderer.foveation()->inset, inset.inset(i));
+                const StereoImages moved = renderer.read_back();
+                const StereoImages built = testing::render_once(
+                    ctx(), hmd, scene, Pose{}, foveated(mode, Foveation{inset.inset(i), periphery.scale(p), start.blend}));
+                for (int e : eyes)
+                    EXPECT_EQ(testing::max_channel_difference(moved.panel[e], built.panel[e]), 0)
+                        << "periphery " << periphery.scale(p) << ", inset " << inset.inset(i) << ", eye " << e;
+            }
+        // Applied at the next frame, not before.
+        periphery.set_level(2);
+        EXPECT_FLOAT_EQ(renderer.foveation()->periphery_scale, start.periphery_scale);
+    }
+}
+
+// The knobs' errors: from the tradeoff grid when the start lies on it, 0 at the start and
+// above it below (the periphery's at the start inset, the inset's at the start periphery;
+// what a level adds, sqrt(E² − E_start²)); none off the grid.
+TEST(FoveationKnobs, ErrorsComeFromTheGridAndGrowDownTheLevels) {
+    const std::vector<double> periphery = foveation_level_errors({0.7f, 0.5f, 0.35f}, true, 0.5f);
+    const std::vector<double> inset = foveation_level_errors({0.65f, 0.5f, 0.35f}, false, 0.7f);
+    for (const auto& errors : {periphery, inset}) {
+        ASSERT_EQ(errors.size(), 3u);
+        EXPECT_EQ(errors[0], 0.0);
+        EXPECT_GT(errors[1], 0.0);
+        EXPECT_GT(errors[2], 0.0);
+    }
+    // The inset's errors grow as it shrinks (the measured grid at periphery 0.7).
+    EXPECT_GT(inset[2], inset[1]);
+    const double e0 = FoveationGrid::rmse()[1][0], e1 = FoveationGrid::rmse()[1][1];
+    EXPECT_DOUBLE_EQ(periphery[1], std::sqrt(e1 * e1 - e0 * e0));
+    EXPECT_TRUE(foveation_level_errors({0.6f, 0.5f}, true, 0.5f).empty());
+    EXPECT_TRUE(foveation_level_errors({0.7f, 0.5f}, true, 0.45f).empty());
+    EXPECT_EQ(foveation_levels(FoveationGrid::kPeripheries, 0.6f), (std::vector<float>{0.6f, 0.5f, 0.35f}));
+    EXPECT_LT(FoveationGrid::periphery_step_cost(), 1.0);
+    EXPECT_LT(FoveationGrid::inset_step_cost(), 1.0);
 }
 
 TEST_F(FoveationFrame, RefusesWhatTheInsetCannotRun) {

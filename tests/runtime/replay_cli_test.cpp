@@ -144,6 +144,25 @@ TEST(ReplayCli, TheGovernorTakesTheSceneAntialiasingAsKnobs) {
     EXPECT_EQ(knobs_of("--msaa 1"), (std::vector<std::string>{"post_filter", "shading_rate"}));
 }
 
+// A foveated replay adds the periphery's scale and the inset's size as knobs (listed in
+// the report's governor entries); an unfoveated one does not.
+TEST(ReplayCli, TheGovernorTakesFoveationAsKnobsOnlyWhenFoveated) {
+    const fs::path dir = fresh_dir("replay_cli_foveation_knobs");
+    const auto knobs_of = [&](const std::string& extra) {
+        const fs::path report = dir / "report.json";
+        const CliRun run = run_parallax("replay --realtime --quiet --seconds 0.2 --hmd '" + tiny_hmd_file(dir).string() +
+                                            "' " + extra + " --report '" + report.string() + "'",
+                                        dir);
+        EXPECT_EQ(run.exit_code, 0) << run.err;
+        const nlohmann::json json = nlohmann::json::parse(slurp(report));
+        std::vector<std::string> names;
+        for (const auto& [name, level] : json["governor"][0]["knobs"].items()) names.push_back(name);
+        return names;
+    };
+    EXPECT_EQ(knobs_of("--foveation fixed"), (std::vector<std::string>{"inset", "periphery_scale", "shading_rate"}));
+    EXPECT_EQ(knobs_of("--foveation off"), (std::vector<std::string>{"shading_rate"}));
+}
+
 TEST(ReplayCli, UnknownPanelModeExitsTwoForReplayAndPlainParallax) {
     const fs::path dir = fresh_dir("replay_cli_bad_panel");
     const CliRun replay = run_parallax("replay --panel half --report '" + (dir / "r.json").string() + "'", dir);
