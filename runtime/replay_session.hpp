@@ -142,6 +142,7 @@ private:
     uint32_t msaa_samples_ = 1;              // likewise
     PostFilter post_filter_ = PostFilter::None;
     EffectSamples effect_samples_;  // likewise
+    std::optional<Foveation> foveation_;  // likewise (the foveation knobs move it)
 };
 
 }  // namespace parallax

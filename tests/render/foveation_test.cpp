@@ -15,6 +15,7 @@
 
 #include "base/input_error.hpp"
 #include "render/foveation.hpp"
+#include "runtime/foveation_knobs.hpp"
 #include "tests/render/render_testing.hpp"
 
 namespace parallax {
@@ -296,6 +297,137 @@ TEST_F(FoveationFrame, ShadedPixelsAreTheConfiguredRegions) {
         }
         EXPECT_EQ(found, 2);
     }
+}
+
+// The inset's forward pass draws only what its sub-frustum sees: on the detailed scene
+// (squares across the whole field, most outside the inset) it draws fewer instances than
+// the frame's list, and its frame is the one that draws the whole list into the inset.
+TEST_F(FoveationFrame, InsetDrawsOnlyWhatItsFrustumSees) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Pose turned{glm::dvec3(0.0, 0.0, 0.0), glm::angleAxis(0.2, glm::normalize(glm::dvec3(0.3, 1.0, 0.0)))};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview})
+        for (const Pose& head : {Pose{}, turned}) {
+            RendererOptions unculled = foveated(mode, Foveation{0.4f, 0.5f, 0.1f});
+            unculled.inset_cull = false;
+            StereoRenderer a(ctx(), hmd, scene, foveated(mode, Foveation{0.4f, 0.5f, 0.1f}));
+            StereoRenderer b(ctx(), hmd, scene, unculled);
+            const FrameStats culled_stats = a.render(head), unculled_stats = b.render(head);
+            const StereoImages culled = a.read_back(), whole = b.read_back();
+            for (int e = 0; e < 2; ++e) {
+                std::printf("%s eye %d: the inset draws %u of the frame's %u instances\n", to_string(mode), e,
+                            culled_stats.inset_draws[e], culled_stats.draws);
+                EXPECT_EQ(unculled_stats.inset_draws[e], unculled_stats.draws);
+                EXPECT_GT(culled_stats.inset_draws[e], 0u);
+                EXPECT_LT(culled_stats.inset_draws[e], culled_stats.draws / 2) << to_string(mode) << " eye " << e;
+                EXPECT_LE(testing::max_channel_difference(culled.panel[e], whole.panel[e]), 1)
+                    << to_string(mode) << " eye " << e << ": culling changed the inset's pixels";
+            }
+            // Two-pass culls each eye to its own inset; multiview one list for both.
+            if (mode == StereoMode::Multiview) {
+                EXPECT_EQ(culled_stats.inset_draws[0], culled_stats.inset_draws[1]);
+            }
+        }
+}
+
+// The lens mesh draws each triangle with its region's variant (periphery only, blend band,
+// inset only) and its frame is the one the blend shader draws on every triangle: with no
+// timewarp, with one inside the regions' tolerance (their margin holds) and with one
+// beyond it (every triangle blends again). The band is a minority of the triangles.
+TEST_F(FoveationFrame, SplitLensMeshIsTheBlendEverywhere) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Foveation settings{0.5f, 0.5f, 0.1f};
+    const auto warped = [](double degrees) {
+        return Pose{glm::dvec3(0.0), glm::angleAxis(glm::radians(degrees), glm::normalize(glm::dvec3(1.0, 1.0, 0.3)))};
+    };
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        RendererOptions unsplit = foveated(mode, settings);
+        unsplit.lens_mesh_split = false;
+        StereoRenderer a(ctx(), hmd, scene, foveated(mode, settings));
+        StereoRenderer b(ctx(), hmd, scene, unsplit);
+        const auto regions = a.lens_region_triangles();
+        ASSERT_TRUE(regions.has_value());
+        const uint32_t total = (*regions)[0] + (*regions)[1] + (*regions)[2];
+        std::printf("%s: lens-mesh triangles periphery %u, band %u, inset %u\n", to_string(mode), (*regions)[0],
+                    (*regions)[1], (*regions)[2]);
+        EXPECT_GT((*regions)[size_t(LensRegion::Periphery)], total / 4);
+        EXPECT_GT((*regions)[size_t(LensRegion::Inset)], total / 20);
+        EXPECT_LT((*regions)[size_t(LensRegion::Band)], total / 2);
+        EXPECT_EQ(b.lens_region_triangles()->at(size_t(LensRegion::Band)), total);
+        for (double degrees : {0.0, 1.9, 6.0}) {
+            for (StereoRenderer* r : {&a, &b}) {
+                r->render_scene(Pose{});
+                r->composite(warped(degrees));
+            }
+            const StereoImages split = a.read_back(), blended = b.read_back();
+            for (int e = 0; e < 2; ++e)
+                EXPECT_LE(testing::max_channel_difference(split.panel[e], blended.panel[e]), 1)
+                    << to_string(mode) << " eye " << e << ", timewarp " << degrees << " degrees";
+        }
+    }
+}
+
+// The governor's foveation knobs (runtime/foveation_knobs.hpp): their levels are the start
+// and the tradeoff grid's points below it; every pair of levels renders, from the next
+// frame on, what a renderer built with that setting renders, byte for byte, both modes.
+TEST_F(FoveationFrame, TheFoveationKnobsRenderAsRenderersBuiltAtTheirLevels) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = detailed_scene();
+    const Foveation start{0.5f, 0.7f, 0.1f};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        std::vector<int> eyes{0};
+        if (mode == StereoMode::TwoPass || !testing::multiview_view1_skip_reason(ctx())) eyes.push_back(1);
+        StereoRenderer renderer(ctx(), hmd, scene, foveated(mode, start));
+        renderer.render(Pose{});
+        PeripheryScaleKnob periphery(renderer);
+        InsetKnob inset(renderer);
+        ASSERT_EQ(periphery.level_count(), 3);
+        ASSERT_EQ(inset.level_count(), 2);
+        EXPECT_FLOAT_EQ(periphery.scale(2), 0.35f);
+        EXPECT_FLOAT_EQ(inset.inset(1), 0.35f);
+        for (int p : {1, 2, 0})
+            for (int i : {1, 0}) {
+                periphery.set_level(p);
+                inset.set_level(i);
+                renderer.render(Pose{});
+                EXPECT_FLOAT_EQ(renderer.foveation()->periphery_scale, periphery.scale(p));
+                EXPECT_FLOAT_EQ(renderer.foveation()->inset, inset.inset(i));
+                const StereoImages moved = renderer.read_back();
+                const StereoImages built = testing::render_once(
+                    ctx(), hmd, scene, Pose{}, foveated(mode, Foveation{inset.inset(i), periphery.scale(p), start.blend}));
+                for (int e : eyes)
+                    EXPECT_EQ(testing::max_channel_difference(moved.panel[e], built.panel[e]), 0)
+                        << "periphery " << periphery.scale(p) << ", inset " << inset.inset(i) << ", eye " << e;
+            }
+        // Applied at the next frame, not before.
+        periphery.set_level(2);
+        EXPECT_FLOAT_EQ(renderer.foveation()->periphery_scale, start.periphery_scale);
+    }
+}
+
+// The knobs' errors: from the tradeoff grid when the start lies on it, 0 at the start and
+// above it below (the periphery's at the start inset, the inset's at the start periphery;
+// what a level adds, sqrt(E² − E_start²)); none off the grid.
+TEST(FoveationKnobs, ErrorsComeFromTheGridAndGrowDownTheLevels) {
+    const std::vector<double> periphery = foveation_level_errors({0.7f, 0.5f, 0.35f}, true, 0.5f);
+    const std::vector<double> inset = foveation_level_errors({0.65f, 0.5f, 0.35f}, false, 0.7f);
+    for (const auto& errors : {periphery, inset}) {
+        ASSERT_EQ(errors.size(), 3u);
+        EXPECT_EQ(errors[0], 0.0);
+        EXPECT_GT(errors[1], 0.0);
+        EXPECT_GT(errors[2], 0.0);
+    }
+    // The inset's errors grow as it shrinks (the measured grid at periphery 0.7).
+    EXPECT_GT(inset[2], inset[1]);
+    const double e0 = FoveationGrid::rmse()[1][0], e1 = FoveationGrid::rmse()[1][1];
+    EXPECT_DOUBLE_EQ(periphery[1], std::sqrt(e1 * e1 - e0 * e0));
+    EXPECT_TRUE(foveation_level_errors({0.6f, 0.5f}, true, 0.5f).empty());
+    EXPECT_TRUE(foveation_level_errors({0.7f, 0.5f}, true, 0.45f).empty());
+    EXPECT_EQ(foveation_levels(FoveationGrid::kPeripheries, 0.6f), (std::vector<float>{0.6f, 0.5f, 0.35f}));
+    EXPECT_LT(FoveationGrid::periphery_step_cost(), 1.0);
+    EXPECT_LT(FoveationGrid::inset_step_cost(), 1.0);
 }
 
 TEST_F(FoveationFrame, RefusesWhatTheInsetCannotRun) {
