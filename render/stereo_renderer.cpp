@@ -21,6 +21,8 @@
 #include "render/passes/luminance_pass.hpp"
 #include "render/passes/motion_blur_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
+#include "render/passes/ao_depth_pass.hpp"
+#include "render/passes/ao_pass.hpp"
 #include "render/passes/shafts_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "render/passes/velocity_pass.hpp"
@@ -137,6 +139,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                                                         spot_shadow_settings(scene.lights[*light]));
     forward_ = std::make_unique<ForwardPass>(ctx, scene, *scene_gpu_, *frame_, options.forward_ablation);
     tone_map_input_ = kForwardColor;
+    add_ao_passes(scene);
     add_shafts_passes(scene);
     add_camera_passes(scene);
     if (const auto& tonemap = scene.effects.tonemap) {
@@ -160,7 +163,12 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image(), std::move(inset));
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
+    for (RenderPass* pass : std::initializer_list<RenderPass*>{ao_depth_.get(), ao_.get(), ao_sum_x_.get(),
+                                                               ao_sum_y_.get(), ao_bleed_sum_x_.get(),
+                                                               ao_bleed_sum_y_.get(), ao_upsample_.get()})
+        if (pass) graph_.add_pass(pass);
     graph_.add_pass(forward_.get());
+    if (ao_history_) graph_.add_pass(ao_history_.get());
     if (forward_inset_) graph_.add_pass(forward_inset_.get());
     for (RenderPass* pass : std::initializer_list<RenderPass*>{shafts_.get(), shafts_sum_x_.get(), shafts_sum_y_.get(),
                                                                shafts_apply_.get()})
@@ -179,6 +187,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output(hdr_output_image());
     if (options.depth_output) graph_.add_output("depth");
+    if (options.ao_output && ao_) graph_.add_output(kAoImage);
     if (options.display_output) graph_.add_output(display_image());
     if (exposure_) graph_.add_readback("exposure");
     if (options.work_counters) counters_ = std::make_unique<PassStatistics>(ctx, kMaxTimedPasses);
@@ -252,6 +261,8 @@ void StereoRenderer::check_foveation_supported() const {
     if (samples_ > 1) throw InputError(where + ": not supported with MSAA (" + std::to_string(samples_) + " samples)");
     if (scene_.medium)
         throw InputError(where + ": not supported with a medium (light shafts run on the periphery's image only)");
+    if (scene_.effects.ao)
+        throw InputError(where + ": not supported with effects.ao (the obscurance is computed for the periphery only)");
 }
 
 void StereoRenderer::add_inset_passes() {
@@ -289,6 +300,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     stats.draws = static_cast<uint32_t>(draws.opaque.size() + draws.blended.size());
     stats.culled = draws.culled;
     if (forward_inset_) forward_inset_->set_draws(draws);
+    if (ao_depth_) ao_depth_->set_draws(draws);
     forward_->set_draws(std::move(draws));
     update_shadows(eyes);
     update_spot_shadow();
@@ -296,6 +308,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
     const VkExtent2D render = ext.render();
     if (dof_) dof_->set_eyes(eyes);
     if (motion_blur_) update_motion(eyes);
+    else if (ao_history_) update_previous_view_projection(eyes);  // the bleeding's reprojection
     frame_->update(eyes, hmd_, options_.distortion, float(render.width) / ext.render_full.width,
                    float(render.height) / ext.render_full.height);
     if (inset_uniforms_) inset_uniforms_->update(frame_->data(), inset_views(eyes, insets_));
@@ -384,6 +397,44 @@ void StereoRenderer::add_camera_passes(const Scene& scene) {
     }
 }
 
+// Ambient obscurance (section 4.6), only with effects.ao: the depth prepass, the obscurance
+// (at the effect's fraction of the render size), with interleaving the depth-aware block
+// sum, at ½ or ¼ the upsample; the forward pass reads the result (docs/rendering.md,
+// "Ambient obscurance").
+void StereoRenderer::add_ao_passes(const Scene& scene) {
+    if (!scene.effects.ao) return;
+    const AoEffect& ao = *scene.effects.ao;
+    const bool bleeding = ao.indirect == AoIndirect::Bleeding;
+    if (bleeding && ao.divisor > 1)
+        throw InputError((scene.name.empty() ? std::string("scene") : scene.name) +
+                         ": effects.ao: indirect \"bleeding\" runs at scale 1 only");
+    ao_depth_ = std::make_unique<AoDepthPass>(ctx_, scene, *scene_gpu_, *frame_);
+    ao_ = std::make_unique<AoPass>(ctx_, *frame_, ao);
+    if (ao_block_sum(ao)) {
+        BlockSumConfig config;
+        config.block = ao.block;
+        config.divisor = ao.divisor;
+        config.far_m = kAoFarM;
+        config.format = kAoFormat;
+        config.depth = kAoDepthImage;
+        const auto add_sum = [&](const std::string& prefix, const std::string& input, const std::string& output,
+                                 std::unique_ptr<BlockSumPass>& x, std::unique_ptr<BlockSumPass>& y) {
+            config.input = input;
+            config.output = prefix + "_sum_x";
+            x = std::make_unique<BlockSumPass>(ctx_, *frame_, config.output, config, BlockSumPass::Axis::X);
+            config.input = config.output;
+            config.output = output;
+            y = std::make_unique<BlockSumPass>(ctx_, *frame_, prefix + "_sum_y", config, BlockSumPass::Axis::Y);
+        };
+        add_sum("ao", kAoSamplesImage, ao_sum_output(ao), ao_sum_x_, ao_sum_y_);
+        config.format = kAoBleedingFormat;
+        if (bleeding) add_sum("ao_bleed", kAoBleedSamplesImage, kAoBleedingImage, ao_bleed_sum_x_, ao_bleed_sum_y_);
+    }
+    if (ao.divisor > 1) ao_upsample_ = std::make_unique<AoUpsamplePass>(ctx_, *frame_, ao);
+    if (bleeding) ao_history_ = std::make_unique<AoHistoryPass>(ctx_, *frame_, kForwardColor);
+    forward_->read_obscurance(ao);
+}
+
 // Light shafts (section 4.5), only with a medium: the march (at the effect's fraction of
 // the render size), with interleaving the two block-sum passes, and the merge into
 // hdr_shafts, which every later pass of the chain reads instead of the forward colour
@@ -416,18 +467,24 @@ void StereoRenderer::add_shafts_passes(const Scene& scene) {
 // previous frame's per-eye view-projections and instance transforms. The instances whose transform changed are the
 // velocity pass's draws; on a first frame (no history) nothing moved.
 void StereoRenderer::update_motion(const std::array<EyeView, 2>& eyes) {
-    std::array<glm::mat4, 2> current;
-    for (size_t e = 0; e < 2; ++e) current[e] = eyes[e].projection * eyes[e].view;
-    frame_->set_previous_view_projection(previous_view_projection_.value_or(current));
+    update_previous_view_projection(eyes);
     std::vector<MovedInstance> moved;
     if (previous_world_.size() == scene_.instances.size())
         for (size_t i = 0; i < previous_world_.size(); ++i)
             if (scene_.instances[i].world != previous_world_[i]) moved.push_back({int(i), previous_world_[i]});
     motion_blur_->set_moved(!moved.empty());
     velocity_->set_moved(std::move(moved));
-    previous_view_projection_ = current;
     previous_world_.resize(scene_.instances.size());
     for (size_t i = 0; i < previous_world_.size(); ++i) previous_world_[i] = scene_.instances[i].world;
+}
+
+// The previous frame's view-projections into the frame uniforms (this frame's own on a
+// first frame), then this frame's kept for the next: motion blur's and the AO bleeding's.
+void StereoRenderer::update_previous_view_projection(const std::array<EyeView, 2>& eyes) {
+    std::array<glm::mat4, 2> current;
+    for (size_t e = 0; e < 2; ++e) current[e] = eyes[e].projection * eyes[e].view;
+    frame_->set_previous_view_projection(previous_view_projection_.value_or(current));
+    previous_view_projection_ = current;
 }
 
 void StereoRenderer::reset_motion_history() {
@@ -650,6 +707,14 @@ StereoImages StereoRenderer::read_back() {
     if (options_.display_output)
         for (uint32_t eye = 0; eye < 2; ++eye)
             images.display[eye] = read_layer(ctx_, graph_.image(display_image()), eye, render, 4);
+    if (options_.ao_output && ao_) {
+        for (uint32_t eye = 0; eye < 2; ++eye) {
+            const std::vector<float> pairs = halves_to_floats(read_layer(ctx_, graph_.image(kAoImage), eye, render, 4));
+            images.ao[eye].resize(pairs.size() / 2);
+            for (size_t i = 0; i < images.ao[eye].size(); ++i)
+                images.ao[eye][i] = pairs[2 * i + 1] > 0.0f ? pairs[2 * i] / pairs[2 * i + 1] : 1.0f;
+        }
+    }
     if (options_.depth_output) {
         for (uint32_t eye = 0; eye < 2; ++eye) {
             const std::vector<uint8_t> bytes = read_layer(ctx_, graph_.image("depth"), eye, render, 4);

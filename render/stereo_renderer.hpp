@@ -42,6 +42,10 @@ class MotionBlurPass;
 class FxaaPass;
 class FullscreenPass;
 class ShaftsPass;
+class AoDepthPass;
+class AoPass;
+class AoUpsamplePass;
+class AoHistoryPass;
 class ShaftsApplyPass;
 class BlockSumPass;
 
@@ -68,6 +72,9 @@ struct RendererOptions {
     uint32_t lens_mesh_cells = kDefaultLensMeshCells;  // per axis per eye (lens_mesh.hpp)
     bool hdr_output = false;        // keep the HDR eye images for read_back()
     bool depth_output = false;      // keep the eye depth (resolved, reverse-Z) for read_back()
+    // Keep ambient obscurance's accessibility (render/passes/ao_pass.hpp kAoImage) for
+    // read_back(): with effects.ao only (tests, `tradeoff --knob ao`).
+    bool ao_output = false;
     // Keep the display-encoded eye images (after the post filter, before the lens) for
     // read_back(): what anti-aliasing changes, at render resolution (`tradeoff --knob
     // antialiasing`).
@@ -136,6 +143,9 @@ struct StereoImages {
     std::array<std::vector<float>, 2> depth;    // reverse-Z (0 far), render resolution (if depth_output)
     // RGBA8, sRGB-encoded, render resolution (if display_output): the image the lens pass reads.
     std::array<std::vector<uint8_t>, 2> display;
+    // Ambient obscurance's accessibility A in [0, 1] (1 − A: the obscurance), render
+    // resolution (if ao_output): the (A·w, w) the forward pass reads, divided.
+    std::array<std::vector<float>, 2> ao;
 };
 
 // One-off work done at set-up, before the first frame (not a render-graph pass).
@@ -221,8 +231,10 @@ private:
     void submit(FramePhase phase, FrameStats& stats);
     void advance_time(std::optional<int64_t> display_time_ns);
     void add_shafts_passes(const Scene& scene);
+    void add_ao_passes(const Scene& scene);
     void add_camera_passes(const Scene& scene);
     void update_motion(const std::array<EyeView, 2>& eyes);
+    void update_previous_view_projection(const std::array<EyeView, 2>& eyes);
     void reset_motion_history();
     void add_glare_passes(const Scene& scene);
     void add_bloom_roofline_work(RooflineWork& work) const;
@@ -249,6 +261,14 @@ private:
     std::unique_ptr<BlockSumPass> shafts_sum_x_;  // these two only when interleaved with M > 1
     std::unique_ptr<BlockSumPass> shafts_sum_y_;
     std::unique_ptr<ShaftsApplyPass> shafts_apply_;
+    std::unique_ptr<AoDepthPass> ao_depth_;  // these only with effects.ao (ambient obscurance)
+    std::unique_ptr<AoPass> ao_;
+    std::unique_ptr<BlockSumPass> ao_sum_x_;  // these two only when interleaved with M > 1
+    std::unique_ptr<BlockSumPass> ao_sum_y_;
+    std::unique_ptr<AoUpsamplePass> ao_upsample_;  // only at ½ or ¼ size
+    std::unique_ptr<BlockSumPass> ao_bleed_sum_x_;  // these three only with indirect "bleeding"
+    std::unique_ptr<BlockSumPass> ao_bleed_sum_y_;  // (the sums also only with M > 1)
+    std::unique_ptr<AoHistoryPass> ao_history_;
     std::unique_ptr<DofPass> dof_;  // only with depth of field
     std::unique_ptr<VelocityPass> velocity_;  // these two only with motion blur
     std::unique_ptr<MotionBlurPass> motion_blur_;

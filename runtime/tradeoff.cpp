@@ -110,6 +110,25 @@ TradeoffSetting shafts_setting(int samples, int block, ShaftsPattern pattern, in
     return s;
 }
 
+// Ao: the scene's effects.ao with N samples, M×M blocks, one pattern, 1/divisor size.
+TradeoffSetting ao_setting(const Scene& scene, int samples, int block, ShaftsPattern pattern, int divisor,
+                           AoMethod method = AoMethod::Containment) {
+    TradeoffSetting s;
+    s.ao = *scene.effects.ao;
+    s.ao->samples = samples;
+    s.ao->block = block;
+    s.ao->pattern = pattern;
+    s.ao->divisor = divisor;
+    s.ao->method = method;
+    // Colour bleeding runs at scale 1 only: the fractional sizes get the cheap indirect.
+    if (divisor > 1 && s.ao->indirect == AoIndirect::Bleeding) s.ao->indirect = AoIndirect::Cheap;
+    char label[64];
+    std::snprintf(label, sizeof label, "N %d M %d %s 1/%d%s", samples, block, pattern_name(pattern), divisor,
+                  method == AoMethod::Raymarch ? " march" : "");
+    s.label = label;
+    return s;
+}
+
 // Resolution: the render scale at `relative` × the run's scale.
 TradeoffSetting resolution_setting(double relative) {
     TradeoffSetting s;
@@ -181,6 +200,9 @@ double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
     // geometry passes' samples, the resolve scopes and the post filter.
     if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing || knob == TradeoffKnob::Foveation)
         return stats.gpu_ms;
+    if (knob == TradeoffKnob::Ao)
+        return pass_ms(stats, "ao_depth") + pass_ms(stats, "ao") + pass_ms(stats, "ao_sum_x") +
+               pass_ms(stats, "ao_sum_y") + pass_ms(stats, "ao_upsample");
     if (knob == TradeoffKnob::Shafts)
         return pass_ms(stats, "shafts") + pass_ms(stats, "shafts_sum_x") + pass_ms(stats, "shafts_sum_y") +
                pass_ms(stats, "shafts_apply");
@@ -197,9 +219,10 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
         slot->scene->lights[*shadow_target(base)].shadow = setting.shadow;
     }
     if (run.knob == TradeoffKnob::Bloom || run.knob == TradeoffKnob::Dof || run.knob == TradeoffKnob::MotionBlur ||
-        run.knob == TradeoffKnob::Shafts) {
+        run.knob == TradeoffKnob::Shafts || run.knob == TradeoffKnob::Ao) {
         slot->scene = base;
         if (setting.shafts) slot->scene->effects.shafts = setting.shafts;
+        if (setting.ao) slot->scene->effects.ao = setting.ao;
         if (setting.bloom) slot->scene->effects.bloom = setting.bloom;
         if (setting.dof) slot->scene->effects.dof = setting.dof;
         if (setting.motion_blur) slot->scene->effects.motion_blur = setting.motion_blur;
@@ -211,8 +234,9 @@ std::unique_ptr<Slot> make_slot(vk::VulkanContext& ctx, const HmdProfile& hmd, c
     slot->frame_ns = int64_t(std::llround(1e9 / hmd.refresh_hz));
     RendererOptions options;
     options.display_output = run.knob == TradeoffKnob::Antialiasing;
-    // The antialiasing reference's silhouettes; the shafts' inter-eye difference.
-    options.depth_output = setting.supersample > 1 || run.knob == TradeoffKnob::Shafts;
+    // The antialiasing reference's silhouettes; the shafts' and AO's inter-eye difference.
+    options.depth_output = setting.supersample > 1 || run.knob == TradeoffKnob::Shafts || run.knob == TradeoffKnob::Ao;
+    options.ao_output = run.knob == TradeoffKnob::Ao;
     HmdProfile eye = hmd;
     if (setting.supersample > 1) {
         for (uint32_t& n : eye.eye_resolution) n *= setting.supersample;
@@ -397,17 +421,13 @@ EyeWeights panel_unweighting(const HmdProfile& hmd) {
     return weights;
 }
 
-// Shafts: the luminance error e = Y(test) − Y(reference) per eye, split by a 5×5 box
-// filter (clamped at the edges) into its smooth part (banding and blotches survive it) and
-// the rest (per-pixel noise): the RMS of each over both eyes.
-void error_split(const StereoImages& reference, const StereoImages& test, double& structured, double& noise) {
-    const int w = int(reference.hdr_width), h = int(reference.hdr_height);
+// Per eye, an error image e (w × h) split by a 5×5 box filter (clamped at the edges) into
+// its smooth part (banding and blotches survive it) and the rest (per-pixel noise): the
+// RMS of each over both eyes.
+void error_split(const std::array<std::vector<double>, 2>& errors, int w, int h, double& structured, double& noise) {
     double smooth_sum = 0.0, rest_sum = 0.0;
     size_t n = 0;
-    for (size_t eye = 0; eye < 2; ++eye) {
-        std::vector<double> e(size_t(w) * size_t(h));
-        for (size_t i = 0; i < e.size(); ++i)
-            e[i] = relative_luminance(&test.hdr[eye][4 * i]) - relative_luminance(&reference.hdr[eye][4 * i]);
+    for (const std::vector<double>& e : errors)
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 double box = 0.0;
@@ -420,9 +440,53 @@ void error_split(const StereoImages& reference, const StereoImages& test, double
                 rest_sum += rest * rest;
                 ++n;
             }
-    }
     structured = n ? std::sqrt(smooth_sum / double(n)) : 0.0;
     noise = n ? std::sqrt(rest_sum / double(n)) : 0.0;
+}
+
+// Shafts: the luminance error e = Y(test) − Y(reference), split.
+void luminance_error_split(const StereoImages& reference, const StereoImages& test, double& structured, double& noise) {
+    std::array<std::vector<double>, 2> errors;
+    for (size_t eye = 0; eye < 2; ++eye) {
+        std::vector<double>& e = errors[eye];
+        e.resize(size_t(reference.hdr_width) * reference.hdr_height);
+        for (size_t i = 0; i < e.size(); ++i)
+            e[i] = relative_luminance(&test.hdr[eye][4 * i]) - relative_luminance(&reference.hdr[eye][4 * i]);
+    }
+    error_split(errors, int(reference.hdr_width), int(reference.hdr_height), structured, noise);
+}
+
+// Ao: the obscurance's error over both eyes (1 − A; A differences have the same size),
+// its structured / noise split into `m`.
+ImageError obscurance_error(const StereoImages& reference, const StereoImages& test, SettingMeasurement& m) {
+    std::array<std::vector<double>, 2> errors;
+    double squared = 0.0;
+    size_t visible = 0, pixels = 0;
+    for (size_t eye = 0; eye < 2; ++eye) {
+        std::vector<double>& e = errors[eye];
+        e.resize(reference.ao[eye].size());
+        for (size_t i = 0; i < e.size(); ++i) {
+            e[i] = double(reference.ao[eye][i]) - double(test.ao[eye][i]);
+            squared += e[i] * e[i];
+            if (std::abs(e[i]) > kAoVisibleError) ++visible;
+            ++pixels;
+        }
+    }
+    error_split(errors, int(reference.hdr_width), int(reference.hdr_height), m.structured_rmse, m.noise_rmse);
+    ImageError error;
+    error.pixels = pixels;
+    error.rmse = pixels ? std::sqrt(squared / double(pixels)) : 0.0;
+    error.psnr_db = error.rmse > 0.0 ? 20.0 * std::log10(1.0 / error.rmse) : std::numeric_limits<double>::infinity();
+    error.visible_fraction = pixels ? double(visible) / double(pixels) : 0.0;
+    return error;
+}
+
+// The median GPU ms of every pass at render resolution: all but the late panel passes.
+double render_work_ms(const SettingMeasurement& m) {
+    double sum = 0.0;
+    for (const auto& [name, ms] : m.pass_gpu_ms)
+        if (name != "lens_mesh" && name != "distortion" && name != "panel_resample") sum += ms;
+    return sum;
 }
 
 }  // namespace
@@ -433,6 +497,11 @@ std::string shafts_series(const ShaftsEffect& shafts) {
         return "interleaved M " + std::to_string(shafts.block) + " (N varies)";
     return std::string(pattern_name(shafts.pattern)) + (shafts.divisor == 1 ? "" : " 1/" + std::to_string(shafts.divisor)) +
            " (M varies)";
+}
+
+std::string ao_series(const AoEffect& ao) {
+    if (ao.method == AoMethod::Raymarch) return "ray march (reference variant)";
+    return shafts_series(ShaftsEffect{ao.samples, ao.block, ao.pattern, ao.divisor});
 }
 
 TradeoffKnob parse_tradeoff_knob(const std::string& text) {
@@ -446,8 +515,9 @@ TradeoffKnob parse_tradeoff_knob(const std::string& text) {
     if (text == "antialiasing") return TradeoffKnob::Antialiasing;
     if (text == "foveation") return TradeoffKnob::Foveation;
     if (text == "shafts") return TradeoffKnob::Shafts;
+    if (text == "ao") return TradeoffKnob::Ao;
     throw InputError("--knob: expected shadows, ibl, shading_rate, bloom, dof, motion_blur, resolution, antialiasing, "
-                     "foveation or shafts, got '" + text + "'");
+                     "foveation, shafts or ao, got '" + text + "'");
 }
 
 const char* to_string(TradeoffKnob knob) {
@@ -461,6 +531,7 @@ const char* to_string(TradeoffKnob knob) {
         case TradeoffKnob::Antialiasing: return "antialiasing";
         case TradeoffKnob::Foveation: return "foveation";
         case TradeoffKnob::Shafts: return "shafts";
+        case TradeoffKnob::Ao: return "ao";
         case TradeoffKnob::Resolution: break;
     }
     return "resolution";
@@ -483,6 +554,8 @@ void require_knob_target(TradeoffKnob knob, const Scene& scene) {
         throw InputError(scene.name + ": --knob motion_blur: the scene has no effects.motion_blur");
     if (knob == TradeoffKnob::Shafts && !scene.medium)
         throw InputError(scene.name + ": --knob shafts: the scene has no medium");
+    if (knob == TradeoffKnob::Ao && !scene.effects.ao)
+        throw InputError(scene.name + ": --knob ao: the scene has no effects.ao");
 }
 
 std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& scene,
@@ -541,6 +614,18 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
             for (int block : {2, 4, 8}) ladder.push_back(shafts_setting(64, block, pattern, 1));
         return ladder;
     }
+    if (knob == TradeoffKnob::Ao) {
+        // As the shafts: interleaved over M and N at full size; ½ and ¼ and the two other
+        // patterns at N = 64; and the ray-march variant at N = 16 and 64, M = 1.
+        for (int block : {1, 2, 4, 8})
+            for (int n : {16, 64, 256}) ladder.push_back(ao_setting(scene, n, block, ShaftsPattern::Interleaved, 1));
+        for (int divisor : {2, 4})
+            for (int block : {1, 4}) ladder.push_back(ao_setting(scene, 64, block, ShaftsPattern::Interleaved, divisor));
+        for (ShaftsPattern pattern : {ShaftsPattern::Independent, ShaftsPattern::Identical})
+            for (int block : {2, 4, 8}) ladder.push_back(ao_setting(scene, 64, block, pattern, 1));
+        for (int n : {16, 64}) ladder.push_back(ao_setting(scene, n, 1, ShaftsPattern::Interleaved, 1, AoMethod::Raymarch));
+        return ladder;
+    }
     if (knob == TradeoffKnob::Resolution) {
         // The governor's resolution steps below full (runtime/frame/budget_governor.hpp),
         // cheapest first: the curve its ladder is planned from.
@@ -574,6 +659,12 @@ TradeoffSetting tradeoff_reference(TradeoffKnob knob, const Scene& scene) {
     // Shafts: 1024 samples (the most a scene may ask) per pixel, no interleaving, full size.
     if (knob == TradeoffKnob::Shafts) {
         TradeoffSetting s = shafts_setting(1024, 1, ShaftsPattern::Interleaved, 1);
+        s.label = "reference " + s.label;
+        return s;
+    }
+    // Ao: 1024 containment samples (the most a scene may ask) per pixel, no interleaving, full size.
+    if (knob == TradeoffKnob::Ao) {
+        TradeoffSetting s = ao_setting(scene, 1024, 1, ShaftsPattern::Interleaved, 1);
         s.label = "reference " + s.label;
         return s;
     }
@@ -636,9 +727,14 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
         // Every knob's error on the native panel too: the one space the governor's curves
         // add errors in (runtime/governor_curves.hpp).
         slot->result.panel_error = run.knob == TradeoffKnob::Resolution ? slot->result.error : panel_error(reference, images);
-        if (run.knob == TradeoffKnob::Shafts) {
-            error_split(reference, images, slot->result.structured_rmse, slot->result.noise_rmse);
+        if (run.knob == TradeoffKnob::Shafts || run.knob == TradeoffKnob::Ao)
             slot->result.inter_eye = inter_eye_error(reference, images, eye_views(hmd, run.pose));
+        if (run.knob == TradeoffKnob::Shafts)
+            luminance_error_split(reference, images, slot->result.structured_rmse, slot->result.noise_rmse);
+        if (run.knob == TradeoffKnob::Ao) {
+            slot->result.hdr_rmse = slot->result.error.rmse;
+            slot->result.error = obscurance_error(reference, images, slot->result);
+            slot->result.render_work_ms = render_work_ms(slot->result);
         }
         results.push_back(slot->result);
         slot.reset();  // frees its images and shadow maps before the next read-back
@@ -685,6 +781,20 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
                                                                                 : std::max(1, f.samples / (f.block * f.block))},
                        {"structured_rmse", m.structured_rmse}, {"noise_rmse", m.noise_rmse}};
         if (const auto& d = m.inter_eye)
+            j["inter_eye"] = {{"rmse", d->rmse}, {"matched_pixels", d->matched}, {"geometry_pixels", d->geometry}};
+    } else if (knob == TradeoffKnob::Ao) {
+        const AoEffect& a = *m.setting.ao;
+        const double forward = m.pass_gpu_ms.count("forward") ? m.pass_gpu_ms.at("forward") : 0.0;
+        j["ao"] = {{"samples", a.samples}, {"block", a.block}, {"pattern", pattern_name(a.pattern)},
+                   {"scale", 1.0 / a.divisor}, {"method", a.method == AoMethod::Raymarch ? "raymarch" : "containment"},
+                   {"radius_m", a.radius_m}, {"alpha", a.alpha},
+                   {"samples_per_pixel", std::max(1, a.samples / (a.block * a.block))},
+                   {"structured_rmse", m.structured_rmse}, {"noise_rmse", m.noise_rmse},
+                   {"render_work_ms", m.render_work_ms},
+                   {"cost_over_forward", forward > 0.0 ? m.cost_ms / forward : 0.0},
+                   {"cost_over_render_work", m.render_work_ms > 0.0 ? m.cost_ms / m.render_work_ms : 0.0},
+                   {"hdr_rmse", m.hdr_rmse}};
+        if (const auto& d = m.inter_eye)  // on the HDR images
             j["inter_eye"] = {{"rmse", d->rmse}, {"matched_pixels", d->matched}, {"geometry_pixels", d->geometry}};
     } else if (knob == TradeoffKnob::Resolution) {
         j["relative_scale"] = m.setting.relative_scale;

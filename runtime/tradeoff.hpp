@@ -25,9 +25,9 @@ namespace vk {
 class VulkanContext;
 }
 
-enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing, Foveation, Shafts };
+enum class TradeoffKnob { Shadows, Ibl, ShadingRate, Bloom, Dof, MotionBlur, Resolution, Antialiasing, Foveation, Shafts, Ao };
 // "shadows", "ibl", "shading_rate", "bloom", "dof", "motion_blur", "resolution",
-// "antialiasing", "foveation", "shafts"; else InputError
+// "antialiasing", "foveation", "shafts", "ao"; else InputError
 TradeoffKnob parse_tradeoff_knob(const std::string& text);
 const char* to_string(TradeoffKnob knob);
 
@@ -45,6 +45,9 @@ struct TradeoffSetting {
     std::optional<MotionBlurEffect> motion_blur;
     // Shafts: replaces the scene's effects.shafts (samples, block, pattern, scale).
     std::optional<ShaftsEffect> shafts;
+    // Ao: replaces the scene's effects.ao (samples, block, pattern, scale, method; R, α and
+    // the indirect light stay the scene's).
+    std::optional<AoEffect> ao;
     // Resolution: the render scale as a fraction of the run's --scale (the governor's
     // steps); the panel stays native, so images of every setting compare pixel for pixel.
     double relative_scale = 1.0;
@@ -115,11 +118,23 @@ struct SettingMeasurement {
     // Shafts: how far the two eyes disagree where they see the same surface
     // (runtime/inter_eye_difference.hpp); read against the reference's.
     std::optional<InterEyeDifference> inter_eye;
+    // Ao: the error is the obscurance's (1 − A in [0, 1], both eyes' render pixels; PSNR at
+    // peak 1, visible: |Δ| > kAoVisibleError); structured/noise split it like the shafts'.
+    // render_work_ms: the median GPU ms of every pass but the panel's (the frame's
+    // render-resolution work the AO passes are a share of).
+    double render_work_ms = 0.0;
+    double hdr_rmse = 0.0;  // Ao: the HDR image's RMSE against the reference's, kept for comparison
 };
+
+// Ao: an obscurance difference counts as visible above this (2 % of the ambient light:
+// Weber's fraction for luminance).
+constexpr double kAoVisibleError = 0.02;
 
 // The label of a shafts setting's series in the plot: full-size interleaved by M (a curve
 // over N), the other patterns and sizes by pattern and size (a curve over M).
 std::string shafts_series(const ShaftsEffect& shafts);
+// The same for an AO setting (the ray-march reference variant its own series).
+std::string ao_series(const AoEffect& ao);
 
 // Measures settings of one scene on one device. Every setting gets its own renderer, all
 // alive at once, and the frames go round-robin (one frame of each setting per round), so a

@@ -5,7 +5,9 @@
 // render/passes/block_sum_pass.hpp), one axis per pass (separable: 2M taps, not M²).
 // Input texels hold (x: an estimate times its weight, y: the weight; the light shafts'
 // march writes weight 1); the output holds the same sums over a window of M texels along
-// the axis. The window is the M texels around this one, shifted to stay inside the
+// the axis. All four channels are summed alike (an RGBA image — ambient obscurance's colour
+// bleeding — gets the same texels as the (value, weight) image of the same effect, so that
+// one's weight divides both; an RG image drops z and w). The window is the M texels around this one, shifted to stay inside the
 // rendered part, so it holds each residue mod M exactly once (as a fixed block would,
 // without the blocks' seams); after both axes every texel has each of the M² interleaved
 // sample sets once, and Σ x / Σ y is the estimate over all of them. A texel whose
@@ -29,7 +31,7 @@ layout(push_constant) uniform Params {
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray source;
 layout(set = 0, binding = 2) uniform sampler2DArray depth;
-layout(location = 0) out vec2 out_sum;
+layout(location = 0) out vec4 out_sum;
 
 float texel_depth(ivec2 texel, uint eye) {
     ivec2 pixel = fraction_pixel(texel, kDivisor, ivec2(params.render_extent) - 1);
@@ -44,11 +46,11 @@ void main() {
     int start = clamp(texel[axis] - (kBlock - 1) / 2, 0, max(span - kBlock, 0));
     int end = min(start + kBlock, span);
     float centre_depth = texel_depth(texel, eye);
-    vec2 sum = vec2(0.0);
+    vec4 sum = vec4(0.0);
     for (int i = start; i < end; ++i) {
         ivec2 at = texel;
         at[axis] = i;
-        vec2 value = texelFetch(source, ivec3(at, eye), 0).xy;
+        vec4 value = texelFetch(source, ivec3(at, eye), 0);
         if (i == texel[axis] || same_surface(texel_depth(at, eye), centre_depth, params.same_fraction)) sum += value;
     }
     out_sum = sum;

@@ -20,6 +20,35 @@ layout(location = 6) in vec3 in_vertex_specular;
 
 layout(location = 0) out vec4 out_color;
 
+// Ambient obscurance (render/passes/ao_pass.hpp, docs/rendering.md "Ambient obscurance"):
+// the accessibility A of this pixel's surface, (A, weight) at the render size; only the
+// ambient (image-based) term is multiplied by it. AO_INDIRECT 1: the digest's cheap
+// indirect I ≈ L_r·(1 − A) solved with L_r = a(E·A + I): L_r = a·E·A / (1 − a(1 − A)), the
+// sum of all bounces between surfaces of this albedo; per channel, the denominator kept
+// above 1e-3 (a white surface fully enclosed would otherwise divide 0 by 0). AO_INDIRECT 2:
+// colour bleeding, the occluders' previous-frame colour I (ao_bleeding, summed over the
+// same texels as A, so A's weight divides it), and for the disoccluded share of the
+// occluded samples (no history there) the cheap indirect in proportion.
+layout(constant_id = 8) const bool SCENE_HAS_AO = false;
+layout(constant_id = 9) const uint AO_INDIRECT = 0u;  // 0 none, 1 cheap, 2 bleeding
+layout(set = 0, binding = 8) uniform sampler2DArray ambient_accessibility;
+layout(set = 0, binding = 9) uniform sampler2DArray ambient_bleeding;
+
+ivec3 ao_texel() { return ivec3(ivec2(gl_FragCoord.xy), gl_ViewIndex + draw.eye_base); }
+
+// (A, the block sum's weight)
+vec2 accessibility() {
+    if (!SCENE_HAS_AO) return vec2(1.0);
+    vec2 v = texelFetch(ambient_accessibility, ao_texel(), 0).xy;
+    float a = v.y > 0.0 ? v.x / v.y : 1.0;
+    return vec2(isnan(a) ? 1.0 : clamp(a, 0.0, 1.0), max(v.y, 1e-6));
+}
+
+vec3 cheap_indirect_gain(vec3 albedo, float a) {
+    vec3 bounce = clamp(albedo, 0.0, 1.0) * (1.0 - a);
+    return a * bounce / max(1.0 - bounce, vec3(1e-3));
+}
+
 vec4 fetch_at(int index, sampler2D tex, vec2 uv, vec4 fallback) {
     return index < 0 ? fallback : texture(tex, uv);
 }
@@ -98,7 +127,18 @@ void main() {
         vec3 n = shading_normal(m, gl_FrontFacing);
         // GGX models only (metallic-roughness, PBS); the material switch is uniform per draw.
         if (SPECULAR_AA && m.textures1.z != 0 && s.model <= MODEL_PBS) s.roughness = specular_aa_roughness(s.roughness, n);
-        lit = shade(s, in_world, n, v, occlusion);
+        vec2 ao = accessibility();
+        float a = ao.x;
+        lit = shade(s, in_world, n, v, occlusion * a);
+        if (SCENE_HAS_AO && AO_INDIRECT != 0u && !ablated(ABLATE_IBL)) {
+            vec3 cheap = environment_reflected(s, n, v).diffuse * occlusion * cheap_indirect_gain(surface_diffuse_color(s), a);
+            if (AO_INDIRECT == 1u) {
+                lit.diffuse += cheap;
+            } else {
+                vec4 b = max(texelFetch(ambient_bleeding, ao_texel(), 0) / ao.y, vec4(0.0));
+                lit.diffuse += occlusion * b.rgb + cheap * clamp(b.a / max(1.0 - a, 1e-3), 0.0, 1.0);
+            }
+        }
     }
     vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, emissive_texture, vec4(1.0)).rgb;
     vec3 color = surface_diffuse_color(s) * lit.diffuse + lit.specular + emissive;

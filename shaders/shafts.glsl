@@ -1,6 +1,7 @@
 // Light shafts (section 4.5 of the algorithms digest; render/passes/shafts_pass.hpp): what
 // the march (shafts.frag), the depth-aware block sum (block_sum.frag) and the merge into
-// the HDR image (shafts_apply.frag) agree on. Needs frame.glsl.
+// the HDR image (shafts_apply.frag) agree on; ambient obscurance (ao.frag, ao_upsample.frag,
+// render/passes/ao_pass.hpp) uses the same helpers. Needs frame.glsl.
 
 // A texel of an image at 1/D of the render size per axis stands for render pixel D·t + D/2
 // (the middle of its D×D footprint; t itself at D = 1): the march starts at that pixel's
@@ -41,4 +42,44 @@ float linear_depth(uint eye, float z, float far_m) {
 }
 bool same_surface(float depth_a, float depth_b, float fraction) {
     return abs(depth_a - depth_b) <= fraction * max(depth_a, depth_b);
+}
+
+// x / y of a (value · weight, weight) texel of an interleaved estimate at 1/D size,
+// upsampled to a render pixel depth-aware: the bilinear weights of the four nearest texels,
+// each only if its representative pixel sees this pixel's surface, else the texel of the
+// nearest depth alone, so nothing leaks across a silhouette from the surface behind or in
+// front. `extent`: the rendered part of the estimate's image.
+float estimate_of(sampler2DArray estimates, ivec2 texel, uint eye) {
+    vec2 v = texelFetch(estimates, ivec3(texel, eye), 0).xy;
+    return v.y > 0.0 ? v.x / v.y : 0.0;
+}
+float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 pixel, float pixel_depth, uint eye,
+                         int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
+    if (divisor == 1) return estimate_of(estimates, pixel, eye);
+    ivec2 last_texel = extent - 1;
+    ivec2 last_pixel = render_extent - 1;
+    vec2 f = (vec2(pixel) - float(divisor / 2)) / float(divisor);
+    ivec2 base = ivec2(floor(f));
+    vec2 w = f - vec2(base);
+    float sum = 0.0;
+    float total = 0.0;
+    float nearest = 0.0;
+    float nearest_gap = 1e30;
+    for (int i = 0; i < 4; ++i) {
+        ivec2 corner = ivec2(i & 1, i >> 1);
+        ivec2 texel = clamp(base + corner, ivec2(0), last_texel);
+        float weight = (corner.x == 1 ? w.x : 1.0 - w.x) * (corner.y == 1 ? w.y : 1.0 - w.y);
+        float d = linear_depth(eye, texelFetch(depth, ivec3(fraction_pixel(texel, divisor, last_pixel), eye), 0).r, far_m);
+        float value = estimate_of(estimates, texel, eye);
+        float gap = abs(d - pixel_depth);
+        if (gap < nearest_gap) {
+            nearest_gap = gap;
+            nearest = value;
+        }
+        if (same_surface(d, pixel_depth, same_fraction)) {
+            sum += weight * value;
+            total += weight;
+        }
+    }
+    return total > 1e-6 ? sum / total : nearest;
 }

@@ -7,10 +7,8 @@
 // exact per render pixel (s from its own depth), and so is the phase: Henyey–Greenstein
 // with g for this pixel's own direction against the sunlight. T_lit = x / y of the march's
 // lit-transmittance image (shafts.frag; after the block sum, the full estimate), at 1/D
-// size upsampled depth-aware: the bilinear weights of the four nearest texels, each only
-// if its representative pixel sees this pixel's surface (shafts.glsl), else the texel of
-// the nearest depth alone, so no light leaks across a silhouette from the surface behind
-// or in front.
+// size upsampled depth-aware (shafts.glsl upsampled_estimate), so no light leaks across a
+// silhouette from the surface behind or in front.
 #include "frame.glsl"
 #include "tonemap.glsl"
 #include "shafts.glsl"
@@ -34,45 +32,9 @@ layout(set = 0, binding = 2) uniform sampler2DArray depth;
 layout(set = 0, binding = 3) uniform sampler2DArray lit_transmittance;  // (Σ, weight)
 layout(location = 0) out vec4 out_color;
 
-float estimate(ivec2 texel, uint eye) {
-    vec2 v = texelFetch(lit_transmittance, ivec3(texel, eye), 0).xy;
-    return v.y > 0.0 ? v.x / v.y : 0.0;
-}
-
 float henyey_greenstein(float cos_theta, float g) {
     float d = max(1.0 + g * g - 2.0 * g * cos_theta, 1e-6);
     return (1.0 - g * g) / (4.0 * PI * d * sqrt(d));
-}
-
-float upsampled(ivec2 pixel, float pixel_depth, uint eye) {
-    if (kDivisor == 1) return estimate(pixel, eye);
-    ivec2 last_texel = ivec2(params.extent) - 1;
-    ivec2 last_pixel = ivec2(params.render_extent) - 1;
-    vec2 f = (vec2(pixel) - float(kDivisor / 2)) / float(kDivisor);
-    ivec2 base = ivec2(floor(f));
-    vec2 w = f - vec2(base);
-    float sum = 0.0;
-    float total = 0.0;
-    float nearest = 0.0;
-    float nearest_gap = 1e30;
-    for (int i = 0; i < 4; ++i) {
-        ivec2 corner = ivec2(i & 1, i >> 1);
-        ivec2 texel = clamp(base + corner, ivec2(0), last_texel);
-        float weight = (corner.x == 1 ? w.x : 1.0 - w.x) * (corner.y == 1 ? w.y : 1.0 - w.y);
-        float d = linear_depth(eye, texelFetch(depth, ivec3(fraction_pixel(texel, kDivisor, last_pixel), eye), 0).r,
-                               params.far_m);
-        float value = estimate(texel, eye);
-        float gap = abs(d - pixel_depth);
-        if (gap < nearest_gap) {
-            nearest_gap = gap;
-            nearest = value;
-        }
-        if (same_surface(d, pixel_depth, params.same_fraction)) {
-            sum += weight * value;
-            total += weight;
-        }
-    }
-    return total > 1e-6 ? sum / total : nearest;
 }
 
 void main() {
@@ -85,6 +47,8 @@ void main() {
     Light sun = frame.lights[params.light];
     vec3 irradiance = sun.color_intensity.rgb * sun.color_intensity.w;
     float phase = henyey_greenstein(dot(normalize(sun.direction_range.xyz), -ray.direction), params.g);
-    vec3 in_scattered = params.sigma_s * phase * irradiance * upsampled(pixel, linear_depth(eye, z, params.far_m), eye);
+    float lit = upsampled_estimate(lit_transmittance, depth, pixel, linear_depth(eye, z, params.far_m), eye, kDivisor,
+                                   ivec2(params.extent), ivec2(params.render_extent), params.far_m, params.same_fraction);
+    vec3 in_scattered = params.sigma_s * phase * irradiance * lit;
     out_color = vec4(sanitize_radiance(surface * exp(-params.sigma_t * ray.distance) + in_scattered), source.a);
 }

@@ -23,7 +23,7 @@ BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, 
                            const BlockSumConfig& config, Axis axis)
     : FullscreenPass(ctx, frame, block_sum_frag_spv,
                      FullscreenConfig{{FullscreenInput{config.input, VK_NULL_HANDLE, true},
-                                       FullscreenInput{"depth", VK_NULL_HANDLE, true}},
+                                       FullscreenInput{config.depth, VK_NULL_HANDLE, true}},
                                       sizeof(BlockSumPush),
                                       {uint32_t(config.block), axis == Axis::Y ? 1u : 0u, uint32_t(config.divisor)},
                                       {}}),
@@ -32,7 +32,7 @@ BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, 
 
 PassIO BlockSumPass::declare() const {
     PassIO io;
-    io.sampled = {config_.input, "depth"};
+    io.sampled = {config_.input, config_.depth};
     GraphImageDesc desc{config_.format, SizeClass::Render, 2};
     desc.divisor = uint32_t(config_.divisor);
     io.color.push_back({config_.output, desc, std::nullopt});  // every rendered texel is written

@@ -3,7 +3,7 @@
 // docs/rendering.md, "Light shafts"): one axis of the separable M×M sum of (value, weight)
 // texels, depth-aware so it does not sum across silhouettes (shaders/block_sum.frag).
 // Two of them (X then Y) turn each texel's N/M² subset into the full N-sample estimate,
-// Σ value / Σ weight. For any interleaved screen effect: light shafts now, obscurance later.
+// Σ value / Σ weight. For any interleaved screen effect: light shafts, ambient obscurance.
 #include "render/passes/fullscreen_pass.hpp"
 
 namespace parallax {
@@ -20,6 +20,7 @@ struct BlockSumConfig {
     int divisor = 1;  // the images are 1/divisor of the render size per axis
     float far_m = 100.0f;  // depths beyond (and the sky) count as this far
     VkFormat format = VK_FORMAT_R16G16_SFLOAT;  // (value, weight)
+    std::string depth = "depth";  // the render-size depth the silhouettes are found in
 };
 
 class BlockSumPass final : public FullscreenPass {

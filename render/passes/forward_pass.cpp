@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "render/ibl/environment_lighting.hpp"
+#include "render/passes/ao_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/spot_shadow_pass.hpp"
 #include "render/vk/check.hpp"
@@ -61,6 +62,8 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
         {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // shadow cascades (depth array)
         {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // spot-light shadow map (depth 2D)
         {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // Phong pre-convolved cube
+        {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // ambient obscurance (ao_pass.hpp)
+        {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},  // its colour bleeding
     };
     frame_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
@@ -78,6 +81,8 @@ ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const Scene
     spot_shadowed_ = shadowed_spot_light(scene).has_value();
     if (!shadowed_) shadow_standin_ = make_shadow_standin(5, 2);
     if (!spot_shadowed_) spot_shadow_standin_ = make_shadow_standin(6, 1);
+    ao_standin_ = make_shadow_standin(8, 2);
+    bleeding_standin_ = make_shadow_standin(9, 2);
     const VkDescriptorSetLayout sets[] = {frame_layout_, gpu.set_layout()};
     layout_ = vk::make_pipeline_layout(device, sets, sizeof(ForwardPushConstants));
 }
@@ -97,6 +102,8 @@ PassIO ForwardPass::declare() const {
     PassIO io;
     if (shadowed_) io.sampled.push_back(kShadowMapImage);
     if (spot_shadowed_) io.sampled.push_back(kSpotShadowMapImage);
+    if (ao_) io.sampled.push_back(kAoImage);
+    if (ao_ && ao_->indirect == AoIndirect::Bleeding) io.sampled.push_back(kAoBleedingImage);
     io.color.push_back({target_.color, {kHdrColorFormat, SizeClass::Render, 2, target_.fixed_extent},
                         std::array<float, 4>{0, 0, 0, 1}});
     // reverse-Z: far = 0
@@ -111,6 +118,9 @@ void ForwardPass::prepare(const PassSetup& setup) {
     if (spot_shadowed_)
         vk::write_image_descriptor(ctx_.device(), frame_set_, 6, 0, setup.sampled.at(kSpotShadowMapImage),
                                    shadow_sampler_);
+    if (ao_) vk::write_image_descriptor(ctx_.device(), frame_set_, 8, 0, setup.sampled.at(kAoImage), shadow_sampler_);
+    if (ao_ && ao_->indirect == AoIndirect::Bleeding)
+        vk::write_image_descriptor(ctx_.device(), frame_set_, 9, 0, setup.sampled.at(kAoBleedingImage), shadow_sampler_);
     if (setup.view_mask == view_mask_ && setup.samples == samples_) return;
     view_mask_ = setup.view_mask;
     samples_ = setup.samples;
@@ -139,7 +149,8 @@ void ForwardPass::prepare(const PassSetup& setup) {
     // only; all in shaders/material.glsl), 4 SCENE_LIGHT_COUNT (shaders/shading.glsl: a
     // constant light loop, the count FrameResources::set_lights writes), 6
     // ALPHA_TO_COVERAGE (masked materials' alpha becomes sample coverage: only with MSAA),
-    // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top).
+    // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top), 8 SCENE_HAS_AO
+    // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag).
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
@@ -147,7 +158,8 @@ void ForwardPass::prepare(const PassSetup& setup) {
         alpha_mask && scene_.antialiasing.alpha_to_coverage && setup.samples != VK_SAMPLE_COUNT_1_BIT;
     desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials()),
                            uint32_t(alpha_mask), light_count, ablation_, uint32_t(alpha_to_coverage),
-                           uint32_t(scene_.antialiasing.specular)};
+                           uint32_t(scene_.antialiasing.specular), uint32_t(ao_.has_value()),
+                           ao_ ? uint32_t(ao_->indirect) : 0u};  // AoIndirect: 0 none, 1 cheap, 2 bleeding
     VkDevice device = ctx_.device();
     desc.alpha_to_coverage = alpha_to_coverage;  // opaque materials write alpha 1: full coverage
     opaque_ = vk::make_graphics_pipeline(device, desc);

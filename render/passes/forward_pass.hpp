@@ -11,6 +11,7 @@
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/roofline.hpp"
+#include "render/scene/effects.hpp"
 #include "render/scene_gpu.hpp"
 
 namespace parallax {
@@ -49,6 +50,10 @@ class ForwardPass final : public RenderPass {
 public:
     ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
                 uint32_t ablation = 0, ForwardTarget target = {});
+
+    // Multiplies the ambient term by ambient obscurance (render/passes/ao_pass.hpp, kAoImage)
+    // from the next compile on; call before the graph compiles.
+    void read_obscurance(const AoEffect& ao) { ao_ = ao; }
 
     std::string name() const override { return target_.pass; }
     PassIO declare() const override;
@@ -98,6 +103,9 @@ private:
     bool spot_shadowed_ = false;       // the scene has a shadow-casting spot light
     vk::Image spot_shadow_standin_;    // 1×1 stand-in for the spot shadow map otherwise
     vk::Handle<VkSampler> shadow_sampler_;
+    std::optional<AoEffect> ao_;       // with ambient obscurance
+    vk::Image ao_standin_;             // bound without it (never read: SCENE_HAS_AO off)
+    vk::Image bleeding_standin_;       // bound without colour bleeding (never read)
 };
 
 }  // namespace parallax

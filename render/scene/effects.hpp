@@ -61,6 +61,29 @@ struct ShaftsEffect {
     int divisor = 1;   // the march's resolution: 1, 2 or 4 (scale 1, ½, ¼ per axis)
 };
 
+// Ambient obscurance and indirect light (section 4.6 of the algorithms digest;
+// render/passes/ao_pass.hpp): only with this block does the frame get the depth prepass
+// and the obscurance passes. The sampling knobs are the light shafts' (pattern, M, scale).
+enum class AoIndirect {
+    None,      // the ambient term times the accessibility only
+    Cheap,     // + the digest's I ≈ L_r·(1 − O): no colour bleeding
+    Bleeding,  // + the previous frame's colour where the test says occluded
+};
+enum class AoMethod {
+    Containment,  // random points in the sphere of radius R, behind the depth buffer?
+    Raymarch,     // coarse steps + binary search along each direction (the reference)
+};
+struct AoEffect {
+    float radius_m = 0.5f;  // R
+    float alpha = 1.0f;     // μ(d) = (d/R)^α
+    int samples = 16;       // N
+    int block = 4;          // M
+    ShaftsPattern pattern = ShaftsPattern::Interleaved;
+    int divisor = 1;        // 1, 2 or 4 (scale 1, ½, ¼ per axis)
+    AoIndirect indirect = AoIndirect::None;
+    AoMethod method = AoMethod::Containment;
+};
+
 struct Effects {
     std::optional<TonemapEffect> tonemap;
     std::optional<BloomEffect> bloom;
@@ -68,6 +91,7 @@ struct Effects {
     std::optional<DofEffect> dof;
     std::optional<MotionBlurEffect> motion_blur;
     std::optional<ShaftsEffect> shafts;
+    std::optional<AoEffect> ao;
 };
 
 }  // namespace parallax

@@ -187,6 +187,7 @@ private:
             boolean(e, "head_motion", blur.head_motion);
         });
         fx.shafts = effect<ShaftsEffect>(o, "shafts", [&](strict::Object& e, ShaftsEffect& shafts) { read_shafts(e, shafts); });
+        fx.ao = effect<AoEffect>(o, "ao", [&](strict::Object& e, AoEffect& ao) { read_ao(e, ao); });
         o.finish();
         return fx;
     }
@@ -195,18 +196,51 @@ private:
     void read_shafts(strict::Object& e, ShaftsEffect& shafts) const {
         integer(e, "samples", shafts.samples, 1, 1024);
         integer(e, "block", shafts.block, 1, 8);
+        sample_pattern(e, shafts.pattern);
+        fraction_scale(e, shafts.divisor);
+    }
+
+    // Ambient obscurance (render/passes/ao_pass.hpp).
+    void read_ao(strict::Object& e, AoEffect& ao) const {
+        number(e, "radius_m", ao.radius_m, 1e-4, 1e3);
+        number(e, "alpha", ao.alpha, 1e-3, 1e3);
+        integer(e, "samples", ao.samples, 1, 1024);
+        integer(e, "block", ao.block, 1, 8);
+        sample_pattern(e, ao.pattern);
+        fraction_scale(e, ao.divisor);
+        if (const json* i = e.optional("indirect")) {
+            const std::string& indirect = strict::string(*i, source_, e.path("indirect"));
+            if (indirect == "none") ao.indirect = AoIndirect::None;
+            else if (indirect == "cheap") ao.indirect = AoIndirect::Cheap;
+            else if (indirect == "bleeding") ao.indirect = AoIndirect::Bleeding;
+            else strict::fail(source_, e.path("indirect"), "expected \"none\", \"cheap\" or \"bleeding\"");
+        }
+        if (const json* m = e.optional("method")) {
+            const std::string& method = strict::string(*m, source_, e.path("method"));
+            if (method == "containment") ao.method = AoMethod::Containment;
+            else if (method == "raymarch") ao.method = AoMethod::Raymarch;
+            else strict::fail(source_, e.path("method"), "expected \"containment\" or \"raymarch\"");
+        }
+    }
+
+    // The interleaved-sampling pattern of a screen effect (shafts, ao).
+    void sample_pattern(strict::Object& e, ShaftsPattern& out) const {
         if (const json* p = e.optional("pattern")) {
             const std::string& pattern = strict::string(*p, source_, e.path("pattern"));
-            if (pattern == "interleaved") shafts.pattern = ShaftsPattern::Interleaved;
-            else if (pattern == "independent") shafts.pattern = ShaftsPattern::Independent;
-            else if (pattern == "identical") shafts.pattern = ShaftsPattern::Identical;
+            if (pattern == "interleaved") out = ShaftsPattern::Interleaved;
+            else if (pattern == "independent") out = ShaftsPattern::Independent;
+            else if (pattern == "identical") out = ShaftsPattern::Identical;
             else strict::fail(source_, e.path("pattern"), "expected \"interleaved\", \"independent\" or \"identical\"");
         }
+    }
+
+    // A screen effect's resolution, "scale": 1, 0.5 or 0.25 → divisor 1, 2, 4.
+    void fraction_scale(strict::Object& e, int& divisor) const {
         if (const json* sc = e.optional("scale")) {
             const double scale = strict::number(*sc, source_, e.path("scale"));
-            if (scale == 1.0) shafts.divisor = 1;
-            else if (scale == 0.5) shafts.divisor = 2;
-            else if (scale == 0.25) shafts.divisor = 4;
+            if (scale == 1.0) divisor = 1;
+            else if (scale == 0.5) divisor = 2;
+            else if (scale == 0.25) divisor = 4;
             else strict::fail(source_, e.path("scale"), "expected 1, 0.5 or 0.25");
         }
     }

@@ -111,6 +111,9 @@ const char* cost_metric(TradeoffKnob knob) {
         case TradeoffKnob::Foveation:
             return "median of every pass's GPU ms per frame (both inset passes included; the panel passes at native size)";
         case TradeoffKnob::Shafts: return "median of shafts + shafts_sum_x + shafts_sum_y + shafts_apply GPU ms per frame";
+        case TradeoffKnob::Ao:
+            return "median of ao_depth + ao + ao_sum_x + ao_sum_y + ao_upsample GPU ms per frame; cost_over_forward and "
+                   "cost_over_render_work: its ratio to the forward pass and to every pass at render resolution, same frames";
         case TradeoffKnob::Shadows:
         case TradeoffKnob::ShadingRate: break;
     }
@@ -120,6 +123,9 @@ const char* cost_metric(TradeoffKnob knob) {
 const char* error_images(TradeoffKnob knob) {
     if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Foveation)
         return "both eyes' panel images (sRGB-decoded to linear RGB), native panel: render sizes differ";
+    if (knob == TradeoffKnob::Ao)
+        return "both eyes' obscurance 1 - A in [0, 1] (the image the forward pass reads), render resolution; "
+               "rmse over every pixel, psnr at peak 1, visible: |error| > 0.02; hdr_rmse: the HDR image's";
     if (knob == TradeoffKnob::Antialiasing)
         return "both eyes' display images (after the post filter, sRGB-decoded to linear RGB), render resolution; the "
                "reference's 4x4 supersampled pixels averaged; the last frame of the slow turn";
@@ -200,6 +206,7 @@ std::string series(const TradeoffSetting& s) {
     if (s.bloom) return s.bloom->importance_sampled ? "importance-sampled taps" : "uniform taps";
     if (s.antialiasing) return std::to_string(s.antialiasing->msaa) + "x MSAA";
     if (s.shafts) return shafts_series(*s.shafts);
+    if (s.ao) return ao_series(*s.ao);
     return "";
 }
 
@@ -240,11 +247,13 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing || knob == TradeoffKnob::Foveation
                     ? "whole frame GPU ms (median)"
                 : knob == TradeoffKnob::Shafts ? "shafts passes GPU ms (median)"
+                : knob == TradeoffKnob::Ao     ? "ao passes GPU ms (median; depth prepass included)"
                                                : "shadow + forward GPU ms (median)";
-    if (knob == TradeoffKnob::Shafts) o.height = 780;  // 22 settings and 8 curves in the legend
+    if (knob == TradeoffKnob::Shafts || knob == TradeoffKnob::Ao) o.height = 780;  // 22+ settings, 8+ curves in the legend
     o.y_label = knob == TradeoffKnob::Resolution     ? "PSNR dB (peak 1, native panel, both eyes)"
                 : knob == TradeoffKnob::Antialiasing ? "PSNR dB (peak 1, display-linear, both eyes)"
                 : knob == TradeoffKnob::Foveation    ? "density-weighted PSNR dB (native panel)"
+                : knob == TradeoffKnob::Ao           ? "obscurance PSNR dB (peak 1, both eyes)"
                                                      : "PSNR dB (peak 1, HDR, both eyes)";
     return o;
 }
@@ -371,7 +380,7 @@ void register_tradeoff_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("tradeoff", "Cost and error of each setting of a quality knob, to JSON and a PNG curve");
     cmd->add_option("--scene", flags->scene, "Scene (default: the embedded scene)");
     cmd->add_option("--hmd", flags->hmd, "Headset profile (default: the default built-in)");
-    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel), antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn) foveation (inset x periphery scale against uniform scales, the eye images at --scale, density-weighted panel error) or shafts (light-shaft samples, interleaving block, pattern, scale)")->required();
+    cmd->add_option("--knob", flags->knob, "shadows (cascades, map size, PCF), ibl (pre-filter samples), shading_rate (per-vertex distance), bloom (taps, uniform vs importance-sampled), dof (gather samples), motion_blur (samples along the trail, of a head turn) resolution (the governor's render scales below --scale, compared at the native panel), antialiasing (each MSAA count the device has, specular AA, FXAA, against a 16-spp supersampled frame over a slow turn) foveation (inset x periphery scale against uniform scales, the eye images at --scale, density-weighted panel error) shafts (light-shaft samples, interleaving block, pattern, scale) or ao (ambient obscurance samples, interleaving block, pattern, scale, and the ray-march variant; obscurance error)")->required();
     cmd->add_option("--pose", flags->pose, "Head pose X,Y,Z,QX,QY,QZ,QW (default: framed on the scene)");
     cmd->add_option("--frames", flags->frames, "Measured frames per setting")->capture_default_str();
     cmd->add_option("--scale", flags->scale, "Render-resolution scale")->capture_default_str();

@@ -362,6 +362,53 @@ TEST_F(SceneFile, MediumAndShafts) {
     EXPECT_EQ(error_of(k), "scene.json: effects.shafts: light shafts need a \"medium\" in the scene");
 }
 
+// Ambient obscurance (render/passes/ao_pass.hpp): no block, no passes; every field checked.
+TEST_F(SceneFile, AmbientObscurance) {
+    json j = example();
+    EXPECT_FALSE(load_scene(write(j)).effects.ao) << "no effects.ao: no obscurance";
+    j["effects"] = json::parse(R"({"ao": {"radius_m": 0.25, "alpha": 2.5, "samples": 32, "block": 2,
+        "pattern": "independent", "scale": 0.5, "indirect": "cheap", "method": "raymarch"}})");
+    const Scene scene = load_scene(write(j));
+    ASSERT_TRUE(scene.effects.ao);
+    const AoEffect& a = *scene.effects.ao;
+    EXPECT_FLOAT_EQ(a.radius_m, 0.25f);
+    EXPECT_FLOAT_EQ(a.alpha, 2.5f);
+    EXPECT_EQ(a.samples, 32);
+    EXPECT_EQ(a.block, 2);
+    EXPECT_EQ(a.pattern, ShaftsPattern::Independent);
+    EXPECT_EQ(a.divisor, 2);
+    EXPECT_EQ(a.indirect, AoIndirect::Cheap);
+    EXPECT_EQ(a.method, AoMethod::Raymarch);
+    j["effects"] = json::parse(R"({"ao": {}})");
+    const AoEffect d = *load_scene(write(j)).effects.ao;
+    EXPECT_FLOAT_EQ(d.radius_m, 0.5f);
+    EXPECT_FLOAT_EQ(d.alpha, 1.0f);
+    EXPECT_EQ(d.samples, 16);
+    EXPECT_EQ(d.block, 4);
+    EXPECT_EQ(d.pattern, ShaftsPattern::Interleaved);
+    EXPECT_EQ(d.divisor, 1);
+    EXPECT_EQ(d.indirect, AoIndirect::None);
+    EXPECT_EQ(d.method, AoMethod::Containment);
+    j["effects"]["ao"]["indirect"] = "bleeding";
+    EXPECT_EQ(load_scene(write(j)).effects.ao->indirect, AoIndirect::Bleeding);
+
+    const std::vector<std::pair<std::string, json>> wrong = {
+        {"radius", 0.5},       {"radius_m", 0.0},  {"radius_m", -1},     {"radius_m", 1e4},   {"alpha", 0.0},
+        {"alpha", 1e4},        {"samples", 0},     {"samples", 2000},    {"samples", 1.5},    {"block", 16},
+        {"block", 0},          {"pattern", "blue"}, {"scale", 0.3},      {"indirect", "full"}, {"indirect", true},
+        {"method", "traced"},
+    };
+    for (const auto& [field, value] : wrong) {
+        json k = example();
+        k["effects"] = json::object({{"ao", json::object({{field, value}})}});
+        const std::string e = error_of(k);
+        EXPECT_EQ(e.rfind("scene.json: effects.ao." + field + ": ", 0), 0u) << field << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+    j["effects"]["ao"] = 1;
+    EXPECT_EQ(error_of(j).rfind("scene.json: effects.ao: ", 0), 0u) << error_of(j);
+}
+
 TEST_F(SceneFile, UnknownFieldsAndMissingRequired) {
     json j = example();
     j["ligths"] = json::array();

@@ -96,3 +96,7 @@ target_link_libraries(render_antialiasing_test PRIVATE parallax_render_testing)
 # Light shafts and the interleaved block sum (docs/rendering.md, "Light shafts").
 parallax_add_test(render_shafts_test shafts_test.cpp glare_testing.cpp)
 target_link_libraries(render_shafts_test PRIVATE parallax_render_testing)
+
+# Ambient obscurance and its indirect light (docs/rendering.md, "Ambient obscurance").
+parallax_add_test(render_ao_test ao_test.cpp glare_testing.cpp)
+target_link_libraries(render_ao_test PRIVATE parallax_render_testing)

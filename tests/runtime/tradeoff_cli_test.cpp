@@ -329,6 +329,35 @@ TEST(TradeoffCli, CurveWritesTheGovernorsLevelsFromTheMeasuredSettings) {
     }
 }
 
+TEST(TradeoffCli, TinyAoRunMeasuresTheObscuranceAgainstTheFullEstimate) {
+    const fs::path dir = fresh_dir("tradeoff_cli_ao");
+    const CliRun run = tiny_run(dir, scene("ao.json"), "ao");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json json = read_json(dir / "t.json");
+    EXPECT_EQ(json["knob"], "ao");
+    expect_reference_is_exact(json["reference"]);
+    EXPECT_EQ(json["reference"]["ao"]["samples"], 1024);
+    EXPECT_EQ(json["reference"]["ao"]["block"], 1);
+    ASSERT_EQ(json["settings"].size(), 2u);
+    for (const nlohmann::json& m : json["settings"]) {
+        expect_measurement(m);
+        for (const char* pass : {"ao_depth", "ao", "forward"}) EXPECT_TRUE(m["pass_gpu_ms"].contains(pass)) << pass;
+        EXPECT_GT(m["rmse"].get<double>(), 0.0) << "16 or 64 samples are not the 1024-sample reference";
+        EXPECT_LE(m["rmse"].get<double>(), 1.0) << "an obscurance error, in [0, 1]";
+        EXPECT_GT(m["ao"]["cost_over_forward"].get<double>(), 0.0);
+        EXPECT_GT(m["ao"]["cost_over_render_work"].get<double>(), 0.0);
+        EXPECT_LT(m["ao"]["cost_over_render_work"].get<double>(), 1.0);
+    }
+    // N = 16 then 64, both M = 1: more samples of the same estimate are nearer the reference.
+    expect_error_falls_toward_the_reference(json["settings"]);
+    EXPECT_TRUE(is_png(dir / "t.png"));
+}
+
+TEST(TradeoffCli, SceneWithoutAoIsRefusedForAo) {
+    const fs::path dir = fresh_dir("tradeoff_cli_no_ao");
+    expect_refused(dir, tiny_run(dir, scene("sun_shadows.json"), "ao"), "no effects.ao");
+}
+
 TEST(TradeoffCli, SceneWithoutShadowsIsRefused) {
     const fs::path dir = fresh_dir("tradeoff_cli_no_shadows");
     const fs::path file = dir / "unshadowed.json";

@@ -1,0 +1,150 @@
+#include "render/passes/ao_pass.hpp"
+
+#include <cstring>
+
+#include "render/passes/ao_depth_pass.hpp"
+#include "render/passes/block_sum_pass.hpp"
+#include "shaders/ao.frag.spv.h"
+#include "shaders/ao_bleeding.frag.spv.h"
+#include "shaders/ao_history.frag.spv.h"
+#include "shaders/ao_upsample.frag.spv.h"
+
+namespace parallax {
+namespace {
+
+// Mirrors `Params` in shaders/ao.frag.
+struct AoPush {
+    uint32_t eye_base;
+    float radius;
+    float alpha;
+    float inv_alpha;
+    float bias_radius;
+    float bias_depth;
+    float far_m;
+    uint32_t pad;
+    uint32_t render_extent[2];
+};
+
+// Mirrors `Params` in shaders/ao_upsample.frag.
+struct AoUpsamplePush {
+    uint32_t eye_base;
+    float far_m;
+    float same_fraction;
+    uint32_t pad;
+    uint32_t render_extent[2];
+    uint32_t extent[2];
+};
+
+template <class Push>
+std::vector<uint8_t> bytes_of(const Push& push) {
+    std::vector<uint8_t> bytes(sizeof push);
+    std::memcpy(bytes.data(), &push, sizeof push);
+    return bytes;
+}
+
+uint32_t pattern_id(ShaftsPattern pattern) {
+    switch (pattern) {
+        case ShaftsPattern::Interleaved: return 0;
+        case ShaftsPattern::Independent: return 1;
+        case ShaftsPattern::Identical: break;
+    }
+    return 2;
+}
+
+GraphImageDesc fraction_desc(int divisor) {
+    GraphImageDesc desc{kAoFormat, SizeClass::Render, 2};
+    desc.divisor = uint32_t(divisor);
+    return desc;
+}
+
+bool bleeding(const AoEffect& ao) { return ao.indirect == AoIndirect::Bleeding; }
+
+std::vector<FullscreenInput> ao_inputs(const AoEffect& ao) {
+    std::vector<FullscreenInput> inputs{FullscreenInput{kAoDepthImage, VK_NULL_HANDLE, true}};
+    if (bleeding(ao)) inputs.push_back(FullscreenInput{kAoHistoryImage, VK_NULL_HANDLE, true});
+    return inputs;
+}
+
+}  // namespace
+
+bool ao_block_sum(const AoEffect& ao) { return ao.pattern == ShaftsPattern::Interleaved && ao.block > 1; }
+
+std::string ao_sum_output(const AoEffect& ao) { return ao.divisor > 1 ? kAoEstimateImage : kAoImage; }
+
+std::string ao_pass_output(const AoEffect& ao) { return ao_block_sum(ao) ? kAoSamplesImage : ao_sum_output(ao); }
+
+AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao)
+    : FullscreenPass(ctx, frame,
+                     bleeding(ao) ? std::span<const uint32_t>(ao_bleeding_frag_spv) : std::span<const uint32_t>(ao_frag_spv),
+                     FullscreenConfig{ao_inputs(ao),
+                                      sizeof(AoPush),
+                                      {uint32_t(ao.samples), uint32_t(ao.block), pattern_id(ao.pattern),
+                                       uint32_t(ao.divisor), ao.method == AoMethod::Raymarch ? 1u : 0u},
+                                      {}}),
+      ao_(ao) {}
+
+PassIO AoPass::declare() const {
+    PassIO io;
+    io.sampled = {kAoDepthImage};
+    io.color.push_back({ao_pass_output(ao_), fraction_desc(ao_.divisor), std::nullopt});  // every texel is written
+    if (bleeding(ao_)) {
+        io.sampled.push_back(kAoHistoryImage);  // read before this frame's ao_history: the previous frame
+        io.color.push_back({ao_block_sum(ao_) ? kAoBleedSamplesImage : kAoBleedingImage,
+                            GraphImageDesc{kAoBleedingFormat, SizeClass::Render, 2}, std::nullopt});
+    }
+    return io;
+}
+
+std::vector<uint8_t> AoPass::push_constants(const PassContext& ctx) const {
+    return bytes_of(AoPush{ctx.eye_base, ao_.radius_m, ao_.alpha, 1.0f / ao_.alpha, kAoBiasRadius, kAoBiasDepth,
+                           kAoFarM, 0u, {ctx.render.width, ctx.render.height}});
+}
+
+AoHistoryPass::AoHistoryPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string color)
+    : FullscreenPass(ctx, frame, ao_history_frag_spv,
+                     FullscreenConfig{{FullscreenInput{std::move(color), VK_NULL_HANDLE, true},
+                                       FullscreenInput{"depth", VK_NULL_HANDLE, true}},
+                                      2 * sizeof(uint32_t),
+                                      {},
+                                      {}}) {}
+
+PassIO AoHistoryPass::declare() const {
+    PassIO io;
+    io.sampled = {input(), "depth"};
+    GraphImageDesc desc{kAoBleedingFormat, SizeClass::Render, 2};
+    desc.history = true;
+    io.color.push_back({kAoHistoryImage, desc, std::nullopt});
+    return io;
+}
+
+std::vector<uint8_t> AoHistoryPass::push_constants(const PassContext& ctx) const {
+    struct {
+        uint32_t eye_base;
+        float far_m;
+    } push{ctx.eye_base, kAoFarM};  // mirrors `Params` in shaders/ao_history.frag
+    return bytes_of(push);
+}
+
+AoUpsamplePass::AoUpsamplePass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao)
+    : FullscreenPass(ctx, frame, ao_upsample_frag_spv,
+                     FullscreenConfig{{FullscreenInput{kAoEstimateImage, VK_NULL_HANDLE, true},
+                                       FullscreenInput{kAoDepthImage, VK_NULL_HANDLE, true}},
+                                      sizeof(AoUpsamplePush),
+                                      {uint32_t(ao.divisor)},
+                                      {}}),
+      ao_(ao) {}
+
+PassIO AoUpsamplePass::declare() const {
+    PassIO io;
+    io.sampled = {kAoEstimateImage, kAoDepthImage};
+    io.color.push_back({kAoImage, fraction_desc(1), std::nullopt});
+    return io;
+}
+
+std::vector<uint8_t> AoUpsamplePass::push_constants(const PassContext& ctx) const {
+    const VkExtent2D estimate = fraction_of(ctx.render, uint32_t(ao_.divisor));
+    return bytes_of(AoUpsamplePush{ctx.eye_base, kAoFarM, kBlockSumSameSurface, 0u,
+                                   {ctx.render.width, ctx.render.height}, {estimate.width, estimate.height}});
+}
+
+}  // namespace parallax

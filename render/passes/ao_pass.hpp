@@ -1,0 +1,82 @@
+#pragma once
+// Ambient obscurance (section 4.6 of the algorithms digest; docs/rendering.md, "Ambient
+// obscurance"), on both eyes, before the forward pass, only with effects.ao in the scene:
+//   ao_depth      the depth prepass (ao_depth_pass.hpp) -> ao_depth
+//   ao            ao_depth -> the accessibility A (the digest's O(s); 1 − A is the
+//                 obscurance), containment test or ray march, each texel at its pattern's
+//                 samples, at 1/D size (shaders/ao.frag)
+//   ao_sum_x, ao_sum_y (block_sum_pass.hpp; interleaved with M > 1 only): the depth-aware
+//                 M×M block sum
+//   ao_upsample   (D > 1 only) depth-aware to the render size (shaders/ao_upsample.frag)
+// The last of them writes kAoImage, (A, weight) at the render size, which forward.frag
+// multiplies into the ambient (image-based) term only, with the scene's indirect light.
+// With indirect "bleeding" (scale 1 only) the ao pass (shaders/ao_bleeding.frag) also
+// writes the occluders' previous-frame colour, block-summed alike by ao_bleed_sum_x/_y
+// into kAoBleedingImage, and ao_history (shaders/ao_history.frag), after forward, keeps
+// this frame's colour and depth for the next frame.
+#include "render/passes/fullscreen_pass.hpp"
+#include "render/scene/effects.hpp"
+
+namespace parallax {
+
+constexpr const char* kAoSamplesImage = "ao_samples";   // the ao pass's, when the block sum follows
+constexpr const char* kAoEstimateImage = "ao_estimate"; // at 1/D, when the upsample follows
+constexpr const char* kAoImage = "ao_accessibility";    // (A, weight) at the render size: forward reads it
+constexpr VkFormat kAoFormat = VK_FORMAT_R16G16_SFLOAT;
+constexpr const char* kAoBleedSamplesImage = "ao_bleed_samples";  // the ao pass's, when the block sum follows
+constexpr const char* kAoBleedingImage = "ao_bleeding";  // (Σ L, disoccluded) per sample: forward reads it
+constexpr const char* kAoHistoryImage = "ao_history";    // the previous frame's (rgb, view depth)
+constexpr VkFormat kAoBleedingFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// Depths beyond (and the sky, reverse-Z 0) count as this far: past the 10 km the scenes reach.
+constexpr float kAoFarM = 1e5f;
+// A point counts as behind the depth buffer when it is more than max(kAoBiasRadius·R,
+// kAoBiasDepth·depth) behind: the reconstructed normal's and the depth's own error on a
+// flat surface (a 24-bit-like relative error of reverse-Z float is far below this).
+constexpr float kAoBiasRadius = 0.02f;
+constexpr float kAoBiasDepth = 2e-4f;
+
+// Whether the ao pass's output needs the block sum: interleaved with M > 1.
+bool ao_block_sum(const AoEffect& ao);
+// The image the ao pass writes: samples for the block sum, the 1/D estimate, or kAoImage.
+std::string ao_pass_output(const AoEffect& ao);
+// The image the block sum's Y pass writes (when there is one).
+std::string ao_sum_output(const AoEffect& ao);
+
+class AoPass final : public FullscreenPass {
+public:
+    AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao);
+
+    std::string name() const override { return "ao"; }
+    PassIO declare() const override;
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    AoEffect ao_;
+};
+
+// The forward colour and its view depth into the history image the next frame's
+// bleeding reads.
+class AoHistoryPass final : public FullscreenPass {
+public:
+    AoHistoryPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string color);
+
+    std::string name() const override { return "ao_history"; }
+    PassIO declare() const override;
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+};
+
+class AoUpsamplePass final : public FullscreenPass {
+public:
+    AoUpsamplePass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao);
+
+    std::string name() const override { return "ao_upsample"; }
+    PassIO declare() const override;
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    AoEffect ao_;
+};
+
+}  // namespace parallax
