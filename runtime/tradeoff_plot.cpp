@@ -8,7 +8,8 @@ namespace parallax {
 namespace {
 
 constexpr PlotColor kCurves[] = {{30, 90, 200, 255},  {20, 150, 60, 255},  {200, 120, 20, 255}, {140, 40, 170, 255},
-                                 {0, 160, 170, 255},  {220, 50, 120, 255}, {110, 110, 110, 255}, {150, 130, 0, 255}};
+                                 {0, 160, 170, 255},  {220, 50, 120, 255}, {110, 110, 110, 255}, {150, 130, 0, 255},
+                                 {120, 60, 20, 255}};
 constexpr PlotColor kPoint{210, 40, 40, 255};
 constexpr PlotColor kText{20, 20, 20, 255};
 constexpr int kTextScale = 2;
