@@ -115,7 +115,7 @@ struct SettingMeasurement {
     // Shafts: the luminance error split by scale (tradeoff.cpp error_split): what a 5×5
     // box filter keeps (structure: banding, blotches) and what it removes (pixel noise).
     double structured_rmse = 0.0, noise_rmse = 0.0;
-    // Shafts: how far the two eyes disagree where they see the same surface
+    // Shafts, Ao (on the HDR images): how far the two eyes disagree where they see the same surface
     // (runtime/inter_eye_difference.hpp); read against the reference's.
     std::optional<InterEyeDifference> inter_eye;
     // Ao: the error is the obscurance's (1 − A in [0, 1], both eyes' render pixels; PSNR at

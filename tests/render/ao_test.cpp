@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "base/input_error.hpp"
 #include "render/passes/ao_pass.hpp"
 #include "tests/render/camera_effects_testing.hpp"
 #include "tests/render/shadow_testing.hpp"
@@ -435,6 +436,25 @@ TEST_F(AoGraphTest, PassesOnlyWhenTheSceneAsks) {
     // ao_depth and ao run before forward.
     const auto at = [&](const char* pass) { return std::find(interleaved.begin(), interleaved.end(), pass); };
     EXPECT_LT(at("ao_sum_y"), at("forward"));
+}
+
+TEST_F(AoGraphTest, RefusedWithFoveationAndBleedingAtAFraction) {
+    // The inset would shade without obscurance: one line naming the scene, not a frame half-done.
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.foveation = FoveationChoice::Fixed;
+    const Scene scene = boxes_scene(AoEffect{});
+    try {
+        StereoRenderer renderer(ctx(), camera_test_hmd(kSize), scene, options);
+        ADD_FAILURE() << "foveation with effects.ao was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("ao_boxes: foveation: not supported with effects.ao"), std::string::npos) << e.what();
+    }
+    AoEffect bleeding = ao(16, 4, ShaftsPattern::Interleaved, 2);
+    bleeding.indirect = AoIndirect::Bleeding;
+    const Scene half = boxes_scene(bleeding);
+    options.foveation = FoveationChoice::Off;
+    EXPECT_THROW(StereoRenderer(ctx(), camera_test_hmd(kSize), half, options), InputError);
 }
 
 }  // namespace
