@@ -35,22 +35,6 @@ struct AoUpsamplePush {
     uint32_t extent[2];
 };
 
-template <class Push>
-std::vector<uint8_t> bytes_of(const Push& push) {
-    std::vector<uint8_t> bytes(sizeof push);
-    std::memcpy(bytes.data(), &push, sizeof push);
-    return bytes;
-}
-
-uint32_t pattern_id(ShaftsPattern pattern) {
-    switch (pattern) {
-        case ShaftsPattern::Interleaved: return 0;
-        case ShaftsPattern::Independent: return 1;
-        case ShaftsPattern::Identical: break;
-    }
-    return 2;
-}
-
 GraphImageDesc fraction_desc(int divisor) {
     GraphImageDesc desc{kAoFormat, SizeClass::Render, 2};
     desc.divisor = uint32_t(divisor);
@@ -78,7 +62,7 @@ AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffe
                      bleeding(ao) ? std::span<const uint32_t>(ao_bleeding_frag_spv) : std::span<const uint32_t>(ao_frag_spv),
                      FullscreenConfig{ao_inputs(ao),
                                       sizeof(AoPush),
-                                      {uint32_t(ao.samples), uint32_t(ao.block), pattern_id(ao.pattern),
+                                      {uint32_t(ao.samples), uint32_t(ao.block), pattern_constant(ao.pattern),
                                        uint32_t(ao.divisor), ao.method == AoMethod::Raymarch ? 1u : 0u},
                                       {}}),
       ao_(ao) {}
@@ -96,7 +80,7 @@ PassIO AoPass::declare() const {
 }
 
 std::vector<uint8_t> AoPass::push_constants(const PassContext& ctx) const {
-    return bytes_of(AoPush{ctx.eye_base, ao_.radius_m, ao_.alpha, 1.0f / ao_.alpha, kAoBiasRadius, kAoBiasDepth,
+    return push_bytes(AoPush{ctx.eye_base, ao_.radius_m, ao_.alpha, 1.0f / ao_.alpha, kAoBiasRadius, kAoBiasDepth,
                            kAoFarM, 0u, {ctx.render.width, ctx.render.height}});
 }
 
@@ -122,7 +106,7 @@ std::vector<uint8_t> AoHistoryPass::push_constants(const PassContext& ctx) const
         uint32_t eye_base;
         float far_m;
     } push{ctx.eye_base, kAoFarM};  // mirrors `Params` in shaders/ao_history.frag
-    return bytes_of(push);
+    return push_bytes(push);
 }
 
 AoUpsamplePass::AoUpsamplePass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao)
@@ -143,7 +127,7 @@ PassIO AoUpsamplePass::declare() const {
 
 std::vector<uint8_t> AoUpsamplePass::push_constants(const PassContext& ctx) const {
     const VkExtent2D estimate = fraction_of(ctx.render, uint32_t(ao_.divisor));
-    return bytes_of(AoUpsamplePush{ctx.eye_base, kAoFarM, kBlockSumSameSurface, 0u,
+    return push_bytes(AoUpsamplePush{ctx.eye_base, kAoFarM, kBlockSumSameSurface, 0u,
                                    {ctx.render.width, ctx.render.height}, {estimate.width, estimate.height}});
 }
 

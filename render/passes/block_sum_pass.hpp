@@ -5,6 +5,7 @@
 // Two of them (X then Y) turn each texel's N/M² subset into the full N-sample estimate,
 // Σ value / Σ weight. For any interleaved screen effect: light shafts, ambient obscurance.
 #include "render/passes/fullscreen_pass.hpp"
+#include "render/scene/effects.hpp"
 
 namespace parallax {
 
@@ -13,6 +14,17 @@ namespace parallax {
 // in-scattering grows about linearly with distance, so a neighbour 10 % nearer or farther
 // is at most ~10 % off, while a silhouette's jump is usually far more.
 constexpr float kBlockSumSameSurface = 0.1f;
+
+// The interleaved effects' (shafts, AO) sampling pattern as their shaders' specialisation
+// constant: 0 interleaved, 1 independent, 2 identical (shaders/shafts.glsl).
+constexpr uint32_t pattern_constant(ShaftsPattern pattern) {
+    switch (pattern) {
+        case ShaftsPattern::Interleaved: return 0;
+        case ShaftsPattern::Independent: return 1;
+        case ShaftsPattern::Identical: break;
+    }
+    return 2;
+}
 
 struct BlockSumConfig {
     std::string input, output;

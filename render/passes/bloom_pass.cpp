@@ -24,13 +24,6 @@ struct BlurPush {
     uint32_t render_extent[2];
 };
 
-template <typename T>
-std::vector<uint8_t> bytes_of(const T& value) {
-    std::vector<uint8_t> bytes(sizeof value);
-    std::memcpy(bytes.data(), &value, sizeof value);
-    return bytes;
-}
-
 GraphImageDesc bloom_desc() {
     GraphImageDesc desc{kGlareFormat, SizeClass::Render, 2};
     desc.divisor = kBloomDivisor;
@@ -64,7 +57,7 @@ PassIO BloomBrightPass::declare() const {
 }
 
 std::vector<uint8_t> BloomBrightPass::push_constants(const PassContext& ctx) const {
-    return bytes_of(BrightPush{ctx.eye_base, bloom_.threshold, tonemap_ ? tonemap_->key : 0.0f, 0,
+    return push_bytes(BrightPush{ctx.eye_base, bloom_.threshold, tonemap_ ? tonemap_->key : 0.0f, 0,
                                {ctx.render.width, ctx.render.height}});
 }
 
@@ -86,7 +79,7 @@ PassIO BloomBlurPass::declare() const {
 
 std::vector<uint8_t> BloomBlurPass::push_constants(const PassContext& ctx) const {
     const float strength = axis_ == Axis::Y ? bloom_.strength : 1.0f;
-    return bytes_of(BlurPush{ctx.eye_base, bloom_.sigma_deg, strength, 0, {ctx.render.width, ctx.render.height}});
+    return push_bytes(BlurPush{ctx.eye_base, bloom_.sigma_deg, strength, 0, {ctx.render.width, ctx.render.height}});
 }
 
 }  // namespace parallax

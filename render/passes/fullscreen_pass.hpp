@@ -4,6 +4,7 @@
 // eye (and whatever a subclass adds) in push constants. A subclass names itself, declares
 // its IO and brings its shader; one that draws geometry of its own (the lens mesh) adds its
 // vertex input and replaces the draw.
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -57,6 +58,13 @@ protected:
     void bind_variant(VkCommandBuffer cmd, size_t variant) const;
     // The push-constant bytes for one recording; the first 4 are the eye_base.
     virtual std::vector<uint8_t> push_constants(const PassContext& ctx) const;
+    // A push-constant struct (mirroring the shader's `Params`) as those bytes.
+    template <class Push>
+    static std::vector<uint8_t> push_bytes(const Push& push) {
+        std::vector<uint8_t> bytes(sizeof push);
+        std::memcpy(bytes.data(), &push, sizeof push);
+        return bytes;
+    }
 
 private:
     vk::VulkanContext& ctx_;

@@ -35,22 +35,6 @@ struct ShaftsApplyPush {
     uint32_t extent[2];
 };
 
-template <class Push>
-std::vector<uint8_t> bytes_of(const Push& push) {
-    std::vector<uint8_t> bytes(sizeof push);
-    std::memcpy(bytes.data(), &push, sizeof push);
-    return bytes;
-}
-
-uint32_t pattern_id(ShaftsPattern pattern) {
-    switch (pattern) {
-        case ShaftsPattern::Interleaved: return 0;
-        case ShaftsPattern::Independent: return 1;
-        case ShaftsPattern::Identical: break;
-    }
-    return 2;
-}
-
 }  // namespace
 
 std::optional<size_t> shafts_sun(const Scene& scene) {
@@ -75,7 +59,7 @@ ShaftsPass::ShaftsPass(vk::VulkanContext& ctx, const FrameResources& frame, cons
                      FullscreenConfig{{FullscreenInput{"depth", VK_NULL_HANDLE, true},
                                        FullscreenInput{kShadowMapImage, standin.view(), true}},
                                       sizeof(ShaftsPush),
-                                      {uint32_t(shafts.samples), uint32_t(shafts.block), pattern_id(shafts.pattern),
+                                      {uint32_t(shafts.samples), uint32_t(shafts.block), pattern_constant(shafts.pattern),
                                        uint32_t(shafts.divisor)},
                                       {}}),
       shadow_standin_(std::move(standin)),
@@ -95,7 +79,7 @@ PassIO ShaftsPass::declare() const {
 }
 
 std::vector<uint8_t> ShaftsPass::push_constants(const PassContext& ctx) const {
-    return bytes_of(ShaftsPush{ctx.eye_base, medium_.sigma_t, medium_.far_m, 0u, {ctx.render.width, ctx.render.height}});
+    return push_bytes(ShaftsPush{ctx.eye_base, medium_.sigma_t, medium_.far_m, 0u, {ctx.render.width, ctx.render.height}});
 }
 
 ShaftsApplyPass::ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene,
@@ -122,7 +106,7 @@ std::vector<uint8_t> ShaftsApplyPass::push_constants(const PassContext& ctx) con
     const VkExtent2D lit = fraction_of(ctx.render, uint32_t(shafts_.divisor));
     // Without a directional light nothing scatters into the ray: σ_s = 0 (light 0 is then never read).
     const float sigma_s = sun_ ? medium_.sigma_s : 0.0f;
-    return bytes_of(ShaftsApplyPush{ctx.eye_base, medium_.sigma_t, sigma_s, medium_.g, medium_.far_m,
+    return push_bytes(ShaftsApplyPush{ctx.eye_base, medium_.sigma_t, sigma_s, medium_.g, medium_.far_m,
                                     kBlockSumSameSurface, uint32_t(sun_.value_or(0)), 0u,
                                     {ctx.render.width, ctx.render.height}, {lit.width, lit.height}});
 }
