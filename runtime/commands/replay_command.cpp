@@ -56,6 +56,7 @@ SynthOptions default_trace_options() {
     return o;
 }
 
+constexpr int kMaxQualityCaptures = 400;
 constexpr int kThumbnailWidth = 320;  // both eyes side by side
 constexpr int kSheetColumns = 5;
 
@@ -240,6 +241,12 @@ double settled_scale(const std::vector<FrameRecord>& frames) {
 ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
     check_flags(flags);
     ReplayInputs inputs = load_replay_inputs(flags.spec);  // every input checked before the device starts
+    // The quality probe holds every captured panel pair until the run ends (about 10 MB at
+    // vive-90's native panel): an hour at the default interval would be tens of gigabytes.
+    if (flags.quality_error && inputs.seconds / flags.frames_every_s > kMaxQualityCaptures)
+        throw InputError("--quality-error: " + std::to_string(std::lround(inputs.seconds / flags.frames_every_s)) +
+                         " captures would be held in memory (at most " + std::to_string(kMaxQualityCaptures) +
+                         "); use a longer --frames-every or fewer --seconds");
     vk::VulkanContext ctx(context_options(flags.device));
     ReplaySession session(ctx, std::move(inputs));
     for (const auto* p : {&out.report, &out.plot, &out.timeline, &out.contact_sheet}) ensure_parent(*p);

@@ -248,6 +248,9 @@ TEST(ReplayCli, CurvesOfAnotherSceneAndALadderWithoutCurvesAreRefused) {
     const CliRun ladder = run_parallax("replay --ladder trade" + hmd, dir);
     EXPECT_EQ(ladder.exit_code, 2) << ladder.err;
     EXPECT_NE(ladder.err.find("--ladder"), std::string::npos) << ladder.err;
+    const CliRun many = run_parallax("replay --quality-error --frames-every 0.01" + hmd, dir);  // 1000 of the 10 s trace
+    EXPECT_EQ(many.exit_code, 2) << many.err;
+    EXPECT_NE(many.err.find("captures would be held in memory"), std::string::npos) << many.err;
     const CliRun follow = run_parallax("replay --quality-error --panel follow-scale" + hmd, dir);
     EXPECT_EQ(follow.exit_code, 2) << follow.err;
     EXPECT_NE(follow.err.find("--quality-error"), std::string::npos) << follow.err;
