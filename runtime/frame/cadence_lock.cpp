@@ -34,6 +34,17 @@ void CadenceLock::apply(int64_t frame_index, int divisor, std::string reason) {
 
 bool CadenceLock::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns, bool at_quality_floor,
                           int64_t one_refresh_budget_ns, int64_t period_ns) {
+    // Frames from above the floor (the governor's descent) say nothing of what the floor
+    // costs: the estimate restarts when the floor is reached, so the lock's divisor comes
+    // from the floor's own frames (a 60 ms start smoothed into them chose 1/4 for frames
+    // that fit 1/2, docs/frame-loop.md "Divisor lock").
+    if (at_quality_floor && !at_floor_) {
+        cost_ = {};
+        jitter_ = {};
+        over_ = false;
+        headroom_ = false;
+    }
+    at_floor_ = at_quality_floor;
     const int64_t dt = has_sample_time_ ? now_ns - last_sample_ns_ : 0;
     has_sample_time_ = true;
     last_sample_ns_ = now_ns;

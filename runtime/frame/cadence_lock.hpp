@@ -72,6 +72,7 @@ private:
     std::vector<CadenceChange> changes_;
     SmoothedValue cost_;
     SmoothedValue jitter_;  // mean absolute deviation from cost_
+    bool at_floor_ = false;  // the last frame ran at the quality floor
     bool has_sample_time_ = false;
     int64_t last_sample_ns_ = 0;
     bool over_ = false;

@@ -125,6 +125,22 @@ TEST(CadenceLock, LocksOnceTheGovernorsFloorIsStillTooSlow) {
     EXPECT_FALSE(r.frames.back().missed);
 }
 
+// The replay at native panel pixels (docs/performance.md, "Frame loop, idle"): frames of
+// 60 ms at full quality while the governor descends, then 15 ms at its floor. The lock must
+// decide on the floor's frames alone: 15 ms fits 1/2 (20.2 ms at 90 Hz). Smoothed across
+// the descent (cost and spread both still high 100 ms after it) it took 1/4 and, its
+// 1 s headroom hold restarted by every spike, never came back.
+TEST(CadenceLock, DecidesOnTheFloorsFramesNotOnTheDescentBeforeIt) {
+    CadenceLock lock;
+    const int64_t period = 11'111'111, budget = 9'111'111;
+    int64_t now = 0, index = 0;
+    for (; index < 20; ++index) lock.observe(index, now += 5 * period, (60 - 2 * index) * kMs, false, budget, period);
+    for (int k = 0; k < 40; ++k, ++index) lock.observe(index, now += 2 * period, 15 * kMs, true, budget, period);
+    ASSERT_EQ(lock.changes().size(), 2u);
+    EXPECT_EQ(lock.changes()[1].divisor, 2) << lock.changes()[1].reason;
+    EXPECT_EQ(lock.changes()[1].frame, 20 + 5) << "100 ms of the floor's frames, 22 ms apart";
+}
+
 TEST(CadenceLock, UnlocksOnlyAfterASustainedSecondOfHeadroom) {
     // 14 ms (locked to 1/2), then 7.5 ms: 82% of the 9.1 ms budget, inside the hysteresis
     // band (above the 78% unlock line, below the 92% lock line), then 5 ms.
