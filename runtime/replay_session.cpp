@@ -14,10 +14,7 @@
 #include "runtime/frame/measured_knob.hpp"
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/scene_setup.hpp"
-#include "runtime/antialiasing_knobs.hpp"
-#include "runtime/effect_knobs.hpp"
-#include "runtime/foveation_knobs.hpp"
-#include "runtime/shading_rate_knob.hpp"
+#include "runtime/governor_knobs.hpp"
 
 namespace parallax {
 namespace {
@@ -31,8 +28,8 @@ double trace_seconds(const Trace& trace) {
     return 1e-9 * double(trace.samples.back().t_ns - trace.samples.front().t_ns);
 }
 
-// Governed: the default steps scaled by --scale. Fixed (--no-governor): one level, so
-// the loop runs at --scale throughout and the report still logs the level.
+}  // namespace
+
 BudgetGovernorConfig governor_config(const ReplaySpec& spec) {
     BudgetGovernorConfig config;
     if (spec.no_governor) {
@@ -42,6 +39,8 @@ BudgetGovernorConfig governor_config(const ReplaySpec& spec) {
     for (double& s : config.resolution_scales) s *= spec.scale;
     return config;
 }
+
+namespace {
 
 // The head held still: two samples of one pose (identity; the anchor puts it at the
 // scene's start pose) spanning the run.
@@ -56,7 +55,7 @@ const GovernorCurve& curve_for(const GovernorCurves& curves, const std::string& 
     const auto it = curves.knobs.find(knob);
     if (it == curves.knobs.end())
         throw InputError(source + ": no curve for the governor's knob " + knob +
-                         " (parallax tradeoff --curve measures resolution and shading_rate)");
+                         " (parallax replay --measure-curves measures every knob of the run)");
     return it->second;
 }
 
@@ -180,22 +179,12 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
         config.plan_by_trade = ladder_by_trade();
     }
     BudgetGovernor governor(config);
-    ShadingRateKnob shading_rate(*renderer_);
-    PostFilterKnob post_filter(*renderer_, post_filter_);
-    MsaaKnob msaa(*renderer_, supported_sample_counts(ctx_), msaa_samples_);
-    using Effect = EffectSamplesKnob::Effect;
-    EffectSamplesKnob shafts(*renderer_, Effect::Shafts), dof(*renderer_, Effect::Dof),
-        motion_blur(*renderer_, Effect::MotionBlur), bloom(*renderer_, Effect::Bloom);
-    // Fixed quality means fixed. Cheapest error first after the resolution: shading rate,
-    // the effects' samples (each only when the scene has the effect), the post filter
-    // (which does not lower shimmer anyway), MSAA last. With curves,
-    // each knob reports its measured cost and error (the ladder is then planned from them,
-    // or kept in this order with --ladder fixed).
+    // With curves, each knob reports its measured cost and error (the ladder is then
+    // planned from them, or kept in the fixed order with --ladder fixed).
+    GovernorKnobs knobs(*renderer_, supported_sample_counts(ctx_));
     std::vector<std::unique_ptr<MeasuredKnob>> measured;
     if (governor_acts())
-        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&shading_rate, &shafts, &dof, &motion_blur, &bloom,
-                                                                    &post_filter, &msaa}) {
-            if (knob->level_count() <= 1) continue;
+        for (QualityKnob* knob : knobs.active()) {
             if (!in_.curves) {
                 governor.add_knob(*knob);
                 continue;
@@ -207,16 +196,6 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
             measured.push_back(std::make_unique<MeasuredKnob>(*knob, to_knob_curve(knob->name(), curve)));
             governor.add_knob(*measured.back());
         }
-    // Foveated frames only: the periphery before the inset, so the centre goes last (no
-    // curves file holds them yet: their own cost factors and errors, runtime/foveation_knobs.hpp).
-    std::optional<PeripheryScaleKnob> periphery;
-    std::optional<InsetKnob> inset;
-    if (governor_acts() && renderer_->foveation()) {
-        periphery.emplace(*renderer_);
-        inset.emplace(*renderer_);
-        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&*periphery, &*inset})
-            if (knob->level_count() > 1) governor.add_knob(*knob);
-    }
 
     ReplayWorkConfig work_config;
     work_config.predictor = in_.spec.predictor;

@@ -16,6 +16,7 @@
 #include "render/multiview_probe.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_renderer.hpp"
+#include "runtime/frame/budget_governor.hpp"
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/governor_curves.hpp"
 #include "runtime/replay_work.hpp"
@@ -62,6 +63,18 @@ struct ReplaySpec {
 
 // Throws InputError naming the flag of a value out of range.
 void check_replay_spec(const ReplaySpec& spec);
+
+// The governor's configuration for a replay. Governed: the default steps scaled by
+// --scale. Fixed (--no-governor): one level, so the loop runs at --scale throughout and
+// the report still logs the level.
+BudgetGovernorConfig governor_config(const ReplaySpec& spec);
+
+// `replay --measure-curves`: how many poses along the trace, and frames per pose and level
+// (the median GPU time of them; one more first, unmeasured, after every change).
+struct CurveProbeOptions {
+    int poses = 4;
+    int frames = 3;
+};
 
 struct ReplayLoopRun {
     FrameLoopResult result;  // with its frames (spooled to disk while the loop ran)
@@ -129,6 +142,13 @@ public:
     // these poses: a replay's reference (runtime/replay_quality.hpp). Leaves the renderer
     // so; the next run() starts from it anyway.
     StereoImages render_full_quality(const Pose& render_pose, const Pose& display_pose, int64_t display_ns);
+
+    // Every governor knob's curve and the resolution's, measured on this session's own
+    // renderer (runtime/replay_curves.cpp): per level, the frame's GPU time over level 0's
+    // and the native-panel RMSE against level 0, over poses spread along the trace, each
+    // knob alone with the others at level 0. `progress` gets one line per knob.
+    GovernorCurves measure_curves(const CurveProbeOptions& options,
+                                  const std::function<void(const std::string&)>& progress);
 
 private:
     void restore_start_settings();

@@ -71,6 +71,8 @@ struct ReplayFlags {
     std::string contact_sheet;
     bool quiet = false;
     bool quality_error = false;  // --quality-error: the captured frames against full quality
+    std::string measure_curves;  // --measure-curves FILE: instead of a run, the governor's curves
+    CurveProbeOptions curve_probe;
     DeviceFlags device;
 };
 
@@ -91,6 +93,39 @@ void check_flags(const ReplayFlags& f) {
     if (!(f.frames_every_s > 0.0)) throw InputError("--frames-every: expected a positive interval in seconds");
     if (f.quality_error && f.spec.panel != "native")
         throw InputError("--quality-error: compares native panels (not with --panel " + f.spec.panel + ")");
+    if (f.measure_curves.empty() && f.report.empty()) throw InputError("--report: required (or --measure-curves FILE)");
+    if (!f.measure_curves.empty()) {
+        if (!f.report.empty() || !f.frames.empty() || f.quality_error || !f.plot.empty() || !f.timeline.empty())
+            throw InputError("--measure-curves: measures instead of running the replay (no --report, --frames, "
+                             "--plot, --timeline or --quality-error)");
+        if (!f.spec.curves.empty()) throw InputError("--measure-curves: measures curves; --curves reads them");
+        if (f.spec.no_governor || f.spec.offline)
+            throw InputError("--measure-curves: the governor's curves need the governor (not --no-governor or --offline)");
+        if (f.spec.panel != "native") throw InputError("--measure-curves: errors on native panels (not --panel follow-scale)");
+        if (f.curve_probe.poses < 1) throw InputError("--curve-poses: expected at least 1");
+        if (f.curve_probe.frames < 1) throw InputError("--curve-frames: expected at least 1");
+    }
+}
+
+void ensure_parent(const std::filesystem::path& file) {
+    if (!file.empty() && file.has_parent_path()) ensure_output_dir(file.parent_path());
+}
+
+// `--measure-curves FILE`: every governor knob's curve on the replay's own renderer, the
+// whole file written at once (docs/frame-loop.md, "Measured curves").
+void measure_curves(const ReplayFlags& flags) {
+    check_flags(flags);
+    ReplayInputs inputs = load_replay_inputs(flags.spec);
+    const std::filesystem::path file = flags.measure_curves;
+    vk::VulkanContext ctx(context_options(flags.device));
+    ReplaySession session(ctx, std::move(inputs));
+    const GovernorCurves curves = session.measure_curves(flags.curve_probe, [&flags](const std::string& line) {
+        if (!flags.quiet) std::fprintf(stderr, "curves: %s\n", line.c_str());
+    });
+    ensure_parent(file);
+    save_governor_curves(file, curves);
+    std::printf("governor curves of %s on %s at scale %.3g (%zu knobs)\n  %s\n", curves.scene.c_str(),
+                curves.hmd.c_str(), curves.scale, curves.knobs.size(), file.c_str());
 }
 
 // What the report says about the governor: offline never consults it (its decisions would
@@ -222,9 +257,6 @@ struct ReplayRun {
     size_t panel_files = 0;
 };
 
-void ensure_parent(const std::filesystem::path& file) {
-    if (!file.empty() && file.has_parent_path()) ensure_output_dir(file.parent_path());
-}
 
 nlohmann::json percentile_json(const Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}}; }
 
@@ -422,8 +454,16 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--predictor", flags->spec.predictor, "Pose predictor model (default: parallax predict's default)");
     cmd->add_option("--stereo", flags->spec.stereo, "auto, multiview or two-pass")->capture_default_str();
     cmd->add_option("--curves", flags->spec.curves,
-                    "The governor's measured curves for this scene, headset and --scale (replays/curves/; parallax "
-                    "tradeoff --curve): its ladder is planned by the measured trade");
+                    "The governor's measured curves for this scene, headset and --scale (replays/curves/; "
+                    "--measure-curves): its ladder is planned by the measured trade");
+    cmd->add_option("--measure-curves", flags->measure_curves,
+                    "Instead of the replay: measure every governor knob's curve (and the resolution's) on this "
+                    "replay's renderer at poses along the trace and write the curves file");
+    cmd->add_option("--curve-poses", flags->curve_probe.poses, "With --measure-curves: poses along the trace")
+        ->capture_default_str();
+    cmd->add_option("--curve-frames", flags->curve_probe.frames,
+                    "With --measure-curves: frames per pose and level (their median GPU time)")
+        ->capture_default_str();
     cmd->add_option("--ladder", flags->spec.ladder,
                     "trade (the default with --curves) or fixed (the fixed order, even with --curves: the comparison)");
     cmd->add_flag("--quality-error", flags->quality_error,
@@ -432,12 +472,17 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     add_distortion_option(*cmd, flags->spec.distortion);
     add_msaa_option(*cmd, flags->spec.msaa);
     add_foveation_option(*cmd, flags->spec.foveation);
-    cmd->add_option("--report", flags->report, "Report JSON file")->required();
+    cmd->add_option("--report", flags->report, "Report JSON file (required unless --measure-curves)");
     cmd->add_option("--plot", flags->plot, "Also write a frame-time plot PNG");
     cmd->add_option("--timeline", flags->timeline, "Also write a Chrome trace-event timeline JSON (Perfetto, chrome://tracing)");
     cmd->add_flag("--quiet", flags->quiet, "No progress line on stderr");
     add_device_flags(*cmd, flags->device);
     cmd->callback([flags, &result] {
+        if (!flags->measure_curves.empty()) {
+            measure_curves(*flags);
+            result.exit_code = 0;
+            return;
+        }
         ReplayOutputs out;
         out.report = flags->report;
         out.plot = flags->plot;

@@ -257,5 +257,39 @@ TEST(ReplayCli, CurvesOfAnotherSceneAndALadderWithoutCurvesAreRefused) {
     EXPECT_FALSE(fs::exists(report));
 }
 
+// `replay --measure-curves FILE` writes the curves of the replay's governor knobs
+// (ReplaySession::measure_curves, whose coverage replay_test checks) for this scene,
+// headset and scale, and the same replay with --curves plans its ladder from them. It
+// measures instead of running: a --report beside it is refused and nothing is written.
+TEST(ReplayCli, MeasureCurvesWritesWhatTheSameReplayPlansFrom) {
+    const fs::path dir = fresh_dir("replay_cli_measure_curves");
+    const fs::path curves = dir / "curves.json", report = dir / "report.json";
+    const std::string args = " --quiet --hmd '" + tiny_hmd_file(dir).string() + "'";
+    const CliRun measure = run_parallax(
+        "replay" + args + " --seconds 1 --measure-curves '" + curves.string() + "' --curve-poses 2 --curve-frames 1", dir);
+    ASSERT_EQ(measure.exit_code, 0) << measure.err;
+    EXPECT_NE(measure.out.find(curves.string()), std::string::npos) << measure.out;
+    const nlohmann::json file = nlohmann::json::parse(slurp(curves));
+    EXPECT_EQ(file["scene"], "embedded:default");
+    EXPECT_EQ(file["hmd"], "tiny-64");
+    EXPECT_EQ(file["knobs"]["resolution"]["levels"].size(), 9u);
+    EXPECT_GT(file["knobs"]["resolution"]["error"][8].get<double>(), 0.0);
+    EXPECT_EQ(file["knobs"]["shading_rate"]["cost"][0], 1.0);
+
+    const CliRun replay = run_parallax("replay --realtime" + args + " --seconds 0.3 --curves '" + curves.string() +
+                                           "' --report '" + report.string() + "'",
+                                       dir);
+    ASSERT_EQ(replay.exit_code, 0) << replay.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(report))["governor_ladder"]["order"], "measured trade");
+
+    const fs::path other = dir / "other.json";
+    const CliRun both = run_parallax("replay" + args + " --measure-curves '" + other.string() + "' --report '" +
+                                         (dir / "r2.json").string() + "'",
+                                     dir);
+    EXPECT_EQ(both.exit_code, 2) << both.err;
+    EXPECT_NE(both.err.find("--measure-curves"), std::string::npos) << both.err;
+    EXPECT_FALSE(fs::exists(other));
+}
+
 }  // namespace
 }  // namespace parallax

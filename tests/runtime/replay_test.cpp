@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,8 @@
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/frame/replay_report.hpp"
 #include "runtime/frame/simulated_display.hpp"
+#include "render/graph/render_graph.hpp"
+#include "runtime/governor_knobs.hpp"
 #include "runtime/replay_quality.hpp"
 #include "runtime/replay_session.hpp"
 #include "runtime/replay_work.hpp"
@@ -422,6 +425,59 @@ TEST_F(ReplayQualityTest, FramesRenderedAgainAtTheirOwnQualityMatchExactlyAndNot
     const nlohmann::json j = quality_json(against_full);
     EXPECT_EQ(j["frames"], probe.captured());
     EXPECT_GT(j["mean_rmse"].get<double>(), 1e-4);
+}
+
+// The governor's curves measured on a session's own renderer (ReplaySession::measure_curves):
+// one curve per knob the governor of this session has, plus the resolution, each with the
+// knob's level count; at level 0 cost 1 and error 0; at the cheapest level of every knob
+// the panel has changed (the probe really set the level: with set_level skipped every error
+// is 0); and the renderer is left at the session's start settings, pixel for pixel.
+TEST_F(ReplayQualityTest, MeasuredCurvesCoverEveryGovernorKnobAndLeaveTheStartSettings) {
+    ReplaySpec spec;
+    spec.scale = 1.0f;
+    spec.stereo = "two-pass";
+    Effects effects = load_scene_or_default("").effects;
+    effects.tonemap = TonemapEffect{};
+    effects.bloom = BloomEffect{};
+    effects.bloom->threshold = 0.5f;  // the embedded scene's sky passes it
+    effects.bloom->sigma_deg = 12.0f;  // wide enough to need its taps on a 64-pixel eye
+    effects.bloom->taps = 15;
+    effects.dof = DofEffect{};
+    effects.dof->aperture_m = 0.05f;
+    spec.effects = effects;
+    Scene scene = load_scene_or_default("");
+    scene.effects = effects;
+    ReplayInputs in{spec, tiny_hmd(), std::move(scene), {synth("look-around", 1.0), "synth"}, 1.0, 90.0, std::nullopt};
+    ReplaySession session(ctx(), std::move(in));
+    const Pose start = default_head_pose();
+    session.renderer().render(start, 0);
+    const StereoImages before = session.renderer().read_back();
+
+    std::vector<std::string> lines;
+    const GovernorCurves curves =
+        session.measure_curves({2, 1}, [&lines](const std::string& line) { lines.push_back(line); });
+    GovernorKnobs knobs(session.renderer(), supported_sample_counts(ctx()));
+    std::map<std::string, int> expected{{"resolution", int(governor_config(spec).resolution_scales.size())}};
+    for (QualityKnob* knob : knobs.active()) expected[knob->name()] = knob->level_count();
+    ASSERT_EQ(expected.size(), 4u) << "resolution, shading_rate, dof_samples, bloom_taps";
+    ASSERT_EQ(curves.knobs.size(), expected.size());
+    EXPECT_EQ(lines.size(), expected.size());
+    for (const auto& [name, levels] : expected) {
+        ASSERT_TRUE(curves.knobs.count(name)) << name;
+        const GovernorCurve& c = curves.knobs.at(name);
+        ASSERT_EQ(c.cost.size(), size_t(levels)) << name;
+        ASSERT_EQ(c.error.size(), size_t(levels)) << name;
+        EXPECT_EQ(c.cost[0], 1.0) << name;
+        EXPECT_EQ(c.error[0], 0.0) << name;
+        EXPECT_GT(c.error.back(), 0.0) << name << ": its cheapest level changed no panel pixel";
+    }
+    EXPECT_EQ(curves.hmd, tiny_hmd().name);
+    EXPECT_DOUBLE_EQ(curves.scale, 1.0);
+
+    session.renderer().render(start, 0);
+    const StereoImages after = session.renderer().read_back();
+    EXPECT_EQ(after.panel[0], before.panel[0]);
+    EXPECT_EQ(after.panel[1], before.panel[1]);
 }
 
 }  // namespace
