@@ -133,9 +133,10 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     check_foveation_supported();
     scene_gpu_ = std::make_unique<SceneGpu>(ctx, scene);
     frame_ = std::make_unique<FrameResources>(ctx, scene, options.ibl ? *options.ibl : default_ibl_settings());
-    if (const auto light = shadowed_light(scene))
-        shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, cascade_settings(scene.lights[*light]),
-                                               options.shadow_per_eye ? 2 : 1);
+    if (const auto light = shadowed_light(scene)) {
+        cascades_ = cascade_settings(scene.lights[*light]);
+        shadow_ = std::make_unique<ShadowPass>(ctx, scene, *scene_gpu_, *frame_, *cascades_, options.shadow_per_eye ? 2 : 1);
+    }
     if (const auto light = shadowed_spot_light(scene))
         spot_shadow_ = std::make_unique<SpotShadowPass>(ctx, scene, *scene_gpu_, *frame_,
                                                         spot_shadow_settings(scene.lights[*light]));
@@ -354,7 +355,7 @@ void StereoRenderer::prepare_frame(const Pose& head, FrameStats& stats) {
 void StereoRenderer::update_shadows(const std::array<EyeView, 2>& eyes) {
     const auto light = shadowed_light(scene_);
     if (!light) return;  // the uniform block's cascade count stays 0
-    const CascadeSettings settings = cascade_settings(scene_.lights[*light]);
+    const CascadeSettings& settings = *cascades_;
     const glm::vec3 direction = scene_.lights[*light].direction;
     std::vector<std::vector<Cascade>> sets;
     if (options_.shadow_per_eye) {
@@ -630,6 +631,7 @@ void StereoRenderer::apply_antialiasing_changes() {
     pending_samples_.reset();
     pending_post_filter_on_.reset();
     if (apply_effect_sample_changes()) changed = true;
+    if (apply_shadow_resolution_change()) changed = true;
     if (changed) compile();
 }
 

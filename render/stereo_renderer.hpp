@@ -18,6 +18,7 @@
 #include "render/ibl/environment_lighting.hpp"
 #include "render/roofline.hpp"
 #include "render/scene/scene.hpp"
+#include "render/shadow_cascades.hpp"
 #include "render/stereo_views.hpp"
 #include "tracking/pose.hpp"
 
@@ -210,6 +211,13 @@ public:
     // a count for an effect the scene does not have, or below 0, is a std::logic_error.
     void set_effect_samples(const EffectSamples& samples);
     EffectSamples effect_samples() const;  // what runs now
+    // The governor's shadow knob (runtime/shadow_knob.hpp): texels per side of every cascade
+    // of the directional light's shadow map, applied like set_effect_samples at the next
+    // render()/render_scene() by rebuilding the shadow pass (the graph re-allocates the map)
+    // and recompiling. 0: the scene has no cascaded shadows (what runs); a resolution
+    // without them, or one outside [64, 16384], is a std::logic_error.
+    void set_shadow_resolution(uint32_t texels);
+    uint32_t shadow_resolution() const;
     // The governor's foveation knobs (runtime/foveation_knobs.hpp), from the next
     // render()/render_scene(): the periphery's scale only resizes the graph's render area
     // (as set_resolution_scale does); the inset's size resizes the inset's images and
@@ -325,6 +333,9 @@ private:
     std::optional<EffectSamples> pending_effect_samples_;  // set_effect_samples, likewise
     Effects effects_;  // the scene's effects with the governor's sample counts
     bool apply_effect_sample_changes();  // true when a pass was rebuilt
+    std::optional<CascadeSettings> cascades_;  // the shadowed light's, with the knob's resolution
+    std::optional<uint32_t> pending_shadow_resolution_;  // set_shadow_resolution, likewise
+    bool apply_shadow_resolution_change();  // true when the shadow pass was rebuilt
     std::optional<float> pending_periphery_scale_, pending_inset_;  // set_periphery_scale, set_inset
     std::unique_ptr<FullscreenPass> panel_;  // lens_mesh, distortion or panel_resample
     // Foveated rendering (only with foveation_): the inset's uniforms and passes.

@@ -1,8 +1,8 @@
 #pragma once
 // The governor's quality knobs of one renderer, built once per run from the renderer's
 // current settings (each knob's level 0 is what the run starts at), in the governor's
-// fixed order: cheapest error first after the resolution — the shading rate, the effects'
-// samples (each only when the scene has the effect), the post filter (which does not
+// fixed order: cheapest error first after the resolution — the shading rate, the shadow
+// maps' resolution, the effects' samples (each only when the scene has the effect), the post filter (which does not
 // lower shimmer anyway), MSAA last; on a foveated frame then the periphery before the
 // inset, so the centre goes last. `parallax replay` hands them to the governor, and
 // `replay --measure-curves` measures each one's curve level by level (runtime/curve_probe.hpp),
@@ -15,12 +15,14 @@
 #include "runtime/effect_knobs.hpp"
 #include "runtime/foveation_knobs.hpp"
 #include "runtime/shading_rate_knob.hpp"
+#include "runtime/shadow_knob.hpp"
 
 namespace parallax {
 
 struct GovernorKnobs {
     GovernorKnobs(StereoRenderer& renderer, const std::vector<uint32_t>& device_sample_counts)
         : shading_rate(renderer),
+          shadow_resolution(renderer),
           shafts(renderer, EffectSamplesKnob::Effect::Shafts),
           dof(renderer, EffectSamplesKnob::Effect::Dof),
           motion_blur(renderer, EffectSamplesKnob::Effect::MotionBlur),
@@ -37,7 +39,7 @@ struct GovernorKnobs {
 
     // The knobs with something to lower (more than one level), in the governor's order.
     std::vector<QualityKnob*> active() {
-        std::vector<QualityKnob*> all{&shading_rate, &shafts, &dof, &motion_blur, &bloom, &post_filter, &msaa};
+        std::vector<QualityKnob*> all{&shading_rate, &shadow_resolution, &shafts, &dof, &motion_blur, &bloom, &post_filter, &msaa};
         if (periphery) all.push_back(&*periphery);
         if (inset) all.push_back(&*inset);
         std::vector<QualityKnob*> knobs;
@@ -47,6 +49,7 @@ struct GovernorKnobs {
     }
 
     ShadingRateKnob shading_rate;
+    ShadowResolutionKnob shadow_resolution;
     EffectSamplesKnob shafts, dof, motion_blur, bloom;
     PostFilterKnob post_filter;
     MsaaKnob msaa;

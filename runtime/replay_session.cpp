@@ -126,6 +126,7 @@ ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_
     msaa_samples_ = renderer_->msaa_samples();
     post_filter_ = renderer_->post_filter();
     effect_samples_ = renderer_->effect_samples();
+    shadow_resolution_ = renderer_->shadow_resolution();
     foveation_ = renderer_->foveation();
     // Warm-up outside the loop: first-use costs (pipeline caches, page faults) are not
     // frame costs and would only teach the governor something false.
@@ -143,9 +144,11 @@ void ReplaySession::restore_start_settings() {
     renderer_->set_per_vertex_beyond(per_vertex_beyond_);
     renderer_->set_resolution_scale(in_.spec.scale);
     renderer_->set_effect_samples(effect_samples_);
+    if (shadow_resolution_ > 0) renderer_->set_shadow_resolution(shadow_resolution_);
     const bool foveation_moved = foveation_ && (renderer_->foveation()->inset != foveation_->inset ||
                                                 renderer_->foveation()->periphery_scale != foveation_->periphery_scale);
     if (renderer_->effect_samples() != effect_samples_ || renderer_->msaa_samples() != msaa_samples_ ||
+        renderer_->shadow_resolution() != shadow_resolution_ ||
         renderer_->post_filter() != post_filter_ || foveation_moved) {
         renderer_->set_msaa(msaa_samples_);
         renderer_->set_post_filter(post_filter_);

@@ -162,6 +162,7 @@ private:
     uint32_t msaa_samples_ = 1;              // likewise
     PostFilter post_filter_ = PostFilter::None;
     EffectSamples effect_samples_;  // likewise
+    uint32_t shadow_resolution_ = 0;  // likewise (0: no cascaded shadows)
     std::optional<Foveation> foveation_;  // likewise (the foveation knobs move it)
 };
 

@@ -17,10 +17,7 @@
 #include "runtime/foveation_flag.hpp"
 #include "runtime/distortion_flag.hpp"
 #include "runtime/frame/budget_governor.hpp"
-#include "runtime/antialiasing_knobs.hpp"
-#include "runtime/effect_knobs.hpp"
-#include "runtime/foveation_knobs.hpp"
-#include "runtime/shading_rate_knob.hpp"
+#include "runtime/governor_knobs.hpp"
 #include "runtime/frame/clock.hpp"
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/frame/frame_spool.hpp"
@@ -204,24 +201,9 @@ int run_view(const ViewFlags& flags) {
     PoseFeed feed = make_feed(resolve_source(flags), flags, clock, renderer, window, start);
     PresentingWork work(*feed.work, renderer, swapchain, window);
     BudgetGovernor governor(governor_config(flags.scale));
-    ShadingRateKnob shading_rate(renderer);
-    PostFilterKnob post_filter(renderer, renderer.post_filter());
-    MsaaKnob msaa(renderer, supported_sample_counts(ctx), renderer.msaa_samples());
-    using Effect = EffectSamplesKnob::Effect;
-    EffectSamplesKnob shafts(renderer, Effect::Shafts), dof(renderer, Effect::Dof),
-        motion_blur(renderer, Effect::MotionBlur), bloom(renderer, Effect::Bloom);
-    // As in replays (runtime/replay_session.cpp): shading rate, effect samples, post filter, MSAA last.
-    for (QualityKnob* knob :
-         std::initializer_list<QualityKnob*>{&shading_rate, &shafts, &dof, &motion_blur, &bloom, &post_filter, &msaa})
-        if (knob->level_count() > 1) governor.add_knob(*knob);
-    std::optional<PeripheryScaleKnob> periphery;  // foveated only, the periphery before the inset
-    std::optional<InsetKnob> inset;
-    if (renderer.foveation()) {
-        periphery.emplace(renderer);
-        inset.emplace(renderer);
-        for (QualityKnob* knob : std::initializer_list<QualityKnob*>{&*periphery, &*inset})
-            if (knob->level_count() > 1) governor.add_knob(*knob);
-    }
+    // As in replays (runtime/governor_knobs.hpp): the same knobs in the same order.
+    GovernorKnobs knobs(renderer, supported_sample_counts(ctx));
+    for (QualityKnob* knob : knobs.active()) governor.add_knob(*knob);
 
     FrameLoopConfig loop_config;
     loop_config.duration_ns = loop_duration_ns(flags, feed);

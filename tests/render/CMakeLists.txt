@@ -96,6 +96,8 @@ target_link_libraries(render_antialiasing_test PRIVATE parallax_render_testing)
 # The governor's effect-sample knobs: each level as a scene asking for its count.
 parallax_add_test(render_effect_knobs_test effect_knobs_test.cpp)
 target_link_libraries(render_effect_knobs_test PRIVATE parallax_render_testing)
+parallax_add_test(render_shadow_knob_test shadow_knob_test.cpp)
+target_link_libraries(render_shadow_knob_test PRIVATE parallax_render_testing)
 
 # Light shafts and the interleaved block sum (docs/rendering.md, "Light shafts").
 parallax_add_test(render_shafts_test shafts_test.cpp glare_testing.cpp)
