@@ -35,6 +35,11 @@ InsetRegion inset_region(const HmdProfile& hmd, int eye, float inset) {
     return region;
 }
 
+glm::vec4 field_from_inset(const InsetRegion& region) {
+    const glm::vec4& m = region.uv_from_field;
+    return glm::vec4(1.0f / m.x, 1.0f / m.y, -m.z / m.x, -m.w / m.y);
+}
+
 namespace {
 
 // The box of a triangle's points in its eye's inset uv (all channels), widened by the

@@ -30,6 +30,10 @@ struct InsetRegion {
 
 InsetRegion inset_region(const HmdProfile& hmd, int eye, float inset);
 
+// The inverse of uv_from_field: the field's uv from the inset's, uv_field = uv_inset · xy +
+// zw. Where the inset's passes read what the periphery's computed for the whole field.
+glm::vec4 field_from_inset(const InsetRegion& region);
+
 // Which of lens_mesh.frag's variants (kRegion) a lens-mesh triangle of a foveated frame
 // needs: every point of it samples only the periphery's image (the inset's weight 0), only
 // the inset's (weight 1), or the blend band in between (both images).

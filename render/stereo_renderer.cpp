@@ -96,6 +96,7 @@ std::unique_ptr<FullscreenPass> make_panel_pass(vk::VulkanContext& ctx, const Fr
 constexpr const char* kInsetColor = "hdr_color_inset";
 constexpr const char* kInsetDepth = "depth_inset";
 constexpr const char* kInsetDisplay = "display_color_inset";
+constexpr const char* kInsetShafts = "hdr_shafts_inset";  // with a medium: the inset's hdr_shafts
 
 std::optional<Foveation> chosen_foveation(const Scene& scene, const RendererOptions& options) {
     if (options.foveation == FoveationChoice::Off) return std::nullopt;
@@ -169,13 +170,13 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     for (RenderPass* pass : std::initializer_list<RenderPass*>{ao_depth_.get(), ao_.get(), ao_sum_x_.get(),
                                                                ao_sum_y_.get(), ao_bleed_sum_x_.get(),
-                                                               ao_bleed_sum_y_.get(), ao_upsample_.get()})
+                                                               ao_bleed_sum_y_.get(), ao_upsample_.get(), ao_inset_.get()})
         if (pass) graph_.add_pass(pass);
     graph_.add_pass(forward_.get());
     if (ao_history_) graph_.add_pass(ao_history_.get());
     if (forward_inset_) graph_.add_pass(forward_inset_.get());
     for (RenderPass* pass : std::initializer_list<RenderPass*>{shafts_.get(), shafts_sum_x_.get(), shafts_sum_y_.get(),
-                                                               shafts_apply_.get()})
+                                                               shafts_apply_.get(), shafts_apply_inset_.get()})
         if (pass) graph_.add_pass(pass);
     for (RenderPass* pass : std::initializer_list<RenderPass*>{dof_.get(), velocity_.get(), motion_blur_.get()})
         if (pass) graph_.add_pass(pass);
@@ -249,7 +250,8 @@ void StereoRenderer::set_resolution_scale(float scale) {
 // Foveated rendering by an inset (docs/rendering.md, "Foveated rendering"): the forward
 // pass and the composite run again on each eye's inset, a fixed-size sub-frustum at the
 // full resolution; the lens-mesh pass blends it over the whole field. What else reads the
-// eye image (the meter, bloom, camera blur, FXAA) would need the inset too: refused.
+// eye image (the meter, bloom, camera blur, FXAA) would need the inset too: refused. The
+// shafts and the obscurance run once on the periphery and the inset reads them.
 void StereoRenderer::check_foveation_supported() const {
     if (!foveation_) return;
     const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
@@ -263,10 +265,8 @@ void StereoRenderer::check_foveation_supported() const {
     if (scene_.antialiasing.post != PostFilter::None)
         throw InputError(where + ": not supported with antialiasing.post \"" + to_string(scene_.antialiasing.post) + "\"");
     if (samples_ > 1) throw InputError(where + ": not supported with MSAA (" + std::to_string(samples_) + " samples)");
-    if (scene_.medium)
-        throw InputError(where + ": not supported with a medium (light shafts run on the periphery's image only)");
-    if (scene_.effects.ao)
-        throw InputError(where + ": not supported with effects.ao (the obscurance is computed for the periphery only)");
+    if (scene_.effects.ao && scene_.effects.ao->indirect == AoIndirect::Bleeding)
+        throw InputError(where + ": not supported with effects.ao.indirect \"bleeding\" (its colour history is the periphery's only)");
 }
 
 void StereoRenderer::add_inset_passes() {
@@ -278,9 +278,36 @@ void StereoRenderer::add_inset_passes() {
     forward_inset_ = std::make_unique<ForwardPass>(
         ctx_, scene_, *scene_gpu_, *frame_, options_.forward_ablation,
         ForwardTarget{"forward_inset", kInsetColor, kInsetDepth, size, inset_uniforms_->buffer()});
-    composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, kInsetColor, scene_.effects.tonemap,
+    add_inset_ao(size);
+    add_inset_shafts(size);
+    composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, shafts_apply_inset_ ? kInsetShafts : kInsetColor,
+                                                       scene_.effects.tonemap,
                                                        kDisplayColorFormat, CompositeGlare{},
                                                        CompositeTarget{"composite_inset", kInsetDisplay, size});
+}
+
+// With ambient obscurance the inset's forward pass reads the periphery's accessibility,
+// resampled at its field position into an inset-sized image by ao_inset (before the inset's
+// forward pass, so plain bilinear: the inset has no depth yet).
+void StereoRenderer::add_inset_ao(VkExtent2D size) {
+    if (!scene_.effects.ao) return;
+    ao_inset_ = std::make_unique<AoInsetPass>(ctx_, *frame_, size, inset_field_maps());
+    forward_inset_->read_obscurance(*scene_.effects.ao, kAoInsetImage);
+}
+
+// With a medium the inset gets its own shafts_apply: the extinction and the phase exact per
+// inset pixel (its colour, its depth, its view ray), the lit transmittance the periphery's
+// march, upsampled at the inset's field position depth-aware by the inset's depth.
+void StereoRenderer::add_inset_shafts(VkExtent2D size) {
+    if (!scene_.medium) return;
+    ShaftsApplyInset inset{"shafts_apply_inset", kInsetDepth, kInsetShafts, size, inset_field_maps()};
+    shafts_apply_inset_ = std::make_unique<ShaftsApplyPass>(ctx_, *frame_, scene_, kInsetColor, *scene_.medium,
+                                                            scene_.effects.shafts.value_or(ShaftsEffect{}), inset);
+}
+
+// Where each eye's inset lies in the field, for the inset's passes that read the periphery's effects.
+std::array<glm::vec4, 2> StereoRenderer::inset_field_maps() const {
+    return {field_from_inset(insets_[0]), field_from_inset(insets_[1])};
 }
 
 // The inset's forward pass draws only the instances its sub-frustum sees (docs/rendering.md,
@@ -612,6 +639,8 @@ bool StereoRenderer::apply_foveation_changes() {
     const VkExtent2D size{insets_[0].width, insets_[0].height};
     forward_inset_->set_fixed_extent(size);
     composite_inset_->set_fixed_extent(size);
+    if (shafts_apply_inset_) shafts_apply_inset_->set_inset(size, inset_field_maps());
+    if (ao_inset_) ao_inset_->set_inset(size, inset_field_maps());
     static_cast<LensMeshPass&>(*panel_).set_inset_map({insets_[0].uv_from_field, insets_[1].uv_from_field});
     return true;
 }

@@ -48,6 +48,7 @@ class AoDepthPass;
 class AoPass;
 class AoUpsamplePass;
 class AoHistoryPass;
+class AoInsetPass;
 class ShaftsApplyPass;
 class BlockSumPass;
 struct DrawList;
@@ -277,6 +278,11 @@ private:
     void add_bloom_roofline_work(RooflineWork& work) const;
     void check_foveation_supported() const;
     void add_inset_passes();
+    // The inset's passes' view of the periphery's effects (docs/rendering.md, "Foveated
+    // rendering", "Effects on the inset").
+    void add_inset_shafts(VkExtent2D size);
+    void add_inset_ao(VkExtent2D size);
+    std::array<glm::vec4, 2> inset_field_maps() const;
     void set_inset_draws(const DrawList& draws, const std::array<EyeView, 2>& eyes, const Pose& head, FrameStats& stats);
     float periphery_scale() const { return foveation_ ? foveation_->periphery_scale : 1.0f; }
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
@@ -344,6 +350,8 @@ private:
     std::unique_ptr<InsetUniforms> inset_uniforms_;
     std::unique_ptr<ForwardPass> forward_inset_;
     std::unique_ptr<CompositePass> composite_inset_;
+    std::unique_ptr<ShaftsApplyPass> shafts_apply_inset_;  // with a medium
+    std::unique_ptr<AoInsetPass> ao_inset_;                // with effects.ao
     RenderGraph graph_;
     GpuTimer timer_;
     std::unique_ptr<PassStatistics> counters_;  // only with RendererOptions::work_counters

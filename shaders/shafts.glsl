@@ -20,8 +20,10 @@ struct ViewRay {
     vec3 direction;
     float distance;
 };
-ViewRay view_ray(uint eye, ivec2 pixel, vec2 render_extent, float z, float far_m) {
-    vec2 ndc = (vec2(pixel) + 0.5) / render_extent * 2.0 - 1.0;
+// `at`: a position in render pixels (a pixel's centre is pixel + ½; a foveated inset's
+// pixels fall between the field's).
+ViewRay view_ray_at(uint eye, vec2 at, vec2 render_extent, float z, float far_m) {
+    vec2 ndc = at / render_extent * 2.0 - 1.0;
     vec4 near_h = frame.eyes[eye].inverse_view_projection * vec4(ndc, 1.0, 1.0);
     vec3 origin = frame.eyes[eye].position.xyz;
     vec3 to_near = near_h.xyz / near_h.w - origin;
@@ -31,6 +33,9 @@ ViewRay view_ray(uint eye, ivec2 pixel, vec2 render_extent, float z, float far_m
     ray.direction = to_near / near_distance;
     ray.distance = z > near_distance / far_m ? near_distance / z : far_m;  // also NaN depth → far
     return ray;
+}
+ViewRay view_ray(uint eye, ivec2 pixel, vec2 render_extent, float z, float far_m) {
+    return view_ray_at(eye, vec2(pixel) + 0.5, render_extent, z, far_m);
 }
 
 // Two representative pixels see one surface when their view depths (b/Z; the sky and
@@ -53,12 +58,13 @@ float estimate_of(sampler2DArray estimates, ivec2 texel, uint eye) {
     vec2 v = texelFetch(estimates, ivec3(texel, eye), 0).xy;
     return v.y > 0.0 ? v.x / v.y : 0.0;
 }
-float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 pixel, float pixel_depth, uint eye,
-                         int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
-    if (divisor == 1) return estimate_of(estimates, pixel, eye);
+// `at`: a position in render pixels (pixel + ½ at a pixel's centre; between pixels for a
+// foveated inset's), for which every divisor, 1 included, interpolates the four texels.
+float upsampled_estimate_at(sampler2DArray estimates, sampler2DArray depth, vec2 at, float pixel_depth, uint eye,
+                            int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
     ivec2 last_texel = extent - 1;
     ivec2 last_pixel = render_extent - 1;
-    vec2 f = (vec2(pixel) - float(divisor / 2)) / float(divisor);
+    vec2 f = (at - 0.5 - float(divisor / 2)) / float(divisor);
     ivec2 base = ivec2(floor(f));
     vec2 w = f - vec2(base);
     float sum = 0.0;
@@ -82,4 +88,10 @@ float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 p
         }
     }
     return total > 1e-6 ? sum / total : nearest;
+}
+float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 pixel, float pixel_depth, uint eye,
+                         int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
+    if (divisor == 1) return estimate_of(estimates, pixel, eye);
+    return upsampled_estimate_at(estimates, depth, vec2(pixel) + 0.5, pixel_depth, eye, divisor, extent,
+                                 render_extent, far_m, same_fraction);
 }

@@ -14,6 +14,10 @@
 #include "shafts.glsl"
 
 layout(constant_id = 0) const int kDivisor = 1;
+// A foveated frame's inset (docs/rendering.md, "Foveated rendering", "Effects on the inset"):
+// this pass's pixels are the inset's (its colour and depth), the lit transmittance the
+// periphery's, read where the pixel lies in the field, depth-aware by the inset's depth.
+layout(constant_id = 1) const bool kInset = false;
 
 layout(push_constant) uniform Params {
     uint eye_base;
@@ -26,10 +30,14 @@ layout(push_constant) uniform Params {
     uint pad;
     uvec2 render_extent;
     uvec2 extent;  // the rendered part of the lit-transmittance image
+    uvec2 inset_extent;  // kInset: the inset's size
+    uvec2 pad2;
+    vec4 field_from_inset[2];  // kInset: uv_field = uv_inset · xy + zw, per eye
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
-layout(set = 0, binding = 2) uniform sampler2DArray depth;
+layout(set = 0, binding = 2) uniform sampler2DArray depth;  // this pass's pixels' (the inset's with kInset)
 layout(set = 0, binding = 3) uniform sampler2DArray lit_transmittance;  // (Σ, weight)
+layout(set = 0, binding = 4) uniform sampler2DArray field_depth;  // the render-size depth the estimate is for
 layout(location = 0) out vec4 out_color;
 
 float henyey_greenstein(float cos_theta, float g) {
@@ -41,14 +49,24 @@ void main() {
     uint eye = gl_ViewIndex + params.eye_base;
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float z = texelFetch(depth, ivec3(pixel, eye), 0).r;
-    ViewRay ray = view_ray(eye, pixel, vec2(params.render_extent), z, params.far_m);
+    // This pixel's centre in the field's render pixels: itself, or the inset's place there
+    // (the inset's projection and the field's share the near plane, so z is one depth).
+    vec2 at = vec2(pixel) + 0.5;
+    if (kInset) {
+        vec4 map = params.field_from_inset[eye];
+        at = ((vec2(pixel) + 0.5) / vec2(params.inset_extent) * map.xy + map.zw) * vec2(params.render_extent);
+    }
+    ViewRay ray = view_ray_at(eye, at, vec2(params.render_extent), z, params.far_m);
     vec4 source = texelFetch(hdr_color, ivec3(pixel, eye), 0);
     vec3 surface = sanitize_radiance(source.rgb);
     Light sun = frame.lights[params.light];
     vec3 irradiance = sun.color_intensity.rgb * sun.color_intensity.w;
     float phase = henyey_greenstein(dot(normalize(sun.direction_range.xyz), -ray.direction), params.g);
-    float lit = upsampled_estimate(lit_transmittance, depth, pixel, linear_depth(eye, z, params.far_m), eye, kDivisor,
-                                   ivec2(params.extent), ivec2(params.render_extent), params.far_m, params.same_fraction);
+    float lit = kInset
+        ? upsampled_estimate_at(lit_transmittance, field_depth, at, linear_depth(eye, z, params.far_m), eye, kDivisor,
+                                ivec2(params.extent), ivec2(params.render_extent), params.far_m, params.same_fraction)
+        : upsampled_estimate(lit_transmittance, depth, pixel, linear_depth(eye, z, params.far_m), eye, kDivisor,
+                             ivec2(params.extent), ivec2(params.render_extent), params.far_m, params.same_fraction);
     vec3 in_scattered = params.sigma_s * phase * irradiance * lit;
     out_color = vec4(sanitize_radiance(surface * exp(-params.sigma_t * ray.distance) + in_scattered), source.a);
 }

@@ -7,6 +7,7 @@
 #include "shaders/ao.frag.spv.h"
 #include "shaders/ao_bleeding.frag.spv.h"
 #include "shaders/ao_history.frag.spv.h"
+#include "shaders/ao_inset.frag.spv.h"
 #include "shaders/ao_upsample.frag.spv.h"
 
 namespace parallax {
@@ -33,6 +34,16 @@ struct AoUpsamplePush {
     uint32_t pad;
     uint32_t render_extent[2];
     uint32_t extent[2];
+};
+
+// Mirrors `Params` in shaders/ao_inset.frag.
+struct AoInsetPush {
+    uint32_t eye_base;
+    uint32_t pad[1];
+    uint32_t render_extent[2];
+    uint32_t inset_extent[2];
+    uint32_t pad2[2];
+    glm::vec4 field_from_inset[2];
 };
 
 GraphImageDesc fraction_desc(int divisor) {
@@ -129,6 +140,31 @@ std::vector<uint8_t> AoUpsamplePass::push_constants(const PassContext& ctx) cons
     const VkExtent2D estimate = fraction_of(ctx.render, uint32_t(ao_.divisor));
     return push_bytes(AoUpsamplePush{ctx.eye_base, kAoFarM, kBlockSumSameSurface, 0u,
                                    {ctx.render.width, ctx.render.height}, {estimate.width, estimate.height}});
+}
+
+AoInsetPass::AoInsetPass(vk::VulkanContext& ctx, const FrameResources& frame, VkExtent2D extent,
+                         const std::array<glm::vec4, 2>& field_from_inset)
+    : FullscreenPass(ctx, frame, ao_inset_frag_spv,
+                     FullscreenConfig{{FullscreenInput{kAoImage, VK_NULL_HANDLE, true}}, sizeof(AoInsetPush), {}, {}}),
+      extent_(extent),
+      field_from_inset_(field_from_inset) {}
+
+PassIO AoInsetPass::declare() const {
+    PassIO io;
+    io.sampled = {kAoImage};
+    io.color.push_back({kAoInsetImage, GraphImageDesc{kAoFormat, SizeClass::Render, 2, extent_}, std::nullopt});
+    return io;
+}
+
+void AoInsetPass::set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset) {
+    extent_ = extent;
+    field_from_inset_ = field_from_inset;
+}
+
+std::vector<uint8_t> AoInsetPass::push_constants(const PassContext& ctx) const {
+    return push_bytes(AoInsetPush{ctx.eye_base, {0u}, {ctx.render.width, ctx.render.height},
+                                  {ctx.extent.width, ctx.extent.height}, {0u, 0u},
+                                  {field_from_inset_[0], field_from_inset_[1]}});
 }
 
 }  // namespace parallax

@@ -14,6 +14,10 @@
 // writes the occluders' previous-frame colour, block-summed alike by ao_bleed_sum_x/_y
 // into kAoBleedingImage, and ao_history (shaders/ao_history.frag), after forward, keeps
 // this frame's colour and depth for the next frame.
+#include <array>
+
+#include <glm/glm.hpp>
+
 #include "render/passes/fullscreen_pass.hpp"
 #include "render/scene/effects.hpp"
 
@@ -77,6 +81,30 @@ public:
 private:
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
     AoEffect ao_;
+};
+
+// A foveated frame's inset (docs/rendering.md, "Foveated rendering", "Effects on the
+// inset"): the periphery's accessibility, computed once for the whole field, resampled
+// bilinearly at each inset pixel's field position into the inset-sized image the inset's
+// forward pass reads (ForwardPass::read_obscurance's image). Before the inset's forward
+// pass, so without the inset's depth: plain bilinear over the (A·w, w) pairs.
+//   ao_inset  ao_accessibility -> ao_accessibility_inset (the inset's size)
+constexpr const char* kAoInsetImage = "ao_accessibility_inset";
+
+class AoInsetPass final : public FullscreenPass {
+public:
+    AoInsetPass(vk::VulkanContext& ctx, const FrameResources& frame, VkExtent2D extent,
+                const std::array<glm::vec4, 2>& field_from_inset);
+
+    std::string name() const override { return "ao_inset"; }
+    PassIO declare() const override;
+    // The inset's new size and place, from the next compile.
+    void set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset);
+
+private:
+    std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    VkExtent2D extent_;
+    std::array<glm::vec4, 2> field_from_inset_;  // uv_field = uv_inset · xy + zw, per eye
 };
 
 }  // namespace parallax

@@ -7,10 +7,12 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
+#include "render/passes/ao_pass.hpp"
 #include "render/roofline.hpp"
 #include "render/scene/effects.hpp"
 #include "render/scene_gpu.hpp"
@@ -52,9 +54,13 @@ public:
     ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
                 uint32_t ablation = 0, ForwardTarget target = {});
 
-    // Multiplies the ambient term by ambient obscurance (render/passes/ao_pass.hpp, kAoImage)
-    // from the next compile on; call before the graph compiles.
-    void read_obscurance(const AoEffect& ao) { ao_ = ao; }
+    // Multiplies the ambient term by ambient obscurance (render/passes/ao_pass.hpp, kAoImage;
+    // a foveated frame's inset: kAoInsetImage) from the next compile on; call before the
+    // graph compiles.
+    void read_obscurance(const AoEffect& ao, std::string image = kAoImage) {
+        ao_ = ao;
+        ao_image_ = std::move(image);
+    }
 
     std::string name() const override { return target_.pass; }
     // A fixed-size target's new size, from the next compile (a foveated frame's inset).
@@ -114,6 +120,7 @@ private:
     vk::Image spot_shadow_standin_;    // 1×1 stand-in for the spot shadow map otherwise
     vk::Handle<VkSampler> shadow_sampler_;
     std::optional<AoEffect> ao_;       // with ambient obscurance
+    std::string ao_image_;             // the (A, weight) image it reads
     vk::Image ao_standin_;             // bound without it (never read: SCENE_HAS_AO off)
     vk::Image bleeding_standin_;       // bound without colour bleeding (never read)
 };

@@ -33,6 +33,9 @@ struct ShaftsApplyPush {
     uint32_t pad;
     uint32_t render_extent[2];
     uint32_t extent[2];
+    uint32_t inset_extent[2];       // the inset's viewport (the inset pass only)
+    uint32_t pad2[2];
+    glm::vec4 field_from_inset[2];  // ShaftsApplyInset (the inset pass only)
 };
 
 }  // namespace
@@ -83,32 +86,53 @@ std::vector<uint8_t> ShaftsPass::push_constants(const PassContext& ctx) const {
 }
 
 ShaftsApplyPass::ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene,
-                                 std::string input, const Medium& medium, const ShaftsEffect& shafts)
+                                 std::string input, const Medium& medium, const ShaftsEffect& shafts,
+                                 std::optional<ShaftsApplyInset> inset)
     : FullscreenPass(ctx, frame, shafts_apply_frag_spv,
                      FullscreenConfig{{FullscreenInput{std::move(input), VK_NULL_HANDLE, true},
-                                       FullscreenInput{"depth", VK_NULL_HANDLE, true},
-                                       FullscreenInput{kShaftsLightImage, VK_NULL_HANDLE, true}},
+                                       FullscreenInput{inset ? inset->depth : "depth", VK_NULL_HANDLE, true},
+                                       FullscreenInput{kShaftsLightImage, VK_NULL_HANDLE, true},
+                                       FullscreenInput{"depth", VK_NULL_HANDLE, true}},
                                       sizeof(ShaftsApplyPush),
-                                      {uint32_t(shafts.divisor)},
+                                      {uint32_t(shafts.divisor), inset ? 1u : 0u},
                                       {}}),
       medium_(medium),
       shafts_(shafts),
-      sun_(shafts_sun(scene)) {}
+      sun_(shafts_sun(scene)),
+      inset_(std::move(inset)) {}
 
 PassIO ShaftsApplyPass::declare() const {
     PassIO io;
+    if (inset_) {
+        io.sampled = {input(), inset_->depth, kShaftsLightImage, "depth"};
+        io.color.push_back({inset_->output, GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2, inset_->extent},
+                            std::nullopt});
+        return io;
+    }
     io.sampled = {input(), "depth", kShaftsLightImage};
     io.color.push_back({kShaftsImage, GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2}, std::nullopt});
     return io;
+}
+
+void ShaftsApplyPass::set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset) {
+    if (!inset_) return;
+    inset_->extent = extent;
+    inset_->field_from_inset = field_from_inset;
 }
 
 std::vector<uint8_t> ShaftsApplyPass::push_constants(const PassContext& ctx) const {
     const VkExtent2D lit = fraction_of(ctx.render, uint32_t(shafts_.divisor));
     // Without a directional light nothing scatters into the ray: σ_s = 0 (light 0 is then never read).
     const float sigma_s = sun_ ? medium_.sigma_s : 0.0f;
-    return push_bytes(ShaftsApplyPush{ctx.eye_base, medium_.sigma_t, sigma_s, medium_.g, medium_.far_m,
-                                    kBlockSumSameSurface, uint32_t(sun_.value_or(0)), 0u,
-                                    {ctx.render.width, ctx.render.height}, {lit.width, lit.height}});
+    ShaftsApplyPush push{ctx.eye_base, medium_.sigma_t, sigma_s, medium_.g, medium_.far_m,
+                         kBlockSumSameSurface, uint32_t(sun_.value_or(0)), 0u,
+                         {ctx.render.width, ctx.render.height}, {lit.width, lit.height},
+                         {ctx.extent.width, ctx.extent.height}, {0u, 0u}, {glm::vec4(0.0f), glm::vec4(0.0f)}};
+    if (inset_) {
+        push.field_from_inset[0] = inset_->field_from_inset[0];
+        push.field_from_inset[1] = inset_->field_from_inset[1];
+    }
+    return push_bytes(push);
 }
 
 }  // namespace parallax

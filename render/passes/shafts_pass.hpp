@@ -11,7 +11,10 @@
 //                 e^{−σ_t s}·L + σ_s·E·p(θ)·T_lit, upsampled depth-aware (shaders/shafts_apply.frag)
 // The cascades are the forward pass's (one set for both eyes), so the eyes agree on
 // which parts of the medium are lit.
+#include <array>
 #include <optional>
+
+#include <glm/glm.hpp>
 
 #include "render/passes/fullscreen_pass.hpp"
 #include "render/scene/effects.hpp"
@@ -53,19 +56,33 @@ private:
     std::string output_;
 };
 
+// A foveated frame's inset (docs/rendering.md, "Foveated rendering", "Effects on the
+// inset"): its own colour and depth, at its fixed size, with the periphery's lit
+// transmittance read where its pixels lie in the field (the inverse of its uv map).
+struct ShaftsApplyInset {
+    std::string pass = "shafts_apply_inset";
+    std::string depth;   // the inset's own
+    std::string output;  // the inset's hdr_shafts
+    VkExtent2D extent{};
+    std::array<glm::vec4, 2> field_from_inset{};  // uv_field = uv_inset · xy + zw, per eye
+};
+
 class ShaftsApplyPass final : public FullscreenPass {
 public:
     ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, std::string input,
-                    const Medium& medium, const ShaftsEffect& shafts);
+                    const Medium& medium, const ShaftsEffect& shafts, std::optional<ShaftsApplyInset> inset = {});
 
-    std::string name() const override { return "shafts_apply"; }
+    std::string name() const override { return inset_ ? inset_->pass : "shafts_apply"; }
     PassIO declare() const override;
+    // The inset's new size and place (the inset pass only), from the next compile.
+    void set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset);
 
 private:
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
     Medium medium_;
     ShaftsEffect shafts_;
     std::optional<size_t> sun_;
+    std::optional<ShaftsApplyInset> inset_;
 };
 
 }  // namespace parallax

@@ -438,17 +438,26 @@ TEST_F(AoGraphTest, PassesOnlyWhenTheSceneAsks) {
     EXPECT_LT(at("ao_sum_y"), at("forward"));
 }
 
-TEST_F(AoGraphTest, RefusedWithFoveationAndBleedingAtAFraction) {
-    // The inset would shade without obscurance: one line naming the scene, not a frame half-done.
+TEST_F(AoGraphTest, BleedingRefusedWithFoveationAndAtAFraction) {
+    // With foveation the inset reads the periphery's obscurance (foveation_effects_test.cpp),
+    // but not its colour history: bleeding is one line naming the scene, not a frame half-done.
     RendererOptions options;
     options.stereo = StereoMode::TwoPass;
     options.foveation = FoveationChoice::Fixed;
-    const Scene scene = boxes_scene(AoEffect{});
+    const Scene plain = boxes_scene(AoEffect{});
+    const StereoRenderer foveated(ctx(), camera_test_hmd(kSize), plain, options);
+    const std::vector<std::string> names = foveated.pass_names();
+    EXPECT_NE(std::find(names.begin(), names.end(), "ao_inset"), names.end());
+    AoEffect full_size_bleeding;
+    full_size_bleeding.indirect = AoIndirect::Bleeding;
+    const Scene scene = boxes_scene(full_size_bleeding);
     try {
         StereoRenderer renderer(ctx(), camera_test_hmd(kSize), scene, options);
-        ADD_FAILURE() << "foveation with effects.ao was accepted";
+        ADD_FAILURE() << "foveation with effects.ao bleeding was accepted";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("ao_boxes: foveation: not supported with effects.ao"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("ao_boxes: foveation: not supported with effects.ao.indirect \"bleeding\""),
+                  std::string::npos)
+            << e.what();
     }
     AoEffect bleeding = ao(16, 4, ShaftsPattern::Interleaved, 2);
     bleeding.indirect = AoIndirect::Bleeding;

@@ -1,0 +1,264 @@
+// The effects on a foveated frame (docs/rendering.md, "Foveated rendering", "Effects on the
+// inset"), lavapipe, validation on: light shafts and ambient obscurance run once on the
+// periphery, and the inset's passes read them at its field position. The centre's panel pixels are
+// compared with the full-resolution frame of the same scene and effect; the inset must be
+// nearer to it than the frame without the effect is, so an inset that ignores it fails.
+// The effects' passes shade the periphery's pixels only (the GPU's fragment counts).
+#include <algorithm>
+#include <cstdio>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "render/foveation.hpp"
+#include "tests/render/foveation_testing.hpp"
+#include "tests/render/render_testing.hpp"
+
+namespace parallax {
+namespace {
+
+using testing::VulkanTest;
+
+// The lit boxes (red at 1 m, metal at 2.5 m, the floor to 5 m, in the inset's view) and a
+// row of bright squares at 4 m: edges at several depths for the blurs to spread. The squares
+// are 9 full-resolution pixels across: detail finer than a periphery pixel is aliased before
+// any periphery effect blurs it, which no reading of the periphery's result can undo.
+Scene effect_scene() {
+    Scene scene = testing::lit_boxes_scene();
+    for (double x = -1.6; x <= 1.6; x += 0.4)
+        testing::add_emissive_square(scene, glm::vec3(x, 0.9, -4.0), 0.2f, glm::vec3(3.0f));
+    return scene;
+}
+
+const Foveation kSettings{0.5f, 0.5f, 0.1f};
+// A render pixel's worth of the inset's extent (as foveation_test.cpp's kMargin).
+constexpr double kMargin = 3.0 / 216.0;
+
+// |foveated − full| over the panel pixels that see only the inset (every channel `blend` +
+// a pixel inside its border), in 1/255 steps: the largest channel, the mean over RGB, and
+// the share of pixels whose RGB mean exceeds 8/255 (where the effects at periphery scale
+// differ visibly, at silhouettes).
+struct CentreError {
+    int worst = 0;
+    double mean = 0.0;
+    double share_over_8 = 0.0;
+    size_t pixels = 0;
+};
+
+CentreError centre_error(const HmdProfile& hmd, int eye, const StereoImages& a, const StereoImages& b) {
+    CentreError e;
+    size_t over = 0;
+    for (uint32_t row = 0; row < a.panel_height; ++row)
+        for (uint32_t col = 0; col < a.panel_width; ++col) {
+            const testing::PanelPlace place = testing::panel_place(hmd, eye, kSettings, col, row);
+            if (!place.inside_field || testing::min_edge(place) < kSettings.blend + kMargin) continue;
+            const size_t i = size_t(row) * a.panel_width + col;
+            ++e.pixels;
+            const double d = testing::rgb_difference(a.panel[eye], b.panel[eye], i);
+            e.mean += d;
+            if (d > 8.0) ++over;
+            for (int c = 0; c < 3; ++c)
+                e.worst = std::max(e.worst, std::abs(int(a.panel[eye][4 * i + c]) - int(b.panel[eye][4 * i + c])));
+        }
+    if (e.pixels) {
+        e.mean /= double(e.pixels);
+        e.share_over_8 = double(over) / double(e.pixels);
+    }
+    return e;
+}
+
+RendererOptions options_for(StereoMode mode, bool foveated, bool counters = false) {
+    RendererOptions options;
+    options.stereo = mode;
+    options.work_counters = counters;
+    if (foveated) {
+        options.foveation = FoveationChoice::Fixed;
+        options.foveation_settings = kSettings;
+    }
+    return options;
+}
+
+using ModeEye = std::tuple<StereoMode, int>;
+
+class FoveationEffects : public VulkanTest, public ::testing::WithParamInterface<ModeEye> {
+protected:
+    // Multiview's right eye is judged only where the device renders view 1 correctly.
+    bool skip_eye(StereoMode mode, int eye, std::string& reason) {
+        if (mode != StereoMode::Multiview || eye != 1) return false;
+        const auto why = testing::multiview_view1_skip_reason(ctx());
+        if (why) reason = *why;
+        return why.has_value();
+    }
+
+    // The centre of `foveated` against `full` (the same effect at full resolution) within
+    // the bounds, and below 0.6 of `plain` (no effect) against `full`: the effect shows in
+    // the centre, so a foveated frame without it there cannot pass.
+    void expect_centre(const char* what, int eye, const StereoImages& full, const StereoImages& foveated,
+                       const StereoImages& plain, double mean_bound, double share_bound) {
+        const HmdProfile hmd = testing::vive_at_two_fifths();
+        const CentreError e = centre_error(hmd, eye, foveated, full);
+        const CentreError effect = centre_error(hmd, eye, plain, full);
+        std::printf("%s eye %d: centre %zu px: foveated - full worst %d/255 mean %.3f/255, %.2f %% over 8/255; "
+                    "the effect itself mean %.3f/255, %.2f %% over 8/255\n",
+                    what, eye, e.pixels, e.worst, e.mean, 100.0 * e.share_over_8, effect.mean,
+                    100.0 * effect.share_over_8);
+        EXPECT_GT(e.pixels, 20000u) << what;
+        EXPECT_LE(e.mean, mean_bound) << what << ": the inset's effect is not the full-resolution one";
+        EXPECT_LE(e.share_over_8, share_bound) << what;
+        // An inset that ignores the effect would be `plain` there: as far from `full` as the effect.
+        EXPECT_LE(e.mean, 0.6 * effect.mean) << what << ": the inset does not show the effect";
+        EXPECT_GT(effect.share_over_8, 0.01) << what << ": the effect barely shows in the centre";
+    }
+};
+
+// Light shafts: the inset's own shafts_apply (its extinction and phase exact per pixel) with
+// the periphery's lit transmittance, at the march's full and half size.
+TEST_P(FoveationEffects, LightShaftsInTheCentreAreTheFullResolutionOnes) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    const Scene plain = effect_scene();
+    const StereoImages plain_full = testing::render_once(ctx(), hmd, plain, Pose{}, options_for(mode, false));
+    for (int divisor : {1, 2}) {
+        Scene scene = plain;
+        Medium medium;
+        medium.sigma_t = 0.15f;
+        medium.sigma_s = 0.12f;
+        medium.far_m = 30.0f;
+        scene.medium = medium;
+        ShaftsEffect shafts;
+        shafts.divisor = divisor;
+        scene.effects.shafts = shafts;
+        const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, false));
+        const StereoImages fov = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, true));
+        testing::save_panels(fov, std::string("foveation_shafts_") + to_string(mode) + "_d" + std::to_string(divisor));
+        const std::string what = std::string(to_string(mode)) + " shafts at 1/" + std::to_string(divisor);
+        // Measured 2026-12-17 (two-pass left): mean 0.037/255 (1/1) and 0.053/255 (1/2),
+        // worst 2/255, no pixel over 8/255: the lit transmittance is smooth across the
+        // field and the extinction is the inset's own; the bound leaves ~5x for the other eyes.
+        expect_centre(what.c_str(), eye, full, fov, plain_full, 0.25, 0.002);
+    }
+}
+
+// Ambient obscurance: the inset's forward pass reads the periphery's accessibility,
+// resampled bilinearly at its field position (ao_inset, before the inset has a depth).
+// The scene gets a brighter sky (the obscurance darkens only the ambient term) and a box
+// standing on the floor in the centre, whose contact with the floor is what it darkens.
+TEST_P(FoveationEffects, AmbientObscuranceInTheCentreIsTheFullResolutionOne) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene plain = effect_scene();
+    plain.environment.constant = glm::vec3(0.9f);
+    Material grey;
+    grey.base_color_factor = glm::vec4(0.7f, 0.7f, 0.7f, 1.0f);
+    grey.roughness_factor = 0.9f;
+    testing::add_box(plain, glm::vec3(0.1f, -0.55f, -2.0f), glm::vec3(0.8f), grey);
+    const StereoImages plain_full = testing::render_once(ctx(), hmd, plain, Pose{}, options_for(mode, false));
+    for (int divisor : {1, 2}) {
+        Scene scene = plain;
+        AoEffect ao;
+        ao.divisor = divisor;
+        scene.effects.ao = ao;
+        const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, false));
+        const StereoImages fov = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, true));
+        testing::save_panels(fov, std::string("foveation_ao_") + to_string(mode) + "_d" + std::to_string(divisor));
+        const std::string what = std::string(to_string(mode)) + " ao at 1/" + std::to_string(divisor);
+        // Measured 2026-12-17 (two-pass left): mean 0.97/255 (1/1) and 1.32/255 (1/2), 2.1 %
+        // and 5.2 % of the centre over 8/255, worst 67/255: the plain bilinear read spreads
+        // the obscurance across silhouettes by up to a periphery pixel (2 inset pixels), where
+        // the full frame's is depth-aware; against the effect's own 2.8–3.0/255.
+        expect_centre(what.c_str(), eye, full, fov, plain_full, 1.6, 0.07);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModesBothEyes, FoveationEffects,
+                         ::testing::Combine(::testing::Values(StereoMode::TwoPass, StereoMode::Multiview),
+                                            ::testing::Values(0, 1)),
+                         [](const ::testing::TestParamInfo<ModeEye>& info) {
+                             return std::string(std::get<0>(info.param) == StereoMode::TwoPass ? "TwoPass" : "Multiview") +
+                                    (std::get<1>(info.param) == 0 ? "Left" : "Right");
+                         });
+
+class FoveationEffectCost : public VulkanTest {};
+
+uint64_t fragments(const FrameStats& stats, const std::string& pass) {
+    for (const PassCounters& c : stats.pass_counters)
+        if (c.pass == pass) return c.fragment_shader_invocations;
+    return 0;
+}
+
+// The cost saving: the effects' own passes (the half-size gathers, the march, the
+// periphery's shafts_apply, the obscurance's prepass and estimate) shade periphery_scale²
+// of the unfoveated frame's fragments; the inset adds only its shafts_apply and its
+// obscurance resample over its own pixels (inset² of the frame); the inset composite's
+// camera-blur merge only reads, it shades no extra pixel.
+TEST_F(FoveationEffectCost, TheEffectsShadeThePeripherysPixelsOnce) {
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene scene = effect_scene();
+    scene.medium = Medium{};
+    scene.effects.ao = AoEffect{};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        Scene full_scene = scene, fov_scene = scene;
+        StereoRenderer full(ctx(), hmd, full_scene, options_for(mode, false, true));
+        StereoRenderer fov(ctx(), hmd, fov_scene, options_for(mode, true, true));
+        const FrameStats f = full.render(Pose{}), v = fov.render(Pose{});
+        const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
+        for (const char* pass : {"shafts", "shafts_apply", "ao_depth", "ao"}) {
+            const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
+            std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode),
+                        pass, static_cast<unsigned long long>(fragments(v, pass)),
+                        static_cast<unsigned long long>(fragments(f, pass)), ratio, s2);
+            EXPECT_GT(fragments(f, pass), 0u) << pass;
+            // A fullscreen pass shades its pixels (+ lavapipe's quads on the diagonal); the
+            // depth prepass its triangles' pixels, whose edges weigh more at lower resolution.
+            const double tolerance = std::string(pass) == "ao_depth" ? 0.15 : 0.05;
+            EXPECT_NEAR(ratio, s2, tolerance * s2) << to_string(mode) << " " << pass;
+        }
+        const uint64_t inset_pixels = uint64_t(fov.inset_regions()[0].width) * fov.inset_regions()[0].height;
+        for (const char* pass : {"shafts_apply_inset", "ao_inset"}) {
+            const double inset_ratio = double(fragments(v, pass)) / double(2 * inset_pixels);
+            std::printf("%s %s: %llu fragments for 2 x %llu pixels (x%.4f)\n", to_string(mode), pass,
+                        static_cast<unsigned long long>(fragments(v, pass)),
+                        static_cast<unsigned long long>(inset_pixels), inset_ratio);
+            EXPECT_GE(inset_ratio, 1.0) << pass;
+            EXPECT_LE(inset_ratio, 1.08) << pass;  // lavapipe's quads along the diagonal (foveation_test.cpp)
+        }
+    }
+}
+
+// The governor's knobs on a foveated frame with the effects: the effect knobs (rebuilding
+// the periphery's shafts pass, whose image the inset's shafts_apply reads by
+// name) and the inset's size (moving the inset passes' field maps) render, from the next
+// frame, what a renderer built at those settings renders, byte for byte.
+TEST_F(FoveationEffectCost, TheKnobsRenderAsRenderersBuiltAtTheirSettings) {
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene scene = effect_scene();
+    scene.medium = Medium{};
+    scene.effects.ao = AoEffect{};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        StereoRenderer renderer(ctx(), hmd, scene, options_for(mode, true));
+        renderer.render(Pose{});
+        EffectSamples fewer;
+        fewer.shafts_samples = 32;
+        renderer.set_effect_samples(fewer);
+        renderer.set_inset(0.35f);
+        renderer.render(Pose{});
+        const StereoImages moved = renderer.read_back();
+        Scene built_scene = scene;
+        ShaftsEffect shafts;
+        shafts.samples = 32;
+        built_scene.effects.shafts = shafts;
+        RendererOptions options = options_for(mode, true);
+        options.foveation_settings->inset = 0.35f;
+        const StereoImages built = testing::render_once(ctx(), hmd, built_scene, Pose{}, options);
+        EXPECT_EQ(testing::max_channel_difference(moved.panel[0], built.panel[0]), 0);
+        if (mode == StereoMode::TwoPass) {
+            EXPECT_EQ(testing::max_channel_difference(moved.panel[1], built.panel[1]), 0);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace parallax
