@@ -96,6 +96,7 @@ std::unique_ptr<FullscreenPass> make_panel_pass(vk::VulkanContext& ctx, const Fr
 constexpr const char* kInsetColor = "hdr_color_inset";
 constexpr const char* kInsetDepth = "depth_inset";
 constexpr const char* kInsetDisplay = "display_color_inset";
+constexpr const char* kInsetFxaa = "display_fxaa_inset";  // with antialiasing.post "fxaa"
 
 std::optional<Foveation> chosen_foveation(const Scene& scene, const RendererOptions& options) {
     if (options.foveation == FoveationChoice::Off) return std::nullopt;
@@ -161,8 +162,8 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     std::optional<LensMeshInset> inset;
     if (foveation_) {
         add_inset_passes();
-        inset = LensMeshInset{kInsetDisplay, {insets_[0].uv_from_field, insets_[1].uv_from_field}, foveation_->blend,
-                              options.lens_mesh_split};
+        inset = LensMeshInset{inset_display_image(), {insets_[0].uv_from_field, insets_[1].uv_from_field},
+                              foveation_->blend, options.lens_mesh_split};
     }
     panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image(), std::move(inset));
     if (shadow_) graph_.add_pass(shadow_.get());
@@ -187,6 +188,7 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     graph_.add_pass(composite_.get());
     if (composite_inset_) graph_.add_pass(composite_inset_.get());
     if (fxaa_) graph_.add_pass(fxaa_.get());
+    if (fxaa_inset_) graph_.add_pass(fxaa_inset_.get());
     graph_.add_pass(panel_.get());
     graph_.add_output("panel");
     if (options.hdr_output) graph_.add_output(hdr_output_image());
@@ -248,8 +250,9 @@ void StereoRenderer::set_resolution_scale(float scale) {
 
 // Foveated rendering by an inset (docs/rendering.md, "Foveated rendering"): the forward
 // pass and the composite run again on each eye's inset, a fixed-size sub-frustum at the
-// full resolution; the lens-mesh pass blends it over the whole field. What else reads the
-// eye image (the meter, bloom, camera blur, FXAA) would need the inset too: refused.
+// full resolution; the lens-mesh pass blends it over the whole field. FXAA and MSAA run on
+// it too (add_inset_post_filter; the graph's MSAA twins of the inset's images). What else
+// reads the eye image (the meter, bloom, camera blur) would need the inset too: refused.
 void StereoRenderer::check_foveation_supported() const {
     if (!foveation_) return;
     const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
@@ -260,9 +263,6 @@ void StereoRenderer::check_foveation_supported() const {
     if (effect)
         throw InputError(where + ": not supported with effects." + effect +
                          " (the inset runs the forward pass and the composite only)");
-    if (scene_.antialiasing.post != PostFilter::None)
-        throw InputError(where + ": not supported with antialiasing.post \"" + to_string(scene_.antialiasing.post) + "\"");
-    if (samples_ > 1) throw InputError(where + ": not supported with MSAA (" + std::to_string(samples_) + " samples)");
     if (scene_.medium)
         throw InputError(where + ": not supported with a medium (light shafts run on the periphery's image only)");
     if (scene_.effects.ao)
@@ -281,6 +281,18 @@ void StereoRenderer::add_inset_passes() {
     composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, kInsetColor, scene_.effects.tonemap,
                                                        kDisplayColorFormat, CompositeGlare{},
                                                        CompositeTarget{"composite_inset", kInsetDisplay, size});
+    add_inset_post_filter(size);
+}
+
+// FXAA is per pixel: a second instance filters the inset's display image at its fixed size
+// (display_fxaa_inset), which the lens mesh then reads while the post filter is on.
+void StereoRenderer::add_inset_post_filter(VkExtent2D size) {
+    if (!fxaa_) return;
+    fxaa_inset_ = std::make_unique<FxaaPass>(ctx_, *frame_, kInsetDisplay, FxaaTarget{"fxaa_inset", kInsetFxaa, size});
+}
+
+const char* StereoRenderer::inset_display_image() const {
+    return post_filter_on_ && fxaa_inset_ ? kInsetFxaa : kInsetDisplay;
 }
 
 // The inset's forward pass draws only the instances its sub-frustum sees (docs/rendering.md,
@@ -568,7 +580,6 @@ void StereoRenderer::set_msaa(uint32_t samples) {
     const std::vector<uint32_t> counts = supported_sample_counts(ctx_);
     if (std::find(counts.begin(), counts.end(), samples) == counts.end())
         throw std::logic_error("set_msaa: " + std::to_string(samples) + " samples per pixel are not supported");
-    if (foveation_ && samples > 1) throw std::logic_error("set_msaa: foveated frames run without MSAA");
     pending_samples_ = samples;
 }
 
@@ -612,6 +623,7 @@ bool StereoRenderer::apply_foveation_changes() {
     const VkExtent2D size{insets_[0].width, insets_[0].height};
     forward_inset_->set_fixed_extent(size);
     composite_inset_->set_fixed_extent(size);
+    if (fxaa_inset_) fxaa_inset_->set_fixed_extent(size);
     static_cast<LensMeshPass&>(*panel_).set_inset_map({insets_[0].uv_from_field, insets_[1].uv_from_field});
     return true;
 }
@@ -626,6 +638,7 @@ void StereoRenderer::apply_antialiasing_changes() {
     if (pending_post_filter_on_ && *pending_post_filter_on_ != post_filter_on_) {
         post_filter_on_ = *pending_post_filter_on_;
         panel_->set_input(display_image());  // the graph culls the filter nobody reads
+        if (foveation_) static_cast<LensMeshPass&>(*panel_).set_inset_image(inset_display_image());
         changed = true;
     }
     pending_samples_.reset();

@@ -278,6 +278,10 @@ private:
     void check_foveation_supported() const;
     void add_inset_passes();
     void set_inset_draws(const DrawList& draws, const std::array<EyeView, 2>& eyes, const Pose& head, FrameStats& stats);
+    // FXAA's instance for the inset, and the inset images the lens mesh reads (filtered or
+    // not; docs/rendering.md, "Foveated rendering", "Anti-aliasing on the inset").
+    void add_inset_post_filter(VkExtent2D size);
+    const char* inset_display_image() const;
     float periphery_scale() const { return foveation_ ? foveation_->periphery_scale : 1.0f; }
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom
     // and flare when the scene has them).
@@ -344,6 +348,7 @@ private:
     std::unique_ptr<InsetUniforms> inset_uniforms_;
     std::unique_ptr<ForwardPass> forward_inset_;
     std::unique_ptr<CompositePass> composite_inset_;
+    std::unique_ptr<FxaaPass> fxaa_inset_;  // only with antialiasing.post = "fxaa"
     RenderGraph graph_;
     GpuTimer timer_;
     std::unique_ptr<PassStatistics> counters_;  // only with RendererOptions::work_counters

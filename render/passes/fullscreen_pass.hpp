@@ -41,6 +41,8 @@ public:
     // Reads another image as the first input from the next compile on (declare() and
     // prepare() take the name from here): how a renderer reroutes around a pass it drops.
     void set_input(std::string image) { config_.inputs.front().image = std::move(image); }
+    // The same for input `index` (binding 1 + index): a further input rerouted so.
+    void set_input(size_t index, std::string image) { config_.inputs.at(index).image = std::move(image); }
 
 protected:
     const std::string& input() const { return config_.inputs.front().image; }

@@ -16,21 +16,23 @@ struct FxaaPush {
 
 }  // namespace
 
-FxaaPass::FxaaPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input)
-    : FullscreenPass(ctx, frame, fxaa_frag_spv, FullscreenConfig{{FullscreenInput{std::move(input)}}, sizeof(FxaaPush), {}, {}}) {}
+FxaaPass::FxaaPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input, FxaaTarget target)
+    : FullscreenPass(ctx, frame, fxaa_frag_spv, FullscreenConfig{{FullscreenInput{std::move(input)}}, sizeof(FxaaPush), {}, {}}),
+      target_(std::move(target)) {}
 
 PassIO FxaaPass::declare() const {
     PassIO io;
     io.sampled = {input()};
-    io.color.push_back({kFxaaImage, {kDisplayColorFormat, SizeClass::Render, 2}, std::nullopt});  // every pixel written
+    io.color.push_back({target_.output, {kDisplayColorFormat, SizeClass::Render, 2, target_.fixed_extent},
+                        std::nullopt});  // every pixel written
     return io;
 }
 
 std::vector<uint8_t> FxaaPass::push_constants(const PassContext& ctx) const {
-    const FxaaPush push{ctx.eye_base, 0, {ctx.render.width, ctx.render.height}};
-    std::vector<uint8_t> bytes(sizeof push);
-    std::memcpy(bytes.data(), &push, sizeof push);
-    return bytes;
+    // A fixed-size image is rendered whole (the viewport); the eye images' rendered part
+    // is the governor's scale of them.
+    const VkExtent2D rendered = target_.fixed_extent ? ctx.extent : ctx.render;
+    return push_bytes(FxaaPush{ctx.eye_base, 0, {rendered.width, rendered.height}});
 }
 
 }  // namespace parallax

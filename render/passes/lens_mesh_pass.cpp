@@ -75,6 +75,12 @@ void LensMeshPass::set_inset_map(const std::array<glm::vec4, 2>& uv_from_field) 
     upload_mesh();
 }
 
+void LensMeshPass::set_inset_image(std::string image) {
+    if (!inset_) throw std::logic_error("set_inset_image: the lens mesh is not foveated");
+    inset_->image = image;
+    set_input(1, std::move(image));  // lens_mesh_config: the inset is input 1
+}
+
 // The mesh's triangles grouped by region (one region, Band or Periphery, unless split), each
 // region eye 0's then eye 1's, in the mesh's order within.
 void LensMeshPass::upload_mesh() {

@@ -45,6 +45,9 @@ public:
     // A foveated frame's new inset (its uv maps): the regions are classified again and the
     // index buffer rebuilt (the caller recompiles: the inset's images change size too).
     void set_inset_map(const std::array<glm::vec4, 2>& uv_from_field);
+    // The inset's display images to read from the next compile on: the inset's FXAA output
+    // or, with the post filter turned off, display_color_inset (the caller recompiles).
+    void set_inset_image(std::string image);
 
 protected:
     void describe(vk::GraphicsPipelineDesc& desc) const override;

@@ -60,6 +60,8 @@ parallax_add_test(render_lens_mesh_test lens_mesh_test.cpp)
 target_link_libraries(render_lens_mesh_test PRIVATE parallax_render_testing)
 parallax_add_test(render_foveation_test foveation_test.cpp)
 target_link_libraries(render_foveation_test PRIVATE parallax_render_testing parallax_commands)
+parallax_add_test(render_foveation_antialiasing_test foveation_antialiasing_test.cpp glare_testing.cpp)
+target_link_libraries(render_foveation_antialiasing_test PRIVATE parallax_render_testing)
 # Test-only kernels (the graph's compute passes and history images), not in the binary.
 file(GLOB PARALLAX_TEST_SHADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} shaders/*.comp shaders/*.frag)
 parallax_add_shaders(parallax_test_shaders ${PARALLAX_TEST_SHADERS})
