@@ -23,18 +23,8 @@ namespace {
 
 constexpr StereoMode kModes[] = {StereoMode::TwoPass, StereoMode::Multiview};
 
-RendererOptions options_for(StereoMode mode) {
-    RendererOptions options;
-    options.stereo = mode;
-    return options;
-}
-
-RendererOptions foveated(StereoMode mode, const Foveation& settings) {
-    RendererOptions options = options_for(mode);
-    options.foveation = FoveationChoice::Fixed;
-    options.foveation_settings = settings;
-    return options;
-}
+using testing::foveated;
+using testing::options_for;
 
 // A render pixel's worth of the inset's extent (216 pixels wide here), beyond which the lens
 // mesh's approximation of the formula cannot move a pixel across a region.

@@ -82,12 +82,8 @@ using ModeEye = std::tuple<StereoMode, int>;
 
 class FoveationEffects : public VulkanTest, public ::testing::WithParamInterface<ModeEye> {
 protected:
-    // Multiview's right eye is judged only where the device renders view 1 correctly.
     bool skip_eye(StereoMode mode, int eye, std::string& reason) {
-        if (mode != StereoMode::Multiview || eye != 1) return false;
-        const auto why = testing::multiview_view1_skip_reason(ctx());
-        if (why) reason = *why;
-        return why.has_value();
+        return testing::skip_multiview_right_eye(ctx(), mode, eye, reason);
     }
 
     // The centre of `foveated` against `full` (the same effect at full resolution) within

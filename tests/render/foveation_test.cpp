@@ -43,29 +43,15 @@ Scene detailed_scene() {
     return scene;
 }
 
-RendererOptions options_for(StereoMode mode) {
-    RendererOptions options;
-    options.stereo = mode;
-    return options;
-}
-
-RendererOptions foveated(StereoMode mode, const Foveation& settings) {
-    RendererOptions options = options_for(mode);
-    options.foveation = FoveationChoice::Fixed;
-    options.foveation_settings = settings;
-    return options;
-}
+using testing::foveated;
+using testing::options_for;
 
 using ModeEye = std::tuple<StereoMode, int>;
 
 class FoveationRender : public VulkanTest, public ::testing::WithParamInterface<ModeEye> {
 protected:
-    // Multiview's right eye is judged only where the device renders view 1 correctly.
     bool skip_eye(StereoMode mode, int eye, std::string& reason) {
-        if (mode != StereoMode::Multiview || eye != 1) return false;
-        const auto why = testing::multiview_view1_skip_reason(ctx());
-        if (why) reason = *why;
-        return why.has_value();
+        return testing::skip_multiview_right_eye(ctx(), mode, eye, reason);
     }
 };
 

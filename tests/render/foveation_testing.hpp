@@ -1,11 +1,14 @@
 #pragma once
-// What the foveation tests share (tests/render/foveation_test.cpp, foveation_effects_test.cpp):
-// which panel pixels lie in the inset, the seam band or the periphery, computed from the lens
-// formula apart from the renderer, so a wrong inset position cannot agree with itself.
+// What the foveation tests share (tests/render/foveation_test.cpp, foveation_effects_test.cpp,
+// foveation_antialiasing_test.cpp): the renderer options of a plain and a foveated frame, the
+// multiview right-eye skip, and which panel pixels lie in the inset, the seam band or the
+// periphery, computed from the lens formula apart from the renderer, so a wrong inset
+// position cannot agree with itself.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -13,8 +16,31 @@
 
 #include "render/hmd/hmd_profile.hpp"
 #include "render/scene/foveation.hpp"
+#include "render/stereo_renderer.hpp"
+#include "tests/render/render_testing.hpp"
 
 namespace parallax::testing {
+
+inline RendererOptions options_for(StereoMode mode) {
+    RendererOptions options;
+    options.stereo = mode;
+    return options;
+}
+
+inline RendererOptions foveated(StereoMode mode, const Foveation& settings) {
+    RendererOptions options = options_for(mode);
+    options.foveation = FoveationChoice::Fixed;
+    options.foveation_settings = settings;
+    return options;
+}
+
+// Multiview's right eye is judged only where the device renders view 1 correctly.
+inline bool skip_multiview_right_eye(vk::VulkanContext& ctx, StereoMode mode, int eye, std::string& reason) {
+    if (mode != StereoMode::Multiview || eye != 1) return false;
+    const auto why = multiview_view1_skip_reason(ctx);
+    if (why) reason = *why;
+    return why.has_value();
+}
 
 struct Tangents {
     double left, right, up, down;
