@@ -13,6 +13,7 @@
 #include "runtime/governor_knobs.hpp"
 #include "runtime/panel_error.hpp"
 #include "runtime/replay_session.hpp"
+#include "runtime/utc_date.hpp"
 #include "tracking/trace.hpp"
 
 namespace parallax {
@@ -22,13 +23,6 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string utc_date() {
-    const std::time_t now = std::time(nullptr);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-    return text;
 }
 
 // A probe frame: the pose and display time, and the frame before it (its motion-blur

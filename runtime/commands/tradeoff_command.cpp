@@ -18,6 +18,7 @@
 #include "runtime/tradeoff_plot.hpp"
 #include "runtime/antialiasing_error.hpp"
 #include "runtime/governor_curves.hpp"
+#include "runtime/utc_date.hpp"
 #include "runtime/shading_rate_knob.hpp"
 
 namespace parallax {
@@ -291,13 +292,6 @@ void print_table(const TradeoffResult& r) {
     for (const SettingMeasurement& m : r.settings)
         std::printf("%-26s %14.6f %12.6f\n", m.setting.label.c_str(), m.silhouette_error ? m.silhouette_error->rmse : 0.0,
                     m.shimmer_rms.value_or(0.0));
-}
-
-std::string utc_date() {
-    const std::time_t now = std::time(nullptr);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-    return text;
 }
 
 // The governor's curve of the knob just measured: its levels dearest first (level 0 the
