@@ -82,6 +82,18 @@ Scene fxaa_scene(bool fxaa) {
     return scene;
 }
 
+// The centre's judged pixels: the foveated frame within 1/255 of the full-resolution one,
+// where the effect itself moves them by far more (so an inset without it fails).
+template <typename Errors>
+void expect_centre_matches(const Errors& foveated_error, const Errors& effect_itself, StereoMode mode,
+                           const char* effect) {
+    for (size_t k = 0; k < foveated_error.size(); ++k) {
+        EXPECT_GT(foveated_error[k].pixels, 20000u);
+        EXPECT_LE(foveated_error[k].worst, 1) << effect << " " << to_string(mode) << " eye " << k;
+        EXPECT_GT(effect_itself[k].worst, 16) << effect << " does nothing visible in the centre";
+    }
+}
+
 // FXAA runs on the inset at full resolution (its own instance): the centre is the
 // full-resolution filtered frame's within 1/255, and the filter changes the centre by far
 // more than that, so an inset left unfiltered fails.
@@ -94,11 +106,7 @@ TEST_F(FoveatedEffects, FxaaCentreEqualsTheFullResolutionFilteredFrame) {
         const StereoImages fov = testing::render_once(ctx(), hmd_, with, Pose{}, foveated(mode, settings));
         const auto foveated_error = centre(mode, settings, fov, full, "fxaa foveated vs full");
         const auto filter_itself = centre(mode, settings, plain, full, "no fxaa vs fxaa (full)");
-        for (size_t k = 0; k < foveated_error.size(); ++k) {
-            EXPECT_GT(foveated_error[k].pixels, 20000u);
-            EXPECT_LE(foveated_error[k].worst, 1) << to_string(mode) << " eye " << k;
-            EXPECT_GT(filter_itself[k].worst, 16) << "FXAA does nothing visible in the centre";
-        }
+        expect_centre_matches(foveated_error, filter_itself, mode, "FXAA");
     }
 }
 
@@ -150,11 +158,7 @@ TEST_F(FoveatedEffects, MsaaCentreEqualsTheFullResolutionMultisampledFrame) {
         const StereoImages single = testing::render_once(ctx(), hmd_, scene, Pose{}, options_for(mode));
         const auto foveated_error = centre(mode, settings, foveated_frame, full_frame, "msaa foveated vs full");
         const auto msaa_itself = centre(mode, settings, single, full_frame, "1 sample vs msaa (full)");
-        for (size_t k = 0; k < foveated_error.size(); ++k) {
-            EXPECT_GT(foveated_error[k].pixels, 20000u);
-            EXPECT_LE(foveated_error[k].worst, 1) << to_string(mode) << " eye " << k;
-            EXPECT_GT(msaa_itself[k].worst, 16) << "MSAA does nothing visible in the centre";
-        }
+        expect_centre_matches(foveated_error, msaa_itself, mode, "MSAA");
     }
 }
 
