@@ -66,6 +66,7 @@ void check_replay_spec(const ReplaySpec& s) {
     if (s.seconds < 0.0 || !std::isfinite(s.seconds)) throw InputError("--seconds: expected a positive duration");
     if (s.max_frames < 0) throw InputError("frames: expected a positive frame count");
     if (!(s.scale > 0.0f && s.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    if (s.pose) parse_pose(*s.pose);  // refused before the device starts
     if (s.panel != "native" && s.panel != "follow-scale")
         throw InputError("--panel: expected native or follow-scale, got '" + s.panel + "'");
     if (s.still && !s.trace.empty()) throw InputError("a still pose and a trace exclude each other");
@@ -121,7 +122,7 @@ ReplaySession::ReplaySession(vk::VulkanContext& ctx, ReplayInputs inputs) : ctx_
     apply_msaa_option(spec.msaa, options);
     apply_foveation_option(spec.foveation, options);
     renderer_ = std::make_unique<StereoRenderer>(ctx_, in_.hmd, in_.scene, options);
-    start_ = initial_pose(in_.scene, in_.hmd, spec.scene, std::nullopt);
+    start_ = initial_pose(in_.scene, in_.hmd, spec.scene, spec.pose);
     per_vertex_beyond_ = renderer_->per_vertex_beyond();
     msaa_samples_ = renderer_->msaa_samples();
     post_filter_ = renderer_->post_filter();

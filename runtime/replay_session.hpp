@@ -33,6 +33,10 @@ struct ReplaySpec {
     std::string scene;  // empty: the embedded scene
     std::string trace;  // empty: the embedded synthetic look-around
     bool still = false;  // instead of a trace: the scene's start pose, held for the whole run
+    // --pose X,Y,Z,QX,QY,QZ,QW: where the trace starts (its first sample is placed here, the
+    // rest relative to it); nullopt: framed for the scene (initial_pose), which views a scene
+    // file's whole bounds from afar.
+    std::optional<std::string> pose;
     std::string hmd;    // empty: the default headset
     double rate = 0.0;  // 0: the headset's refresh rate
     bool offline = false;
@@ -125,6 +129,7 @@ public:
     const HmdProfile& hmd() const { return in_.hmd; }
     const Scene& scene() const { return in_.scene; }
     const std::string& trace_name() const { return in_.trace.name; }
+    const Pose& start_pose() const { return start_; }  // the trace's first sample's place
     std::string scene_label() const;
     double refresh_hz() const { return in_.refresh_hz; }
     double seconds() const { return in_.seconds; }

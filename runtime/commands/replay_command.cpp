@@ -87,6 +87,11 @@ LoadedTrace load_trace(const std::string& path) {
 
 namespace {
 
+// As --pose takes it: X, Y, Z, QX, QY, QZ, QW.
+nlohmann::json pose_json(const Pose& p) {
+    return {p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w};
+}
+
 void check_flags(const ReplayFlags& f) {
     if (f.realtime && f.spec.offline) throw InputError("--realtime and --offline exclude each other");
     check_replay_spec(f.spec);
@@ -343,6 +348,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"antialiasing", antialiasing_report(renderer)},
                     {"foveation", foveation_report(renderer)},
                     {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},
+                    {"start_pose", pose_json(session.start_pose())},
                     {"full_quality_scale", spec.scale},
                     {"settled_resolution_scale", settled_scale(result.frames)},
                     {"frame_budget_ms", 1e-6 * double(loop_run.frame_budget_ns)},
@@ -435,6 +441,8 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand("replay", "Replay a head-motion trace through the frame loop; report misses, latency, pose error");
     cmd->add_option("--scene", flags->spec.scene, "Scene: .gltf, .glb or scene .json (default: the embedded scene)");
     cmd->add_option("--trace", flags->spec.trace, "Trace CSV (default: an embedded 10 s synthetic look-around)");
+    cmd->add_option("--pose", flags->spec.pose,
+                    "Where the trace starts, X,Y,Z,QX,QY,QZ,QW (its first sample here, the rest relative to it; default: framed for the scene)");
     cmd->add_option("--hmd", flags->spec.hmd, "Headset: built-in name or profile .json (default: parallax hmd list)");
     cmd->add_option("--rate", flags->spec.rate, "Display refresh rate, Hz (default: the headset's)");
     cmd->add_flag("--realtime", flags->realtime, "Pace against real time and a simulated display (default)");
