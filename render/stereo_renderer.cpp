@@ -167,6 +167,10 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
                               foveation_->blend, options.lens_mesh_split};
     }
     panel_ = make_panel_pass(ctx, *frame_, hmd, options, display_image(), std::move(inset));
+    if (options.ibl_level != 0) {
+        set_ibl_level(options.ibl_level);
+        apply_ibl_level_change();
+    }
     if (shadow_) graph_.add_pass(shadow_.get());
     if (spot_shadow_) graph_.add_pass(spot_shadow_.get());
     for (RenderPass* pass : std::initializer_list<RenderPass*>{ao_depth_.get(), ao_.get(), ao_sum_x_.get(),
@@ -674,6 +678,7 @@ void StereoRenderer::apply_antialiasing_changes() {
     pending_post_filter_on_.reset();
     if (apply_effect_sample_changes()) changed = true;
     if (apply_shadow_resolution_change()) changed = true;
+    if (apply_ibl_level_change()) changed = true;
     if (changed) compile();
 }
 

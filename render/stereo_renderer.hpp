@@ -111,6 +111,9 @@ struct RendererOptions {
     // Measurement and tests only: false draws every lens-mesh triangle of a foveated frame
     // with the blend shader (both images fetched everywhere) instead of its region's variant.
     bool lens_mesh_split = true;
+    // The environment lighting's cost level the renderer starts at (set_ibl_level; tests and
+    // measurement: a renderer built at the level a governor's knob turns to).
+    int ibl_level = 0;
 };
 
 // Pixels one eye shades in the forward pass and the HDR chain: the whole field (at the
@@ -212,6 +215,11 @@ public:
     // a count for an effect the scene does not have, or below 0, is a std::logic_error.
     void set_effect_samples(const EffectSamples& samples);
     EffectSamples effect_samples() const;  // what runs now
+    // The fewest samples of each effect the scene has that still make it and still cost less
+    // than one more: bloom 3 taps, DoF and motion blur 2; shafts 8 and AO 4, but never under
+    // M² (with M×M blocks a pixel takes max(N / M², 1) samples, so below M² every N is M²'s
+    // estimate at M²'s cost). 0 for an effect the scene does not have.
+    EffectSamples fewest_effect_samples() const;
     // The governor's shadow knob (runtime/shadow_knob.hpp): texels per side of every cascade
     // of the directional light's shadow map, applied like set_effect_samples at the next
     // render()/render_scene() by rebuilding the shadow pass (the graph re-allocates the map)
@@ -219,6 +227,15 @@ public:
     // without them, or one outside [64, 16384], is a std::logic_error.
     void set_shadow_resolution(uint32_t texels);
     uint32_t shadow_resolution() const;
+    // The governor's environment-lighting knob (runtime/ibl_knob.hpp): 0 the split sum, 1 its
+    // BRDF table replaced by an analytic fit, 2 also the reflection read from the irradiance
+    // map (shaders/brdf.glsl, IBL_LEVEL), applied like set_shadow_resolution at the next
+    // render()/render_scene() by rebuilding the forward passes' pipelines. A level outside
+    // [0, ibl_level_count()) is a std::logic_error.
+    void set_ibl_level(int level);
+    int ibl_level() const;
+    // 3 with an environment and a GGX material (metallic-roughness or PBS) to light, else 1.
+    int ibl_level_count() const;
     // The governor's foveation knobs (runtime/foveation_knobs.hpp), from the next
     // render()/render_scene(): the periphery's scale only resizes the graph's render area
     // (as set_resolution_scale does); the inset's size resizes the inset's images and
@@ -346,6 +363,8 @@ private:
     std::optional<CascadeSettings> cascades_;  // the shadowed light's, with the knob's resolution
     std::optional<uint32_t> pending_shadow_resolution_;  // set_shadow_resolution, likewise
     bool apply_shadow_resolution_change();  // true when the shadow pass was rebuilt
+    std::optional<int> pending_ibl_level_;   // set_ibl_level, likewise
+    bool apply_ibl_level_change();           // true when the forward pipelines change
     std::optional<float> pending_periphery_scale_, pending_inset_;  // set_periphery_scale, set_inset
     std::unique_ptr<FullscreenPass> panel_;  // lens_mesh, distortion or panel_resample
     // Foveated rendering (only with foveation_): the inset's uniforms and passes.

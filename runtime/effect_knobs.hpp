@@ -1,8 +1,10 @@
 #pragma once
 // The governor's effect knobs (issues 10 and 12): the sample counts of the scene's bloom
-// blur, depth of field, motion blur and light shafts, each halved per level from the
-// scene's own count down to the fewest that still make the effect (below that the
-// estimate breaks up: bloom's 3 taps, 2 gather or trail samples, shafts' 8 march samples).
+// blur, depth of field, motion blur, light shafts and ambient obscurance, each halved per level from the
+// scene's own count down to the fewest that still make the effect and still save work
+// (StereoRenderer::fewest_effect_samples: bloom's 3 taps, 2 gather or trail samples,
+// shafts' 8 march samples and AO's 4 points, but for the interleaved effects never under M²,
+// where every pixel of an M×M block already takes one sample).
 // Registered only for the effects the scene has. A change rebuilds the pass and
 // recompiles the graph between frames (StereoRenderer::set_effect_samples): one hitch
 // frame, which the governor leaves out of its estimate. The cost factor is a start; the
@@ -20,7 +22,7 @@ namespace parallax {
 
 class EffectSamplesKnob final : public QualityKnob {
 public:
-    enum class Effect { Bloom, Dof, MotionBlur, Shafts };
+    enum class Effect { Bloom, Dof, MotionBlur, Shafts, Ao };
 
     EffectSamplesKnob(StereoRenderer& renderer, Effect effect) : renderer_(renderer), effect_(effect) {
         const int start = renderer.effect_samples().*member();
@@ -35,9 +37,10 @@ public:
             case Effect::Bloom: return "bloom_taps";
             case Effect::Dof: return "dof_samples";
             case Effect::MotionBlur: return "motion_blur_samples";
-            case Effect::Shafts: break;
+            case Effect::Shafts: return "shafts_samples";
+            case Effect::Ao: break;
         }
-        return "shafts_samples";
+        return "ao_samples";
     }
     // 1 when the scene has no such effect (nothing to lower: not registered).
     int level_count() const override { return std::max(1, int(counts_.size())); }
@@ -53,15 +56,16 @@ public:
     int samples(int level) const { return counts_[size_t(level)]; }
 
 private:
-    int fewest() const { return effect_ == Effect::Bloom ? 3 : effect_ == Effect::Shafts ? 8 : 2; }
+    int fewest() const { return renderer_.fewest_effect_samples().*member(); }
     int EffectSamples::*member() const {
         switch (effect_) {
             case Effect::Bloom: return &EffectSamples::bloom_taps;
             case Effect::Dof: return &EffectSamples::dof_samples;
             case Effect::MotionBlur: return &EffectSamples::motion_blur_samples;
-            case Effect::Shafts: break;
+            case Effect::Shafts: return &EffectSamples::shafts_samples;
+            case Effect::Ao: break;
         }
-        return &EffectSamples::shafts_samples;
+        return &EffectSamples::ao_samples;
     }
 
     StereoRenderer& renderer_;

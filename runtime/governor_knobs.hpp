@@ -2,7 +2,7 @@
 // The governor's quality knobs of one renderer, built once per run from the renderer's
 // current settings (each knob's level 0 is what the run starts at), in the governor's
 // fixed order: cheapest error first after the resolution — the shading rate, the shadow
-// maps' resolution, the effects' samples (each only when the scene has the effect), the post filter (which does not
+// maps' resolution, the environment lighting, the effects' samples (each only when the scene has the effect), the post filter (which does not
 // lower shimmer anyway), MSAA last; on a foveated frame then the periphery before the
 // inset, so the centre goes last. `parallax replay` hands them to the governor, and
 // `replay --measure-curves` measures each one's curve level by level (runtime/curve_probe.hpp),
@@ -14,6 +14,7 @@
 #include "runtime/antialiasing_knobs.hpp"
 #include "runtime/effect_knobs.hpp"
 #include "runtime/foveation_knobs.hpp"
+#include "runtime/ibl_knob.hpp"
 #include "runtime/shading_rate_knob.hpp"
 #include "runtime/shadow_knob.hpp"
 
@@ -23,7 +24,9 @@ struct GovernorKnobs {
     GovernorKnobs(StereoRenderer& renderer, const std::vector<uint32_t>& device_sample_counts)
         : shading_rate(renderer),
           shadow_resolution(renderer),
+          ibl(renderer),
           shafts(renderer, EffectSamplesKnob::Effect::Shafts),
+          ao(renderer, EffectSamplesKnob::Effect::Ao),
           dof(renderer, EffectSamplesKnob::Effect::Dof),
           motion_blur(renderer, EffectSamplesKnob::Effect::MotionBlur),
           bloom(renderer, EffectSamplesKnob::Effect::Bloom),
@@ -39,7 +42,7 @@ struct GovernorKnobs {
 
     // The knobs with something to lower (more than one level), in the governor's order.
     std::vector<QualityKnob*> active() {
-        std::vector<QualityKnob*> all{&shading_rate, &shadow_resolution, &shafts, &dof, &motion_blur, &bloom, &post_filter, &msaa};
+        std::vector<QualityKnob*> all{&shading_rate, &shadow_resolution, &ibl, &shafts, &ao, &dof, &motion_blur, &bloom, &post_filter, &msaa};
         if (periphery) all.push_back(&*periphery);
         if (inset) all.push_back(&*inset);
         std::vector<QualityKnob*> knobs;
@@ -50,7 +53,8 @@ struct GovernorKnobs {
 
     ShadingRateKnob shading_rate;
     ShadowResolutionKnob shadow_resolution;
-    EffectSamplesKnob shafts, dof, motion_blur, bloom;
+    IblKnob ibl;
+    EffectSamplesKnob shafts, ao, dof, motion_blur, bloom;
     PostFilterKnob post_filter;
     MsaaKnob msaa;
     std::optional<PeripheryScaleKnob> periphery;

@@ -66,6 +66,22 @@ vec3 refracted_direction(vec3 v, vec3 n, float ior, bool two_interfaces) {
     return dot(out_dir, out_dir) > 0.0 ? out_dir : reflect(t, -exit_normal);
 }
 
+// The governor's environment-lighting knob (runtime/ibl_knob.hpp, IblLevel): 0 the split
+// sum below; 1 its BRDF table fetch replaced by Karis' analytic fit of the table (2014,
+// after Lazarov 2013); 2 also the pre-filtered map's trilinear fetch by the irradiance map
+// at the reflected direction (the roughest lobe for every roughness). Each drops a fetch
+// per pixel of every GGX material: the one part of IBL that costs per shaded pixel.
+layout(constant_id = 10) const uint IBL_LEVEL = 0u;
+
+// Karis' fit of the split sum's (scale, bias) of f0, for glossy and rough alike.
+vec2 environment_brdf_fit(float n_dot_v, float roughness) {
+    const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+    const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+    vec4 r = roughness * c0 + c1;
+    float a004 = min(r.x * r.x, exp2(-9.28 * n_dot_v)) * r.x + r.y;
+    return vec2(-1.04, 1.04) * a004 + r.zw;
+}
+
 // Split-sum GGX reflection (Karis 2013) with Fdez-Agüera's multiple-scattering
 // compensation (2019): single + multiple scattering of a Fresnel f0 surface.
 // Returns the reflected environment light; `reflectance` is the directional albedo (single
@@ -73,9 +89,15 @@ vec3 refracted_direction(vec3 v, vec3 n, float ior, bool two_interfaces) {
 // fetch at n, shared with its diffuse term.
 vec3 ggx_environment(vec3 n, vec3 v, float roughness, vec3 f0, vec3 irradiance, out vec3 reflectance) {
     float n_dot_v = max(dot(n, v), 1e-4);
-    vec2 ab = textureLod(brdf_lut, vec2(n_dot_v, roughness), 0.0).rg;
-    float lod = roughness * float(textureQueryLevels(prefiltered_map) - 1);
-    vec3 radiance = textureLod(prefiltered_map, reflect(-v, n), lod).rgb;
+    vec2 ab = IBL_LEVEL == 0u ? textureLod(brdf_lut, vec2(n_dot_v, roughness), 0.0).rg
+                              : environment_brdf_fit(n_dot_v, roughness);
+    vec3 radiance;
+    if (IBL_LEVEL >= 2u) {
+        radiance = textureLod(irradiance_map, reflect(-v, n), 0.0).rgb;
+    } else {
+        float lod = roughness * float(textureQueryLevels(prefiltered_map) - 1);
+        radiance = textureLod(prefiltered_map, reflect(-v, n), lod).rgb;
+    }
     vec3 single = f0 * ab.x + ab.y;
     float lost = 1.0 - (ab.x + ab.y);
     vec3 f_average = f0 + (1.0 - f0) / 21.0;

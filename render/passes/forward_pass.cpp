@@ -121,9 +121,10 @@ void ForwardPass::prepare(const PassSetup& setup) {
     if (ao_) vk::write_image_descriptor(ctx_.device(), frame_set_, 8, 0, setup.sampled.at(ao_image_), shadow_sampler_);
     if (ao_ && ao_->indirect == AoIndirect::Bleeding)
         vk::write_image_descriptor(ctx_.device(), frame_set_, 9, 0, setup.sampled.at(kAoBleedingImage), shadow_sampler_);
-    if (setup.view_mask == view_mask_ && setup.samples == samples_) return;
+    if (setup.view_mask == view_mask_ && setup.samples == samples_ && ibl_level_ == pipeline_ibl_level_) return;
     view_mask_ = setup.view_mask;
     samples_ = setup.samples;
+    pipeline_ibl_level_ = ibl_level_;
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = forward_vert_spv;
     desc.fragment_spirv = forward_frag_spv;
@@ -150,7 +151,8 @@ void ForwardPass::prepare(const PassSetup& setup) {
     // constant light loop, the count FrameResources::set_lights writes), 6
     // ALPHA_TO_COVERAGE (masked materials' alpha becomes sample coverage: only with MSAA),
     // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top), 8 SCENE_HAS_AO
-    // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag).
+    // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag), 10
+    // IBL_LEVEL (the environment lighting's cost level, brdf.glsl).
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
@@ -159,7 +161,8 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials()),
                            uint32_t(alpha_mask), light_count, ablation_, uint32_t(alpha_to_coverage),
                            uint32_t(scene_.antialiasing.specular), uint32_t(ao_.has_value()),
-                           ao_ ? uint32_t(ao_->indirect) : 0u};  // AoIndirect: 0 none, 1 cheap, 2 bleeding
+                           ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
+                           ibl_level_};
     VkDevice device = ctx_.device();
     desc.alpha_to_coverage = alpha_to_coverage;  // opaque materials write alpha 1: full coverage
     opaque_ = vk::make_graphics_pipeline(device, desc);
@@ -196,8 +199,8 @@ FetchMix ForwardPass::fetches_per_pixel(const DrawList& draws) const {
                         case ShadingModel::MetallicRoughness:
                         case ShadingModel::Pbs:  // irradiance, BRDF table, pre-filtered (trilinear)
                             add_fetches(mix, kIblCubeFormat, 1);
-                            add_fetches(mix, kIblLutFormat, 1);
-                            add_fetches(mix, kIblCubeFormat, 2);
+                            if (ibl_level_ == 0) add_fetches(mix, kIblLutFormat, 1);
+                            add_fetches(mix, kIblCubeFormat, ibl_level_ >= 2 ? 1 : 2);  // or the irradiance at r
                             break;
                         case ShadingModel::LambertPhong: add_fetches(mix, kIblCubeFormat, 3); break;  // irradiance, Phong (trilinear)
                         case ShadingModel::Mirror: add_fetches(mix, kIblCubeFormat, 2); break;  // irradiance, mirror

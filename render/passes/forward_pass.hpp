@@ -62,6 +62,12 @@ public:
         ao_image_ = std::move(image);
     }
 
+    // The environment lighting's cost level (brdf.glsl IBL_LEVEL: 0 the split sum, 1 the
+    // analytic BRDF fit, 2 also the irradiance map for the reflection), from the next
+    // compile: the pipelines are built again with it.
+    void set_ibl_level(uint32_t level) { ibl_level_ = level; }
+    uint32_t ibl_level() const { return ibl_level_; }
+
     std::string name() const override { return target_.pass; }
     // A fixed-size target's new size, from the next compile (a foveated frame's inset).
     void set_fixed_extent(VkExtent2D extent) { target_.fixed_extent = extent; }
@@ -111,6 +117,8 @@ private:
     vk::Handle<VkPipelineLayout> layout_;
     uint32_t view_mask_ = ~0u;
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    uint32_t ibl_level_ = 0;           // set_ibl_level
+    uint32_t pipeline_ibl_level_ = 0;  // the level the pipelines were built with
     vk::Handle<VkPipeline> opaque_;
     vk::Handle<VkPipeline> blended_;
     vk::Handle<VkPipeline> sky_;

@@ -102,6 +102,8 @@ parallax_add_test(render_effect_knobs_test effect_knobs_test.cpp)
 target_link_libraries(render_effect_knobs_test PRIVATE parallax_render_testing)
 parallax_add_test(render_shadow_knob_test shadow_knob_test.cpp)
 target_link_libraries(render_shadow_knob_test PRIVATE parallax_render_testing)
+parallax_add_test(render_ibl_knob_test ibl_knob_test.cpp)
+target_link_libraries(render_ibl_knob_test PRIVATE parallax_render_testing)
 
 # Light shafts and the interleaved block sum (docs/rendering.md, "Light shafts").
 parallax_add_test(render_shafts_test shafts_test.cpp glare_testing.cpp)

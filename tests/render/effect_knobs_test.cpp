@@ -64,12 +64,15 @@ TEST_F(EffectKnobsTest, EachLevelRendersAsASceneAskingForItsCount) {
         {"dof_motion.json", Effect::Dof, [](Effects& e, int n) { e.dof->samples = n; }, true},
         {"dof_motion.json", Effect::MotionBlur, [](Effects& e, int n) { e.motion_blur->samples = n; }, false},
         {"shafts.json", Effect::Shafts, [](Effects& e, int n) { e.shafts->samples = n; }, true},
+        {"ao.json", Effect::Ao, [](Effects& e, int n) { e.ao->samples = n; }, true},
     };
     for (const Case& c : cases) {
         Scene scene = scene_file(c.scene);
         // At 64² the default 0.8° bloom is under a texel of its ¼-size image: every tap
         // count gives the same glow. 10° spreads it over several.
         if (c.effect == Effect::Bloom) scene.effects.bloom->sigma_deg = 10.0f;
+        // ao.json's N = 16 in 4×4 blocks is one point per pixel already: nothing to lower.
+        if (c.effect == Effect::Ao) scene.effects.ao->samples = 64;
         for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
             RendererOptions options;
             options.stereo = mode;
@@ -111,6 +114,25 @@ TEST_F(EffectKnobsTest, LevelsHalveFromTheScenesCountAndAbsentEffectsHaveNone) {
     EffectSamples change;
     change.bloom_taps = 5;
     EXPECT_THROW(renderer.set_effect_samples(change), std::logic_error);
+    EffectSamplesKnob ao(renderer, Effect::Ao);
+    EXPECT_EQ(ao.level_count(), 1) << "no obscurance: nothing to lower";
+
+    // With M×M blocks a pixel takes max(N / M², 1) samples: below N = M² nothing is saved.
+    Scene ao_scene = scene_file("ao.json");  // N = 16, M = 4
+    {
+        StereoRenderer one_per_pixel(ctx(), small(), ao_scene, RendererOptions{});
+        EXPECT_EQ(EffectSamplesKnob(one_per_pixel, Effect::Ao).level_count(), 1) << "N = M²: nothing to lower";
+    }
+    ao_scene.effects.ao->samples = 64;
+    StereoRenderer with_ao(ctx(), small(), ao_scene, RendererOptions{});
+    EffectSamplesKnob obscurance(with_ao, Effect::Ao);
+    ASSERT_EQ(obscurance.level_count(), 3);  // 64, 32, 16
+    EXPECT_EQ(obscurance.samples(2), 16);
+    ao_scene.effects.ao->block = 1;  // no interleaving: down to 4 points per pixel
+    StereoRenderer per_pixel(ctx(), small(), ao_scene, RendererOptions{});
+    EffectSamplesKnob plain(per_pixel, Effect::Ao);
+    ASSERT_EQ(plain.level_count(), 5);  // 64, 32, 16, 8, 4
+    EXPECT_EQ(plain.samples(4), 4);
 }
 
 }  // namespace

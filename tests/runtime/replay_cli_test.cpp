@@ -94,6 +94,35 @@ TEST(ReplayCli, BadTraceExitsTwoWithOneLineNamingTheFile) {
     EXPECT_FALSE(fs::exists(report));
 }
 
+// --pose places the trace's start: the report gives it back, the embedded scene's default
+// (the eye height, looking down −Z) renders byte for byte as no flag does (offline frames
+// are deterministic), and the same place turned round renders another frame.
+TEST(ReplayCli, ThePoseFlagPlacesTheTracesStart) {
+    const fs::path dir = fresh_dir("replay_cli_pose");
+    const auto replay = [&](const std::string& name, const std::string& pose) {
+        const CliRun run = run_parallax("replay --offline --quiet --seconds 0.1 --frames-every 0.2 --hmd '" +
+                                            tiny_hmd_file(dir).string() + "' " + pose + " --frames '" +
+                                            (dir / name).string() + "' --report '" + (dir / (name + ".json")).string() + "'",
+                                        dir);
+        EXPECT_EQ(run.exit_code, 0) << run.err;
+        return slurp(dir / name / "frame_000000_left.png");
+    };
+    const std::string framed = replay("framed", "");
+    const std::string ahead = replay("ahead", "--pose 0,1.6,0,0,0,0,1");
+    const std::string behind = replay("behind", "--pose 0,1.6,0,0,1,0,0");
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir / "behind.json"))["start_pose"], nlohmann::json({0, 1.6, 0, 0, 1, 0, 0}));
+    ASSERT_FALSE(framed.empty());
+    EXPECT_EQ(framed, ahead) << "the default start is the eye height looking down -Z";
+    EXPECT_NE(behind, ahead) << "--pose did not move the trace";
+
+    const fs::path report = dir / "bad.json";
+    const CliRun bad = run_parallax("replay --offline --seconds 0.1 --pose 0,1.6,0 --report '" + report.string() + "'", dir);
+    EXPECT_EQ(bad.exit_code, 2) << bad.err;
+    EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << "more than one line: " << bad.err;
+    EXPECT_NE(bad.err.find("--pose"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(report));
+}
+
 // --panel follow-scale shrinks the panel passes with the governor's scale; the report, the
 // summary line and the timeline say which ran. Realtime on the tiny headset at a fixed
 // scale of 0.5, so the panel is 32x32 whatever the governor would do.
@@ -140,8 +169,8 @@ TEST(ReplayCli, TheGovernorTakesTheSceneAntialiasingAsKnobs) {
         return names;
     };
     // The report's knobs are a JSON object: names sorted.
-    EXPECT_EQ(knobs_of(""), (std::vector<std::string>{"msaa", "post_filter", "shading_rate"}));
-    EXPECT_EQ(knobs_of("--msaa 1"), (std::vector<std::string>{"post_filter", "shading_rate"}));
+    EXPECT_EQ(knobs_of(""), (std::vector<std::string>{"ibl_level", "msaa", "post_filter", "shading_rate"}));
+    EXPECT_EQ(knobs_of("--msaa 1"), (std::vector<std::string>{"ibl_level", "post_filter", "shading_rate"}));
 }
 
 // A foveated replay adds the periphery's scale and the inset's size as knobs (listed in
@@ -159,8 +188,8 @@ TEST(ReplayCli, TheGovernorTakesFoveationAsKnobsOnlyWhenFoveated) {
         for (const auto& [name, level] : json["governor"][0]["knobs"].items()) names.push_back(name);
         return names;
     };
-    EXPECT_EQ(knobs_of("--foveation fixed"), (std::vector<std::string>{"inset", "periphery_scale", "shading_rate"}));
-    EXPECT_EQ(knobs_of("--foveation off"), (std::vector<std::string>{"shading_rate"}));
+    EXPECT_EQ(knobs_of("--foveation fixed"), (std::vector<std::string>{"ibl_level", "inset", "periphery_scale", "shading_rate"}));
+    EXPECT_EQ(knobs_of("--foveation off"), (std::vector<std::string>{"ibl_level", "shading_rate"}));
 }
 
 TEST(ReplayCli, UnknownPanelModeExitsTwoForReplayAndPlainParallax) {

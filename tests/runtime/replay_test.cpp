@@ -459,7 +459,7 @@ TEST_F(ReplayQualityTest, MeasuredCurvesCoverEveryGovernorKnobAndLeaveTheStartSe
     GovernorKnobs knobs(session.renderer(), supported_sample_counts(ctx()));
     std::map<std::string, int> expected{{"resolution", int(governor_config(spec).resolution_scales.size())}};
     for (QualityKnob* knob : knobs.active()) expected[knob->name()] = knob->level_count();
-    ASSERT_EQ(expected.size(), 4u) << "resolution, shading_rate, dof_samples, bloom_taps";
+    ASSERT_EQ(expected.size(), 5u) << "resolution, shading_rate, ibl_level, dof_samples, bloom_taps";
     ASSERT_EQ(curves.knobs.size(), expected.size());
     EXPECT_EQ(lines.size(), expected.size());
     for (const auto& [name, levels] : expected) {
