@@ -252,16 +252,16 @@ void StereoRenderer::set_resolution_scale(float scale) {
 // Foveated rendering by an inset (docs/rendering.md, "Foveated rendering"): the forward
 // pass and the composite run again on each eye's inset, a fixed-size sub-frustum at the
 // full resolution; the lens-mesh pass blends it over the whole field. FXAA and MSAA run on
-// it too (add_inset_post_filter; the graph's MSAA twins of the inset's images). The shafts
-// and the obscurance run once on the periphery and the inset reads them. What else reads
-// the eye image (bloom, flare, camera blur) would need the inset too: refused.
+// it too (add_inset_post_filter; the graph's MSAA twins of the inset's images). The shafts,
+// the obscurance and the glare (bloom, flare) run once on the periphery and the inset reads
+// them. What else reads the eye image (camera blur) would need the inset too: refused.
 void StereoRenderer::check_foveation_supported() const {
     if (!foveation_) return;
     const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
     if (!options_.distortion || options_.distortion_path != DistortionPath::Mesh)
         throw InputError(where + ": needs the lens-mesh panel pass (--distortion mesh, distortion on)");
     const Effects& fx = scene_.effects;
-    const char* effect = fx.bloom ? "bloom" : fx.flare ? "flare" : fx.dof ? "dof" : fx.motion_blur ? "motion_blur" : nullptr;
+    const char* effect = fx.dof ? "dof" : fx.motion_blur ? "motion_blur" : nullptr;
     if (effect)
         throw InputError(where + ": not supported with effects." + effect +
                          " (it reads the eye image and is not built for the inset yet)");
@@ -282,9 +282,26 @@ void StereoRenderer::add_inset_passes() {
     add_inset_shafts(size);
     composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, shafts_apply_inset_ ? kInsetShafts : kInsetColor,
                                                        scene_.effects.tonemap,
-                                                       kDisplayColorFormat, CompositeGlare{},
-                                                       CompositeTarget{"composite_inset", kInsetDisplay, size});
+                                                       kDisplayColorFormat, inset_composite_glare(),
+                                                       inset_composite_target(size));
     add_inset_post_filter(size);
+}
+
+// The glare (bloom, flare) is low-frequency over the whole field (σ and the sprites in
+// degrees): computed once, on the periphery's images at periphery_scale × ¼ size (the
+// forward pass's saving), and added by the inset's composite where its pixels lie in the
+// field (docs/rendering.md, "Foveated rendering", "Glare on the inset"). Only the
+// periphery's composite writes the `--hdr` image.
+CompositeGlare StereoRenderer::inset_composite_glare() const {
+    CompositeGlare glare;
+    glare.add = bloom_bright_ || flare_;
+    return glare;
+}
+
+CompositeTarget StereoRenderer::inset_composite_target(VkExtent2D size) const {
+    CompositeTarget target{"composite_inset", kInsetDisplay, size, std::nullopt};
+    if (bloom_bright_ || flare_) target.field = CompositeInsetField{inset_field_maps()};
+    return target;
 }
 
 // FXAA is per pixel: a second instance filters the inset's display image at its fixed size
@@ -650,6 +667,7 @@ bool StereoRenderer::apply_foveation_changes() {
     const VkExtent2D size{insets_[0].width, insets_[0].height};
     forward_inset_->set_fixed_extent(size);
     composite_inset_->set_fixed_extent(size);
+    composite_inset_->set_field_from_inset(inset_field_maps());
     if (shafts_apply_inset_) shafts_apply_inset_->set_inset(size, inset_field_maps());
     if (ao_inset_) ao_inset_->set_inset(size, inset_field_maps());
     if (fxaa_inset_) fxaa_inset_->set_fixed_extent(size);

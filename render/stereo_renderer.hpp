@@ -35,6 +35,8 @@ class SpotShadowPass;
 class LuminancePass;
 class ExposurePass;
 class CompositePass;
+struct CompositeGlare;
+struct CompositeTarget;
 class BloomBrightPass;
 class BloomBlurPass;
 class FlarePass;
@@ -287,6 +289,9 @@ private:
     // FXAA's instance for the inset, and the inset images the lens mesh reads (filtered or
     // not; docs/rendering.md, "Foveated rendering", "Anti-aliasing on the inset").
     void add_inset_post_filter(VkExtent2D size);
+    // The inset composite's glare: the periphery's, read at its pixels' field position.
+    CompositeGlare inset_composite_glare() const;
+    CompositeTarget inset_composite_target(VkExtent2D size) const;
     const char* inset_display_image() const;
     float periphery_scale() const { return foveation_ ? foveation_->periphery_scale : 1.0f; }
     // What read_back()'s HDR images are: the linear image tone mapping reads (after bloom

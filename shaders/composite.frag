@@ -17,13 +17,18 @@ layout(constant_id = 1) const bool kGlare = false;   // bloom and/or lens flare 
 layout(constant_id = 2) const bool kHdrOut = false;  // `--hdr`: also write the linear image tone mapping reads
 // Depth of field and/or motion blur: their half-size image is merged here (camera_blur.glsl).
 layout(constant_id = 3) const bool kCameraBlur = false;
+// A foveated frame's inset (with the glare): the glare is the periphery's, read where this
+// pixel lies in the field (docs/rendering.md, "Foveated rendering", "Glare on the inset").
+layout(constant_id = 4) const bool kInsetField = false;
 
 layout(push_constant) uniform Draw {
     uint eye_base;
     float key;    // α
     float white;  // Y_w
     uint pad;
-    uvec2 render_extent;  // the rendered part of hdr_color
+    uvec2 render_extent;  // the rendered part of the render-size images (hdr_color but in the inset)
+    uvec2 inset_extent;   // kInsetField: the inset's viewport
+    vec4 field_from_inset[2];  // kInsetField: uv_field = uv_inset · xy + zw, per eye
 } draw;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
 layout(set = 0, binding = 3) uniform sampler2DArray glare;  // ¼ size: texel t covers pixels 4t … 4t+3
@@ -81,6 +86,15 @@ vec3 with_camera_blur(vec3 sharp, ivec2 pixel, uint eye) {
     return mix(sharp, sanitize_radiance(blurred.rgb), clamp(blurred.a - 0.5, 0.0, 1.0));
 }
 
+// Where this pixel's centre lies in the glare's render pixels: the pixel itself, or an
+// inset pixel's place in the periphery's field (inset uv → field uv, scaled to the
+// periphery's rendered part; inset pixel k's centre is the full frame's pixel x + k's).
+vec2 glare_position(vec2 frag, uint eye) {
+    if (!kInsetField) return frag;
+    vec4 map = draw.field_from_inset[eye];
+    return (frag / vec2(draw.inset_extent) * map.xy + map.zw) * vec2(draw.render_extent);
+}
+
 void main() {
     uint eye = gl_ViewIndex + draw.eye_base;
     // One texel per pixel (the viewport is the rendered part): texelFetch, not a bilinear
@@ -89,7 +103,7 @@ void main() {
     vec3 color = texelFetch(hdr_color, ivec3(ivec2(gl_FragCoord.xy), int(eye)), 0).rgb;
     color = sanitize_radiance(color);
     if (kCameraBlur) color = with_camera_blur(color, ivec2(gl_FragCoord.xy), eye);
-    if (kGlare) color += glare_at(gl_FragCoord.xy, eye);
+    if (kGlare) color += glare_at(glare_position(gl_FragCoord.xy, eye), eye);
     if (kHdrOut) out_hdr = vec4(color, 1.0);
     if (kToneMap) color = tone_map(color, in_adapted, draw.key, draw.white);
     out_color = vec4(srgb_encode(clamp(color, 0.0, 1.0)), 1.0);

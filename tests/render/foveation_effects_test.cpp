@@ -33,6 +33,16 @@ Scene effect_scene() {
 const Foveation kSettings{0.5f, 0.5f, 0.1f};
 // A render pixel's worth of the inset's extent (as foveation_test.cpp's kMargin).
 constexpr double kMargin = 3.0 / 216.0;
+// The glare's bounds on glare_scene() (mean |foveated − full| over the centre, share over
+// 8/255). Measured 2026-12-17: two-pass mean 1.24 and 1.30/255, 5.2 % and 5.1 % (worst
+// 54–56/255) against the glare's own 2.67 and 2.53/255, 7.7 % and 7.0 %; multiview eye 0
+// 1.55/255, 5.2 %, of which 0.32/255 is the frame's without glare (multiview's foveated
+// plain frame differs from its full one with the sun ahead; two-pass: 0.000). The error is
+// resolution, not place: the bright pass thresholds the periphery's half-resolution pixels
+// and the glare's texels span 8 full-resolution pixels, so the halos' and the flare discs'
+// edges differ (rings; no shift). The bounds leave ~15 % over the measured.
+constexpr double kGlareMeanBound = 1.8;
+constexpr double kGlareShareBound = 0.065;
 
 // |foveated − full| over the panel pixels that see only the inset (every channel `blend` +
 // a pixel inside its border), in 1/255 steps: the largest channel, the mean over RGB, and
@@ -168,6 +178,38 @@ TEST_P(FoveationEffects, AmbientObscuranceInTheCentreIsTheFullResolutionOne) {
     }
 }
 
+// The glare test's scene: the effect scene's bright squares bloom, and the sun ahead (up
+// and to the left, over the squares, in the sky) makes the flare, whose ghosts lie on the
+// line from it through each eye's centre, so they cross the inset.
+Scene glare_scene() {
+    Scene scene = effect_scene();
+    scene.lights[0].direction = glm::normalize(glm::vec3(0.3f, -0.45f, 1.0f));
+    scene.lights[0].intensity = 4.0f;
+    return scene;
+}
+
+// Bloom and lens flare: computed once on the periphery (at periphery_scale × ¼ size), added
+// by the inset's composite at its pixels' field position. Not the full frame's glare to
+// within rounding: the bright pass sees the periphery's half-resolution pixels (a square's
+// edge pixels are in or out whole) and the glare's texels span twice the angle.
+TEST_P(FoveationEffects, GlareInTheCentreIsTheFullResolutionOne) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    const Scene plain = glare_scene();
+    Scene scene = plain;
+    scene.effects.bloom = BloomEffect{};
+    scene.effects.flare = FlareEffect{};
+    const StereoImages plain_full = testing::render_once(ctx(), hmd, plain, Pose{}, options_for(mode, false));
+    const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, false));
+    const StereoImages fov = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, true));
+    testing::save_panels(full, std::string("foveation_glare_full_") + to_string(mode));
+    testing::save_panels(fov, std::string("foveation_glare_") + to_string(mode));
+    const std::string what = std::string(to_string(mode)) + " glare";
+    // The bounds: kGlareMeanBound (docs/rendering.md, "Glare on the inset").
+    expect_centre(what.c_str(), eye, full, fov, plain_full, kGlareMeanBound, kGlareShareBound);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothModesBothEyes, FoveationEffects,
                          ::testing::Combine(::testing::Values(StereoMode::TwoPass, StereoMode::Multiview),
                                             ::testing::Values(0, 1)),
@@ -248,6 +290,75 @@ TEST_F(FoveationEffectCost, TheKnobsRenderAsRenderersBuiltAtTheirSettings) {
         built_scene.effects.shafts = shafts;
         RendererOptions options = options_for(mode, true);
         options.foveation_settings->inset = 0.35f;
+        const StereoImages built = testing::render_once(ctx(), hmd, built_scene, Pose{}, options);
+        EXPECT_EQ(testing::max_channel_difference(moved.panel[0], built.panel[0]), 0);
+        if (mode == StereoMode::TwoPass) {
+            EXPECT_EQ(testing::max_channel_difference(moved.panel[1], built.panel[1]), 0);
+        }
+    }
+}
+
+// The glare's cost saving: its four passes run once, on the periphery's ¼-size images, so the
+// bloom's shade periphery_scale² of the unfoveated frame's fragments and the flare's fewer,
+// and no glare pass runs for the inset.
+TEST_F(FoveationEffectCost, TheGlareShadesThePeripherysPixelsOnce) {
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene scene = glare_scene();
+    scene.effects.bloom = BloomEffect{};
+    scene.effects.flare = FlareEffect{};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        StereoRenderer full(ctx(), hmd, scene, options_for(mode, false, true));
+        StereoRenderer fov(ctx(), hmd, scene, options_for(mode, true, true));
+        const FrameStats f = full.render(Pose{}), v = fov.render(Pose{});
+        const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
+        for (const char* pass : {"bloom_bright", "bloom_blur_x", "bloom_blur_y"}) {
+            const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
+            std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode),
+                        pass, static_cast<unsigned long long>(fragments(v, pass)),
+                        static_cast<unsigned long long>(fragments(f, pass)), ratio, s2);
+            EXPECT_GT(fragments(f, pass), 0u) << pass;
+            // The ¼-size images' rounded-up last rows and columns, lavapipe's quads on the diagonal.
+            EXPECT_NEAR(ratio, s2, 0.1 * s2) << to_string(mode) << " " << pass;
+        }
+        // The flare's sprites are a few ¼-size texels across, so whole 2×2 quads along their
+        // edges weigh more at the lower resolution (measured: 720 of 1 312 fragments, ×0.55):
+        // fewer, not periphery_scale² of them.
+        std::printf("%s flare: %llu fragments foveated, %llu full\n", to_string(mode),
+                    static_cast<unsigned long long>(fragments(v, "flare")),
+                    static_cast<unsigned long long>(fragments(f, "flare")));
+        EXPECT_GT(fragments(v, "flare"), 0u);
+        EXPECT_LT(fragments(v, "flare"), fragments(f, "flare"));
+        const std::vector<std::string> names = fov.pass_names();
+        EXPECT_EQ(std::count_if(names.begin(), names.end(),
+                                [](const std::string& n) { return n.find("bloom") == 0 || n.find("flare") == 0; }),
+                  4);
+    }
+}
+
+// The knobs with the glare: bloom's taps (rebuilding the periphery's blurs), the inset's
+// size (moving composite_inset's field map) and the periphery's scale (the glare's rendered
+// part) render, from the next frame, what a renderer built at those settings renders.
+TEST_F(FoveationEffectCost, TheKnobsWithTheGlareRenderAsRenderersBuiltAtTheirSettings) {
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene scene = glare_scene();
+    scene.effects.bloom = BloomEffect{};
+    scene.effects.flare = FlareEffect{};
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        StereoRenderer renderer(ctx(), hmd, scene, options_for(mode, true));
+        renderer.render(Pose{});
+        EffectSamples fewer;
+        fewer.bloom_taps = 5;
+        renderer.set_effect_samples(fewer);
+        renderer.set_inset(0.35f);
+        renderer.set_periphery_scale(0.7f);
+        renderer.render(Pose{});
+        const StereoImages moved = renderer.read_back();
+        Scene built_scene = scene;
+        built_scene.effects.bloom->taps = 5;
+        RendererOptions options = options_for(mode, true);
+        options.foveation_settings->inset = 0.35f;
+        options.foveation_settings->periphery_scale = 0.7f;
         const StereoImages built = testing::render_once(ctx(), hmd, built_scene, Pose{}, options);
         EXPECT_EQ(testing::max_channel_difference(moved.panel[0], built.panel[0]), 0);
         if (mode == StereoMode::TwoPass) {
