@@ -253,15 +253,16 @@ void StereoRenderer::set_resolution_scale(float scale) {
 // pass and the composite run again on each eye's inset, a fixed-size sub-frustum at the
 // full resolution; the lens-mesh pass blends it over the whole field. FXAA and MSAA run on
 // it too (add_inset_post_filter; the graph's MSAA twins of the inset's images). The shafts
-// and the obscurance run once on the periphery and the inset reads them. What else reads
-// the eye image (bloom, flare, camera blur) would need the inset too: refused.
+// and the obscurance run once on the periphery and the inset reads them, and so do the
+// camera blurs (inset_composite_field). What else reads the eye image (bloom, flare) would
+// need the inset too: refused.
 void StereoRenderer::check_foveation_supported() const {
     if (!foveation_) return;
     const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
     if (!options_.distortion || options_.distortion_path != DistortionPath::Mesh)
         throw InputError(where + ": needs the lens-mesh panel pass (--distortion mesh, distortion on)");
     const Effects& fx = scene_.effects;
-    const char* effect = fx.bloom ? "bloom" : fx.flare ? "flare" : fx.dof ? "dof" : fx.motion_blur ? "motion_blur" : nullptr;
+    const char* effect = fx.bloom ? "bloom" : fx.flare ? "flare" : nullptr;
     if (effect)
         throw InputError(where + ": not supported with effects." + effect +
                          " (it reads the eye image and is not built for the inset yet)");
@@ -282,8 +283,9 @@ void StereoRenderer::add_inset_passes() {
     add_inset_shafts(size);
     composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, shafts_apply_inset_ ? kInsetShafts : kInsetColor,
                                                        scene_.effects.tonemap,
-                                                       kDisplayColorFormat, CompositeGlare{},
-                                                       CompositeTarget{"composite_inset", kInsetDisplay, size});
+                                                       kDisplayColorFormat, inset_camera_blur(),
+                                                       CompositeTarget{"composite_inset", kInsetDisplay, size,
+                                                                       inset_composite_field()});
     add_inset_post_filter(size);
 }
 
@@ -315,6 +317,21 @@ void StereoRenderer::add_inset_shafts(VkExtent2D size) {
     ShaftsApplyInset inset{"shafts_apply_inset", kInsetDepth, kInsetShafts, size, inset_field_maps()};
     shafts_apply_inset_ = std::make_unique<ShaftsApplyPass>(ctx_, *frame_, scene_, kInsetColor, *scene_.medium,
                                                             scene_.effects.shafts.value_or(ShaftsEffect{}), inset);
+}
+
+// Depth of field and motion blur run once on the periphery (their half-size gathers); the
+// inset's composite merges that blur where its pixels lie in the field, depth-aware by
+// its own depth, with the radius in its own full-resolution pixels, and keeps its sharp
+// pixel below ½ px of blur (docs/rendering.md, "Depth of field and motion blur on the inset").
+CompositeGlare StereoRenderer::inset_camera_blur() const {
+    CompositeGlare blur;
+    blur.camera_blur = camera_blur_image_;
+    return blur;
+}
+
+std::optional<CompositeInsetField> StereoRenderer::inset_composite_field() const {
+    if (camera_blur_image_.empty()) return std::nullopt;
+    return CompositeInsetField{inset_field_maps(), kInsetDepth};
 }
 
 // Where each eye's inset lies in the field, for the inset's passes that read the periphery's effects.
@@ -650,6 +667,7 @@ bool StereoRenderer::apply_foveation_changes() {
     const VkExtent2D size{insets_[0].width, insets_[0].height};
     forward_inset_->set_fixed_extent(size);
     composite_inset_->set_fixed_extent(size);
+    composite_inset_->set_field_from_inset(inset_field_maps());
     if (shafts_apply_inset_) shafts_apply_inset_->set_inset(size, inset_field_maps());
     if (ao_inset_) ao_inset_->set_inset(size, inset_field_maps());
     if (fxaa_inset_) fxaa_inset_->set_fixed_extent(size);

@@ -35,6 +35,8 @@ class SpotShadowPass;
 class LuminancePass;
 class ExposurePass;
 class CompositePass;
+struct CompositeGlare;
+struct CompositeInsetField;
 class BloomBrightPass;
 class BloomBlurPass;
 class FlarePass;
@@ -280,6 +282,8 @@ private:
     void add_inset_passes();
     // The inset's passes' view of the periphery's effects (docs/rendering.md, "Foveated
     // rendering", "Effects on the inset").
+    CompositeGlare inset_camera_blur() const;
+    std::optional<CompositeInsetField> inset_composite_field() const;
     void add_inset_shafts(VkExtent2D size);
     void add_inset_ao(VkExtent2D size);
     std::array<glm::vec4, 2> inset_field_maps() const;

@@ -17,18 +17,25 @@ layout(constant_id = 1) const bool kGlare = false;   // bloom and/or lens flare 
 layout(constant_id = 2) const bool kHdrOut = false;  // `--hdr`: also write the linear image tone mapping reads
 // Depth of field and/or motion blur: their half-size image is merged here (camera_blur.glsl).
 layout(constant_id = 3) const bool kCameraBlur = false;
+// A foveated frame's inset: the camera blur is the periphery's, read where this pixel lies
+// in the field, depth-aware by the inset's own depth (docs/rendering.md, "Depth of field
+// and motion blur on the inset").
+layout(constant_id = 4) const bool kInsetField = false;
 
 layout(push_constant) uniform Draw {
     uint eye_base;
     float key;    // α
     float white;  // Y_w
     uint pad;
-    uvec2 render_extent;  // the rendered part of hdr_color
+    uvec2 render_extent;  // the rendered part of the render-size images (hdr_color but in the inset)
+    uvec2 inset_extent;   // kInsetField: the inset's viewport
+    vec4 field_from_inset[2];  // kInsetField: uv_field = uv_inset · xy + zw, per eye
 } draw;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
 layout(set = 0, binding = 3) uniform sampler2DArray glare;  // ¼ size: texel t covers pixels 4t … 4t+3
 layout(set = 0, binding = 4) uniform sampler2DArray camera_blur;  // ½ size: rgb, a = blur radius in pixels
 layout(set = 0, binding = 5) uniform sampler2DArray depth;
+layout(set = 0, binding = 6) uniform sampler2DArray inset_depth;  // kInsetField: the inset's own
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) flat in float in_adapted;
 layout(location = 2) flat in vec2 in_glare_last;
@@ -56,15 +63,16 @@ vec3 glare_at(vec2 pixel, uint eye) {
 // The half-size blur, upsampled depth-aware: the bilinear weights of the four nearest
 // texels, each dropped when its representative pixel's depth is another surface's (so a
 // sharp foreground does not spread into a blurred background, nor the reverse); then, by
-// the radius those texels carry, the sharp render pixel below ½ pixel of blur, the
-// upsampled blur above 1½, a blend between. No texel of this surface near: the sharp pixel.
-vec3 with_camera_blur(vec3 sharp, ivec2 pixel, uint eye) {
+// the radius those texels carry (render pixels; × radius_scale: this image's pixels), the
+// sharp pixel below ½ pixel of blur, the upsampled blur above 1½, a blend between. No
+// texel of this surface near: the sharp pixel. `at`: the pixel's centre in render pixels
+// (fractional for the inset's), `z`: its own depth.
+vec3 with_camera_blur(vec3 sharp, vec2 at, float z, float radius_scale, uint eye) {
     ivec2 last = ivec2(draw.render_extent) - 1;
     ivec2 last_texel = last / 2;
-    vec2 h = (vec2(pixel) + 0.5) * 0.5 - 0.5;  // in half-size texel centres
+    vec2 h = at * 0.5 - 0.5;  // in half-size texel centres
     ivec2 h0 = ivec2(floor(h));
     vec2 f = h - vec2(h0);
-    float z = texelFetch(depth, ivec3(pixel, eye), 0).r;
     vec4 sum = vec4(0.0);
     float total = 0.0;
     for (int k = 0; k < 4; ++k) {
@@ -78,7 +86,23 @@ vec3 with_camera_blur(vec3 sharp, ivec2 pixel, uint eye) {
     }
     if (!(total > 0.0)) return sharp;
     vec4 blurred = sum / total;
-    return mix(sharp, sanitize_radiance(blurred.rgb), clamp(blurred.a - 0.5, 0.0, 1.0));
+    return mix(sharp, sanitize_radiance(blurred.rgb), clamp(blurred.a * radius_scale - 0.5, 0.0, 1.0));
+}
+
+// The camera blur at a render-size pixel, or at an inset pixel's centre's place in the
+// periphery's render pixels (inset uv → field uv; inset pixel k's centre is the full
+// frame's pixel x + k's). The inset's projection and the field's share the near plane, so
+// its reverse-Z depth compares with the periphery's as it is; its pixels are the full
+// resolution's, so a render pixel of blur is full / periphery of them: the inset's width
+// over its share of the field's (field_from_inset's scale) over the rendered width.
+vec3 camera_blurred(vec3 sharp, ivec2 pixel, uint eye) {
+    if (!kInsetField)
+        return with_camera_blur(sharp, vec2(pixel) + 0.5, texelFetch(depth, ivec3(pixel, eye), 0).r, 1.0, eye);
+    vec4 map = draw.field_from_inset[eye];
+    vec2 uv = (vec2(pixel) + 0.5) / vec2(draw.inset_extent);
+    vec2 at = (uv * map.xy + map.zw) * vec2(draw.render_extent);
+    float radius_scale = float(draw.inset_extent.x) / (map.x * float(draw.render_extent.x));
+    return with_camera_blur(sharp, at, texelFetch(inset_depth, ivec3(pixel, eye), 0).r, radius_scale, eye);
 }
 
 void main() {
@@ -88,7 +112,7 @@ void main() {
     // at a render scale below 1 (NaN there turned those pixels black).
     vec3 color = texelFetch(hdr_color, ivec3(ivec2(gl_FragCoord.xy), int(eye)), 0).rgb;
     color = sanitize_radiance(color);
-    if (kCameraBlur) color = with_camera_blur(color, ivec2(gl_FragCoord.xy), eye);
+    if (kCameraBlur) color = camera_blurred(color, ivec2(gl_FragCoord.xy), eye);
     if (kGlare) color += glare_at(gl_FragCoord.xy, eye);
     if (kHdrOut) out_hdr = vec4(color, 1.0);
     if (kToneMap) color = tone_map(color, in_adapted, draw.key, draw.white);

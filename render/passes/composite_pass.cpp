@@ -1,7 +1,5 @@
 #include "render/passes/composite_pass.hpp"
 
-#include <cstring>
-
 #include "shaders/composite.frag.spv.h"
 #include "shaders/composite.vert.spv.h"
 
@@ -14,6 +12,8 @@ struct CompositePush {
     float white;
     uint32_t pad;
     uint32_t render_extent[2];
+    uint32_t inset_extent[2];       // CompositeInsetField: the inset's viewport
+    glm::vec4 field_from_inset[2];  // CompositeInsetField: uv_field = uv_inset · xy + zw, per eye
 };
 
 }  // namespace
@@ -43,10 +43,13 @@ CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame
                                        FullscreenInput{"glare", glare_standin.view()},
                                        FullscreenInput{glare.camera_blur.empty() ? "camera_blur" : glare.camera_blur,
                                                        glare_standin.view()},
-                                       FullscreenInput{"depth", glare_standin.view(), true}},
+                                       FullscreenInput{"depth", glare_standin.view(), true},
+                                       // binding 6: the inset's depth (CompositeInsetField::depth)
+                                       FullscreenInput{target.field ? target.field->depth : std::string(),
+                                                       glare_standin.view(), true}},
                                       sizeof(CompositePush),
                                       {tonemap ? 1u : 0u, glare.add ? 1u : 0u, glare.hdr_output ? 1u : 0u,
-                                       glare.camera_blur.empty() ? 0u : 1u},
+                                       glare.camera_blur.empty() ? 0u : 1u, target.field ? 1u : 0u},
                                       composite_vert_spv}),
       exposure_standin_(std::move(standin)),
       glare_standin_(std::move(glare_standin)),
@@ -63,6 +66,7 @@ PassIO CompositePass::declare() const {
     if (!glare_.camera_blur.empty()) {
         io.sampled.push_back(glare_.camera_blur);
         io.sampled.push_back("depth");
+        if (target_.field && !target_.field->depth.empty()) io.sampled.push_back(target_.field->depth);
     }
     io.color.push_back({target_.output, {output_format_, SizeClass::Render, 2, target_.fixed_extent},
                         std::array<float, 4>{0, 0, 0, 1}});
@@ -73,11 +77,14 @@ PassIO CompositePass::declare() const {
 }
 
 std::vector<uint8_t> CompositePass::push_constants(const PassContext& ctx) const {
-    const CompositePush push{ctx.eye_base, tonemap_ ? tonemap_->key : 0.0f, tonemap_ ? tonemap_->white : 1.0f, 0,
-                             {ctx.render.width, ctx.render.height}};
-    std::vector<uint8_t> bytes(sizeof push);
-    std::memcpy(bytes.data(), &push, sizeof push);
-    return bytes;
+    CompositePush push{ctx.eye_base, tonemap_ ? tonemap_->key : 0.0f, tonemap_ ? tonemap_->white : 1.0f, 0,
+                       {ctx.render.width, ctx.render.height}, {ctx.extent.width, ctx.extent.height},
+                       {glm::vec4(0.0f), glm::vec4(0.0f)}};
+    if (target_.field) {
+        push.field_from_inset[0] = target_.field->field_from_inset[0];
+        push.field_from_inset[1] = target_.field->field_from_inset[1];
+    }
+    return push_bytes(push);
 }
 
 }  // namespace parallax

@@ -3,7 +3,10 @@
 // with the adapted luminance when the scene asks for it, then the display encoding into
 // the 8-bit sRGB eye images the panel pass resamples. Without tone mapping it is the
 // clamp-and-encode of the HDR values. See shaders/composite.frag.
+#include <array>
 #include <optional>
+
+#include <glm/glm.hpp>
 
 #include "render/passes/fullscreen_pass.hpp"
 #include "render/scene/effects.hpp"
@@ -25,12 +28,22 @@ struct CompositeGlare {
     std::string camera_blur;
 };
 
+// A foveated frame's inset composite reads the periphery's effects where its pixels lie in
+// the field: per eye the inverse of the inset's uv map (field_from_inset,
+// render/foveation.hpp); with a camera blur also the inset's own depth, for the merge's
+// depth test (docs/rendering.md, "Depth of field and motion blur on the inset").
+struct CompositeInsetField {
+    std::array<glm::vec4, 2> field_from_inset{};  // uv_field = uv_inset · xy + zw, per eye
+    std::string depth;                            // the inset's depth image (with a camera blur)
+};
+
 // Where the composite writes: the eye images (the default), or a foveated frame's inset
 // (its own display image at the inset's fixed size).
 struct CompositeTarget {
     std::string pass = "composite";
     std::string output = "display_color";
-    std::optional<VkExtent2D> fixed_extent;  // nullopt: the render size
+    std::optional<VkExtent2D> fixed_extent;    // nullopt: the render size
+    std::optional<CompositeInsetField> field;  // the inset's: set with fixed_extent
 };
 
 class CompositePass final : public FullscreenPass {
@@ -43,6 +56,10 @@ public:
     std::string name() const override { return target_.pass; }
     // A fixed-size target's new size, from the next compile (a foveated frame's inset).
     void set_fixed_extent(VkExtent2D extent) { target_.fixed_extent = extent; }
+    // The inset's new place in the field (with set_fixed_extent, when the inset resizes).
+    void set_field_from_inset(const std::array<glm::vec4, 2>& maps) {
+        if (target_.field) target_.field->field_from_inset = maps;
+    }
     PassIO declare() const override;
 
 private:

@@ -6,7 +6,11 @@
 // The effects' passes shade the periphery's pixels only (the GPU's fragment counts).
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <tuple>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <gtest/gtest.h>
 
@@ -168,6 +172,126 @@ TEST_P(FoveationEffects, AmbientObscuranceInTheCentreIsTheFullResolutionOne) {
     }
 }
 
+// The camera blurs' frames: frame 1 at `first`, then `between` (moves instances), frame 2
+// at `second` a 90 Hz frame later: frame 2's panels. Each renderer gets its own copy of the
+// scene (the renderer keeps a reference and `between` moves it).
+StereoImages second_frame(vk::VulkanContext& ctx, const HmdProfile& hmd, const Scene& start, const RendererOptions& options,
+                          const Pose& first, const Pose& second, const std::function<void(Scene&)>& between = {}) {
+    Scene scene = start;
+    StereoRenderer renderer(ctx, hmd, scene, options);
+    const int64_t t0 = 1'000'000'000;
+    renderer.render(first, t0);
+    if (between) between(scene);
+    renderer.render(second, t0 + 1'000'000'000 / 90);
+    return renderer.read_back();
+}
+
+Pose yawed(double degrees) {
+    Pose pose;
+    pose.orientation = glm::angleAxis(glm::radians(degrees), glm::dvec3(0, 1, 0));
+    return pose;
+}
+
+// Every instance but the floor (instance 2 of lit_boxes_scene) 0.1 m to the right: the red
+// box's front at 0.85 m moves ~23 full-resolution pixels (197 per unit tangent) in the
+// 11.1 ms frame, a 17-pixel trail at the 8 ms exposure.
+void move_all_but_the_floor(Scene& scene) {
+    for (size_t i = 0; i < scene.instances.size(); ++i)
+        if (i != 2) scene.instances[i].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.1f, 0, 0)) * scene.instances[i].world;
+}
+
+// Depth of field: the half-size gather runs once on the periphery; the inset's composite
+// merges it at its field position (depth-aware by depth_inset, the radius in its own
+// pixels) and keeps its sharp pixel in focus. The gather drops samples of other depths
+// (the digest's rejection), so the squares at 4 m get a dark board 3 cm behind them (one
+// surface within 20 %) to blur into; focus on the red box at 1 m: at 4 m σ = D/2 · ¾ =
+// 0.0225 in tangent, ~4 full-resolution pixels.
+TEST_P(FoveationEffects, DepthOfFieldInTheCentreIsTheFullResolutionOne) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene plain = effect_scene();
+    Material board;
+    board.base_color_factor = glm::vec4(0.05f, 0.05f, 0.05f, 1.0f);
+    testing::add_box(plain, glm::vec3(0.0f, 0.9f, -4.04f), glm::vec3(3.8f, 0.5f, 0.02f), board);
+    Scene scene = plain;
+    DofEffect dof;
+    dof.focus_m = 1.0f;
+    dof.aperture_m = 0.06f;
+    dof.samples = 128;
+    scene.effects.dof = dof;
+    const StereoImages plain_full = testing::render_once(ctx(), hmd, plain, Pose{}, options_for(mode, false));
+    const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, false));
+    const StereoImages fov = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, true));
+    testing::save_panels(fov, std::string("foveation_dof_") + to_string(mode));
+    // Measured 2026-12-17 (two-pass both eyes, multiview left): mean 0.46–0.67/255, 1.8–3.0 %
+    // of the centre over 8/255, worst 77–173/255, against the effect's own 7.9–8.0/255 and
+    // 5.8 %: the gather at periphery_scale × ½ (texels of 4 full-resolution pixels) against
+    // the full frame's ½ (2 pixels), on squares 9 pixels wide blurred by σ ≈ 4 px, and the
+    // board's silhouette against the sky (the merge's depth test on the periphery's
+    // texels). With 32 samples it was 0.98/255 and 3.7 %: half of that was the two
+    // sample patterns' own structure at their two resolutions, hence 128 samples here.
+    expect_centre((std::string(to_string(mode)) + " dof").c_str(), eye, full, fov, plain_full, 1.0, 0.04);
+}
+
+// Motion blur: object motion (both head_motion settings: a moving instance blurs with
+// either) and a 200°/s head turn with head_motion on. The velocity pass and the gather
+// run on the periphery; the inset merges the gather's trail as for depth of field.
+TEST_P(FoveationEffects, MotionBlurInTheCentreIsTheFullResolutionOne) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    const Scene plain = effect_scene();
+    struct Case {
+        const char* what;
+        bool head_motion;
+        Pose second;
+        std::function<void(Scene&)> between;
+        double mean_bound, share_bound;
+    };
+    const double turn = 600.0 / 90.0;  // degrees in a frame
+    // Bounds from the measurement of 2026-12-17 (two-pass both eyes, multiview left):
+    // object motion mean 0.73–0.74/255, 2.1–2.2 % over 8/255 (the effect itself 2.14/255,
+    // 6.1 %); the head turn mean 1.59–1.82/255, 4.2–4.6 % (the effect 5.5–5.6/255, 12.5 %).
+    // What differs is the trails' ends at silhouettes: the gather's nearest-texel samples
+    // on the periphery's half-size texels (4 full-resolution pixels) against the full
+    // frame's (2), over trails of ~17 full pixels (the box's; the turn's, 6.7° in the frame).
+    for (const Case& c : {Case{"object motion", false, Pose{}, move_all_but_the_floor, 1.1, 0.03},
+                          Case{"object motion, head_motion on", true, Pose{}, move_all_but_the_floor, 1.1, 0.03},
+                          Case{"head turn, head_motion on", true, yawed(turn), {}, 2.5, 0.06}}) {
+        Scene scene = plain;
+        MotionBlurEffect blur;
+        blur.samples = 16;
+        blur.head_motion = c.head_motion;
+        scene.effects.motion_blur = blur;
+        const StereoImages plain_full = second_frame(ctx(), hmd, plain, options_for(mode, false), Pose{}, c.second, c.between);
+        const StereoImages full = second_frame(ctx(), hmd, scene, options_for(mode, false), Pose{}, c.second, c.between);
+        const StereoImages fov = second_frame(ctx(), hmd, scene, options_for(mode, true), Pose{}, c.second, c.between);
+        const std::string what = std::string(to_string(mode)) + " motion blur, " + c.what;
+        testing::save_panels(fov, "foveation_motion_" + std::string(to_string(mode)) + "_" +
+                                      std::to_string(int(c.head_motion)) + std::to_string(int(c.between != nullptr)));
+        expect_centre(what.c_str(), eye, full, fov, plain_full, c.mean_bound, c.share_bound);
+    }
+}
+
+// By default a head turn does not blur (the comfort setting): foveated or not, frame 2 is
+// a still frame at the new pose in the centre.
+TEST_P(FoveationEffects, AHeadTurnWithoutHeadMotionLeavesTheCentreSharp) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    const Scene plain = effect_scene();
+    Scene scene = plain;
+    scene.effects.motion_blur = MotionBlurEffect{};
+    const Pose turned = yawed(600.0 / 90.0);
+    const StereoImages sharp = second_frame(ctx(), hmd, plain, options_for(mode, true), Pose{}, turned);
+    const StereoImages fov = second_frame(ctx(), hmd, scene, options_for(mode, true), Pose{}, turned);
+    const CentreError e = centre_error(testing::vive_at_two_fifths(), eye, fov, sharp);
+    std::printf("%s head turn without head_motion, eye %d: worst %d/255\n", to_string(mode), eye, e.worst);
+    EXPECT_GT(e.pixels, 20000u);
+    EXPECT_LE(e.worst, 1);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothModesBothEyes, FoveationEffects,
                          ::testing::Combine(::testing::Values(StereoMode::TwoPass, StereoMode::Multiview),
                                             ::testing::Values(0, 1)),
@@ -252,6 +376,77 @@ TEST_F(FoveationEffectCost, TheKnobsRenderAsRenderersBuiltAtTheirSettings) {
         EXPECT_EQ(testing::max_channel_difference(moved.panel[0], built.panel[0]), 0);
         if (mode == StereoMode::TwoPass) {
             EXPECT_EQ(testing::max_channel_difference(moved.panel[1], built.panel[1]), 0);
+        }
+    }
+}
+
+// Depth of field and motion blur on a foveated frame: their half-size gathers shade
+// periphery_scale² of the unfoveated frame's fragments, and the inset adds no pass (its
+// composite merges the gathers' image; composite_inset shades its own pixels as without them).
+TEST_F(FoveationEffectCost, TheCameraBlursShadeThePeripherysPixelsOnce) {
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene scene = effect_scene();
+    scene.effects.dof = DofEffect{};
+    scene.effects.motion_blur = MotionBlurEffect{};
+    const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        StereoRenderer full(ctx(), hmd, scene, options_for(mode, false, true));
+        StereoRenderer fov(ctx(), hmd, scene, options_for(mode, true, true));
+        const FrameStats f = full.render(Pose{}), v = fov.render(Pose{});
+        for (const char* pass : {"dof", "motion_blur"}) {
+            const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
+            std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode),
+                        pass, static_cast<unsigned long long>(fragments(v, pass)),
+                        static_cast<unsigned long long>(fragments(f, pass)), ratio, s2);
+            EXPECT_GT(fragments(f, pass), 0u) << pass;
+            EXPECT_NEAR(ratio, s2, 0.08 * s2) << to_string(mode) << " " << pass;  // quads on the diagonal
+        }
+        const uint64_t inset_pixels = uint64_t(fov.inset_regions()[0].width) * fov.inset_regions()[0].height;
+        const double inset_ratio = double(fragments(v, "composite_inset")) / double(2 * inset_pixels);
+        EXPECT_GE(inset_ratio, 1.0);
+        EXPECT_LE(inset_ratio, 1.08);
+        const std::vector<std::string> names = fov.pass_names();
+        for (const char* pass : {"dof", "velocity", "motion_blur", "composite_inset"})
+            EXPECT_NE(std::find(names.begin(), names.end(), pass), names.end()) << pass;
+    }
+}
+
+// The effect knobs (the gathers' sample counts: the periphery's passes rebuilt, the inset's
+// composite reads their image by name) and the inset's size (its composite's field map and
+// size) with the camera blurs: from the next frame what a renderer built at those settings
+// renders, byte for byte, with an object moving between the frames.
+TEST_F(FoveationEffectCost, TheCameraBlurKnobsRenderAsRenderersBuiltAtTheirSettings) {
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene start = effect_scene();
+    DofEffect dof;
+    dof.focus_m = 1.0f;
+    dof.aperture_m = 0.03f;
+    start.effects.dof = dof;
+    start.effects.motion_blur = MotionBlurEffect{};
+    const int64_t t0 = 1'000'000'000, frame = 1'000'000'000 / 90;
+    for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
+        SCOPED_TRACE(to_string(mode));
+        Scene scene = start;
+        StereoRenderer renderer(ctx(), hmd, scene, options_for(mode, true));
+        renderer.render(Pose{}, t0);
+        EffectSamples fewer;
+        fewer.dof_samples = 8;
+        fewer.motion_blur_samples = 4;
+        renderer.set_effect_samples(fewer);
+        renderer.set_inset(0.35f);
+        renderer.render(Pose{}, t0 + frame);
+        move_all_but_the_floor(scene);
+        renderer.render(Pose{}, t0 + 2 * frame);
+        const StereoImages changed = renderer.read_back();
+        Scene built_start = start;
+        built_start.effects.dof->samples = 8;
+        built_start.effects.motion_blur->samples = 4;
+        RendererOptions options = options_for(mode, true);
+        options.foveation_settings->inset = 0.35f;
+        const StereoImages built = second_frame(ctx(), hmd, built_start, options, Pose{}, Pose{}, move_all_but_the_floor);
+        EXPECT_EQ(testing::max_channel_difference(changed.panel[0], built.panel[0]), 0);
+        if (mode == StereoMode::TwoPass) {
+            EXPECT_EQ(testing::max_channel_difference(changed.panel[1], built.panel[1]), 0);
         }
     }
 }
