@@ -214,28 +214,31 @@ TEST_P(FoveationEffects, DepthOfFieldInTheCentreIsTheFullResolutionOne) {
     Material board;
     board.base_color_factor = glm::vec4(0.05f, 0.05f, 0.05f, 1.0f);
     testing::add_box(plain, glm::vec3(0.0f, 0.9f, -4.04f), glm::vec3(3.8f, 0.5f, 0.02f), board);
+    const StereoImages plain_full = testing::render_once(ctx(), hmd, plain, Pose{}, options_for(mode, false));
+    // Measured 2026-12-17 (two-pass both eyes, multiview left), D = 6 cm (σ ≈ 4 px at 4 m):
+    // mean 0.46–0.66/255, 1.8–3.0 % of the centre over 8/255, worst 77–173/255, against the
+    // effect's own 7.9–8.0/255 and 5.8 %: the gather at periphery_scale × ½ (texels of 4
+    // full-resolution pixels) against the full frame's ½ (2 pixels), on squares 9 pixels
+    // wide, and the board's silhouette against the sky (the merge's depth test on the
+    // periphery's texels). With 32 samples it was 0.98/255 and 3.7 %: half of that was the
+    // two sample patterns' own structure at their two resolutions, hence 128 samples here.
+    // Not asserted: D = 1.5 cm (σ ≈ 1.1 px), where the periphery's coarser gather shows most:
+    // mean 1.03–1.46/255, 3.0–3.2 % against the effect's 2.2/255, 3.2 % (docs/rendering.md,
+    // "Depth of field and motion blur on the inset"): too close to the effect to bound.
     Scene scene = plain;
     DofEffect dof;
     dof.focus_m = 1.0f;
     dof.aperture_m = 0.06f;
     dof.samples = 128;
     scene.effects.dof = dof;
-    const StereoImages plain_full = testing::render_once(ctx(), hmd, plain, Pose{}, options_for(mode, false));
     const StereoImages full = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, false));
     const StereoImages fov = testing::render_once(ctx(), hmd, scene, Pose{}, options_for(mode, true));
     testing::save_panels(fov, std::string("foveation_dof_") + to_string(mode));
-    // Measured 2026-12-17 (two-pass both eyes, multiview left): mean 0.46–0.67/255, 1.8–3.0 %
-    // of the centre over 8/255, worst 77–173/255, against the effect's own 7.9–8.0/255 and
-    // 5.8 %: the gather at periphery_scale × ½ (texels of 4 full-resolution pixels) against
-    // the full frame's ½ (2 pixels), on squares 9 pixels wide blurred by σ ≈ 4 px, and the
-    // board's silhouette against the sky (the merge's depth test on the periphery's
-    // texels). With 32 samples it was 0.98/255 and 3.7 %: half of that was the two
-    // sample patterns' own structure at their two resolutions, hence 128 samples here.
     expect_centre((std::string(to_string(mode)) + " dof").c_str(), eye, full, fov, plain_full, 1.0, 0.04);
 }
 
 // Motion blur: object motion (both head_motion settings: a moving instance blurs with
-// either) and a 200°/s head turn with head_motion on. The velocity pass and the gather
+// either) and a 600°/s head turn with head_motion on. The velocity pass and the gather
 // run on the periphery; the inset merges the gather's trail as for depth of field.
 TEST_P(FoveationEffects, MotionBlurInTheCentreIsTheFullResolutionOne) {
     const auto [mode, eye] = GetParam();
