@@ -257,18 +257,13 @@ void StereoRenderer::set_resolution_scale(float scale) {
 // pass and the composite run again on each eye's inset, a fixed-size sub-frustum at the
 // full resolution; the lens-mesh pass blends it over the whole field. FXAA and MSAA run on
 // it too (add_inset_post_filter; the graph's MSAA twins of the inset's images). The shafts,
-// the obscurance and the glare (bloom, flare) run once on the periphery and the inset reads
-// them. What else reads the eye image (camera blur) would need the inset too: refused.
+// the obscurance, the glare (bloom, flare) and the camera blurs (depth of field, motion
+// blur) run once on the periphery and the inset reads them (inset_composite_target).
 void StereoRenderer::check_foveation_supported() const {
     if (!foveation_) return;
     const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
     if (!options_.distortion || options_.distortion_path != DistortionPath::Mesh)
         throw InputError(where + ": needs the lens-mesh panel pass (--distortion mesh, distortion on)");
-    const Effects& fx = scene_.effects;
-    const char* effect = fx.dof ? "dof" : fx.motion_blur ? "motion_blur" : nullptr;
-    if (effect)
-        throw InputError(where + ": not supported with effects." + effect +
-                         " (it reads the eye image and is not built for the inset yet)");
     if (scene_.effects.ao && scene_.effects.ao->indirect == AoIndirect::Bleeding)
         throw InputError(where + ": not supported with effects.ao.indirect \"bleeding\" (its colour history is the periphery's only)");
 }
@@ -294,17 +289,24 @@ void StereoRenderer::add_inset_passes() {
 // The glare (bloom, flare) is low-frequency over the whole field (σ and the sprites in
 // degrees): computed once, on the periphery's images at periphery_scale × ¼ size (the
 // forward pass's saving), and added by the inset's composite where its pixels lie in the
-// field (docs/rendering.md, "Foveated rendering", "Glare on the inset"). Only the
-// periphery's composite writes the `--hdr` image.
+// field (docs/rendering.md, "Foveated rendering", "Glare on the inset"). Depth of field and
+// motion blur likewise run once on the periphery (their half-size gathers); the inset's
+// composite merges that blur at its pixels' field position, depth-aware by its own depth,
+// with the radius in its own full-resolution pixels, and keeps its sharp pixel below ½ px
+// of blur ("Depth of field and motion blur on the inset"). Only the periphery's composite
+// writes the `--hdr` image.
 CompositeGlare StereoRenderer::inset_composite_glare() const {
     CompositeGlare glare;
     glare.add = bloom_bright_ || flare_;
+    glare.camera_blur = camera_blur_image_;
     return glare;
 }
 
 CompositeTarget StereoRenderer::inset_composite_target(VkExtent2D size) const {
     CompositeTarget target{"composite_inset", kInsetDisplay, size, std::nullopt};
-    if (bloom_bright_ || flare_) target.field = CompositeInsetField{inset_field_maps()};
+    const bool blur = !camera_blur_image_.empty();
+    if (bloom_bright_ || flare_ || blur)
+        target.field = CompositeInsetField{inset_field_maps(), blur ? std::string(kInsetDepth) : std::string()};
     return target;
 }
 

@@ -36,6 +36,7 @@ class LuminancePass;
 class ExposurePass;
 class CompositePass;
 struct CompositeGlare;
+struct CompositeInsetField;
 struct CompositeTarget;
 class BloomBrightPass;
 class BloomBlurPass;
@@ -306,7 +307,7 @@ private:
     // FXAA's instance for the inset, and the inset images the lens mesh reads (filtered or
     // not; docs/rendering.md, "Foveated rendering", "Anti-aliasing on the inset").
     void add_inset_post_filter(VkExtent2D size);
-    // The inset composite's glare: the periphery's, read at its pixels' field position.
+    // The inset composite's glare and camera blur: the periphery's, read at its pixels' field position.
     CompositeGlare inset_composite_glare() const;
     CompositeTarget inset_composite_target(VkExtent2D size) const;
     const char* inset_display_image() const;

@@ -43,7 +43,10 @@ CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame
                                        FullscreenInput{"glare", glare_standin.view()},
                                        FullscreenInput{glare.camera_blur.empty() ? "camera_blur" : glare.camera_blur,
                                                        glare_standin.view()},
-                                       FullscreenInput{"depth", glare_standin.view(), true}},
+                                       FullscreenInput{"depth", glare_standin.view(), true},
+                                       // binding 6: the inset's depth (CompositeInsetField::depth)
+                                       FullscreenInput{target.field ? target.field->depth : std::string(),
+                                                       glare_standin.view(), true}},
                                       sizeof(CompositePush),
                                       {tonemap ? 1u : 0u, glare.add ? 1u : 0u, glare.hdr_output ? 1u : 0u,
                                        glare.camera_blur.empty() ? 0u : 1u, target.field ? 1u : 0u},
@@ -63,6 +66,7 @@ PassIO CompositePass::declare() const {
     if (!glare_.camera_blur.empty()) {
         io.sampled.push_back(glare_.camera_blur);
         io.sampled.push_back("depth");
+        if (target_.field && !target_.field->depth.empty()) io.sampled.push_back(target_.field->depth);
     }
     io.color.push_back({target_.output, {output_format_, SizeClass::Render, 2, target_.fixed_extent},
                         std::array<float, 4>{0, 0, 0, 1}});

@@ -28,11 +28,14 @@ struct CompositeGlare {
     std::string camera_blur;
 };
 
-// A foveated frame's inset composite adds the periphery's glare where its pixels lie in the
-// field (docs/rendering.md, "Foveated rendering", "Glare on the inset"): per eye the inverse
-// of the inset's uv map (field_from_inset, render/foveation.hpp).
+// A foveated frame's inset composite reads the periphery's effects (the glare, the camera
+// blurs) where its pixels lie in the field: per eye the inverse of the inset's uv map
+// (field_from_inset, render/foveation.hpp); with a camera blur also the inset's own depth,
+// for the merge's depth test (docs/rendering.md, "Foveated rendering", "Glare on the
+// inset", "Depth of field and motion blur on the inset").
 struct CompositeInsetField {
     std::array<glm::vec4, 2> field_from_inset{};  // uv_field = uv_inset · xy + zw, per eye
+    std::string depth;                            // the inset's depth image (with a camera blur)
 };
 
 // Where the composite writes: the eye images (the default), or a foveated frame's inset
@@ -41,7 +44,7 @@ struct CompositeTarget {
     std::string pass = "composite";
     std::string output = "display_color";
     std::optional<VkExtent2D> fixed_extent;    // nullopt: the render size
-    std::optional<CompositeInsetField> field;  // the inset's, with the glare: set with fixed_extent
+    std::optional<CompositeInsetField> field;  // the inset's: set with fixed_extent
 };
 
 class CompositePass final : public FullscreenPass {
