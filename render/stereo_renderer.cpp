@@ -264,8 +264,6 @@ void StereoRenderer::check_foveation_supported() const {
     const std::string where = scene_.name.empty() ? std::string("--foveation") : scene_.name + ": foveation";
     if (!options_.distortion || options_.distortion_path != DistortionPath::Mesh)
         throw InputError(where + ": needs the lens-mesh panel pass (--distortion mesh, distortion on)");
-    if (scene_.effects.ao && scene_.effects.ao->indirect == AoIndirect::Bleeding)
-        throw InputError(where + ": not supported with effects.ao.indirect \"bleeding\" (its colour history is the periphery's only)");
 }
 
 void StereoRenderer::add_inset_passes() {
@@ -323,11 +321,13 @@ const char* StereoRenderer::inset_display_image() const {
 
 // With ambient obscurance the inset's forward pass reads the periphery's accessibility,
 // resampled at its field position into an inset-sized image by ao_inset (before the inset's
-// forward pass, so plain bilinear: the inset has no depth yet).
+// forward pass, so plain bilinear: the inset has no depth yet); with colour bleeding the
+// periphery's bleeding image likewise (its history is the periphery's forward colour).
 void StereoRenderer::add_inset_ao(VkExtent2D size) {
     if (!scene_.effects.ao) return;
-    ao_inset_ = std::make_unique<AoInsetPass>(ctx_, *frame_, size, inset_field_maps());
-    forward_inset_->read_obscurance(*scene_.effects.ao, kAoInsetImage);
+    const bool bleeding = scene_.effects.ao->indirect == AoIndirect::Bleeding;
+    ao_inset_ = std::make_unique<AoInsetPass>(ctx_, *frame_, size, inset_field_maps(), bleeding);
+    forward_inset_->read_obscurance(*scene_.effects.ao, kAoInsetImage, kAoBleedingInsetImage);
 }
 
 // With a medium the inset gets its own shafts_apply: the extinction and the phase exact per

@@ -6,7 +6,10 @@
 // (A·w, w) pairs of the render-size accessibility, bilinear at this inset pixel's place in
 // the field, into the inset-sized image the inset's forward pass reads at its own pixel.
 // Four texelFetches clamped to the periphery's rendered part (a bilinear fetch's weight-0
-// neighbour beyond it is undefined below scale 1).
+// neighbour beyond it is undefined below scale 1). With colour bleeding the (Σ L·w,
+// disoccluded·w) of ao_bleeding too, with the same weights, so the forward pass's ratio to
+// w is the same weighted mean as the accessibility's.
+layout(constant_id = 0) const bool kBleeding = false;
 
 layout(push_constant) uniform Params {
     uint eye_base;
@@ -17,7 +20,15 @@ layout(push_constant) uniform Params {
     vec4 field_from_inset[2];  // uv_field = uv_inset · xy + zw, per eye
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray accessibility;
+layout(set = 0, binding = 2) uniform sampler2DArray bleeding;  // kBleeding: ao_bleeding
 layout(location = 0) out vec2 out_accessibility;
+layout(location = 1) out vec4 out_bleeding;
+
+vec4 bilinear(sampler2DArray image, ivec2 t0, ivec2 t1, vec2 f, uint eye) {
+    vec4 top = mix(texelFetch(image, ivec3(t0, eye), 0), texelFetch(image, ivec3(t1.x, t0.y, eye), 0), f.x);
+    vec4 bottom = mix(texelFetch(image, ivec3(t0.x, t1.y, eye), 0), texelFetch(image, ivec3(t1, eye), 0), f.x);
+    return mix(top, bottom, f.y);
+}
 
 void main() {
     uint eye = gl_ViewIndex + params.eye_base;
@@ -28,7 +39,6 @@ void main() {
     ivec2 t0 = ivec2(floor(t));
     ivec2 t1 = min(t0 + 1, last);
     vec2 f = t - vec2(t0);
-    vec2 top = mix(texelFetch(accessibility, ivec3(t0, eye), 0).xy, texelFetch(accessibility, ivec3(t1.x, t0.y, eye), 0).xy, f.x);
-    vec2 bottom = mix(texelFetch(accessibility, ivec3(t0.x, t1.y, eye), 0).xy, texelFetch(accessibility, ivec3(t1, eye), 0).xy, f.x);
-    out_accessibility = mix(top, bottom, f.y);
+    out_accessibility = bilinear(accessibility, t0, t1, f, eye).xy;
+    if (kBleeding) out_bleeding = bilinear(bleeding, t0, t1, f, eye);
 }

@@ -4,6 +4,7 @@
 
 #include "render/passes/ao_depth_pass.hpp"
 #include "render/passes/block_sum_pass.hpp"
+#include "render/passes/composite_pass.hpp"  // make_sampled_standin
 #include "shaders/ao.frag.spv.h"
 #include "shaders/ao_bleeding.frag.spv.h"
 #include "shaders/ao_history.frag.spv.h"
@@ -143,16 +144,31 @@ std::vector<uint8_t> AoUpsamplePass::push_constants(const PassContext& ctx) cons
 }
 
 AoInsetPass::AoInsetPass(vk::VulkanContext& ctx, const FrameResources& frame, VkExtent2D extent,
-                         const std::array<glm::vec4, 2>& field_from_inset)
+                         const std::array<glm::vec4, 2>& field_from_inset, bool bleeding)
+    : AoInsetPass(ctx, frame, extent, field_from_inset, bleeding, make_sampled_standin(ctx, 2)) {}
+
+AoInsetPass::AoInsetPass(vk::VulkanContext& ctx, const FrameResources& frame, VkExtent2D extent,
+                         const std::array<glm::vec4, 2>& field_from_inset, bool bleeding, vk::Image standin)
     : FullscreenPass(ctx, frame, ao_inset_frag_spv,
-                     FullscreenConfig{{FullscreenInput{kAoImage, VK_NULL_HANDLE, true}}, sizeof(AoInsetPush), {}, {}}),
+                     FullscreenConfig{{FullscreenInput{kAoImage, VK_NULL_HANDLE, true},
+                                       FullscreenInput{bleeding ? kAoBleedingImage : "", standin.view(), true}},
+                                      sizeof(AoInsetPush),
+                                      {bleeding ? 1u : 0u},
+                                      {}}),
+      bleeding_standin_(std::move(standin)),
       extent_(extent),
-      field_from_inset_(field_from_inset) {}
+      field_from_inset_(field_from_inset),
+      bleeding_(bleeding) {}
 
 PassIO AoInsetPass::declare() const {
     PassIO io;
     io.sampled = {kAoImage};
     io.color.push_back({kAoInsetImage, GraphImageDesc{kAoFormat, SizeClass::Render, 2, extent_}, std::nullopt});
+    if (bleeding_) {
+        io.sampled.push_back(kAoBleedingImage);
+        io.color.push_back({kAoBleedingInsetImage, GraphImageDesc{kAoBleedingFormat, SizeClass::Render, 2, extent_},
+                            std::nullopt});
+    }
     return io;
 }
 

@@ -90,11 +90,15 @@ private:
 // pass, so without the inset's depth: plain bilinear over the (A·w, w) pairs.
 //   ao_inset  ao_accessibility -> ao_accessibility_inset (the inset's size)
 constexpr const char* kAoInsetImage = "ao_accessibility_inset";
+// With indirect "bleeding" also ao_bleeding -> ao_bleeding_inset (the same weights): the
+// occluders' colour is the periphery's (its history is the periphery's forward colour,
+// a frame old, which the bleeding reads at ¼ of the obscurance's detail anyway).
+constexpr const char* kAoBleedingInsetImage = "ao_bleeding_inset";
 
 class AoInsetPass final : public FullscreenPass {
 public:
     AoInsetPass(vk::VulkanContext& ctx, const FrameResources& frame, VkExtent2D extent,
-                const std::array<glm::vec4, 2>& field_from_inset);
+                const std::array<glm::vec4, 2>& field_from_inset, bool bleeding = false);
 
     std::string name() const override { return "ao_inset"; }
     PassIO declare() const override;
@@ -102,9 +106,13 @@ public:
     void set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset);
 
 private:
+    AoInsetPass(vk::VulkanContext& ctx, const FrameResources& frame, VkExtent2D extent,
+                const std::array<glm::vec4, 2>& field_from_inset, bool bleeding, vk::Image standin);
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    vk::Image bleeding_standin_;  // bound without colour bleeding (never read then)
     VkExtent2D extent_;
     std::array<glm::vec4, 2> field_from_inset_;  // uv_field = uv_inset · xy + zw, per eye
+    bool bleeding_;
 };
 
 }  // namespace parallax

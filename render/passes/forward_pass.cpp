@@ -103,7 +103,7 @@ PassIO ForwardPass::declare() const {
     if (shadowed_) io.sampled.push_back(kShadowMapImage);
     if (spot_shadowed_) io.sampled.push_back(kSpotShadowMapImage);
     if (ao_) io.sampled.push_back(ao_image_);
-    if (ao_ && ao_->indirect == AoIndirect::Bleeding) io.sampled.push_back(kAoBleedingImage);
+    if (ao_ && ao_->indirect == AoIndirect::Bleeding) io.sampled.push_back(bleeding_image_);
     io.color.push_back({target_.color, {kHdrColorFormat, SizeClass::Render, 2, target_.fixed_extent},
                         std::array<float, 4>{0, 0, 0, 1}});
     // reverse-Z: far = 0
@@ -120,7 +120,7 @@ void ForwardPass::prepare(const PassSetup& setup) {
                                    shadow_sampler_);
     if (ao_) vk::write_image_descriptor(ctx_.device(), frame_set_, 8, 0, setup.sampled.at(ao_image_), shadow_sampler_);
     if (ao_ && ao_->indirect == AoIndirect::Bleeding)
-        vk::write_image_descriptor(ctx_.device(), frame_set_, 9, 0, setup.sampled.at(kAoBleedingImage), shadow_sampler_);
+        vk::write_image_descriptor(ctx_.device(), frame_set_, 9, 0, setup.sampled.at(bleeding_image_), shadow_sampler_);
     if (setup.view_mask == view_mask_ && setup.samples == samples_ && ibl_level_ == pipeline_ibl_level_) return;
     view_mask_ = setup.view_mask;
     samples_ = setup.samples;

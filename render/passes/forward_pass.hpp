@@ -55,11 +55,13 @@ public:
                 uint32_t ablation = 0, ForwardTarget target = {});
 
     // Multiplies the ambient term by ambient obscurance (render/passes/ao_pass.hpp, kAoImage;
-    // a foveated frame's inset: kAoInsetImage) from the next compile on; call before the
-    // graph compiles.
-    void read_obscurance(const AoEffect& ao, std::string image = kAoImage) {
+    // a foveated frame's inset: kAoInsetImage) from the next compile on, and with indirect
+    // "bleeding" adds the occluders' colour (kAoBleedingImage; the inset:
+    // kAoBleedingInsetImage); call before the graph compiles.
+    void read_obscurance(const AoEffect& ao, std::string image = kAoImage, std::string bleeding = kAoBleedingImage) {
         ao_ = ao;
         ao_image_ = std::move(image);
+        bleeding_image_ = std::move(bleeding);
     }
 
     // The environment lighting's cost level (brdf.glsl IBL_LEVEL: 0 the split sum, 1 the
@@ -129,6 +131,7 @@ private:
     vk::Handle<VkSampler> shadow_sampler_;
     std::optional<AoEffect> ao_;       // with ambient obscurance
     std::string ao_image_;             // the (A, weight) image it reads
+    std::string bleeding_image_;       // with bleeding: the (Σ L, disoccluded) image it reads
     vk::Image ao_standin_;             // bound without it (never read: SCENE_HAS_AO off)
     vk::Image bleeding_standin_;       // bound without colour bleeding (never read)
 };

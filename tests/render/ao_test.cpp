@@ -438,9 +438,9 @@ TEST_F(AoGraphTest, PassesOnlyWhenTheSceneAsks) {
     EXPECT_LT(at("ao_sum_y"), at("forward"));
 }
 
-TEST_F(AoGraphTest, BleedingRefusedWithFoveationAndAtAFraction) {
-    // With foveation the inset reads the periphery's obscurance (foveation_effects_test.cpp),
-    // but not its colour history: bleeding is one line naming the scene, not a frame half-done.
+TEST_F(AoGraphTest, BleedingRunsWithFoveationAndIsRefusedAtAFraction) {
+    // With foveation the inset reads the periphery's obscurance and, with bleeding, its
+    // bleeding image too (ao_inset; foveation_effects_test.cpp measures the pixels).
     RendererOptions options;
     options.stereo = StereoMode::TwoPass;
     options.foveation = FoveationChoice::Fixed;
@@ -451,14 +451,10 @@ TEST_F(AoGraphTest, BleedingRefusedWithFoveationAndAtAFraction) {
     AoEffect full_size_bleeding;
     full_size_bleeding.indirect = AoIndirect::Bleeding;
     const Scene scene = boxes_scene(full_size_bleeding);
-    try {
-        StereoRenderer renderer(ctx(), camera_test_hmd(kSize), scene, options);
-        ADD_FAILURE() << "foveation with effects.ao bleeding was accepted";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("ao_boxes: foveation: not supported with effects.ao.indirect \"bleeding\""),
-                  std::string::npos)
-            << e.what();
-    }
+    const StereoRenderer bleeding_foveated(ctx(), camera_test_hmd(kSize), scene, options);
+    const std::vector<std::string> bleeding_names = bleeding_foveated.pass_names();
+    for (const char* pass : {"ao_inset", "ao_history", "forward_inset"})
+        EXPECT_NE(std::find(bleeding_names.begin(), bleeding_names.end(), pass), bleeding_names.end()) << pass;
     AoEffect bleeding = ao(16, 4, ShaftsPattern::Interleaved, 2);
     bleeding.indirect = AoIndirect::Bleeding;
     const Scene half = boxes_scene(bleeding);

@@ -303,13 +303,7 @@ TEST_F(CliTest, FoveationBadInputExitsTwoWithOneLine) {
     const CliRun zero = render((dir_ / "fov.json").string());
     EXPECT_EQ(zero.exit_code, 2);
     EXPECT_NE(zero.err.find("fov.json: foveation.periphery_scale"), std::string::npos) << zero.err;
-    std::ofstream(dir_ / "fov.json") << R"({"foveation": {}, "effects": {"ao": {"indirect": "bleeding"}}})";
-    const CliRun bleeding = render((dir_ / "fov.json").string());
-    EXPECT_EQ(bleeding.exit_code, 2);
-    EXPECT_EQ(lines(bleeding.err), 1) << bleeding.err;
-    EXPECT_NE(bleeding.err.find("fov.json: foveation: not supported with effects.ao.indirect \"bleeding\""),
-              std::string::npos)
-        << bleeding.err;
+    std::ofstream(dir_ / "fov.json") << R"({"foveation": {}})";
     const CliRun per_pixel = render((dir_ / "fov.json").string(), "--foveation fixed --distortion per-pixel");
     EXPECT_EQ(per_pixel.exit_code, 2);
     EXPECT_FALSE(fs::exists(dir_ / "out" / "left.png"));

@@ -48,6 +48,13 @@ constexpr double kMargin = 3.0 / 216.0;
 constexpr double kGlareMeanBound = 1.8;
 constexpr double kGlareShareBound = 0.065;
 
+// Colour bleeding on the inset (ColourBleedingInTheCentreIsTheFullResolutionOne), the
+// change from the cheap indirect: measured 2026-12-17 mean 0.16–0.19/255, 0.26–0.39 % of
+// the centre over 8/255, worst 52–54/255 (the plain bilinear read across the box's
+// silhouette, as the accessibility's), against the term's own 0.49/255 and 1.7 %.
+constexpr double kBleedingMeanBound = 0.3;
+constexpr double kBleedingShareBound = 0.008;
+
 // |foveated − full| over the panel pixels that see only the inset (every channel `blend` +
 // a pixel inside its border), in 1/255 steps: the largest channel, the mean over RGB, and
 // the share of pixels whose RGB mean exceeds 8/255 (where the effects at periphery scale
@@ -335,6 +342,51 @@ TEST_P(FoveationEffects, AHeadTurnWithoutHeadMotionLeavesTheCentreSharp) {
     std::printf("%s head turn without head_motion, eye %d: worst %d/255\n", to_string(mode), eye, e.worst);
     EXPECT_GT(e.pixels, 20000u);
     EXPECT_LE(e.worst, 1);
+}
+
+// a − b + 128 per channel: the signed change `b` → `a` as an image (each panel), so the
+// centre comparison sees one term of a frame alone.
+StereoImages offset_difference(const StereoImages& a, const StereoImages& b) {
+    StereoImages d = a;
+    for (size_t e = 0; e < 2; ++e)
+        for (size_t i = 0; i < d.panel[e].size(); ++i)
+            d.panel[e][i] = uint8_t(std::clamp(int(a.panel[e][i]) - int(b.panel[e][i]) + 128, 0, 255));
+    return d;
+}
+
+// Ambient obscurance's colour bleeding: the periphery's bleeding image (the previous frame's
+// forward colour where the test says occluded) resampled at the inset's field position by
+// ao_inset with the accessibility's weights. The second of two frames (the first has no
+// history), a red box on the floor so that what bleeds onto the floor shows. The term is
+// isolated as the change from the "cheap" indirect to "bleeding", foveated against full
+// resolution (the accessibility's own inset error, which both indirects share, cancels):
+// an inset that ignored the bleeding would show no change where the full frame shows it.
+TEST_P(FoveationEffects, ColourBleedingInTheCentreIsTheFullResolutionOne) {
+    const auto [mode, eye] = GetParam();
+    if (std::string why; skip_eye(mode, eye, why)) GTEST_SKIP() << why;
+    const HmdProfile hmd = testing::vive_at_two_fifths();
+    Scene cheap = effect_scene();
+    cheap.environment.constant = glm::vec3(0.9f);
+    Material red;
+    red.base_color_factor = glm::vec4(0.9f, 0.15f, 0.1f, 1.0f);
+    red.roughness_factor = 0.9f;
+    testing::add_box(cheap, glm::vec3(0.1f, -0.55f, -2.0f), glm::vec3(0.8f), red);
+    AoEffect ao;
+    ao.indirect = AoIndirect::Cheap;
+    cheap.effects.ao = ao;
+    Scene bleeding = cheap;
+    bleeding.effects.ao->indirect = AoIndirect::Bleeding;
+    const auto frame = [&](const Scene& scene, bool foveated) {
+        return second_frame(ctx(), hmd, scene, options_for(mode, foveated), Pose{}, Pose{});
+    };
+    const StereoImages full_cheap = frame(cheap, false), fov_cheap = frame(cheap, true);
+    const StereoImages full = frame(bleeding, false), fov = frame(bleeding, true);
+    testing::save_panels(fov, std::string("foveation_ao_bleeding_") + to_string(mode));
+    StereoImages none = full;  // no change: 128 everywhere
+    for (auto& panel : none.panel) std::fill(panel.begin(), panel.end(), uint8_t(128));
+    const std::string what = std::string(to_string(mode)) + " ao bleeding, the change from cheap";
+    expect_centre(what.c_str(), eye, offset_difference(full, full_cheap), offset_difference(fov, fov_cheap), none,
+                  kBleedingMeanBound, kBleedingShareBound);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModesBothEyes, FoveationEffects,

@@ -378,9 +378,6 @@ TEST_F(FoveationFrame, RefusesWhatTheInsetCannotRun) {
     RendererOptions per_pixel = foveated(StereoMode::TwoPass, Foveation{});
     per_pixel.distortion_path = DistortionPath::PerPixel;
     EXPECT_THROW(StereoRenderer(ctx(), hmd, scene, per_pixel), InputError);
-    scene.effects.ao = AoEffect{};
-    scene.effects.ao->indirect = AoIndirect::Bleeding;
-    EXPECT_THROW(StereoRenderer(ctx(), hmd, scene, foveated(StereoMode::TwoPass, Foveation{})), InputError);
 }
 
 }  // namespace
