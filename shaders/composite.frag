@@ -90,29 +90,26 @@ vec3 with_camera_blur(vec3 sharp, vec2 at, float z, float radius_scale, uint eye
     return mix(sharp, sanitize_radiance(blurred.rgb), clamp(blurred.a * radius_scale - 0.5, 0.0, 1.0));
 }
 
-// The camera blur at a render-size pixel, or at an inset pixel's centre's place in the
-// periphery's render pixels (inset uv → field uv; inset pixel k's centre is the full
-// frame's pixel x + k's). The inset's projection and the field's share the near plane, so
-// its reverse-Z depth compares with the periphery's as it is; its pixels are the full
-// resolution's, so a render pixel of blur is full / periphery of them: the inset's width
-// over its share of the field's (field_from_inset's scale) over the rendered width.
-vec3 camera_blurred(vec3 sharp, ivec2 pixel, uint eye) {
-    if (!kInsetField)
-        return with_camera_blur(sharp, vec2(pixel) + 0.5, texelFetch(depth, ivec3(pixel, eye), 0).r, 1.0, eye);
-    vec4 map = draw.field_from_inset[eye];
-    vec2 uv = (vec2(pixel) + 0.5) / vec2(draw.inset_extent);
-    vec2 at = (uv * map.xy + map.zw) * vec2(draw.render_extent);
-    float radius_scale = float(draw.inset_extent.x) / (map.x * float(draw.render_extent.x));
-    return with_camera_blur(sharp, at, texelFetch(inset_depth, ivec3(pixel, eye), 0).r, radius_scale, eye);
-}
-
-// Where this pixel's centre lies in the glare's render pixels: the pixel itself, or an
-// inset pixel's place in the periphery's field (inset uv → field uv, scaled to the
-// periphery's rendered part; inset pixel k's centre is the full frame's pixel x + k's).
-vec2 glare_position(vec2 frag, uint eye) {
+// Where this pixel's centre lies in the periphery's render pixels: the pixel itself, or an
+// inset pixel's place in the field (inset uv → field uv, scaled to the periphery's rendered
+// part; inset pixel k's centre is the full frame's pixel x + k's). The glare and the camera
+// blur are read there.
+vec2 field_position(vec2 frag, uint eye) {
     if (!kInsetField) return frag;
     vec4 map = draw.field_from_inset[eye];
     return (frag / vec2(draw.inset_extent) * map.xy + map.zw) * vec2(draw.render_extent);
+}
+
+// The camera blur at a render-size pixel, or at an inset pixel's field position. The inset's
+// projection and the field's share the near plane, so its reverse-Z depth compares with the
+// periphery's as it is; its pixels are the full resolution's, so a render pixel of blur is
+// full / periphery of them: the inset's width over its share of the field's
+// (field_from_inset's scale) over the rendered width.
+vec3 camera_blurred(vec3 sharp, ivec2 pixel, uint eye) {
+    vec2 at = field_position(vec2(pixel) + 0.5, eye);
+    if (!kInsetField) return with_camera_blur(sharp, at, texelFetch(depth, ivec3(pixel, eye), 0).r, 1.0, eye);
+    float radius_scale = float(draw.inset_extent.x) / (draw.field_from_inset[eye].x * float(draw.render_extent.x));
+    return with_camera_blur(sharp, at, texelFetch(inset_depth, ivec3(pixel, eye), 0).r, radius_scale, eye);
 }
 
 void main() {
@@ -123,7 +120,7 @@ void main() {
     vec3 color = texelFetch(hdr_color, ivec3(ivec2(gl_FragCoord.xy), int(eye)), 0).rgb;
     color = sanitize_radiance(color);
     if (kCameraBlur) color = camera_blurred(color, ivec2(gl_FragCoord.xy), eye);
-    if (kGlare) color += glare_at(glare_position(gl_FragCoord.xy, eye), eye);
+    if (kGlare) color += glare_at(field_position(gl_FragCoord.xy, eye), eye);
     if (kHdrOut) out_hdr = vec4(color, 1.0);
     if (kToneMap) color = tone_map(color, in_adapted, draw.key, draw.white);
     out_color = vec4(srgb_encode(clamp(color, 0.0, 1.0)), 1.0);

@@ -226,7 +226,9 @@ fs::path write_curves(const fs::path& dir, const std::string& scene = "embedded:
     const nlohmann::json file = {
         {"scene", scene}, {"hmd", "tiny-64"}, {"scale", 1.0},
         {"knobs", {{"resolution", resolution},
-                   {"shading_rate", {{"levels", {"a", "b", "c"}}, {"cost", {1.0, 0.5, 0.45}}, {"error", {0.0, 0.02, 0.05}}}}}}};
+                   {"shading_rate", {{"levels", {"a", "b", "c"}}, {"cost", {1.0, 0.5, 0.45}}, {"error", {0.0, 0.02, 0.05}}}},
+                   // The embedded scene's environment lighting: dear in error, so never the first step.
+                   {"ibl_level", {{"levels", {"a", "b", "c"}}, {"cost", {1.0, 0.95, 0.9}}, {"error", {0.0, 0.2, 0.3}}}}}}};
     const fs::path path = dir / "curves.json";
     std::ofstream(path) << file.dump(2);
     return path;
@@ -250,10 +252,10 @@ TEST(ReplayCli, CurvesPlanTheLadderByTheMeasuredTradeAndFixedKeepsTheOrder) {
     };
     const nlohmann::json trade = ladder_of("");
     EXPECT_EQ(trade["order"], "measured trade");
-    EXPECT_EQ(trade["rungs"][1], nlohmann::json({0, 1}));
+    EXPECT_EQ(trade["rungs"][1], nlohmann::json({0, 1, 0}));
     const nlohmann::json fixed = ladder_of("--ladder fixed");
     EXPECT_EQ(fixed["order"], "fixed");
-    EXPECT_EQ(fixed["rungs"][1], nlohmann::json({1, 0}));
+    EXPECT_EQ(fixed["rungs"][1], nlohmann::json({1, 0, 0}));
 
     const CliRun quality = run_parallax("replay --offline --quiet --seconds 0.4 --frames-every 0.1 --quality-error --hmd '" +
                                             tiny_hmd_file(dir).string() + "' --report '" + report.string() + "'",
