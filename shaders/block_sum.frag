@@ -20,6 +20,9 @@
 layout(constant_id = 0) const int kBlock = 4;     // M
 layout(constant_id = 1) const bool kAxisY = false;
 layout(constant_id = 2) const int kDivisor = 1;   // the images are 1/kDivisor of the render size
+// The source texels carry their representative pixel's view depth in z (the light shafts'):
+// compared from there, not fetched from the depth image, and the centre's is kept, not summed.
+layout(constant_id = 3) const bool kDepthInZ = false;
 
 layout(push_constant) uniform Params {
     uint eye_base;
@@ -45,13 +48,15 @@ void main() {
     int span = int(params.extent[axis]);
     int start = clamp(texel[axis] - (kBlock - 1) / 2, 0, max(span - kBlock, 0));
     int end = min(start + kBlock, span);
-    float centre_depth = texel_depth(texel, eye);
+    float centre_depth = kDepthInZ ? texelFetch(source, ivec3(texel, eye), 0).z : texel_depth(texel, eye);
     vec4 sum = vec4(0.0);
     for (int i = start; i < end; ++i) {
         ivec2 at = texel;
         at[axis] = i;
         vec4 value = texelFetch(source, ivec3(at, eye), 0);
-        if (i == texel[axis] || same_surface(texel_depth(at, eye), centre_depth, params.same_fraction)) sum += value;
+        float depth_at = kDepthInZ ? value.z : texel_depth(at, eye);
+        if (i == texel[axis] || same_surface(depth_at, centre_depth, params.same_fraction)) sum += value;
     }
+    if (kDepthInZ) sum.z = centre_depth;
     out_sum = sum;
 }

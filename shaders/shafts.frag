@@ -42,7 +42,9 @@ layout(push_constant) uniform Params {
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray depth;
 layout(set = 0, binding = 2) uniform sampler2DArray shadow_map;  // one depth layer per cascade
-layout(location = 0) out vec2 out_lit;  // (Σ V ∫ e^{−σ_t l} dl in metres, weight 1)
+// (Σ V ∫ e^{−σ_t l} dl in metres, weight 1, the view depth of the texel's representative pixel,
+// which the block sum and the upsampling compare instead of fetching the depth again, 0)
+layout(location = 0) out vec4 out_lit;
 
 // The sun's visibility at a point of the medium: one nearest tap of the cascade that
 // serves its view depth (along eye 0's axis, as the forward pass picks it, so both eyes
@@ -105,5 +107,5 @@ void main() {
         float a = float(k) * dl;
         lit += sun_visibility(ray.origin + ray.direction * (a + at * dl), set, count) * segment_transmittance(a, a + dl);
     }
-    out_lit = vec2(min(lit, kMaxRadiance), 1.0);
+    out_lit = vec4(min(lit, kMaxRadiance), 1.0, linear_depth(eye, z, params.far_m), 0.0);
 }

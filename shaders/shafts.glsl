@@ -54,40 +54,69 @@ bool same_surface(float depth_a, float depth_b, float fraction) {
 // each only if its representative pixel sees this pixel's surface, else the texel of the
 // nearest depth alone, so nothing leaks across a silhouette from the surface behind or in
 // front. `extent`: the rendered part of the estimate's image.
+float ratio_of(vec2 v) { return v.y > 0.0 ? v.x / v.y : 0.0; }
 float estimate_of(sampler2DArray estimates, ivec2 texel, uint eye) {
-    vec2 v = texelFetch(estimates, ivec3(texel, eye), 0).xy;
-    return v.y > 0.0 ? v.x / v.y : 0.0;
+    return ratio_of(texelFetch(estimates, ivec3(texel, eye), 0).xy);
 }
-// `at`: a position in render pixels (pixel + ½ at a pixel's centre; between pixels for a
-// foveated inset's), for which every divisor, 1 included, interpolates the four texels.
-float upsampled_estimate_at(sampler2DArray estimates, sampler2DArray depth, vec2 at, float pixel_depth, uint eye,
-                            int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
-    ivec2 last_texel = extent - 1;
-    ivec2 last_pixel = render_extent - 1;
+// The four texels around `at` (a position in render pixels: pixel + ½ at a pixel's centre,
+// between pixels for a foveated inset's), for which every divisor, 1 included,
+// interpolates: the first's texel and the bilinear weights (corner i at base + (i & 1, i >> 1)).
+struct Corners {
+    ivec2 base;
+    vec4 weights;
+};
+Corners corners_at(vec2 at, int divisor) {
     vec2 f = (at - 0.5 - float(divisor / 2)) / float(divisor);
-    ivec2 base = ivec2(floor(f));
-    vec2 w = f - vec2(base);
+    Corners c;
+    c.base = ivec2(floor(f));
+    vec2 w = f - vec2(c.base);
+    c.weights = vec4((1.0 - w.x) * (1.0 - w.y), w.x * (1.0 - w.y), (1.0 - w.x) * w.y, w.x * w.y);
+    return c;
+}
+ivec2 corner_texel(Corners c, int i, ivec2 last_texel) { return clamp(c.base + ivec2(i & 1, i >> 1), ivec2(0), last_texel); }
+// The depth-aware blend of four estimates whose representative view depths are `depths`.
+float depth_aware_blend(vec4 values, vec4 depths, vec4 weights, float pixel_depth, float same_fraction) {
     float sum = 0.0;
     float total = 0.0;
     float nearest = 0.0;
     float nearest_gap = 1e30;
     for (int i = 0; i < 4; ++i) {
-        ivec2 corner = ivec2(i & 1, i >> 1);
-        ivec2 texel = clamp(base + corner, ivec2(0), last_texel);
-        float weight = (corner.x == 1 ? w.x : 1.0 - w.x) * (corner.y == 1 ? w.y : 1.0 - w.y);
-        float d = linear_depth(eye, texelFetch(depth, ivec3(fraction_pixel(texel, divisor, last_pixel), eye), 0).r, far_m);
-        float value = estimate_of(estimates, texel, eye);
-        float gap = abs(d - pixel_depth);
+        float gap = abs(depths[i] - pixel_depth);
         if (gap < nearest_gap) {
             nearest_gap = gap;
-            nearest = value;
+            nearest = values[i];
         }
-        if (same_surface(d, pixel_depth, same_fraction)) {
-            sum += weight * value;
-            total += weight;
+        if (same_surface(depths[i], pixel_depth, same_fraction)) {
+            sum += weights[i] * values[i];
+            total += weights[i];
         }
     }
     return total > 1e-6 ? sum / total : nearest;
+}
+// The representative depths from the render-size depth image (ambient obscurance's estimates).
+float upsampled_estimate_at(sampler2DArray estimates, sampler2DArray depth, vec2 at, float pixel_depth, uint eye,
+                            int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
+    Corners c = corners_at(at, divisor);
+    vec4 values, depths;
+    for (int i = 0; i < 4; ++i) {
+        ivec2 texel = corner_texel(c, i, extent - 1);
+        depths[i] = linear_depth(eye, texelFetch(depth, ivec3(fraction_pixel(texel, divisor, render_extent - 1), eye), 0).r, far_m);
+        values[i] = estimate_of(estimates, texel, eye);
+    }
+    return depth_aware_blend(values, depths, c.weights, pixel_depth, same_fraction);
+}
+// Estimates that carry their representative pixel's view depth in z ((value · weight,
+// weight, view depth, ·): the light shafts' images): one fetch per corner, not two.
+float upsampled_carried_estimate_at(sampler2DArray estimates, vec2 at, float pixel_depth, uint eye, int divisor,
+                                    ivec2 extent, float same_fraction) {
+    Corners c = corners_at(at, divisor);
+    vec4 values, depths;
+    for (int i = 0; i < 4; ++i) {
+        vec3 v = texelFetch(estimates, ivec3(corner_texel(c, i, extent - 1), eye), 0).xyz;
+        values[i] = ratio_of(v.xy);
+        depths[i] = v.z;
+    }
+    return depth_aware_blend(values, depths, c.weights, pixel_depth, same_fraction);
 }
 float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 pixel, float pixel_depth, uint eye,
                          int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {

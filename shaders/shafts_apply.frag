@@ -36,8 +36,11 @@ layout(push_constant) uniform Params {
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
 layout(set = 0, binding = 2) uniform sampler2DArray depth;  // this pass's pixels' (the inset's with kInset)
-layout(set = 0, binding = 3) uniform sampler2DArray lit_transmittance;  // (Σ, weight)
-layout(set = 0, binding = 4) uniform sampler2DArray field_depth;  // the render-size depth the estimate is for
+layout(set = 0, binding = 3) uniform sampler2DArray lit_transmittance;  // (Σ, weight, representative view depth)
+layout(location = 0) in vec3 in_to_near;  // shafts_apply.vert: eye → near-plane point
+layout(location = 1) flat in float in_near_depth;
+layout(location = 2) flat in vec3 in_light_travel;
+layout(location = 3) flat in vec3 in_scattering;  // σ_s · E
 layout(location = 0) out vec4 out_color;
 
 float henyey_greenstein(float cos_theta, float g) {
@@ -49,24 +52,23 @@ void main() {
     uint eye = gl_ViewIndex + params.eye_base;
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float z = texelFetch(depth, ivec3(pixel, eye), 0).r;
-    // This pixel's centre in the field's render pixels: itself, or the inset's place there
-    // (the inset's projection and the field's share the near plane, so z is one depth).
+    // The view ray (shafts.glsl view_ray_at, from the interpolated near-plane vector): unit
+    // direction, and the distance to the surface, capped at the medium's far distance.
+    float near_distance = length(in_to_near);
+    vec3 direction = in_to_near / near_distance;
+    float distance = z > near_distance / params.far_m ? near_distance / z : params.far_m;  // also NaN depth → far
+    float pixel_depth = z > in_near_depth / params.far_m ? in_near_depth / z : params.far_m;
     vec2 at = vec2(pixel) + 0.5;
     if (kInset) {
         vec4 map = params.field_from_inset[eye];
         at = ((vec2(pixel) + 0.5) / vec2(params.inset_extent) * map.xy + map.zw) * vec2(params.render_extent);
     }
-    ViewRay ray = view_ray_at(eye, at, vec2(params.render_extent), z, params.far_m);
     vec4 source = texelFetch(hdr_color, ivec3(pixel, eye), 0);
     vec3 surface = sanitize_radiance(source.rgb);
-    Light sun = frame.lights[params.light];
-    vec3 irradiance = sun.color_intensity.rgb * sun.color_intensity.w;
-    float phase = henyey_greenstein(dot(normalize(sun.direction_range.xyz), -ray.direction), params.g);
-    float lit = kInset
-        ? upsampled_estimate_at(lit_transmittance, field_depth, at, linear_depth(eye, z, params.far_m), eye, kDivisor,
-                                ivec2(params.extent), ivec2(params.render_extent), params.far_m, params.same_fraction)
-        : upsampled_estimate(lit_transmittance, depth, pixel, linear_depth(eye, z, params.far_m), eye, kDivisor,
-                             ivec2(params.extent), ivec2(params.render_extent), params.far_m, params.same_fraction);
-    vec3 in_scattered = params.sigma_s * phase * irradiance * lit;
-    out_color = vec4(sanitize_radiance(surface * exp(-params.sigma_t * ray.distance) + in_scattered), source.a);
+    float phase = henyey_greenstein(dot(in_light_travel, -direction), params.g);
+    float lit = !kInset && kDivisor == 1
+        ? estimate_of(lit_transmittance, pixel, eye)
+        : upsampled_carried_estimate_at(lit_transmittance, at, pixel_depth, eye, kDivisor, ivec2(params.extent),
+                                        params.same_fraction);
+    out_color = vec4(sanitize_radiance(surface * exp(-params.sigma_t * distance) + in_scattering * phase * lit), source.a);
 }

@@ -33,6 +33,9 @@ struct BlockSumConfig {
     float far_m = 100.0f;  // depths beyond (and the sky) count as this far
     VkFormat format = VK_FORMAT_R16G16_SFLOAT;  // (value, weight)
     std::string depth = "depth";  // the render-size depth the silhouettes are found in
+    // The texels carry their representative pixel's view depth in z (the light shafts'):
+    // silhouettes are found there, not in `depth` (still bound, not read).
+    bool depth_in_z = false;
 };
 
 class BlockSumPass final : public FullscreenPass {

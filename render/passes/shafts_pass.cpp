@@ -8,6 +8,7 @@
 #include "render/passes/shadow_pass.hpp"
 #include "shaders/shafts.frag.spv.h"
 #include "shaders/shafts_apply.frag.spv.h"
+#include "shaders/shafts_apply.vert.spv.h"
 
 namespace parallax {
 namespace {
@@ -91,11 +92,10 @@ ShaftsApplyPass::ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& f
     : FullscreenPass(ctx, frame, shafts_apply_frag_spv,
                      FullscreenConfig{{FullscreenInput{std::move(input), VK_NULL_HANDLE, true},
                                        FullscreenInput{inset ? inset->depth : "depth", VK_NULL_HANDLE, true},
-                                       FullscreenInput{kShaftsLightImage, VK_NULL_HANDLE, true},
-                                       FullscreenInput{"depth", VK_NULL_HANDLE, true}},
+                                       FullscreenInput{kShaftsLightImage, VK_NULL_HANDLE, true}},
                                       sizeof(ShaftsApplyPush),
                                       {uint32_t(shafts.divisor), inset ? 1u : 0u},
-                                      {}}),
+                                      shafts_apply_vert_spv}),
       medium_(medium),
       shafts_(shafts),
       sun_(shafts_sun(scene)),
@@ -104,7 +104,7 @@ ShaftsApplyPass::ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& f
 PassIO ShaftsApplyPass::declare() const {
     PassIO io;
     if (inset_) {
-        io.sampled = {input(), inset_->depth, kShaftsLightImage, "depth"};
+        io.sampled = {input(), inset_->depth, kShaftsLightImage};
         io.color.push_back({inset_->output, GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2, inset_->extent},
                             std::nullopt});
         return io;

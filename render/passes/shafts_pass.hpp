@@ -27,8 +27,9 @@ namespace parallax {
 constexpr const char* kShaftsMarchImage = "shafts_march";
 constexpr const char* kShaftsLightImage = "shafts_light";  // after the block sum
 constexpr const char* kShaftsImage = "hdr_shafts";         // the HDR image the chain reads
-// The march's images: (lit transmittance in metres, weight), block_sum.frag's (value, weight).
-constexpr VkFormat kShaftsFormat = VK_FORMAT_R16G16_SFLOAT;
+// The march's images: (lit transmittance in metres, weight, the representative pixel's view
+// depth, 0), block_sum.frag's (value, weight) with the depth kept (BlockSumConfig::depth_in_z).
+constexpr VkFormat kShaftsFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 // The light that scatters: the shadowed directional light (the cascades' light), else
 // the first directional light; nullopt: nothing scatters (the medium only extinguishes).
