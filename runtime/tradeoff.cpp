@@ -734,8 +734,8 @@ std::vector<SettingMeasurement> measure_settings(vk::VulkanContext& ctx, const H
         if (run.knob == TradeoffKnob::Ao) {
             slot->result.hdr_rmse = slot->result.error.rmse;
             slot->result.error = obscurance_error(reference, images, slot->result);
-            slot->result.render_work_ms = render_work_ms(slot->result);
         }
+        slot->result.render_work_ms = render_work_ms(slot->result);
         results.push_back(slot->result);
         slot.reset();  // frees its images and shadow maps before the next read-back
     }
@@ -775,11 +775,15 @@ nlohmann::json to_json(const SettingMeasurement& m, TradeoffKnob knob) {
                             {"turn_deg_per_s", kTradeoffTurnDegPerS}};
     } else if (knob == TradeoffKnob::Shafts) {
         const ShaftsEffect& f = *m.setting.shafts;
+        const double forward = m.pass_gpu_ms.count("forward") ? m.pass_gpu_ms.at("forward") : 0.0;
         j["shafts"] = {{"samples", f.samples}, {"block", f.block}, {"pattern", pattern_name(f.pattern)},
                        {"scale", 1.0 / f.divisor}, {"samples_per_pixel", f.pattern == ShaftsPattern::Interleaved && f.samples >= f.block * f.block
                                                                                 ? double(f.samples) / (f.block * f.block)
                                                                                 : std::max(1, f.samples / (f.block * f.block))},
-                       {"structured_rmse", m.structured_rmse}, {"noise_rmse", m.noise_rmse}};
+                       {"structured_rmse", m.structured_rmse}, {"noise_rmse", m.noise_rmse},
+                       {"render_work_ms", m.render_work_ms},
+                       {"cost_over_forward", forward > 0.0 ? m.cost_ms / forward : 0.0},
+                       {"cost_over_render_work", m.render_work_ms > 0.0 ? m.cost_ms / m.render_work_ms : 0.0}};
         if (const auto& d = m.inter_eye)
             j["inter_eye"] = {{"rmse", d->rmse}, {"matched_pixels", d->matched}, {"geometry_pixels", d->geometry}};
     } else if (knob == TradeoffKnob::Ao) {

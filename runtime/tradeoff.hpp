@@ -120,8 +120,8 @@ struct SettingMeasurement {
     std::optional<InterEyeDifference> inter_eye;
     // Ao: the error is the obscurance's (1 − A in [0, 1], both eyes' render pixels; PSNR at
     // peak 1, visible: |Δ| > kAoVisibleError); structured/noise split it like the shafts'.
-    // render_work_ms: the median GPU ms of every pass but the panel's (the frame's
-    // render-resolution work the AO passes are a share of).
+    // Every knob: the median GPU ms of every pass but the panel's (the frame's
+    // render-resolution work a knob's passes are a share of: the AO and shafts budgets).
     double render_work_ms = 0.0;
     double hdr_rmse = 0.0;  // Ao: the HDR image's RMSE against the reference's, kept for comparison
 };

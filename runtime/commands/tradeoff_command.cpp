@@ -18,6 +18,7 @@
 #include "runtime/tradeoff_plot.hpp"
 #include "runtime/antialiasing_error.hpp"
 #include "runtime/governor_curves.hpp"
+#include "runtime/pareto_knee.hpp"
 #include "runtime/utc_date.hpp"
 #include "runtime/shading_rate_knob.hpp"
 
@@ -178,6 +179,23 @@ nlohmann::json same_cost_comparison(const TradeoffResult& r) {
     return out;
 }
 
+// The setting at the trade's knee (runtime/pareto_knee.hpp: cost against the error the
+// settings report, RMSE): where a budget "at the knee" is judged. null without one.
+nlohmann::json knee_json(const TradeoffResult& r) {
+    std::vector<TradePoint> points;
+    for (const SettingMeasurement& m : r.settings) points.push_back({m.cost_ms, m.error.rmse});
+    const auto knee = pareto_knee(points);
+    if (!knee) return nullptr;
+    nlohmann::json front = nlohmann::json::array();
+    for (size_t i : pareto_front(points)) front.push_back(r.settings[i].setting.label);
+    const SettingMeasurement& m = r.settings[*knee];
+    return {{"rule", "Kneedle on the Pareto front of (log cost_ms, log rmse), each normalised over the front"},
+            {"label", m.setting.label}, {"cost_ms", m.cost_ms}, {"rmse", m.error.rmse},
+            {"render_work_ms", m.render_work_ms},
+            {"cost_over_render_work", m.render_work_ms > 0.0 ? nlohmann::json(m.cost_ms / m.render_work_ms) : nlohmann::json(nullptr)},
+            {"front", front}};
+}
+
 nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {
     nlohmann::json report = run;
     report["error_metric"] = {
@@ -189,6 +207,7 @@ nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlo
     report["reference"] = to_json(r.reference, knob);
     report["settings"] = nlohmann::json::array();
     for (const SettingMeasurement& m : r.settings) report["settings"].push_back(to_json(m, knob));
+    report["knee"] = knee_json(r);
     if (r.shared && r.per_eye) report["shadow_sharing"] = sharing_json(*r.shared, *r.per_eye);
     if (knob == TradeoffKnob::Antialiasing) add_antialiasing_json(r, report);
     if (knob == TradeoffKnob::Foveation) {

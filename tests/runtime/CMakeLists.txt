@@ -45,6 +45,10 @@ parallax_add_test(governor_curves_test governor_curves_test.cpp)
 target_link_libraries(governor_curves_test PRIVATE parallax_commands)
 target_compile_definitions(governor_curves_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 
+# The knee the budgets are stated at (runtime/pareto_knee.hpp), on made-up fronts (no device).
+parallax_add_test(pareto_knee_test pareto_knee_test.cpp)
+target_link_libraries(pareto_knee_test PRIVATE parallax_commands)
+
 parallax_add_test(tradeoff_cli_test tradeoff_cli_test.cpp)
 target_link_libraries(tradeoff_cli_test PRIVATE parallax_render nlohmann_json::nlohmann_json)
 target_compile_definitions(tradeoff_cli_test PRIVATE PARALLAX_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")

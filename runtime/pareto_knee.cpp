@@ -1,0 +1,55 @@
+#include "runtime/pareto_knee.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace parallax {
+
+std::vector<size_t> pareto_front(const std::vector<TradePoint>& points) {
+    std::vector<size_t> order;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const TradePoint& p = points[i];
+        if (std::isfinite(p.cost) && p.cost > 0.0 && std::isfinite(p.error) && p.error >= 0.0) order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        if (points[a].cost != points[b].cost) return points[a].cost < points[b].cost;
+        return points[a].error < points[b].error;
+    });
+    std::vector<size_t> front;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i : order)
+        if (points[i].error < best) {
+            front.push_back(i);
+            best = points[i].error;
+        }
+    return front;
+}
+
+std::optional<size_t> pareto_knee(const std::vector<TradePoint>& points) {
+    const std::vector<size_t> front = pareto_front(points);
+    if (front.size() < 3) return std::nullopt;
+    double least_positive = std::numeric_limits<double>::infinity();
+    for (size_t i : front)
+        if (points[i].error > 0.0) least_positive = std::min(least_positive, points[i].error);
+    if (!std::isfinite(least_positive)) return std::nullopt;  // every error 0: nothing to trade
+    auto log_error = [&](size_t i) { return std::log(std::max(points[i].error, least_positive / 10.0)); };
+    const double x0 = std::log(points[front.front()].cost), x1 = std::log(points[front.back()].cost);
+    const double y0 = log_error(front.front()), y1 = log_error(front.back());
+    // Along the front cost rises and error falls: x from 0 (cheapest) to 1, y from 1 (its
+    // error) to 0. The chord is x + y = 1; a point's distance below it is ∝ 1 − x − y.
+    std::optional<size_t> knee;
+    double farthest = 1e-9;  // a straight front (within rounding) has no knee
+    for (size_t i : front) {
+        const double x = (std::log(points[i].cost) - x0) / (x1 - x0);
+        const double y = (log_error(i) - y1) / (y0 - y1);
+        const double below = 1.0 - x - y;
+        if (below > farthest) {
+            farthest = below;
+            knee = i;
+        }
+    }
+    return knee;
+}
+
+}  // namespace parallax
