@@ -1,9 +1,47 @@
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include "tracking/rift_keep_alive.hpp"
 #include "tracking/rift_tracker_report.hpp"
 
 using namespace parallax;
+
+namespace {
+
+// What a literal report's header and magnetometer decode to.
+struct LiteralHeader {
+    uint16_t last_command_id;
+    uint8_t sample_count;
+    size_t valid_samples;
+    uint16_t running_sample_count;
+    int16_t temperature_centi_c;
+    uint32_t timestamp_us;
+    std::array<int16_t, 3> magnetometer;
+};
+
+void expect_header(const RiftTrackerReport& r, const LiteralHeader& h) {
+    EXPECT_EQ(r.last_command_id, h.last_command_id);
+    EXPECT_EQ(r.sample_count, h.sample_count);
+    EXPECT_EQ(r.valid_samples, h.valid_samples);
+    EXPECT_EQ(r.running_sample_count, h.running_sample_count);
+    EXPECT_EQ(r.temperature_centi_c, h.temperature_centi_c);
+    EXPECT_EQ(r.timestamp_us, h.timestamp_us);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(r.magnetometer[i], h.magnetometer[i]) << "magnetometer " << i;
+}
+
+// The decoded vectors in the report's order (sample 0 accel, gyro, sample 1 accel, gyro),
+// as many as `expected` has, each axis within 1e-12 of it.
+void expect_vectors(const RiftTrackerReport& r, std::initializer_list<glm::dvec3> expected) {
+    const glm::dvec3 decoded[4] = {r.samples[0].accel, r.samples[0].gyro, r.samples[1].accel, r.samples[1].gyro};
+    int v = 0;
+    for (const glm::dvec3& e : expected) {
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(decoded[v][i], e[i], 1e-12) << "vector " << v << " axis " << i;
+        ++v;
+    }
+}
+
+}  // namespace
 
 TEST(RiftReport, SignExtends21BitValues) {
     EXPECT_EQ(sign_extend_21(0x000000), 0);
@@ -84,23 +122,10 @@ TEST(RiftReport, DecodesALiteralDk2ReportAtRest) {
         0x2A, 0x00, 0x10, 0x27, 0x00, 0x00, 0x03, 0x01, 0x05, 0x00, 0x20, 0x4E, 0x00, 0x00};
     const auto r = decode_rift_tracker_report(b);
     ASSERT_TRUE(r);
-    EXPECT_EQ(r->last_command_id, 7);
-    EXPECT_EQ(r->sample_count, 1);
-    EXPECT_EQ(r->valid_samples, 1u);
-    EXPECT_EQ(r->running_sample_count, 4660);
-    EXPECT_EQ(r->temperature_centi_c, 2700);
-    EXPECT_EQ(r->timestamp_us, 10000000u);
-    EXPECT_NEAR(r->samples[0].accel.x, 0.0, 1e-12);
-    EXPECT_NEAR(r->samples[0].accel.y, 9.81, 1e-12);
-    EXPECT_NEAR(r->samples[0].accel.z, 0.0, 1e-12);
-    EXPECT_NEAR(r->samples[0].gyro.x, -0.0012, 1e-12);
-    EXPECT_NEAR(r->samples[0].gyro.y, 0.0005, 1e-12);
-    EXPECT_NEAR(r->samples[0].gyro.z, 0.0, 1e-12);
+    expect_header(*r, {7, 1, 1, 4660, 2700, 10000000, {400, -1200, 2500}});
+    expect_vectors(*r, {{0.0, 9.81, 0.0}, {-0.0012, 0.0005, 0.0}});
     EXPECT_EQ(r->samples[1].accel, glm::dvec3(0.0));  // the stale slot stays unread
     EXPECT_EQ(r->samples[1].gyro, glm::dvec3(0.0));
-    EXPECT_EQ(r->magnetometer[0], 400);
-    EXPECT_EQ(r->magnetometer[1], -1200);
-    EXPECT_EQ(r->magnetometer[2], 2500);
 }
 
 // A CV1 turning, 1 ms before its clock wraps, having taken three samples (one was lost),
@@ -138,20 +163,8 @@ TEST(RiftReport, DecodesALiteralCv1ReportWithExtremeCodes) {
         0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0x88, 0x99, 0xAA, 0xBB, 0xCC, 0xDD, 0xEE};
     const auto r = decode_rift_tracker_report(b);
     ASSERT_TRUE(r);
-    EXPECT_EQ(r->last_command_id, 0xBEEF);
-    EXPECT_EQ(r->sample_count, 3);
-    EXPECT_EQ(r->valid_samples, 2u);
-    EXPECT_EQ(r->running_sample_count, 65535);
-    EXPECT_EQ(r->temperature_centi_c, -512);
-    EXPECT_EQ(r->timestamp_us, 4294966296u);
-    const glm::dvec3 expected[4] = {{-0.2, 9.62, 1.9}, {0.35, -0.07, 0.0001},
-                                    {104.8575, -104.8576, -0.0001}, {0.0, 0.0, -104.8576}};
-    const glm::dvec3 decoded[4] = {r->samples[0].accel, r->samples[0].gyro, r->samples[1].accel, r->samples[1].gyro};
-    for (int v = 0; v < 4; ++v)
-        for (int i = 0; i < 3; ++i) EXPECT_NEAR(decoded[v][i], expected[v][i], 1e-12) << "vector " << v << " axis " << i;
-    EXPECT_EQ(r->magnetometer[0], -32768);
-    EXPECT_EQ(r->magnetometer[1], 32767);
-    EXPECT_EQ(r->magnetometer[2], -1);
+    expect_header(*r, {0xBEEF, 3, 2, 65535, -512, 4294966296u, {-32768, 32767, -1}});
+    expect_vectors(*r, {{-0.2, 9.62, 1.9}, {0.35, -0.07, 0.0001}, {104.8575, -104.8576, -0.0001}, {0.0, 0.0, -104.8576}});
 }
 
 // The encoder (used by the fake HID transport and recorded streams) writes the same bytes.
