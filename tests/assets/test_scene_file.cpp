@@ -17,6 +17,16 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// `error` is one line that starts with `prefix`; `what` names the case in a failure.
+void expect_one_line_starting(const std::string& error, const std::string& prefix, const std::string& what) {
+    EXPECT_EQ(error.rfind(prefix, 0), 0u) << what << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << what << ": " << error;
+}
+
+// Every effect on with its defaults (tonemap with its adaptation block): the base the
+// strictness cases change one field of.
+const char* const kEveryEffect = R"({"tonemap": {"adaptation": {}}, "bloom": {}, "flare": {}, "dof": {}, "motion_blur": {}})";
+
 class SceneFile : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -259,7 +269,7 @@ TEST_F(SceneFile, EffectsAreStrict) {
     };
     for (const auto& [pointer, path] : unknown) {
         json j = example();
-        j["effects"] = json::parse(R"({"tonemap": {"adaptation": {}}, "bloom": {}, "flare": {}, "dof": {}, "motion_blur": {}})");
+        j["effects"] = json::parse(kEveryEffect);
         j[json::json_pointer(pointer)] = 1;
         EXPECT_EQ(error_of(j), "scene.json: " + path + ": unknown field");
     }
@@ -273,11 +283,9 @@ TEST_F(SceneFile, EffectsAreStrict) {
     };
     for (const auto& [pointer, value] : wrong) {
         json j = example();
-        j["effects"] = json::parse(R"({"tonemap": {"adaptation": {}}, "bloom": {}, "flare": {}, "dof": {}, "motion_blur": {}})");
+        j["effects"] = json::parse(kEveryEffect);
         j[json::json_pointer(pointer)] = value;
-        const std::string e = error_of(j);
-        EXPECT_EQ(e.rfind("scene.json: effects.", 0), 0u) << pointer << ": " << e;
-        EXPECT_EQ(e.find('\n'), std::string::npos) << pointer << ": " << e;
+        expect_one_line_starting(error_of(j), "scene.json: effects.", pointer);
     }
 }
 
@@ -305,9 +313,7 @@ TEST_F(SceneFile, FoveationParsesStrictly) {
     };
     for (const auto& [field, value] : wrong) {
         j["foveation"] = json::object({{field, value}});
-        const std::string e = error_of(j);
-        EXPECT_EQ(e.rfind("scene.json: foveation." + field + ": ", 0), 0u) << field << ": " << e;
-        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+        expect_one_line_starting(error_of(j), "scene.json: foveation." + field + ": ", field);
     }
     j["foveation"] = 0.5;
     EXPECT_EQ(error_of(j).rfind("scene.json: foveation: ", 0), 0u) << error_of(j);
@@ -349,10 +355,8 @@ TEST_F(SceneFile, MediumAndShafts) {
     for (const auto& [pointer, value] : wrong) {
         json k = j;
         k[json::json_pointer(pointer)] = value;
-        const std::string e = error_of(k);
         const std::string field = pointer.substr(1, pointer.find('/', 1) - 1);
-        EXPECT_EQ(e.rfind("scene.json: " + field, 0), 0u) << pointer << ": " << e;
-        EXPECT_EQ(e.find('\n'), std::string::npos) << pointer << ": " << e;
+        expect_one_line_starting(error_of(k), "scene.json: " + field, pointer);
     }
     json k = j;
     k["medium"]["sigma_s"] = 0.5;  // more than sigma_t's 0.05
@@ -401,9 +405,7 @@ TEST_F(SceneFile, AmbientObscurance) {
     for (const auto& [field, value] : wrong) {
         json k = example();
         k["effects"] = json::object({{"ao", json::object({{field, value}})}});
-        const std::string e = error_of(k);
-        EXPECT_EQ(e.rfind("scene.json: effects.ao." + field + ": ", 0), 0u) << field << ": " << e;
-        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+        expect_one_line_starting(error_of(k), "scene.json: effects.ao." + field + ": ", field);
     }
     j["effects"]["ao"] = 1;
     EXPECT_EQ(error_of(j).rfind("scene.json: effects.ao: ", 0), 0u) << error_of(j);
