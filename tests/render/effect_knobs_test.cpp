@@ -5,41 +5,30 @@
 // the start's. Scenes from replays/scenes/ at 64² per eye.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <functional>
 #include <stdexcept>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "render/scene/scene_loader.hpp"
 #include "runtime/effect_knobs.hpp"
-#include "tests/render/render_testing.hpp"
+#include "tests/render/knob_testing.hpp"
 
 namespace parallax {
 namespace {
 
+using testing::eye_height_pose;
+using testing::scene_file;
 using testing::VulkanTest;
 using Effect = EffectSamplesKnob::Effect;
 
-Scene scene_file(const char* name) {
-    return load_scene(std::filesystem::path(PARALLAX_SOURCE_DIR) / "replays/scenes" / name);
-}
-
-HmdProfile small() {
-    const EyeFov left{-0.8f, 0.6f, 0.7f, -0.7f}, right{-0.6f, 0.8f, 0.7f, -0.7f};
-    return testing::small_hmd(64, 64, left, right);
-}
+HmdProfile small() { return testing::knob_hmd(64); }
 
 // Two frames a refresh apart with the head turning (motion blur's head motion off by
 // default: the dof_motion scene blurs nothing then, and the test says so by its count check).
 StereoImages two_frames(StereoRenderer& renderer, const glm::dquat& look = glm::dquat(1, 0, 0, 0)) {
-    Pose a, b;
-    a.position = b.position = {0.0, 1.6, 0.0};
-    a.orientation = look;
-    b.orientation = look * glm::angleAxis(0.02, glm::dvec3(0, 1, 0));
-    renderer.render(a, 1'000'000'000);
-    renderer.render(b, 1'011'111'111);
+    renderer.render(eye_height_pose(look), 1'000'000'000);
+    renderer.render(eye_height_pose(look * glm::angleAxis(0.02, glm::dvec3(0, 1, 0))), 1'011'111'111);
     return renderer.read_back();
 }
 
@@ -90,14 +79,9 @@ TEST_F(EffectKnobsTest, EachLevelRendersAsASceneAskingForItsCount) {
             const StereoImages expected = two_frames(built, c.look);
             knob.set_level(0);
             const StereoImages raised = two_frames(renderer, c.look);
-            const bool view1_wrong = mode == StereoMode::Multiview && testing::multiview_view1_skip_reason(ctx());
-            for (int eye : view1_wrong ? std::vector<int>{0} : std::vector<int>{0, 1}) {
-                EXPECT_EQ(testing::max_channel_difference(expected.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
-                EXPECT_EQ(testing::max_channel_difference(start.panel[eye], raised.panel[eye]), 0) << "eye " << eye;
-                if (c.changes_pixels) {
-                    EXPECT_GT(testing::max_channel_difference(start.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
-                }
-            }
+            const std::vector<int> eyes = testing::eyes_to_check(ctx(), mode);
+            testing::expect_rendered_as_built(eyes, start, lowered, expected, c.changes_pixels);
+            testing::expect_back_at_start(eyes, start, raised);
         }
     }
 }

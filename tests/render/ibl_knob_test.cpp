@@ -8,43 +8,25 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <stdexcept>
 
-#include "render/scene/scene_loader.hpp"
 #include "runtime/ibl_knob.hpp"
-#include "tests/render/render_testing.hpp"
+#include "tests/render/knob_testing.hpp"
 
 namespace parallax {
 namespace {
 
+using testing::eye_height_frame;
 using testing::VulkanTest;
 
-Scene royal_ibl() {
-    return load_scene(std::filesystem::path(PARALLAX_SOURCE_DIR) / "replays/scenes/royal_ibl.json");
-}
+Scene royal_ibl() { return testing::scene_file("royal_ibl.json"); }
 
-HmdProfile small() {
-    const EyeFov left{-0.8f, 0.6f, 0.7f, -0.7f}, right{-0.6f, 0.8f, 0.7f, -0.7f};
-    return testing::small_hmd(96, 96, left, right);
-}
-
-StereoImages frame(StereoRenderer& renderer) {
-    Pose pose;
-    pose.position = {0.0, 1.6, 0.0};
-    renderer.render(pose, 1'000'000'000);
-    return renderer.read_back();
-}
+HmdProfile small() { return testing::knob_hmd(96); }
 
 double mean_channel_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
     double sum = 0.0;
     for (size_t i = 0; i < a.size(); ++i) sum += std::abs(int(a[i]) - int(b[i]));
     return sum / double(a.size());
-}
-
-std::vector<int> eyes_to_check(vk::VulkanContext& ctx, StereoMode mode) {
-    const bool view1_wrong = mode == StereoMode::Multiview && testing::multiview_view1_skip_reason(ctx);
-    return view1_wrong ? std::vector<int>{0} : std::vector<int>{0, 1};
 }
 
 class IblKnobTest : public VulkanTest {};
@@ -58,25 +40,20 @@ TEST_F(IblKnobTest, EachLevelRendersAsARendererBuiltAtIt) {
         StereoRenderer renderer(ctx(), small(), scene, options);
         IblKnob knob(renderer);
         ASSERT_EQ(knob.level_count(), 3);
-        const StereoImages start = frame(renderer);
+        const std::vector<int> eyes = testing::eyes_to_check(ctx(), mode);
+        const StereoImages start = eye_height_frame(renderer);
         for (int level : {1, 2}) {
             SCOPED_TRACE("level " + std::to_string(level));
             knob.set_level(level);
-            const StereoImages lowered = frame(renderer);
+            const StereoImages lowered = eye_height_frame(renderer);
             EXPECT_EQ(renderer.ibl_level(), level);
             RendererOptions at_level = options;
             at_level.ibl_level = level;
             StereoRenderer built(ctx(), small(), scene, at_level);
-            const StereoImages expected = frame(built);
-            for (int eye : eyes_to_check(ctx(), mode)) {
-                EXPECT_EQ(testing::max_channel_difference(expected.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
-                EXPECT_GT(testing::max_channel_difference(start.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
-            }
+            testing::expect_rendered_as_built(eyes, start, lowered, eye_height_frame(built));
         }
         knob.set_level(0);
-        const StereoImages raised = frame(renderer);
-        for (int eye : eyes_to_check(ctx(), mode))
-            EXPECT_EQ(testing::max_channel_difference(start.panel[eye], raised.panel[eye]), 0) << "eye " << eye;
+        testing::expect_back_at_start(eyes, start, eye_height_frame(renderer));
     }
 }
 
@@ -92,7 +69,7 @@ TEST_F(IblKnobTest, TheAnalyticFitStaysNearTheTableAndTheIrradianceReflectionDep
         RendererOptions options;
         options.ibl_level = level;
         StereoRenderer renderer(ctx(), small(), scene, options);
-        images[level] = frame(renderer);
+        images[level] = eye_height_frame(renderer);
     }
     for (int level : {1, 2}) mean[level] = mean_channel_difference(images[0].panel[0], images[level].panel[0]);
     std::printf("mean |level - split sum| per channel: level 1 %.3f/255, level 2 %.3f/255\n", mean[1], mean[2]);

@@ -5,36 +5,24 @@
 // bit, in both stereo modes, and not the start's. replays/scenes/s4.json at 96² per eye.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <stdexcept>
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "render/scene/scene_loader.hpp"
 #include "runtime/shadow_knob.hpp"
-#include "tests/render/render_testing.hpp"
+#include "tests/render/knob_testing.hpp"
 
 namespace parallax {
 namespace {
 
+using testing::scene_file;
 using testing::VulkanTest;
 
-Scene scene_file(const char* name) {
-    return load_scene(std::filesystem::path(PARALLAX_SOURCE_DIR) / "replays/scenes" / name);
-}
-
-HmdProfile small() {
-    const EyeFov left{-0.8f, 0.6f, 0.7f, -0.7f}, right{-0.6f, 0.8f, 0.7f, -0.7f};
-    return testing::small_hmd(96, 96, left, right);
-}
+HmdProfile small() { return testing::knob_hmd(96); }
 
 // Looking 35° down from 1.6 m onto the shadowed ground near the eye (the first cascade).
 StereoImages frame(StereoRenderer& renderer) {
-    Pose pose;
-    pose.position = {0.0, 1.6, 0.0};
-    pose.orientation = glm::angleAxis(glm::radians(-35.0), glm::dvec3(1, 0, 0));
-    renderer.render(pose, 1'000'000'000);
-    return renderer.read_back();
+    return testing::eye_height_frame(renderer, glm::angleAxis(glm::radians(-35.0), glm::dvec3(1, 0, 0)));
 }
 
 class ShadowKnobTest : public VulkanTest {};
@@ -60,12 +48,9 @@ TEST_F(ShadowKnobTest, EachLevelRendersAsASceneAskingForItsResolution) {
         const StereoImages expected = frame(built);
         knob.set_level(0);
         const StereoImages raised = frame(renderer);
-        const bool view1_wrong = mode == StereoMode::Multiview && testing::multiview_view1_skip_reason(ctx());
-        for (int eye : view1_wrong ? std::vector<int>{0} : std::vector<int>{0, 1}) {
-            EXPECT_EQ(testing::max_channel_difference(expected.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
-            EXPECT_EQ(testing::max_channel_difference(start.panel[eye], raised.panel[eye]), 0) << "eye " << eye;
-            EXPECT_GT(testing::max_channel_difference(start.panel[eye], lowered.panel[eye]), 0) << "eye " << eye;
-        }
+        const std::vector<int> eyes = testing::eyes_to_check(ctx(), mode);
+        testing::expect_rendered_as_built(eyes, start, lowered, expected);
+        testing::expect_back_at_start(eyes, start, raised);
     }
 }
 
