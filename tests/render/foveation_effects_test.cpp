@@ -405,6 +405,27 @@ uint64_t fragments(const FrameStats& stats, const std::string& pass) {
     return 0;
 }
 
+// `pass` runs in the full frame (`f`, its statistics) and shades periphery_scale² of its
+// fragments in the foveated one (`v`), within `tolerance` of that share.
+void expect_periphery_share(StereoMode mode, const char* pass, const FrameStats& f, const FrameStats& v, double tolerance) {
+    const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
+    const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
+    std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode), pass,
+                static_cast<unsigned long long>(fragments(v, pass)), static_cast<unsigned long long>(fragments(f, pass)),
+                ratio, s2);
+    EXPECT_GT(fragments(f, pass), 0u) << pass;
+    EXPECT_NEAR(ratio, s2, tolerance * s2) << to_string(mode) << " " << pass;
+}
+
+// A knob's frame against a renderer built at its settings, bit for bit: the left eye, and
+// the right in two-pass (multiview's view 1 is wrong on lavapipe).
+void expect_same_panels(StereoMode mode, const StereoImages& a, const StereoImages& b) {
+    EXPECT_EQ(testing::max_channel_difference(a.panel[0], b.panel[0]), 0);
+    if (mode == StereoMode::TwoPass) {
+        EXPECT_EQ(testing::max_channel_difference(a.panel[1], b.panel[1]), 0);
+    }
+}
+
 // The cost saving: the effects' own passes (the half-size gathers, the march, the
 // periphery's shafts_apply, the obscurance's prepass and estimate) shade periphery_scale²
 // of the unfoveated frame's fragments; the inset adds only its shafts_apply and its
@@ -420,17 +441,10 @@ TEST_F(FoveationEffectCost, TheEffectsShadeThePeripherysPixelsOnce) {
         StereoRenderer full(ctx(), hmd, full_scene, options_for(mode, false, true));
         StereoRenderer fov(ctx(), hmd, fov_scene, options_for(mode, true, true));
         const FrameStats f = full.render(Pose{}), v = fov.render(Pose{});
-        const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
         for (const char* pass : {"shafts", "shafts_apply", "ao_depth", "ao"}) {
-            const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
-            std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode),
-                        pass, static_cast<unsigned long long>(fragments(v, pass)),
-                        static_cast<unsigned long long>(fragments(f, pass)), ratio, s2);
-            EXPECT_GT(fragments(f, pass), 0u) << pass;
             // A fullscreen pass shades its pixels (+ lavapipe's quads on the diagonal); the
             // depth prepass its triangles' pixels, whose edges weigh more at lower resolution.
-            const double tolerance = std::string(pass) == "ao_depth" ? 0.15 : 0.05;
-            EXPECT_NEAR(ratio, s2, tolerance * s2) << to_string(mode) << " " << pass;
+            expect_periphery_share(mode, pass, f, v, std::string(pass) == "ao_depth" ? 0.15 : 0.05);
         }
         const uint64_t inset_pixels = uint64_t(fov.inset_regions()[0].width) * fov.inset_regions()[0].height;
         for (const char* pass : {"shafts_apply_inset", "ao_inset"}) {
@@ -470,10 +484,7 @@ TEST_F(FoveationEffectCost, TheKnobsRenderAsRenderersBuiltAtTheirSettings) {
         RendererOptions options = options_for(mode, true);
         options.foveation_settings->inset = 0.35f;
         const StereoImages built = testing::render_once(ctx(), hmd, built_scene, Pose{}, options);
-        EXPECT_EQ(testing::max_channel_difference(moved.panel[0], built.panel[0]), 0);
-        if (mode == StereoMode::TwoPass) {
-            EXPECT_EQ(testing::max_channel_difference(moved.panel[1], built.panel[1]), 0);
-        }
+        expect_same_panels(mode, moved, built);
     }
 }
 
@@ -489,16 +500,8 @@ TEST_F(FoveationEffectCost, TheGlareShadesThePeripherysPixelsOnce) {
         StereoRenderer full(ctx(), hmd, scene, options_for(mode, false, true));
         StereoRenderer fov(ctx(), hmd, scene, options_for(mode, true, true));
         const FrameStats f = full.render(Pose{}), v = fov.render(Pose{});
-        const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
-        for (const char* pass : {"bloom_bright", "bloom_blur_x", "bloom_blur_y"}) {
-            const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
-            std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode),
-                        pass, static_cast<unsigned long long>(fragments(v, pass)),
-                        static_cast<unsigned long long>(fragments(f, pass)), ratio, s2);
-            EXPECT_GT(fragments(f, pass), 0u) << pass;
-            // The ¼-size images' rounded-up last rows and columns, lavapipe's quads on the diagonal.
-            EXPECT_NEAR(ratio, s2, 0.1 * s2) << to_string(mode) << " " << pass;
-        }
+        // The ¼-size images' rounded-up last rows and columns, lavapipe's quads on the diagonal.
+        for (const char* pass : {"bloom_bright", "bloom_blur_x", "bloom_blur_y"}) expect_periphery_share(mode, pass, f, v, 0.1);
         // The flare's sprites are a few ¼-size texels across, so whole 2×2 quads along their
         // edges weigh more at the lower resolution (measured: 720 of 1 312 fragments, ×0.55):
         // fewer, not periphery_scale² of them.
@@ -539,10 +542,7 @@ TEST_F(FoveationEffectCost, TheKnobsWithTheGlareRenderAsRenderersBuiltAtTheirSet
         options.foveation_settings->inset = 0.35f;
         options.foveation_settings->periphery_scale = 0.7f;
         const StereoImages built = testing::render_once(ctx(), hmd, built_scene, Pose{}, options);
-        EXPECT_EQ(testing::max_channel_difference(moved.panel[0], built.panel[0]), 0);
-        if (mode == StereoMode::TwoPass) {
-            EXPECT_EQ(testing::max_channel_difference(moved.panel[1], built.panel[1]), 0);
-        }
+        expect_same_panels(mode, moved, built);
     }
 }
 
@@ -554,19 +554,11 @@ TEST_F(FoveationEffectCost, TheCameraBlursShadeThePeripherysPixelsOnce) {
     Scene scene = effect_scene();
     scene.effects.dof = DofEffect{};
     scene.effects.motion_blur = MotionBlurEffect{};
-    const double s2 = double(kSettings.periphery_scale) * kSettings.periphery_scale;
     for (StereoMode mode : {StereoMode::TwoPass, StereoMode::Multiview}) {
         StereoRenderer full(ctx(), hmd, scene, options_for(mode, false, true));
         StereoRenderer fov(ctx(), hmd, scene, options_for(mode, true, true));
         const FrameStats f = full.render(Pose{}), v = fov.render(Pose{});
-        for (const char* pass : {"dof", "motion_blur"}) {
-            const double ratio = double(fragments(v, pass)) / double(fragments(f, pass));
-            std::printf("%s %s: %llu fragments foveated, %llu full (x%.4f; periphery_scale^2 %.4f)\n", to_string(mode),
-                        pass, static_cast<unsigned long long>(fragments(v, pass)),
-                        static_cast<unsigned long long>(fragments(f, pass)), ratio, s2);
-            EXPECT_GT(fragments(f, pass), 0u) << pass;
-            EXPECT_NEAR(ratio, s2, 0.08 * s2) << to_string(mode) << " " << pass;  // quads on the diagonal
-        }
+        for (const char* pass : {"dof", "motion_blur"}) expect_periphery_share(mode, pass, f, v, 0.08);  // quads on the diagonal
         const uint64_t inset_pixels = uint64_t(fov.inset_regions()[0].width) * fov.inset_regions()[0].height;
         const double inset_ratio = double(fragments(v, "composite_inset")) / double(2 * inset_pixels);
         EXPECT_GE(inset_ratio, 1.0);
@@ -610,10 +602,7 @@ TEST_F(FoveationEffectCost, TheCameraBlurKnobsRenderAsRenderersBuiltAtTheirSetti
         RendererOptions options = options_for(mode, true);
         options.foveation_settings->inset = 0.35f;
         const StereoImages built = second_frame(ctx(), hmd, built_start, options, Pose{}, Pose{}, move_all_but_the_floor);
-        EXPECT_EQ(testing::max_channel_difference(changed.panel[0], built.panel[0]), 0);
-        if (mode == StereoMode::TwoPass) {
-            EXPECT_EQ(testing::max_channel_difference(changed.panel[1], built.panel[1]), 0);
-        }
+        expect_same_panels(mode, changed, built);
     }
 }
 
