@@ -28,11 +28,32 @@ using testing::slurp;
 
 std::string scene(const char* name) { return (fs::path(PARALLAX_SOURCE_DIR) / "replays/scenes" / name).string(); }
 
-CliRun tiny_run(const fs::path& dir, const std::string& scene_file, const char* knob) {
-    return run_parallax("tradeoff --scene '" + scene_file + "' --hmd '" + tiny_hmd_file(dir).string() +
-                            "' --knob " + knob + " --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --settings 2 --json '" +
-                            (dir / "t.json").string() + "' --plot '" + (dir / "t.png").string() + "'",
+// `parallax tradeoff --knob KNOB` on `scene_file` through `hmd_file` from 1.6 m looking
+// ahead, its JSON into dir/t.json: `flags` (frames, scale, settings) before --json, `after`
+// after it.
+CliRun run_tradeoff(const fs::path& dir, const std::string& scene_file, const fs::path& hmd_file, const std::string& knob,
+                    const std::string& flags, const std::string& after = "") {
+    return run_parallax("tradeoff --scene '" + scene_file + "' --hmd '" + hmd_file.string() + "' --knob " + knob +
+                            " --pose 0,1.6,0,0,0,0,1 " + flags + " --json '" + (dir / "t.json").string() + "'" + after,
                         dir);
+}
+
+// The curve's PNG into dir/t.png, for run_tradeoff's `after`.
+std::string plot_into(const fs::path& dir) { return " --plot '" + (dir / "t.png").string() + "'"; }
+
+CliRun tiny_run(const fs::path& dir, const std::string& scene_file, const char* knob) {
+    return run_tradeoff(dir, scene_file, tiny_hmd_file(dir), knob, "--frames 1 --scale 1 --settings 2", plot_into(dir));
+}
+
+// The tiny headset behind a barrel lens (k1 = 0.5): the density falls from the centre.
+fs::path barrel_hmd_file(const fs::path& dir) {
+    HmdProfile hmd;
+    hmd.name = "tiny-barrel";
+    hmd.eye_resolution = {64, 64};
+    hmd.distortion.k1 = 0.5f;
+    const fs::path hmd_file = dir / "barrel.json";
+    std::ofstream(hmd_file) << to_json(hmd).dump(2);
+    return hmd_file;
 }
 
 nlohmann::json read_json(const fs::path& file) {
@@ -68,14 +89,29 @@ void expect_reference_is_exact(const nlohmann::json& reference) {
     EXPECT_TRUE(reference["psnr_db"].is_null());  // infinite
 }
 
+struct TinyRun {
+    fs::path dir;
+    CliRun run;
+    nlohmann::json json;
+};
+
+// tiny_run of `knob` on replays/scenes/`scene_name` in fresh_dir(`dir_name`), into `t`: it
+// exits 0 (a fatal failure otherwise: call it in ASSERT_NO_FATAL_FAILURE) and its JSON
+// names the knob, with an exact reference.
+void tiny_knob_run(const char* dir_name, const char* scene_name, const char* knob, TinyRun& t) {
+    t.dir = fresh_dir(dir_name);
+    t.run = tiny_run(t.dir, scene(scene_name), knob);
+    ASSERT_EQ(t.run.exit_code, 0) << t.run.err;
+    t.json = read_json(t.dir / "t.json");
+    EXPECT_EQ(t.json["knob"], knob);
+    expect_reference_is_exact(t.json["reference"]);
+}
+
 TEST(TradeoffCli, TinyShadowRunWritesCostAndErrorPerSettingAndTheSharingRatio) {
-    const fs::path dir = fresh_dir("tradeoff_cli_shadows");
-    const CliRun run = tiny_run(dir, scene("sun_shadows.json"), "shadows");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const nlohmann::json json = read_json(dir / "t.json");
-    EXPECT_EQ(json["knob"], "shadows");
+    TinyRun t;
+    ASSERT_NO_FATAL_FAILURE(tiny_knob_run("tradeoff_cli_shadows", "sun_shadows.json", "shadows", t));
+    const nlohmann::json& json = t.json;
     EXPECT_EQ(json["frames_per_setting"], 1);
-    expect_reference_is_exact(json["reference"]);
     EXPECT_EQ(json["reference"]["shadow"]["resolution"], 8192);
     ASSERT_EQ(json["settings"].size(), 2u);
     for (const nlohmann::json& m : json["settings"]) {
@@ -89,17 +125,14 @@ TEST(TradeoffCli, TinyShadowRunWritesCostAndErrorPerSettingAndTheSharingRatio) {
     const nlohmann::json& sharing = json["shadow_sharing"];
     EXPECT_TRUE(sharing["per_eye"]["shadow"]["per_eye"].get<bool>());
     EXPECT_GT(sharing["shadow_ms_shared_over_per_eye"].get<double>(), 0.0);
-    EXPECT_TRUE(is_png(dir / "t.png"));
-    EXPECT_NE(run.err.find("tradeoff: round 1/1"), std::string::npos) << run.err;  // progress on stderr
+    EXPECT_TRUE(is_png(t.dir / "t.png"));
+    EXPECT_NE(t.run.err.find("tradeoff: round 1/1"), std::string::npos) << t.run.err;  // progress on stderr
 }
 
 TEST(TradeoffCli, TinyIblRunReportsThePrecomputeAsTheCost) {
-    const fs::path dir = fresh_dir("tradeoff_cli_ibl");
-    const CliRun run = tiny_run(dir, scene("royal_ibl.json"), "ibl");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const nlohmann::json json = read_json(dir / "t.json");
-    EXPECT_EQ(json["knob"], "ibl");
-    expect_reference_is_exact(json["reference"]);
+    TinyRun t;
+    ASSERT_NO_FATAL_FAILURE(tiny_knob_run("tradeoff_cli_ibl", "royal_ibl.json", "ibl", t));
+    const nlohmann::json& json = t.json;
     EXPECT_EQ(json["reference"]["ibl"]["prefilter_samples"], 4096);
     ASSERT_EQ(json["settings"].size(), 2u);
     for (const nlohmann::json& m : json["settings"]) {
@@ -113,16 +146,13 @@ TEST(TradeoffCli, TinyIblRunReportsThePrecomputeAsTheCost) {
     expect_error_falls_toward_the_reference(json["settings"]);
     EXPECT_GT(json["reference"]["cost_ms"].get<double>(), 2.0 * json["settings"][0]["cost_ms"].get<double>());
     EXPECT_FALSE(json.contains("shadow_sharing"));
-    EXPECT_TRUE(is_png(dir / "t.png"));
+    EXPECT_TRUE(is_png(t.dir / "t.png"));
 }
 
 TEST(TradeoffCli, TinyShadingRateRunComparesPerVertexWithPerPixel) {
-    const fs::path dir = fresh_dir("tradeoff_cli_shading_rate");
-    const CliRun run = tiny_run(dir, scene("sun_shadows.json"), "shading_rate");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const nlohmann::json json = read_json(dir / "t.json");
-    EXPECT_EQ(json["knob"], "shading_rate");
-    expect_reference_is_exact(json["reference"]);
+    TinyRun t;
+    ASSERT_NO_FATAL_FAILURE(tiny_knob_run("tradeoff_cli_shading_rate", "sun_shadows.json", "shading_rate", t));
+    const nlohmann::json& json = t.json;
     EXPECT_TRUE(json["reference"]["per_vertex_beyond_m"].is_null());  // per pixel
     ASSERT_EQ(json["settings"].size(), 2u);
     EXPECT_EQ(json["settings"][0]["per_vertex_beyond_m"], 0.0);  // everything per vertex
@@ -132,7 +162,7 @@ TEST(TradeoffCli, TinyShadingRateRunComparesPerVertexWithPerPixel) {
     }
     // Per vertex beyond 2 m is nearer the per-pixel reference than everything per vertex.
     expect_error_falls_toward_the_reference(json["settings"]);
-    EXPECT_TRUE(is_png(dir / "t.png"));
+    EXPECT_TRUE(is_png(t.dir / "t.png"));
     // The tiny headset's lens is flat (k1 = k2 = 0, no chroma): every render pixel gets the
     // same panel pixels, so the density-weighted error is the plain one.
     EXPECT_EQ(json["reference"]["density_weighted"]["rmse"].get<double>(), 0.0);
@@ -148,16 +178,8 @@ TEST(TradeoffCli, TinyShadingRateRunComparesPerVertexWithPerPixel) {
 // reference.
 TEST(TradeoffCli, DensityWeightedErrorDiffersFromThePlainOneBehindABarrelLens) {
     const fs::path dir = fresh_dir("tradeoff_cli_density");
-    HmdProfile hmd;
-    hmd.name = "tiny-barrel";
-    hmd.eye_resolution = {64, 64};
-    hmd.distortion.k1 = 0.5f;
-    const fs::path hmd_file = dir / "barrel.json";
-    std::ofstream(hmd_file) << to_json(hmd).dump(2);
-    const CliRun run = run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" + hmd_file.string() +
-                                        "' --knob shading_rate --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --settings 1"
-                                        " --json '" + (dir / "t.json").string() + "'",
-                                    dir);
+    const CliRun run = run_tradeoff(dir, scene("sun_shadows.json"), barrel_hmd_file(dir), "shading_rate",
+                                    "--frames 1 --scale 1 --settings 1");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const nlohmann::json json = read_json(dir / "t.json");
     EXPECT_EQ(json["reference"]["density_weighted"]["rmse"].get<double>(), 0.0);
@@ -173,12 +195,9 @@ TEST(TradeoffCli, DensityWeightedErrorDiffersFromThePlainOneBehindABarrelLens) {
 // both blurrier than full size, 0.30× less so; the reference is exact; the panels are
 // compared pixel for pixel, so `pixels` is the panel's.
 TEST(TradeoffCli, TinyResolutionRunComparesThePanelsOfEveryScale) {
-    const fs::path dir = fresh_dir("tradeoff_cli_resolution");
-    const CliRun run = tiny_run(dir, scene("sun_shadows.json"), "resolution");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const nlohmann::json json = read_json(dir / "t.json");
-    EXPECT_EQ(json["knob"], "resolution");
-    expect_reference_is_exact(json["reference"]);
+    TinyRun t;
+    ASSERT_NO_FATAL_FAILURE(tiny_knob_run("tradeoff_cli_resolution", "sun_shadows.json", "resolution", t));
+    const nlohmann::json& json = t.json;
     EXPECT_EQ(json["reference"]["relative_scale"], 1.0);
     ASSERT_EQ(json["settings"].size(), 2u);
     EXPECT_EQ(json["settings"][0]["relative_scale"], 0.25);
@@ -198,11 +217,8 @@ TEST(TradeoffCli, TinyResolutionRunComparesThePanelsOfEveryScale) {
 // the display images are compared at render resolution.
 TEST(TradeoffCli, AntialiasingRunMeasuresSilhouettesAndShimmerAgainstASupersampledFrame) {
     const fs::path dir = fresh_dir("tradeoff_cli_antialiasing");
-    const CliRun run = run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" +
-                                        tiny_hmd_file(dir).string() +
-                                        "' --knob antialiasing --pose 0,1.6,0,0,0,0,1 --frames 2 --scale 1 --json '" +
-                                        (dir / "t.json").string() + "' --plot '" + (dir / "t.png").string() + "'",
-                                    dir);
+    const CliRun run = run_tradeoff(dir, scene("sun_shadows.json"), tiny_hmd_file(dir), "antialiasing",
+                                    "--frames 2 --scale 1", plot_into(dir));
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_TRUE(is_png(dir / "t.png"));
     const nlohmann::json json = read_json(dir / "t.json");
@@ -238,17 +254,8 @@ TEST(TradeoffCli, AntialiasingRunMeasuresSilhouettesAndShimmerAgainstASupersampl
 // set against the uniform curve at its cost.
 TEST(TradeoffCli, TinyFoveationRunSetsInsetsAgainstUniformScales) {
     const fs::path dir = fresh_dir("tradeoff_cli_foveation");
-    HmdProfile hmd;  // a barrel lens: the density falls from the centre
-    hmd.name = "tiny-barrel";
-    hmd.eye_resolution = {64, 64};
-    hmd.distortion.k1 = 0.5f;
-    const fs::path hmd_file = dir / "barrel.json";
-    std::ofstream(hmd_file) << to_json(hmd).dump(2);
-    const CliRun run = run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" +
-                                        hmd_file.string() +
-                                        "' --knob foveation --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --json '" +
-                                        (dir / "t.json").string() + "' --plot '" + (dir / "t.png").string() + "'",
-                                    dir);
+    const CliRun run = run_tradeoff(dir, scene("sun_shadows.json"), barrel_hmd_file(dir), "foveation",
+                                    "--frames 1 --scale 1", plot_into(dir));
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const nlohmann::json json = read_json(dir / "t.json");
     EXPECT_EQ(json["knob"], "foveation");
@@ -289,10 +296,8 @@ TEST(TradeoffCli, CurveWritesTheGovernorsLevelsFromTheMeasuredSettings) {
     const fs::path dir = fresh_dir("tradeoff_cli_curve");
     const fs::path curves = dir / "curves.json";
     const auto run_knob = [&](const char* knob, const char* extra = "") {
-        return run_parallax("tradeoff --scene '" + scene("sun_shadows.json") + "' --hmd '" + tiny_hmd_file(dir).string() +
-                                "' --knob " + knob + " --pose 0,1.6,0,0,0,0,1 --frames 1 --scale 1 --json '" +
-                                (dir / "t.json").string() + "' --curve '" + curves.string() + "' " + extra,
-                            dir);
+        return run_tradeoff(dir, scene("sun_shadows.json"), tiny_hmd_file(dir), knob, "--frames 1 --scale 1",
+                            " --curve '" + curves.string() + "' " + extra);
     };
     const CliRun shading = run_knob("shading_rate");
     ASSERT_EQ(shading.exit_code, 0) << shading.err;
@@ -330,12 +335,9 @@ TEST(TradeoffCli, CurveWritesTheGovernorsLevelsFromTheMeasuredSettings) {
 }
 
 TEST(TradeoffCli, TinyAoRunMeasuresTheObscuranceAgainstTheFullEstimate) {
-    const fs::path dir = fresh_dir("tradeoff_cli_ao");
-    const CliRun run = tiny_run(dir, scene("ao.json"), "ao");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const nlohmann::json json = read_json(dir / "t.json");
-    EXPECT_EQ(json["knob"], "ao");
-    expect_reference_is_exact(json["reference"]);
+    TinyRun t;
+    ASSERT_NO_FATAL_FAILURE(tiny_knob_run("tradeoff_cli_ao", "ao.json", "ao", t));
+    const nlohmann::json& json = t.json;
     EXPECT_EQ(json["reference"]["ao"]["samples"], 1024);
     EXPECT_EQ(json["reference"]["ao"]["block"], 1);
     ASSERT_EQ(json["settings"].size(), 2u);
@@ -350,7 +352,7 @@ TEST(TradeoffCli, TinyAoRunMeasuresTheObscuranceAgainstTheFullEstimate) {
     }
     // N = 16 then 64, both M = 1: more samples of the same estimate are nearer the reference.
     expect_error_falls_toward_the_reference(json["settings"]);
-    EXPECT_TRUE(is_png(dir / "t.png"));
+    EXPECT_TRUE(is_png(t.dir / "t.png"));
 }
 
 TEST(TradeoffCli, SceneWithoutAoIsRefusedForAo) {
