@@ -21,6 +21,8 @@
 #include "render/passes/lens_mesh_pass.hpp"
 #include "render/passes/luminance_pass.hpp"
 #include "render/passes/motion_blur_pass.hpp"
+#include "render/passes/motion_history_pass.hpp"
+#include "render/passes/motion_tiles_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/ao_depth_pass.hpp"
 #include "render/passes/ao_pass.hpp"
@@ -183,7 +185,9 @@ StereoRenderer::StereoRenderer(vk::VulkanContext& ctx, const HmdProfile& hmd, co
     for (RenderPass* pass : std::initializer_list<RenderPass*>{shafts_.get(), shafts_sum_x_.get(), shafts_sum_y_.get(),
                                                                shafts_apply_.get(), shafts_apply_inset_.get()})
         if (pass) graph_.add_pass(pass);
-    for (RenderPass* pass : std::initializer_list<RenderPass*>{dof_.get(), velocity_.get(), motion_blur_.get()})
+    for (RenderPass* pass :
+         std::initializer_list<RenderPass*>{dof_.get(), velocity_.get(), motion_tiles_.get(), motion_neighbours_.get(),
+                                            motion_blur_.get(), motion_history_.get()})
         if (pass) graph_.add_pass(pass);
     if (luminance_) graph_.add_pass(luminance_.get());
     if (exposure_) graph_.add_pass(exposure_.get());
@@ -483,6 +487,7 @@ void StereoRenderer::submit(FramePhase phase, FrameStats& stats) {
 // passes, each reading the image before it and depth; the composite merges the last one's
 // image into the render-size HDR image (camera_blur_image_). The meter and the bloom read
 // the render-size image before the blur (docs/rendering.md, "Depth of field and motion blur").
+// An exposure longer than one refresh adds motion blur's history (the average of frames).
 void StereoRenderer::add_camera_passes(const Scene& scene) {
     if (const auto& dof = scene.effects.dof) {
         dof_ = std::make_unique<DofPass>(ctx_, *frame_, tone_map_input_, *dof);
@@ -490,10 +495,20 @@ void StereoRenderer::add_camera_passes(const Scene& scene) {
     }
     if (const auto& blur = scene.effects.motion_blur) {
         velocity_ = std::make_unique<VelocityPass>(ctx_, scene, *scene_gpu_, *frame_, blur->head_motion);
-        motion_blur_ = std::make_unique<MotionBlurPass>(ctx_, *frame_, dof_ ? kDofImage : tone_map_input_, *blur,
-                                                        dof_ != nullptr);
+        motion_tiles_ = std::make_unique<MotionTilesPass>(ctx_, *frame_);
+        motion_neighbours_ = std::make_unique<MotionNeighboursPass>(ctx_, *frame_);
+        motion_blur_ = make_motion_blur(*blur);
+        if (accumulates(*blur, hmd_.refresh_hz))
+            motion_history_ = std::make_unique<MotionHistoryPass>(ctx_, *frame_, dof_ ? kDofImage : tone_map_input_,
+                                                                  dof_ != nullptr);
         camera_blur_image_ = kMotionBlurImage;
     }
+}
+
+// After depth of field, reading its image; the input as add_camera_passes chose it.
+std::unique_ptr<MotionBlurPass> StereoRenderer::make_motion_blur(const MotionBlurEffect& blur) const {
+    return std::make_unique<MotionBlurPass>(ctx_, *frame_, dof_ ? kDofImage : tone_map_input_, blur, dof_ != nullptr,
+                                            accumulates(blur, hmd_.refresh_hz));
 }
 
 // Ambient obscurance (section 4.6), only with effects.ao: the depth prepass, the obscurance
@@ -573,6 +588,7 @@ void StereoRenderer::update_motion(const std::array<EyeView, 2>& eyes) {
         for (size_t i = 0; i < previous_world_.size(); ++i)
             if (scene_.instances[i].world != previous_world_[i]) moved.push_back({int(i), previous_world_[i]});
     motion_blur_->set_moved(!moved.empty());
+    motion_tiles_->set_moved(!moved.empty());
     velocity_->set_moved(std::move(moved));
     previous_world_.resize(scene_.instances.size());
     for (size_t i = 0; i < previous_world_.size(); ++i) previous_world_[i] = scene_.instances[i].world;
@@ -815,7 +831,22 @@ RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
         add_fetches(fetches, kHdrColorFormat, uint32_t(blur->samples) + 1);
         add_fetches(fetches, kDepthFormat, 1);
         add_fetches(fetches, kObjectVelocityFormat, 1);
+        add_fetches(fetches, kMotionTileFormat, 1);
+        if (motion_history_) add_fetches(fetches, kHdrColorFormat, 4);  // the history, bilinear
         work.passes.push_back({"motion_blur", half, kHdrColorFormat, fetches, false});
+        // The dilation's tiles (one fetch per render pixel) and neighbourhoods (3 × 3 tiles).
+        const VkExtent2D tiles = fraction_of(work.render, kMotionTile);
+        FetchMix tile_fetches, neighbour_fetches;
+        add_fetches(tile_fetches, kObjectVelocityFormat, kMotionTile * kMotionTile);
+        add_fetches(neighbour_fetches, kMotionTileFormat, 9);
+        if (runs("motion_tiles")) work.passes.push_back({"motion_tiles", tiles, kMotionTileFormat, tile_fetches, false});
+        if (runs("motion_neighbours"))
+            work.passes.push_back({"motion_neighbours", tiles, kMotionTileFormat, neighbour_fetches, false});
+        if (runs("motion_history")) {
+            FetchMix history_fetches;
+            add_fetches(history_fetches, kHdrColorFormat, 2);
+            work.passes.push_back({"motion_history", half, kHdrColorFormat, history_fetches, false});
+        }
     }
     // The panel pass, per-pixel (`distortion`) or lens mesh (`lens_mesh`), against the same
     // bound: a fullscreen pass at panel size with one fetch per pixel, three (one per

@@ -44,6 +44,9 @@ class FlarePass;
 class DofPass;
 class VelocityPass;
 class MotionBlurPass;
+class MotionHistoryPass;
+class MotionTilesPass;
+class MotionNeighboursPass;
 class FxaaPass;
 class FullscreenPass;
 class ShaftsPass;
@@ -294,6 +297,7 @@ private:
     void update_motion(const std::array<EyeView, 2>& eyes);
     void update_previous_view_projection(const std::array<EyeView, 2>& eyes);
     void reset_motion_history();
+    std::unique_ptr<MotionBlurPass> make_motion_blur(const MotionBlurEffect& blur) const;
     void add_glare_passes(const Scene& scene);
     void add_bloom_roofline_work(RooflineWork& work) const;
     void check_foveation_supported() const;
@@ -341,8 +345,11 @@ private:
     std::unique_ptr<BlockSumPass> ao_bleed_sum_y_;  // (the sums also only with M > 1)
     std::unique_ptr<AoHistoryPass> ao_history_;
     std::unique_ptr<DofPass> dof_;  // only with depth of field
-    std::unique_ptr<VelocityPass> velocity_;  // these two only with motion blur
+    std::unique_ptr<VelocityPass> velocity_;  // these four only with motion blur
+    std::unique_ptr<MotionTilesPass> motion_tiles_;  // velocity dilation
+    std::unique_ptr<MotionNeighboursPass> motion_neighbours_;
     std::unique_ptr<MotionBlurPass> motion_blur_;
+    std::unique_ptr<MotionHistoryPass> motion_history_;  // only with an exposure beyond one refresh
     // Motion blur's history: empty on a first frame (after compile or a time jump).
     std::optional<std::array<glm::mat4, 2>> previous_view_projection_;
     std::vector<glm::mat4> previous_world_;

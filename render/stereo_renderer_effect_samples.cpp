@@ -90,9 +90,7 @@ bool StereoRenderer::apply_effect_sample_changes() {
     }
     if (want.motion_blur_samples != now.motion_blur_samples && want.motion_blur_samples > 0) {
         effects_.motion_blur->samples = want.motion_blur_samples;
-        rebuild(graph_, motion_blur_,
-                std::make_unique<MotionBlurPass>(ctx_, *frame_, dof_ ? kDofImage : tone_map_input_, *effects_.motion_blur,
-                                                 dof_ != nullptr));
+        rebuild(graph_, motion_blur_, make_motion_blur(*effects_.motion_blur));
     }
     if (want.shafts_samples != now.shafts_samples && want.shafts_samples > 0) {
         ShaftsEffect shafts = effects_.shafts.value_or(ShaftsEffect{});

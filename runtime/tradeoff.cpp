@@ -195,7 +195,9 @@ double knob_cost_ms(const FrameStats& stats, TradeoffKnob knob) {
     if (knob == TradeoffKnob::Bloom)
         return pass_ms(stats, "bloom_bright") + pass_ms(stats, "bloom_blur_x") + pass_ms(stats, "bloom_blur_y");
     if (knob == TradeoffKnob::Dof) return pass_ms(stats, "dof");
-    if (knob == TradeoffKnob::MotionBlur) return pass_ms(stats, "velocity") + pass_ms(stats, "motion_blur");
+    if (knob == TradeoffKnob::MotionBlur)
+        return pass_ms(stats, "velocity") + pass_ms(stats, "motion_tiles") + pass_ms(stats, "motion_neighbours") +
+               pass_ms(stats, "motion_blur") + pass_ms(stats, "motion_history");
     // Resolution, foveation: every pass at render size, and the panel's; antialiasing: the
     // geometry passes' samples, the resolve scopes and the post filter.
     if (knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing || knob == TradeoffKnob::Foveation)

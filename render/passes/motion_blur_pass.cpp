@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/passes/composite_pass.hpp"  // make_sampled_standin
 #include "render/passes/dof_pass.hpp"
 #include "render/passes/forward_pass.hpp"
+#include "render/passes/motion_history_pass.hpp"
+#include "render/passes/motion_tiles_pass.hpp"
 #include "render/passes/velocity_pass.hpp"
 #include "shaders/motion_blur.frag.spv.h"
 
@@ -17,7 +20,7 @@ struct MotionBlurPush {
     uint32_t eye_base;
     float shutter;
     uint32_t moved;
-    uint32_t pad;
+    float history_weight;
     uint32_t render_extent[2];
 };
 
@@ -29,18 +32,35 @@ float shutter_fraction(double exposure_s, double dt_s) {
 }
 
 MotionBlurPass::MotionBlurPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
-                               const MotionBlurEffect& blur, bool input_is_half)
+                               const MotionBlurEffect& blur, bool input_is_half, bool accumulate)
+    : MotionBlurPass(ctx, frame, std::move(input), blur, input_is_half, accumulate, make_sampled_standin(ctx, 2)) {}
+
+MotionBlurPass::MotionBlurPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string input,
+                               const MotionBlurEffect& blur, bool input_is_half, bool accumulate,
+                               vk::Image history_standin)
     : FullscreenPass(ctx, frame, motion_blur_frag_spv,
                      FullscreenConfig{{FullscreenInput{std::move(input)}, FullscreenInput{"depth", VK_NULL_HANDLE, true},
-                                       FullscreenInput{kObjectVelocityImage, VK_NULL_HANDLE, true}},
+                                       FullscreenInput{kObjectVelocityImage, VK_NULL_HANDLE, true},
+                                       FullscreenInput{accumulate ? kMotionHistoryImage : "", history_standin.view(),
+                                                       true},
+                                       FullscreenInput{kMotionNeighboursImage, VK_NULL_HANDLE, true}},
                                       sizeof(MotionBlurPush),
-                                      {uint32_t(blur.samples), blur.head_motion ? 1u : 0u, input_is_half ? 1u : 0u},
+                                      {uint32_t(blur.samples), blur.head_motion ? 1u : 0u, input_is_half ? 1u : 0u,
+                                       accumulate ? 1u : 0u, kMotionTile},
                                       {}}),
-      blur_(blur) {}
+      history_standin_(std::move(history_standin)),
+      blur_(blur),
+      accumulate_(accumulate) {}
+
+void MotionBlurPass::set_frame_interval(double dt_s) {
+    shutter_ = shutter_fraction(blur_.exposure_s, dt_s);
+    history_weight_ = accumulate_ ? history_weight(blur_.exposure_s, dt_s) : 0.0f;
+}
 
 PassIO MotionBlurPass::declare() const {
     PassIO io;
-    io.sampled = {input(), "depth", kObjectVelocityImage};
+    io.sampled = {input(), "depth", kObjectVelocityImage, kMotionNeighboursImage};
+    if (accumulate_) io.sampled.push_back(kMotionHistoryImage);  // read before motion_history: the previous frame
     GraphImageDesc desc{kHdrColorFormat, SizeClass::Render, 2};
     desc.divisor = kCameraBlurDivisor;
     io.color.push_back({kMotionBlurImage, desc, std::nullopt});
@@ -48,10 +68,8 @@ PassIO MotionBlurPass::declare() const {
 }
 
 std::vector<uint8_t> MotionBlurPass::push_constants(const PassContext& ctx) const {
-    const MotionBlurPush push{ctx.eye_base, shutter_, moved_ ? 1u : 0u, 0, {ctx.render.width, ctx.render.height}};
-    std::vector<uint8_t> bytes(sizeof push);
-    std::memcpy(bytes.data(), &push, sizeof push);
-    return bytes;
+    return push_bytes(MotionBlurPush{ctx.eye_base, shutter_, moved_ ? 1u : 0u, history_weight_,
+                                     {ctx.render.width, ctx.render.height}});
 }
 
 }  // namespace parallax

@@ -303,13 +303,15 @@ TEST_P(FoveationEffects, MotionBlurInTheCentreIsTheFullResolutionOne) {
     };
     const double turn = 600.0 / 90.0;  // degrees in a frame
     // Bounds from the measurement of 2026-12-17 (two-pass both eyes, multiview left):
-    // object motion mean 0.73–0.74/255, 2.1–2.2 % over 8/255 (the effect itself 2.14/255,
-    // 6.1 %); the head turn mean 1.59–1.82/255, 4.2–4.6 % (the effect 5.5–5.6/255, 12.5 %).
-    // What differs is the trails' ends at silhouettes: the gather's nearest-texel samples
-    // on the periphery's half-size texels (4 full-resolution pixels) against the full
-    // frame's (2), over trails of ~17 full pixels (the box's; the turn's, 6.7° in the frame).
-    for (const Case& c : {Case{"object motion", false, Pose{}, move_all_but_the_floor, 1.1, 0.03},
-                          Case{"object motion, head_motion on", true, Pose{}, move_all_but_the_floor, 1.1, 0.03},
+    // object motion mean 1.07–1.17/255, 2.8–3.1 % over 8/255 (the effect itself 2.8–3.0/255,
+    // 8.0–8.2 %; before the velocity dilation drew trails on the still world 0.73/255, 2.2 %
+    // against the effect's 2.14/255, 6.1 %); the head turn mean 1.59–1.82/255, 4.2–4.6 %
+    // (the effect 5.5–5.6/255, 12.5 %). What differs is the trails' ends at silhouettes:
+    // the gather's nearest-texel samples on the periphery's half-size texels (4
+    // full-resolution pixels) against the full frame's (2), over trails of ~17 full pixels
+    // (the box's; the turn's, 6.7° in the frame).
+    for (const Case& c : {Case{"object motion", false, Pose{}, move_all_but_the_floor, 1.6, 0.045},
+                          Case{"object motion, head_motion on", true, Pose{}, move_all_but_the_floor, 1.6, 0.045},
                           Case{"head turn, head_motion on", true, yawed(turn), {}, 2.5, 0.06}}) {
         Scene scene = plain;
         MotionBlurEffect blur;
