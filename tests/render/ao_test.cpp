@@ -4,6 +4,7 @@
 // known: an open plane, a deep slot, boxes on a floor.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -112,6 +113,7 @@ AoFrame render_ao(vk::VulkanContext& ctx, const Scene& scene, StereoMode mode, u
     options.distortion = false;
     options.hdr_output = true;
     options.ao_output = scene.effects.ao.has_value();
+    options.depth_output = true;
     StereoRenderer renderer(ctx, camera_test_hmd(size), scene, options);
     AoFrame frame;
     frame.stats = renderer.render(Pose{});
@@ -358,6 +360,79 @@ TEST_P(AoTest, InterleavedConvergesToTheFullEstimate) {
     // Measured (two-pass): 0.045 against identical 0.074 and independent 0.137.
     EXPECT_LT(errors[0], 0.7 * identical) << "interleaved " << errors[0] << ", identical " << identical;
     EXPECT_LT(errors[0], 0.7 * independent) << "interleaved " << errors[0] << ", independent " << independent;
+    PX_SKIP_IF_EYE1_NOT_JUDGED(GetParam());
+}
+
+// Where a pixel lies against the silhouettes of a depth image: within 2 px of a neighbour
+// at more than 1.5× or less than 1/1.5 of its view depth (a jump, not a slope: a wall seen
+// at a grazing angle changes by less), on the nearer or the farther surface, or away.
+enum class EdgeSide { Away, Nearer, Farther };
+
+EdgeSide edge_side(const std::vector<float>& z, int w, int h, int x, int y) {
+    const float here = z[size_t(y) * w + x];  // reverse-Z: larger is nearer
+    bool farther_there = false, nearer_there = false;
+    for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+            const float there = z[size_t(std::clamp(y + dy, 0, h - 1)) * w + std::clamp(x + dx, 0, w - 1)];
+            if (std::abs(there - here) <= (1.0f / 3.0f) * std::max(there, here)) continue;
+            (there < here ? farther_there : nearer_there) = true;
+        }
+    if (nearer_there) return EdgeSide::Farther;
+    return farther_there ? EdgeSide::Nearer : EdgeSide::Away;
+}
+
+// The obscurance RMSE of `a` against `b` over the judged eyes' pixels on `side`.
+double obscurance_rmse_on(const AoFrame& a, const AoFrame& b, const std::vector<uint32_t>& eyes, EdgeSide side) {
+    const int w = int(b.images.hdr_width), h = int(b.images.hdr_height);
+    double sum = 0.0;
+    size_t n = 0;
+    for (uint32_t eye : eyes)
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (edge_side(b.images.depth[eye], w, h, x, y) != side) continue;
+                const size_t i = size_t(y) * w + x;
+                const double d = double(a.images.ao[eye][i]) - double(b.images.ao[eye][i]);
+                sum += d * d;
+                ++n;
+            }
+    return n ? std::sqrt(sum / double(n)) : std::nan("");
+}
+
+// A slot 0.6 m wide (its floor 2.5 m away, its walls 2 m high) half hidden by a plate 0.3 m
+// from the eye whose edge runs down the middle of the view: the open plate (O ≈ 0) against
+// the slot's occluded floor and walls, a silhouette with the obscurance on one side only.
+Scene plate_over_slot(std::optional<AoEffect> fx) {
+    Scene scene = slot_scene(fx, 0.6f);
+    add_box(scene, {-0.5f, 0.0f, -0.3f}, {1.0f, 6.0f, 0.02f}, matte_white());
+    return scene;
+}
+
+// At ½ and ¼ size the obscurance is the full-size estimate's (the same N and M) but for
+// the fraction's resolution, and none crosses a silhouette: the plate's edge would take the
+// slot's obscurance, and the slot's the plate's openness, if the upsample did not compare
+// depths.
+TEST_P(AoTest, FractionsKeepSilhouettesSharp) {
+    const std::vector<uint32_t> eyes = judged_eyes(ctx(), GetParam());
+    constexpr uint32_t kLarger = 120;  // ¼ size: 30 texels across
+    const AoFrame full = render_ao(ctx(), plate_over_slot(ao(64, 4)), GetParam(), kLarger);
+    ASSERT_GE(max_obscurance(full, 0), 0.3);
+    for (int divisor : {2, 4}) {
+        const AoFrame part =
+            render_ao(ctx(), plate_over_slot(ao(64, 4, ShaftsPattern::Interleaved, divisor)), GetParam(), kLarger);
+        const double nearer = obscurance_rmse_on(part, full, eyes, EdgeSide::Nearer);
+        const double farther = obscurance_rmse_on(part, full, eyes, EdgeSide::Farther);
+        const double away = obscurance_rmse_on(part, full, eyes, EdgeSide::Away);
+        std::printf("1/%d size: obscurance RMSE %.4f on the nearer side of a silhouette, %.4f on the farther, %.4f away\n",
+                    divisor, nearer, farther, away);
+        // Measured (two-pass, 120² eyes): ½ 0.0000, 0.111, 0.025; ¼ 0.0000, 0.128, 0.053.
+        // The upsample without its depth test (a plain bilinear one): ½ 0.0000, 0.179;
+        // ¼ 0.038, 0.208. What the farther side keeps is the full estimate's own steep
+        // halo there (the plate is a cliff in the depth buffer's height field), which the
+        // fraction resolves more coarsely.
+        EXPECT_LE(nearer, 0.01) << "1/" << divisor << ": the slot's obscurance leaked onto the plate";
+        EXPECT_LE(farther, 0.15) << "1/" << divisor << ": the plate's openness leaked into the slot";
+        EXPECT_LE(away, 0.07) << "1/" << divisor;
+    }
     PX_SKIP_IF_EYE1_NOT_JUDGED(GetParam());
 }
 
