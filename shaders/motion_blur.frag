@@ -133,9 +133,11 @@ void main() {
         ivec2 p = clamp(ivec2(floor(centre_at + a * trail / source_px)), ivec2(0), source_last);
         sum += sanitize_radiance(texelFetch(hdr_color, ivec3(p, eye), 0).rgb);
     }
-    // Still here: a nearby mover's trail may pass over this pixel.
+    // No trail of its own (still, or under half a pixel): a nearby mover's trail may pass
+    // over this pixel. (A pixel with its own trail keeps its own gather: with head motion a
+    // turn blurs the still world, and a mover passing in front is not added to that.)
     vec2 passing = vec2(0.0);  // pixels
-    if (!on_moving && params.moved != 0u && params.shutter > 0.0) {
+    if (samples == 0u && params.moved != 0u && params.shutter > 0.0) {
         vec4 mover = texelFetch(motion_neighbours, ivec3(here / kMotionTile, eye), 0);
         if (mover.a > 0.0) passing = clamp(mover.rg * params.shutter, vec2(-4.0), vec2(4.0)) * vec2(params.render_extent);
     }
