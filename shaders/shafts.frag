@@ -46,33 +46,69 @@ layout(set = 0, binding = 2) uniform sampler2DArray shadow_map;  // one depth la
 // which the block sum and the upsampling compare instead of fetching the depth again, 0)
 layout(location = 0) out vec4 out_lit;
 
-// The sun's visibility at a point of the medium: one nearest tap of the cascade that
-// serves its view depth (along eye 0's axis, as the forward pass picks it, so both eyes
-// agree), with the cascade's depth bias; beyond the last cascade or outside its map, lit;
-// the light's shadow strength as in shadow_sampling.glsl. Branch-free cascade choice (the
-// number of splits nearer than the point) and no return inside a loop: the march runs this
-// N/M² times per texel, and lavapipe pays for divergent loops and early returns.
-float sun_visibility(vec3 p, int set, int count) {
-    float view_depth = -(frame.eyes[0].view * vec4(p, 1.0)).z;
-    // 1 for each of the `count` cascades that ends before p (unused split_far entries masked).
-    vec4 nearer = step(frame.shadows.split_far, vec4(view_depth)) * vec4(lessThan(ivec4(0, 1, 2, 3), ivec4(count)));
-    int c = int(dot(nearer, vec4(1.0)) + 0.5);
-    if (c >= count) return 1.0;
-    int layer = set * count + c;
-    vec4 clip = frame.shadows.cascades[layer] * vec4(p, 1.0);
+// The sun's visibility along one view ray, at distance t from its origin: one nearest tap
+// of the cascade that serves the point's view depth (along eye 0's axis, as the forward
+// pass picks it, so both eyes agree), with the cascade's depth bias; beyond the last
+// cascade or outside its map, lit; the light's shadow strength as in shadow_sampling.glsl.
+// Everything the tap needs is affine in t — the view depth, and each cascade's clip
+// position (C·(o + t·d) = C·o + t·C·d, exact for any matrix) — so the ray precomputes it
+// once and a sample costs a multiply-add per quantity, not a matrix product (the march
+// runs this N/M² times per texel). Branch-free cascade choice (the number of splits
+// nearer than the point), no dynamic indexing of arrays (selects), and no return inside
+// the march's loop: lavapipe pays for divergent loops, early returns and spilled arrays.
+struct RayCascades {
+    vec4 base0, base1, base2, base3;  // cascade c's light clip position at t = 0
+    vec4 step0, step1, step2, step3;  // … and its change per metre along the ray
+    float depth_at0, depth_per_t;     // view depth along eye 0's axis: depth_at0 + t · depth_per_t
+    vec4 bias;                        // per cascade: the depth bias in light-clip units
+    vec4 used;                        // 1 for the `count` cascades that exist
+    int set, count;
+};
+
+vec4 pick(vec4 v0, vec4 v1, vec4 v2, vec4 v3, int c) { return c == 0 ? v0 : c == 1 ? v1 : c == 2 ? v2 : v3; }
+
+RayCascades ray_cascades(ViewRay ray, int set, int count) {
+    RayCascades r;
+    vec4 o = vec4(ray.origin, 1.0), d = vec4(ray.direction, 0.0);
+    int first = set * count;
+    // Unused cascades (c >= count) are never tapped; their matrices are read in range.
+    r.base0 = frame.shadows.cascades[min(first + 0, 7)] * o;
+    r.step0 = frame.shadows.cascades[min(first + 0, 7)] * d;
+    r.base1 = frame.shadows.cascades[min(first + 1, 7)] * o;
+    r.step1 = frame.shadows.cascades[min(first + 1, 7)] * d;
+    r.base2 = frame.shadows.cascades[min(first + 2, 7)] * o;
+    r.step2 = frame.shadows.cascades[min(first + 2, 7)] * d;
+    r.base3 = frame.shadows.cascades[min(first + 3, 7)] * o;
+    r.step3 = frame.shadows.cascades[min(first + 3, 7)] * d;
+    r.depth_at0 = -(frame.eyes[0].view * o).z;
+    r.depth_per_t = -(frame.eyes[0].view * d).z;
+    r.bias = frame.shadows.filtering.x * frame.shadows.texel[set] * frame.shadows.depth_per_metre[set];
+    r.used = vec4(lessThan(ivec4(0, 1, 2, 3), ivec4(count)));
+    r.set = set;
+    r.count = count;
+    return r;
+}
+
+float sun_visibility(RayCascades r, float t) {
+    float view_depth = r.depth_at0 + t * r.depth_per_t;
+    // 1 for each of the `count` cascades that ends before the point (unused split_far masked).
+    int c = int(dot(step(frame.shadows.split_far, vec4(view_depth)) * r.used, vec4(1.0)) + 0.5);
+    if (c >= r.count) return 1.0;
+    vec4 clip = pick(r.base0, r.base1, r.base2, r.base3, c) + t * pick(r.step0, r.step1, r.step2, r.step3, c);
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
     bool inside = all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0))) && ndc.z <= 1.0;
-    float bias = frame.shadows.filtering.x * frame.shadows.texel[set][c] * frame.shadows.depth_per_metre[set][c];
-    float stored = textureLod(shadow_map, vec3(uv, float(layer)), 0.0).r;
+    float bias = dot(r.bias, vec4(equal(ivec4(0, 1, 2, 3), ivec4(c))));
+    float stored = textureLod(shadow_map, vec3(uv, float(r.set * r.count + c)), 0.0).r;
     return inside && ndc.z - bias > stored ? 1.0 - frame.shadows.params.z : 1.0;
 }
 
-// ∫_a^b e^{−σ_t l} dl, finite for σ_t = 0 (b − a) and for any density (underflows to 0).
-float segment_transmittance(float a, float b) {
-    float x = params.sigma_t * (b - a);
-    float along = x < 1e-3 ? (b - a) * (1.0 - 0.5 * x) : (1.0 - exp(-x)) / params.sigma_t;
-    return exp(-params.sigma_t * a) * along;
+// ∫_0^dl e^{−σ_t l} dl, finite for σ_t = 0 (dl) and for any density: a stratum's
+// transmittance integral from its near end; the stratum k·dl further along has e^{−σ_t k dl}
+// of it, which the march carries as a running product.
+float stratum_transmittance(float dl) {
+    float x = params.sigma_t * dl;
+    return x < 1e-3 ? dl * (1.0 - 0.5 * x) : (1.0 - exp(-x)) / params.sigma_t;
 }
 
 // A 32-bit hash (PCG's output permutation) → [0, 1): the independent pattern's offsets.
@@ -101,11 +137,14 @@ void main() {
     float dl = ray.distance / float(strata);
     int count = int(frame.shadows.params.x + 0.5);  // 0: no cascades, every point lit
     int set = frame.shadows.sets.x > 1.5 ? int(eye) : 0;
+    RayCascades cascades = ray_cascades(ray, set, count);
+    float transmittance = stratum_transmittance(dl);  // of stratum k: × e^{−σ_t dl} per stratum
+    float decay = exp(-params.sigma_t * dl);
     float lit = 0.0;  // Σ V · ∫ e^{−σ_t l} dl over the strata
     for (uint k = 0u; k < strata; ++k) {
         float at = kPattern == 1u ? hash01(uvec3(uvec2(texel), eye * 1024u + k)) : offset;
-        float a = float(k) * dl;
-        lit += sun_visibility(ray.origin + ray.direction * (a + at * dl), set, count) * segment_transmittance(a, a + dl);
+        lit += sun_visibility(cascades, (float(k) + at) * dl) * transmittance;
+        transmittance *= decay;
     }
     out_lit = vec4(min(lit, kMaxRadiance), 1.0, linear_depth(eye, z, params.far_m), 0.0);
 }
