@@ -43,16 +43,23 @@ Pose yawed(double degrees) {
     return pose;
 }
 
-// Frame 1 at `first`, then `between` (moves instances), frame 2 at `second` `dt_ns`
-// later: frame 2's images.
-HdrFrame two_frames(vk::VulkanContext& ctx, const HmdProfile& hmd, Scene& scene, StereoMode mode, const Pose& first,
-                    const Pose& second, int64_t dt_ns, const std::function<void(Scene&)>& between = {}) {
+// The HDR images of the eyes, no lens: what every test here reads.
+RendererOptions hdr_options(StereoMode mode) {
     RendererOptions options;
     options.stereo = mode;
     options.distortion = false;
     options.hdr_output = true;
-    StereoRenderer renderer(ctx, hmd, scene, options);
-    const int64_t t0 = 1'000'000'000;
+    return options;
+}
+
+constexpr int64_t kStartNs = 1'000'000'000;  // the first frame's display time
+
+// Frame 1 at `first`, then `between` (moves instances), frame 2 at `second` `dt_ns`
+// later: frame 2's images.
+HdrFrame two_frames(vk::VulkanContext& ctx, const HmdProfile& hmd, Scene& scene, StereoMode mode, const Pose& first,
+                    const Pose& second, int64_t dt_ns, const std::function<void(Scene&)>& between = {}) {
+    StereoRenderer renderer(ctx, hmd, scene, hdr_options(mode));
+    const int64_t t0 = kStartNs;
     renderer.render(first, t0);
     if (between) between(scene);
     HdrFrame frame;
@@ -66,12 +73,8 @@ HdrFrame two_frames(vk::VulkanContext& ctx, const HmdProfile& hmd, Scene& scene,
 HdrFrame frames_over(vk::VulkanContext& ctx, const HmdProfile& hmd, Scene& scene, StereoMode mode, int64_t dt_ns,
                      int64_t duration_ns, const std::function<void(Scene&, double)>& place,
                      const std::function<Pose(double)>& head) {
-    RendererOptions options;
-    options.stereo = mode;
-    options.distortion = false;
-    options.hdr_output = true;
-    StereoRenderer renderer(ctx, hmd, scene, options);
-    const int64_t t0 = 1'000'000'000;
+    StereoRenderer renderer(ctx, hmd, scene, hdr_options(mode));
+    const int64_t t0 = kStartNs;
     HdrFrame frame;
     for (int64_t t = 0; t <= duration_ns; t += dt_ns) {
         place(scene, t * 1e-9);
