@@ -98,7 +98,6 @@ std::unique_ptr<FullscreenPass> make_panel_pass(vk::VulkanContext& ctx, const Fr
 constexpr const char* kInsetColor = "hdr_color_inset";
 constexpr const char* kInsetDepth = "depth_inset";
 constexpr const char* kInsetDisplay = "display_color_inset";
-constexpr const char* kInsetShafts = "hdr_shafts_inset";  // with a medium: the inset's hdr_shafts
 constexpr const char* kInsetFxaa = "display_fxaa_inset";  // with antialiasing.post "fxaa"
 
 std::optional<Foveation> chosen_foveation(const Scene& scene, const RendererOptions& options) {
@@ -281,7 +280,7 @@ void StereoRenderer::add_inset_passes() {
         ForwardTarget{"forward_inset", kInsetColor, kInsetDepth, size, inset_uniforms_->buffer()});
     add_inset_ao(size);
     add_inset_shafts(size);
-    composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, shafts_apply_inset_ ? kInsetShafts : kInsetColor,
+    composite_inset_ = std::make_unique<CompositePass>(ctx_, *frame_, kInsetColor,
                                                        scene_.effects.tonemap,
                                                        kDisplayColorFormat, inset_composite_glare(),
                                                        inset_composite_target(size));
@@ -339,7 +338,7 @@ void StereoRenderer::add_inset_ao(VkExtent2D size) {
 // march, upsampled at the inset's field position depth-aware by the inset's depth.
 void StereoRenderer::add_inset_shafts(VkExtent2D size) {
     if (!scene_.medium) return;
-    ShaftsApplyInset inset{"shafts_apply_inset", kInsetDepth, kInsetShafts, size, inset_field_maps()};
+    ShaftsApplyInset inset{"shafts_apply_inset", kInsetDepth, size, inset_field_maps()};
     shafts_apply_inset_ = std::make_unique<ShaftsApplyPass>(ctx_, *frame_, scene_, kInsetColor, *scene_.medium,
                                                             scene_.effects.shafts.value_or(ShaftsEffect{}), inset);
 }
@@ -550,9 +549,9 @@ void StereoRenderer::add_ao_passes(const Scene& scene) {
 }
 
 // Light shafts (section 4.5), only with a medium: the march (at the effect's fraction of
-// the render size), with interleaving the two block-sum passes, and the merge into
-// hdr_shafts, which every later pass of the chain reads instead of the forward colour
-// (docs/rendering.md, "Light shafts"). effects.shafts only tunes them.
+// the render size), with interleaving the two block-sum passes, and the merge, drawn onto
+// the forward colour before every later pass of the chain reads it (docs/rendering.md,
+// "Light shafts"). effects.shafts only tunes them.
 void StereoRenderer::add_shafts_passes(const Scene& scene) {
     if (!scene.medium) return;
     const Medium& medium = *scene.medium;
@@ -575,7 +574,6 @@ void StereoRenderer::add_shafts_passes(const Scene& scene) {
         shafts_sum_y_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_y", config, BlockSumPass::Axis::Y);
     }
     shafts_apply_ = std::make_unique<ShaftsApplyPass>(ctx_, *frame_, scene, tone_map_input_, medium, shafts);
-    tone_map_input_ = kShaftsImage;
 }
 
 // Motion blur's history (docs/rendering.md, "Depth of field and motion blur"): the

@@ -353,8 +353,8 @@ private:
     // Motion blur's history: empty on a first frame (after compile or a time jump).
     std::optional<std::array<glm::mat4, 2>> previous_view_projection_;
     std::vector<glm::mat4> previous_world_;
-    // The render-size image the meter, the bloom and the composite read (the forward
-    // colour, or with a medium the light shafts' hdr_shafts).
+    // The render-size image the meter, the bloom and the composite read: the forward
+    // colour (with a medium the light shafts are drawn onto it first).
     std::string tone_map_input_;
     // The half-size image of the last camera effect (DoF, motion blur) the composite merges; empty: none.
     std::string camera_blur_image_;

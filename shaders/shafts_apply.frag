@@ -3,12 +3,18 @@
 #extension GL_GOOGLE_include_directive : require
 // Light shafts, the merge (section 4.5 of the algorithms digest; render/passes/shafts_pass.hpp):
 // L = e^{−σ_t s} · L_surface + σ_s · E · p(θ) · T_lit, before anything of the HDR chain
-// reads the image (the meter, bloom, the camera effects, tone mapping). The extinction is
-// exact per render pixel (s from its own depth), and so is the phase: Henyey–Greenstein
-// with g for this pixel's own direction against the sunlight. T_lit = x / y of the march's
-// lit-transmittance image (shafts.frag; after the block sum, the full estimate), at 1/D
-// size upsampled depth-aware (shafts.glsl upsampled_estimate), so no light leaks across a
-// silhouette from the surface behind or in front.
+// reads the image (the meter, bloom, the camera effects, tone mapping). The pass draws onto
+// the HDR image itself: it outputs (σ_s·E·p·T_lit, e^{−σ_t s}) and the blend
+// (vk::GraphicsPipelineDesc::extinction_blend) makes destination × alpha + colour, the
+// destination's alpha kept, so the surface's radiance is never fetched nor copied (on
+// lavapipe a render-size RGBA16F fetch and store cost more than the blend's load). The
+// forward pass already clamped the surface (sanitize_radiance), so no Inf meets a zero
+// extinction. The extinction is exact per render pixel (s from its own depth), and so is the
+// phase: Henyey–Greenstein with g for this pixel's own direction against the sunlight.
+// T_lit = x / y of the march's lit-transmittance image (shafts.frag; after the block sum,
+// the full estimate), at 1/D size upsampled depth-aware (shafts.glsl
+// upsampled_carried_estimate_at), so no light leaks across a silhouette from the surface
+// behind or in front.
 #include "frame.glsl"
 #include "tonemap.glsl"
 #include "shafts.glsl"
@@ -34,9 +40,8 @@ layout(push_constant) uniform Params {
     uvec2 pad2;
     vec4 field_from_inset[2];  // kInset: uv_field = uv_inset · xy + zw, per eye
 } params;
-layout(set = 0, binding = 1) uniform sampler2DArray hdr_color;
-layout(set = 0, binding = 2) uniform sampler2DArray depth;  // this pass's pixels' (the inset's with kInset)
-layout(set = 0, binding = 3) uniform sampler2DArray lit_transmittance;  // (Σ, weight, representative view depth)
+layout(set = 0, binding = 1) uniform sampler2DArray depth;  // this pass's pixels' (the inset's with kInset)
+layout(set = 0, binding = 2) uniform sampler2DArray lit_transmittance;  // (Σ, weight, representative view depth)
 layout(location = 0) in vec3 in_to_near;  // shafts_apply.vert: eye → near-plane point
 layout(location = 1) flat in float in_near_depth;
 layout(location = 2) flat in vec3 in_light_travel;
@@ -63,12 +68,10 @@ void main() {
         vec4 map = params.field_from_inset[eye];
         at = ((vec2(pixel) + 0.5) / vec2(params.inset_extent) * map.xy + map.zw) * vec2(params.render_extent);
     }
-    vec4 source = texelFetch(hdr_color, ivec3(pixel, eye), 0);
-    vec3 surface = sanitize_radiance(source.rgb);
     float phase = henyey_greenstein(dot(in_light_travel, -direction), params.g);
     float lit = !kInset && kDivisor == 1
         ? estimate_of(lit_transmittance, pixel, eye)
         : upsampled_carried_estimate_at(lit_transmittance, at, pixel_depth, eye, kDivisor, ivec2(params.extent),
                                         params.same_fraction);
-    out_color = vec4(sanitize_radiance(surface * exp(-params.sigma_t * distance) + in_scattering * phase * lit), source.a);
+    out_color = vec4(sanitize_radiance(in_scattering * phase * lit), exp(-params.sigma_t * distance));
 }

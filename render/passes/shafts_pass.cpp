@@ -87,32 +87,32 @@ std::vector<uint8_t> ShaftsPass::push_constants(const PassContext& ctx) const {
 }
 
 ShaftsApplyPass::ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene,
-                                 std::string input, const Medium& medium, const ShaftsEffect& shafts,
+                                 std::string target, const Medium& medium, const ShaftsEffect& shafts,
                                  std::optional<ShaftsApplyInset> inset)
     : FullscreenPass(ctx, frame, shafts_apply_frag_spv,
-                     FullscreenConfig{{FullscreenInput{std::move(input), VK_NULL_HANDLE, true},
-                                       FullscreenInput{inset ? inset->depth : "depth", VK_NULL_HANDLE, true},
+                     FullscreenConfig{{FullscreenInput{inset ? inset->depth : "depth", VK_NULL_HANDLE, true},
                                        FullscreenInput{kShaftsLightImage, VK_NULL_HANDLE, true}},
                                       sizeof(ShaftsApplyPush),
                                       {uint32_t(shafts.divisor), inset ? 1u : 0u},
                                       shafts_apply_vert_spv}),
+      target_(std::move(target)),
       medium_(medium),
       shafts_(shafts),
       sun_(shafts_sun(scene)),
       inset_(std::move(inset)) {}
 
+// Draws onto the target (loaded, not cleared), which every later pass then reads with the
+// shafts in it: the graph orders this pass after the target's earlier writer.
 PassIO ShaftsApplyPass::declare() const {
     PassIO io;
-    if (inset_) {
-        io.sampled = {input(), inset_->depth, kShaftsLightImage};
-        io.color.push_back({inset_->output, GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2, inset_->extent},
-                            std::nullopt});
-        return io;
-    }
-    io.sampled = {input(), "depth", kShaftsLightImage};
-    io.color.push_back({kShaftsImage, GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2}, std::nullopt});
+    io.sampled = {inset_ ? inset_->depth : std::string("depth"), kShaftsLightImage};
+    const GraphImageDesc desc = inset_ ? GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2, inset_->extent}
+                                       : GraphImageDesc{kHdrColorFormat, SizeClass::Render, 2};
+    io.color.push_back({target_, desc, std::nullopt});
     return io;
 }
+
+void ShaftsApplyPass::describe(vk::GraphicsPipelineDesc& desc) const { desc.extinction_blend = true; }
 
 void ShaftsApplyPass::set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset) {
     if (!inset_) return;

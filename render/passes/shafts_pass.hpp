@@ -7,8 +7,9 @@
 //                 (shaders/shafts.frag)
 //   shafts_sum_x, shafts_sum_y (block_sum_pass.hpp; interleaved with M > 1 only):
 //                 the depth-aware M×M block sum -> shafts_light
-//   shafts_apply  hdr_color + depth + shafts_light -> hdr_shafts (render size):
-//                 e^{−σ_t s}·L + σ_s·E·p(θ)·T_lit, upsampled depth-aware (shaders/shafts_apply.frag)
+//   shafts_apply  depth + shafts_light -> hdr_color, drawn onto it (render size):
+//                 e^{−σ_t s}·L + σ_s·E·p(θ)·T_lit by the blend, T_lit upsampled depth-aware
+//                 (shaders/shafts_apply.frag)
 // The cascades are the forward pass's (one set for both eyes), so the eyes agree on
 // which parts of the medium are lit.
 #include <array>
@@ -26,7 +27,6 @@ namespace parallax {
 
 constexpr const char* kShaftsMarchImage = "shafts_march";
 constexpr const char* kShaftsLightImage = "shafts_light";  // after the block sum
-constexpr const char* kShaftsImage = "hdr_shafts";         // the HDR image the chain reads
 // The march's images: (lit transmittance in metres, weight, the representative pixel's view
 // depth, 0), block_sum.frag's (value, weight) with the depth kept (BlockSumConfig::depth_in_z).
 constexpr VkFormat kShaftsFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
@@ -62,15 +62,15 @@ private:
 // transmittance read where its pixels lie in the field (the inverse of its uv map).
 struct ShaftsApplyInset {
     std::string pass = "shafts_apply_inset";
-    std::string depth;   // the inset's own
-    std::string output;  // the inset's hdr_shafts
+    std::string depth;  // the inset's own
     VkExtent2D extent{};
     std::array<glm::vec4, 2> field_from_inset{};  // uv_field = uv_inset · xy + zw, per eye
 };
 
 class ShaftsApplyPass final : public FullscreenPass {
 public:
-    ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, std::string input,
+    // `target`: the HDR image the shafts are drawn onto (the forward pass's, or the inset's).
+    ShaftsApplyPass(vk::VulkanContext& ctx, const FrameResources& frame, const Scene& scene, std::string target,
                     const Medium& medium, const ShaftsEffect& shafts, std::optional<ShaftsApplyInset> inset = {});
 
     std::string name() const override { return inset_ ? inset_->pass : "shafts_apply"; }
@@ -79,7 +79,9 @@ public:
     void set_inset(VkExtent2D extent, const std::array<glm::vec4, 2>& field_from_inset);
 
 private:
+    void describe(vk::GraphicsPipelineDesc& desc) const override;
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
+    std::string target_;
     Medium medium_;
     ShaftsEffect shafts_;
     std::optional<size_t> sun_;

@@ -26,6 +26,9 @@ struct GraphicsPipelineDesc {
     VkCompareOp depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reverse-Z
     bool alpha_blend = false;
     bool additive_blend = false;  // destination + source (light added onto light: the lens flare)
+    // destination × source alpha + source, the destination's alpha kept: a medium in front of
+    // what was drawn (its extinction, then the light it scatters in: the light shafts' merge).
+    bool extinction_blend = false;
     uint32_t view_mask = 0;  // 0b11 for multiview stereo
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' (PassSetup::samples)
     bool alpha_to_coverage = false;  // output alpha → sample coverage (only with samples > 1)
