@@ -606,12 +606,13 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
         return ladder;
     }
     if (knob == TradeoffKnob::Shafts) {
-        // Interleaved over M and N at full size; the ½ and ¼ sizes and the two other
-        // patterns at the N = 64 (and M = 1, 2, 4, 8: their N/M² per pixel).
+        // Interleaved over M and N at full size; the ½ and ¼ sizes over M at the issue's
+        // N = 64, and the two other patterns there too (M = 2, 4, 8: their N/M² per pixel).
         for (int block : {1, 2, 4, 8})
             for (int n : {16, 64, 256}) ladder.push_back(shafts_setting(n, block, ShaftsPattern::Interleaved, 1));
         for (int divisor : {2, 4})
-            for (int block : {1, 4}) ladder.push_back(shafts_setting(64, block, ShaftsPattern::Interleaved, divisor));
+            for (int block : {1, 2, 4, 8})
+                ladder.push_back(shafts_setting(64, block, ShaftsPattern::Interleaved, divisor));
         for (ShaftsPattern pattern : {ShaftsPattern::Independent, ShaftsPattern::Identical})
             for (int block : {2, 4, 8}) ladder.push_back(shafts_setting(64, block, pattern, 1));
         return ladder;
