@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace parallax {
@@ -25,10 +27,44 @@ bool inside(const PlotRect& r, const PlotRect& frame) {
     return r.left >= frame.left && r.right <= frame.right && r.top >= frame.top && r.bottom <= frame.bottom;
 }
 
+// Ticks 1, 2, 5 per decade from the decade at or below lo to the step at or above hi.
+struct LogTicks {
+    double lo = 1.0, hi = 10.0;
+    static LogTicks around(double lo, double hi) {
+        const double steps[] = {1.0, 2.0, 5.0, 10.0};
+        double decade = std::pow(10.0, std::floor(std::log10(lo)));
+        LogTicks t{decade, decade};
+        for (double s : steps)
+            if (s * decade <= lo) t.lo = s * decade;
+        decade = std::pow(10.0, std::floor(std::log10(hi)));
+        for (double s : steps)
+            if (t.hi = s * decade; t.hi >= hi) break;
+        if (t.hi <= t.lo) t.hi = t.lo * 2.0;
+        return t;
+    }
+    double t(double v) const { return std::log(v / lo) / std::log(hi / lo); }
+    std::vector<double> values() const {
+        std::vector<double> v;
+        for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi; decade *= 10.0)
+            for (double s : {1.0, 2.0, 5.0})
+                if (s * decade >= lo * (1 - 1e-9) && s * decade <= hi * (1 + 1e-9)) v.push_back(s * decade);
+        return v;
+    }
+    std::string label(double v) const {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        return buf;
+    }
+};
+
 struct Frame {
     PlotRect r;
     PlotTicks x, y;
-    int px(double v) const { return r.left + static_cast<int>(std::lround(x.t(v) * (r.right - r.left))); }
+    std::optional<LogTicks> log_x;  // set: x is logarithmic and `x` unused
+    double tx(double v) const { return log_x ? log_x->t(v) : x.t(v); }
+    std::vector<double> x_values() const { return log_x ? log_x->values() : x.values(); }
+    std::string x_label(double v) const { return log_x ? log_x->label(v) : x.label(v); }
+    int px(double v) const { return r.left + static_cast<int>(std::lround(tx(v) * (r.right - r.left))); }
     int py(double v) const { return r.bottom - static_cast<int>(std::lround(y.t(v) * (r.bottom - r.top))); }
 };
 
@@ -83,11 +119,15 @@ PlotRect place_number(int x, int y, int w, const PlotRect& frame, const std::vec
     return have_first ? first : PlotRect{x + 6, y - h, x + 6 + w, y};
 }
 
-Frame plot_frame(const std::vector<CurvePoint>& points, const PlotRect& r) {
-    double x1 = points[0].x, y0 = points[0].y, y1 = y0;
-    for (const CurvePoint& p : points) x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-    // Cost from 0, so that ratios between settings read off the axis; error padded to whole ticks.
-    return {r, PlotTicks::around(0.0, x1 * 1.04, 6), PlotTicks::around(y0, y1, 5)};
+Frame plot_frame(const std::vector<CurvePoint>& points, const PlotRect& r, bool log_x) {
+    double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
+    for (const CurvePoint& p : points)
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    // Cost from 0, so that ratios between settings read off the axis (on a log axis they
+    // are distances); error padded to whole ticks.
+    Frame f{r, PlotTicks::around(0.0, x1 * 1.04, 6), PlotTicks::around(y0, y1, 5), std::nullopt};
+    if (log_x) f.log_x = LogTicks::around(x0, x1);
+    return f;
 }
 
 void check_points(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
@@ -96,14 +136,16 @@ void check_points(const std::vector<CurvePoint>& points, const CurvePlotOptions&
     for (const CurvePoint& p : points) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y))
             throw std::invalid_argument("curve plot: " + p.label + ": coordinate is not finite");
+        if (options.log_x && !(p.x > 0.0))
+            throw std::invalid_argument("curve plot: " + p.label + ": cost is not positive on a log axis");
     }
 }
 
 void draw_axes(Canvas& canvas, const Frame& f) {
-    for (double v : f.x.values()) {
+    for (double v : f.x_values()) {
         canvas.vline(f.px(v), f.r.top, f.r.bottom, kPlotGrid);
         canvas.vline(f.px(v), f.r.bottom, f.r.bottom + 4, kPlotAxis);
-        const std::string s = f.x.label(v);
+        const std::string s = f.x_label(v);
         canvas.text(f.px(v) - text_width(s, kTextScale) / 2, f.r.bottom + 8, s, kText, kTextScale);
     }
     for (double v : f.y.values()) {
@@ -147,11 +189,14 @@ void draw_curves(Canvas& canvas, const Frame& f, const std::vector<CurvePoint>& 
 CurvePlotLayout layout_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
     check_points(points, options);
     CurvePlotLayout l;
-    const int w = options.width, h = options.height;
-    l.title = {8, 6, 8 + text_width(options.title, kTextScale), 6 + kLineHeight};
-    // The legend has its own column right of the axes, so it never covers a point.
+    // The legend has its own column right of the axes, so it never covers a point; the
+    // image grows downward where a long ladder's legend would not fit.
     const PlotRect legend = legend_size(legend_entries(points));
     const int legend_w = legend.right - legend.left;
+    const int w = options.width, h = std::max(options.height, 40 + (legend.bottom - legend.top) + 10);
+    l.width = w;
+    l.height = h;
+    l.title = {8, 6, 8 + text_width(options.title, kTextScale), 6 + kLineHeight};
     l.legend = {w - 10 - legend_w, 40, w - 10, 40 + (legend.bottom - legend.top)};
     l.plot = {100, 40, l.legend.left - 30, h - 70};
     const int xl = text_width(options.x_label, kTextScale);
@@ -159,7 +204,7 @@ CurvePlotLayout layout_curve_plot(const std::vector<CurvePoint>& points, const C
     const int yl = text_width(options.y_label, kTextScale);
     const int y_mid = (l.plot.top + l.plot.bottom) / 2;
     l.y_label = {10, y_mid - yl / 2, 10 + kLineHeight, y_mid + yl / 2};
-    const Frame f = plot_frame(points, l.plot);
+    const Frame f = plot_frame(points, l.plot, options.log_x);
     for (const CurvePoint& p : points) {
         const int x = f.px(p.x), y = f.py(p.y);
         l.markers.push_back({x - kMarkerHalf, y - kMarkerHalf, x + kMarkerHalf, y + kMarkerHalf});
@@ -175,9 +220,9 @@ CurvePlotLayout layout_curve_plot(const std::vector<CurvePoint>& points, const C
 
 RgbaImage draw_curve_plot(const std::vector<CurvePoint>& points, const CurvePlotOptions& options) {
     const CurvePlotLayout l = layout_curve_plot(points, options);
-    RgbaImage image = blank_plot_image(options.width, options.height);
+    RgbaImage image = blank_plot_image(l.width, l.height);
     Canvas canvas{image};
-    const Frame f = plot_frame(points, l.plot);
+    const Frame f = plot_frame(points, l.plot, options.log_x);
     draw_axes(canvas, f);
     draw_curves(canvas, f, points);
     for (const PlotRect& m : l.markers) canvas.fill(m.left, m.top, m.right, m.bottom, kPoint);

@@ -22,7 +22,10 @@ struct CurvePoint {
 
 struct CurvePlotOptions {
     int width = 1000;
-    int height = 640;
+    int height = 640;  // grown where the legend needs more
+    // Cost on a logarithmic axis (ticks 1-2-5 per decade): for ladders whose costs span
+    // decades, where a linear axis from 0 crowds the cheap settings into its first tick.
+    bool log_x = false;
     std::string title;
     std::string x_label;  // with its unit, e.g. "shadow + forward GPU ms (median)"
     std::string y_label;
@@ -30,6 +33,7 @@ struct CurvePlotOptions {
 
 // Where draw_curve_plot puts things (inclusive pixel rectangles), for tests.
 struct CurvePlotLayout {
+    int width = 0, height = 0;  // the image's: options' size, taller where the legend needs it
     PlotRect title;
     PlotRect plot;           // the axes' frame
     PlotRect x_label, y_label;

@@ -266,11 +266,11 @@ CurvePlotOptions plot_options(TradeoffKnob knob, const Scene& scene, float scale
                 : knob == TradeoffKnob::MotionBlur ? "velocity + motion_blur GPU ms (median)"
                 : knob == TradeoffKnob::Resolution || knob == TradeoffKnob::Antialiasing || knob == TradeoffKnob::Foveation
                     ? "whole frame GPU ms (median)"
-                : knob == TradeoffKnob::Shafts ? "shafts passes GPU ms (median)"
-                : knob == TradeoffKnob::Ao     ? "ao passes GPU ms (median)"
+                : knob == TradeoffKnob::Shafts ? "shafts passes GPU ms (median, log scale)"
+                : knob == TradeoffKnob::Ao     ? "ao passes GPU ms (median, log scale)"
                                                : "shadow + forward GPU ms (median)";
-    if (knob == TradeoffKnob::Shafts) o.height = 780;  // 22 settings and 8 curves in the legend
-    if (knob == TradeoffKnob::Ao) o.height = 900;      // 24 settings and 9 curves
+    // Their ladders' costs span two decades (¼ size at M = 8 to full size at N = 256).
+    o.log_x = knob == TradeoffKnob::Shafts || knob == TradeoffKnob::Ao;
     o.y_label = knob == TradeoffKnob::Resolution     ? "PSNR dB (peak 1, native panel, both eyes)"
                 : knob == TradeoffKnob::Antialiasing ? "PSNR dB (peak 1, display-linear, both eyes)"
                 : knob == TradeoffKnob::Foveation    ? "density-weighted PSNR dB (native panel)"

@@ -77,6 +77,36 @@ TEST(TradeoffPlot, NumbersCoverNoOtherNumberMarkerOrLegend) {
     }
 }
 
+TEST(TradeoffPlot, ALongLadderGrowsTheImageToHoldItsLegend) {
+    std::vector<CurvePoint> points;
+    for (int i = 0; i < 40; ++i)
+        points.push_back({"N 64 M 8 interleaved 1/4", 10.0 + i, 30.0 + 0.5 * i, "series " + std::to_string(i % 8)});
+    const CurvePlotOptions options = labelled_options();  // 640 px tall: 48 legend rows do not fit
+    const CurvePlotLayout layout = layout_curve_plot(points, options);
+    const RgbaImage image = draw_curve_plot(points, options);
+    EXPECT_GT(layout.height, options.height);
+    EXPECT_EQ(image.height, layout.height);
+    EXPECT_LT(layout.legend.bottom, image.height);
+    // The legend's last row is drawn: ink just above its bottom edge.
+    EXPECT_GT(inked_pixels(image, {layout.legend.left + 2, layout.legend.bottom - 20, layout.legend.right - 2,
+                                   layout.legend.bottom - 2}),
+              50u);
+}
+
+TEST(TradeoffPlot, ALogCostAxisPutsEqualRatiosAtEqualDistances) {
+    const std::vector<CurvePoint> points{{"a", 10.0, 30.0}, {"b", 100.0, 40.0}, {"c", 1000.0, 50.0}};
+    CurvePlotOptions options = labelled_options();
+    options.log_x = true;
+    const CurvePlotLayout layout = layout_curve_plot(points, options);
+    const auto centre = [&](size_t i) { return (layout.markers[i].left + layout.markers[i].right) / 2; };
+    EXPECT_NEAR(centre(1) - centre(0), centre(2) - centre(1), 1);
+    EXPECT_GT(centre(1) - centre(0), (layout.plot.right - layout.plot.left) / 3);
+    // Tick values are drawn under the axis.
+    const RgbaImage image = draw_curve_plot(points, options);
+    EXPECT_GT(inked_pixels(image, {layout.plot.left, layout.plot.bottom + 6, layout.plot.right, layout.plot.bottom + 26}), 50u);
+    EXPECT_THROW(draw_curve_plot({{"free", 0.0, 30.0}, {"a", 10.0, 30.0}}, options), std::invalid_argument);
+}
+
 TEST(TradeoffPlot, RefusesNoPointsAndInfiniteCoordinates) {
     const CurvePlotOptions options;
     EXPECT_THROW(draw_curve_plot({}, options), std::invalid_argument);
