@@ -566,6 +566,7 @@ void StereoRenderer::add_shafts_passes(const Scene& scene) {
         config.far_m = medium.far_m;
         config.format = kShaftsFormat;
         config.depth_in_z = true;
+        config.ratio = true;
         config.input = kShaftsMarchImage;
         config.output = "shafts_sum_x";
         shafts_sum_x_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_x", config, BlockSumPass::Axis::X);

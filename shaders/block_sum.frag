@@ -23,6 +23,9 @@ layout(constant_id = 2) const int kDivisor = 1;   // the images are 1/kDivisor o
 // The source texels carry their representative pixel's view depth in z (the light shafts'):
 // compared from there, not fetched from the depth image, and the centre's is kept, not summed.
 layout(constant_id = 3) const bool kDepthInZ = false;
+// The second axis writes the estimate itself, Σx / Σy, with weight 1 (the light shafts':
+// their merge then reads it from one channel by a gather; shafts.glsl upsampled_gathered_estimate_at).
+layout(constant_id = 4) const bool kRatio = false;
 
 layout(push_constant) uniform Params {
     uint eye_base;
@@ -58,5 +61,6 @@ void main() {
         if (i == texel[axis] || same_surface(depth_at, centre_depth, params.same_fraction)) sum += value;
     }
     if (kDepthInZ) sum.z = centre_depth;
+    if (kRatio && kAxisY) sum.xy = vec2(ratio_of(sum.xy), 1.0);
     out_sum = sum;
 }

@@ -105,18 +105,38 @@ float upsampled_estimate_at(sampler2DArray estimates, sampler2DArray depth, vec2
     }
     return depth_aware_blend(values, depths, c.weights, pixel_depth, same_fraction);
 }
-// Estimates that carry their representative pixel's view depth in z ((value · weight,
-// weight, view depth, ·): the light shafts' images): one fetch per corner, not two.
-float upsampled_carried_estimate_at(sampler2DArray estimates, vec2 at, float pixel_depth, uint eye, int divisor,
-                                    ivec2 extent, float same_fraction) {
-    Corners c = corners_at(at, divisor);
-    vec4 values, depths;
-    for (int i = 0; i < 4; ++i) {
-        vec3 v = texelFetch(estimates, ivec3(corner_texel(c, i, extent - 1), eye), 0).xyz;
-        values[i] = ratio_of(v.xy);
-        depths[i] = v.z;
-    }
-    return depth_aware_blend(values, depths, c.weights, pixel_depth, same_fraction);
+// Estimates that carry the estimate itself in x (weight 1 in y: the march's own texels, or
+// the block sum's ratio, render/passes/block_sum_pass.hpp BlockSumConfig::ratio) and their
+// representative pixel's view depth in z: the light shafts' images. Two gathers read the
+// four corners' values and depths, one fetch each (`texel_scale`: 1 / the image's size).
+// The gather's 2×2 footprint stays inside the rendered part: where the per-texel reads
+// would clamp a corner onto its neighbour (before the first texel centre, past the last,
+// or an image one texel wide), that neighbour takes the axis's whole weight and the
+// footprint's other texel is left out (it may lie beyond the rendered part, undefined at a
+// render scale below 1), so the result is the per-texel blend's.
+float upsampled_gathered_estimate_at(sampler2DArray estimates, vec2 texel_scale, vec2 at, float pixel_depth, uint eye,
+                                     int divisor, ivec2 extent, float same_fraction) {
+    vec2 f = (at - 0.5 - float(divisor / 2)) / float(divisor);
+    ivec2 base = ivec2(floor(f));
+    vec2 w = f - vec2(base);
+    bvec2 before = lessThan(base, ivec2(0));
+    bvec2 past = greaterThanEqual(base, extent - 1);
+    bvec2 narrow = lessThan(extent, ivec2(2));
+    bvec2 first_only = bvec2(before.x || (past.x && narrow.x), before.y || (past.y && narrow.y));
+    bvec2 second_only = bvec2(past.x && !narrow.x, past.y && !narrow.y);
+    base = clamp(base, ivec2(0), max(extent - 2, ivec2(0)));
+    w = mix(mix(w, vec2(0.0), first_only), vec2(1.0), second_only);
+    vec4 weights = vec4((1.0 - w.x) * (1.0 - w.y), w.x * (1.0 - w.y), (1.0 - w.x) * w.y, w.x * w.y);
+    vec3 uv = vec3((vec2(base) + 1.0) * texel_scale, float(eye));
+    // textureGather's order is (i0, j1), (i1, j1), (i1, j0), (i0, j0); corner i is at
+    // base + (i & 1, i >> 1).
+    vec4 values = textureGather(estimates, uv, 0).wzxy;
+    vec4 depths = textureGather(estimates, uv, 2).wzxy;
+    bvec4 left_out = bvec4(second_only.x || second_only.y, first_only.x || second_only.y,
+                           second_only.x || first_only.y, first_only.x || first_only.y);
+    values = mix(values, vec4(0.0), left_out);
+    depths = mix(depths, vec4(1e35), left_out);  // never this surface, never the nearest
+    return depth_aware_blend(values, depths, weights, pixel_depth, same_fraction);
 }
 float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 pixel, float pixel_depth, uint eye,
                          int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {

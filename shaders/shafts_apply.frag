@@ -11,10 +11,10 @@
 // forward pass already clamped the surface (sanitize_radiance), so no Inf meets a zero
 // extinction. The extinction is exact per render pixel (s from its own depth), and so is the
 // phase: Henyey–Greenstein with g for this pixel's own direction against the sunlight.
-// T_lit = x / y of the march's lit-transmittance image (shafts.frag; after the block sum,
-// the full estimate), at 1/D size upsampled depth-aware (shafts.glsl
-// upsampled_carried_estimate_at), so no light leaks across a silhouette from the surface
-// behind or in front.
+// T_lit = x of the march's lit-transmittance image (shafts.frag; after the block sum, the
+// full estimate, divided by its weight there), at 1/D size upsampled depth-aware by two
+// gathers (shafts.glsl upsampled_gathered_estimate_at), so no light leaks across a
+// silhouette from the surface behind or in front.
 #include "frame.glsl"
 #include "tonemap.glsl"
 #include "shafts.glsl"
@@ -46,6 +46,7 @@ layout(location = 0) in vec3 in_to_near;  // shafts_apply.vert: eye → near-pla
 layout(location = 1) flat in float in_near_depth;
 layout(location = 2) flat in vec3 in_light_travel;
 layout(location = 3) flat in vec3 in_scattering;  // σ_s · E
+layout(location = 4) flat in vec2 in_lit_texel_scale;  // 1 / the lit-transmittance image's size
 layout(location = 0) out vec4 out_color;
 
 float henyey_greenstein(float cos_theta, float g) {
@@ -71,7 +72,7 @@ void main() {
     float phase = henyey_greenstein(dot(in_light_travel, -direction), params.g);
     float lit = !kInset && kDivisor == 1
         ? estimate_of(lit_transmittance, pixel, eye)
-        : upsampled_carried_estimate_at(lit_transmittance, at, pixel_depth, eye, kDivisor, ivec2(params.extent),
-                                        params.same_fraction);
+        : upsampled_gathered_estimate_at(lit_transmittance, in_lit_texel_scale, at, pixel_depth, eye, kDivisor,
+                                         ivec2(params.extent), params.same_fraction);
     out_color = vec4(sanitize_radiance(in_scattering * phase * lit), exp(-params.sigma_t * distance));
 }

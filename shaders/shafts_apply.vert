@@ -7,7 +7,7 @@
 // screen (the inverse view-projection's w is the same for every point of the near plane:
 // it depends on depth only), so interpolating it from the corners is exact; and, flat, what
 // is the same for every pixel: the near-plane depth b, the sunlight's direction and its
-// σ_s-weighted irradiance. lavapipe loads a uniform indexed by the eye once per pixel (the
+// σ_s-weighted irradiance, and the lit-transmittance image's texel size. lavapipe loads a uniform indexed by the eye once per pixel (the
 // inverse view-projection alone was 16 of them); a varying is interpolated, a flat one
 // broadcast.
 #include "frame.glsl"
@@ -31,11 +31,14 @@ layout(push_constant) uniform Params {
     vec4 field_from_inset[2];
 } params;
 
+layout(set = 0, binding = 2) uniform sampler2DArray lit_transmittance;  // only its size is read here
+
 layout(location = 0) in vec2 in_corner;
 layout(location = 0) out vec3 out_to_near;          // eye → this pixel's near-plane point, world metres
 layout(location = 1) flat out float out_near_depth;  // b: the view depth of reverse-Z 1
 layout(location = 2) flat out vec3 out_light_travel; // unit: the direction the sunlight travels
 layout(location = 3) flat out vec3 out_scattering;   // σ_s · E (RGB)
+layout(location = 4) flat out vec2 out_lit_texel_scale;  // 1 / the lit-transmittance image's size (its gathers)
 
 void main() {
     uint eye = gl_ViewIndex + params.eye_base;
@@ -49,4 +52,5 @@ void main() {
     Light sun = frame.lights[params.light];
     out_light_travel = normalize(sun.direction_range.xyz);
     out_scattering = params.sigma_s * sun.color_intensity.rgb * sun.color_intensity.w;
+    out_lit_texel_scale = 1.0 / vec2(textureSize(lit_transmittance, 0).xy);
 }

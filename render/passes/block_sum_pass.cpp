@@ -26,7 +26,7 @@ BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, 
                                        FullscreenInput{config.depth, VK_NULL_HANDLE, true}},
                                       sizeof(BlockSumPush),
                                       {uint32_t(config.block), axis == Axis::Y ? 1u : 0u, uint32_t(config.divisor),
-                                       config.depth_in_z ? 1u : 0u},
+                                       config.depth_in_z ? 1u : 0u, config.ratio ? 1u : 0u},
                                       {}}),
       name_(std::move(name)),
       config_(config) {}

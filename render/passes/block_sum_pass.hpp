@@ -36,6 +36,9 @@ struct BlockSumConfig {
     // The texels carry their representative pixel's view depth in z (the light shafts'):
     // silhouettes are found there, not in `depth` (still bound, not read).
     bool depth_in_z = false;
+    // The Y pass writes the estimate itself, Σ value / Σ weight, and weight 1 (the light
+    // shafts': their merge gathers x alone; shaders/shafts.glsl upsampled_gathered_estimate_at).
+    bool ratio = false;
 };
 
 class BlockSumPass final : public FullscreenPass {
