@@ -493,17 +493,26 @@ double render_work_ms(const SettingMeasurement& m) {
 
 }  // namespace
 
+namespace {
+std::string size_suffix(int divisor) { return divisor == 1 ? "" : " 1/" + std::to_string(divisor); }
+std::string series_over_n(int block, int divisor) {
+    return "interleaved M " + std::to_string(block) + size_suffix(divisor) + " (N varies)";
+}
+std::string series_over_m(ShaftsPattern pattern, int divisor) {
+    return std::string(pattern_name(pattern)) + size_suffix(divisor) + " (M varies)";
+}
+}  // namespace
+
 std::string shafts_series(const ShaftsEffect& shafts) {
-    // Full-size interleaved: one curve per M over N; the rest one curve per pattern and size over M.
-    if (shafts.pattern == ShaftsPattern::Interleaved && shafts.divisor == 1)
-        return "interleaved M " + std::to_string(shafts.block) + " (N varies)";
-    return std::string(pattern_name(shafts.pattern)) + (shafts.divisor == 1 ? "" : " 1/" + std::to_string(shafts.divisor)) +
-           " (M varies)";
+    if (shafts.pattern == ShaftsPattern::Interleaved) return series_over_n(shafts.block, shafts.divisor);
+    return series_over_m(shafts.pattern, shafts.divisor);
 }
 
 std::string ao_series(const AoEffect& ao) {
     if (ao.method == AoMethod::Raymarch) return "ray march (reference variant)";
-    return shafts_series(ShaftsEffect{ao.samples, ao.block, ao.pattern, ao.divisor});
+    // Its ½ and ¼ sizes are measured at one N: a curve over M there.
+    if (ao.pattern == ShaftsPattern::Interleaved && ao.divisor == 1) return series_over_n(ao.block, 1);
+    return series_over_m(ao.pattern, ao.divisor);
 }
 
 TradeoffKnob parse_tradeoff_knob(const std::string& text) {
@@ -606,13 +615,16 @@ std::vector<TradeoffSetting> tradeoff_ladder(TradeoffKnob knob, const Scene& sce
         return ladder;
     }
     if (knob == TradeoffKnob::Shafts) {
-        // Interleaved over M and N at full size; the ½ and ¼ sizes over M at the issue's
-        // N = 64, and the two other patterns there too (M = 2, 4, 8: their N/M² per pixel).
+        // Interleaved over M and N at full, ½ and ¼ size (at ½ and ¼ without the N < M²
+        // settings that repeat N = 64's one sample per texel), and the two other patterns
+        // at the N = 64 (M = 2, 4, 8: their N/M² per pixel).
         for (int block : {1, 2, 4, 8})
             for (int n : {16, 64, 256}) ladder.push_back(shafts_setting(n, block, ShaftsPattern::Interleaved, 1));
         for (int divisor : {2, 4})
             for (int block : {1, 2, 4, 8})
-                ladder.push_back(shafts_setting(64, block, ShaftsPattern::Interleaved, divisor));
+                for (int n : {16, 64, 256})
+                    if (n >= block * block || n == 64)
+                        ladder.push_back(shafts_setting(n, block, ShaftsPattern::Interleaved, divisor));
         for (ShaftsPattern pattern : {ShaftsPattern::Independent, ShaftsPattern::Identical})
             for (int block : {2, 4, 8}) ladder.push_back(shafts_setting(64, block, pattern, 1));
         return ladder;

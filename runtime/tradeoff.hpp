@@ -130,10 +130,11 @@ struct SettingMeasurement {
 // Weber's fraction for luminance).
 constexpr double kAoVisibleError = 0.02;
 
-// The label of a shafts setting's series in the plot: full-size interleaved by M (a curve
-// over N), the other patterns and sizes by pattern and size (a curve over M).
+// The label of a shafts setting's series in the plot: interleaved by M and size (a curve
+// over N), the other patterns by pattern and size (a curve over M).
 std::string shafts_series(const ShaftsEffect& shafts);
-// The same for an AO setting (the ray-march reference variant its own series).
+// The same for an AO setting (the ray-march reference variant its own series; at ½ and ¼
+// size, measured at one N, by pattern and size: a curve over M).
 std::string ao_series(const AoEffect& ao);
 
 // Measures settings of one scene on one device. Every setting gets its own renderer, all

@@ -9,9 +9,11 @@
 namespace parallax {
 namespace {
 
+// Fifteen distinct colours: the shafts ladder has fourteen series (M × size, two patterns).
 constexpr PlotColor kCurves[] = {{30, 90, 200, 255},  {20, 150, 60, 255},  {200, 120, 20, 255}, {140, 40, 170, 255},
                                  {0, 160, 170, 255},  {220, 50, 120, 255}, {110, 110, 110, 255}, {150, 130, 0, 255},
-                                 {120, 60, 20, 255}};
+                                 {120, 60, 20, 255},  {0, 0, 0, 255},      {90, 180, 255, 255}, {130, 200, 40, 255},
+                                 {255, 150, 150, 255}, {40, 40, 120, 255}, {0, 100, 90, 255}};
 constexpr PlotColor kPoint{210, 40, 40, 255};
 constexpr PlotColor kText{20, 20, 20, 255};
 constexpr int kTextScale = 2;
