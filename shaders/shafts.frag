@@ -56,30 +56,32 @@ layout(location = 0) out vec4 out_lit;
 // runs this N/M² times per texel). Branch-free cascade choice (the number of splits
 // nearer than the point), no dynamic indexing of arrays (selects), and no return inside
 // the march's loop: lavapipe pays for divergent loops, early returns and spilled arrays.
+// The cascades are orthographic (render/shadow_cascades.cpp): clip w is 1 at every point, so
+// the march keeps xyz only and never divides.
 struct RayCascades {
-    vec4 base0, base1, base2, base3;  // cascade c's light clip position at t = 0
-    vec4 step0, step1, step2, step3;  // … and its change per metre along the ray
+    vec3 base0, base1, base2, base3;  // cascade c's light clip position at t = 0
+    vec3 step0, step1, step2, step3;  // … and its change per metre along the ray
     float depth_at0, depth_per_t;     // view depth along eye 0's axis: depth_at0 + t · depth_per_t
     vec4 bias;                        // per cascade: the depth bias in light-clip units
     vec4 used;                        // 1 for the `count` cascades that exist
     int set, count;
 };
 
-vec4 pick(vec4 v0, vec4 v1, vec4 v2, vec4 v3, int c) { return c == 0 ? v0 : c == 1 ? v1 : c == 2 ? v2 : v3; }
+vec3 pick(vec3 v0, vec3 v1, vec3 v2, vec3 v3, int c) { return c == 0 ? v0 : c == 1 ? v1 : c == 2 ? v2 : v3; }
 
 RayCascades ray_cascades(ViewRay ray, int set, int count) {
     RayCascades r;
     vec4 o = vec4(ray.origin, 1.0), d = vec4(ray.direction, 0.0);
     int first = set * count;
     // Unused cascades (c >= count) are never tapped; their matrices are read in range.
-    r.base0 = frame.shadows.cascades[min(first + 0, 7)] * o;
-    r.step0 = frame.shadows.cascades[min(first + 0, 7)] * d;
-    r.base1 = frame.shadows.cascades[min(first + 1, 7)] * o;
-    r.step1 = frame.shadows.cascades[min(first + 1, 7)] * d;
-    r.base2 = frame.shadows.cascades[min(first + 2, 7)] * o;
-    r.step2 = frame.shadows.cascades[min(first + 2, 7)] * d;
-    r.base3 = frame.shadows.cascades[min(first + 3, 7)] * o;
-    r.step3 = frame.shadows.cascades[min(first + 3, 7)] * d;
+    r.base0 = (frame.shadows.cascades[min(first + 0, 7)] * o).xyz;
+    r.step0 = (frame.shadows.cascades[min(first + 0, 7)] * d).xyz;
+    r.base1 = (frame.shadows.cascades[min(first + 1, 7)] * o).xyz;
+    r.step1 = (frame.shadows.cascades[min(first + 1, 7)] * d).xyz;
+    r.base2 = (frame.shadows.cascades[min(first + 2, 7)] * o).xyz;
+    r.step2 = (frame.shadows.cascades[min(first + 2, 7)] * d).xyz;
+    r.base3 = (frame.shadows.cascades[min(first + 3, 7)] * o).xyz;
+    r.step3 = (frame.shadows.cascades[min(first + 3, 7)] * d).xyz;
     r.depth_at0 = -(frame.eyes[0].view * o).z;
     r.depth_per_t = -(frame.eyes[0].view * d).z;
     r.bias = frame.shadows.filtering.x * frame.shadows.texel[set] * frame.shadows.depth_per_metre[set];
@@ -94,8 +96,7 @@ float sun_visibility(RayCascades r, float t) {
     // 1 for each of the `count` cascades that ends before the point (unused split_far masked).
     int c = int(dot(step(frame.shadows.split_far, vec4(view_depth)) * r.used, vec4(1.0)) + 0.5);
     if (c >= r.count) return 1.0;
-    vec4 clip = pick(r.base0, r.base1, r.base2, r.base3, c) + t * pick(r.step0, r.step1, r.step2, r.step3, c);
-    vec3 ndc = clip.xyz / clip.w;
+    vec3 ndc = pick(r.base0, r.base1, r.base2, r.base3, c) + t * pick(r.step0, r.step1, r.step2, r.step3, c);
     vec2 uv = ndc.xy * 0.5 + 0.5;
     bool inside = all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0))) && ndc.z <= 1.0;
     float bias = dot(r.bias, vec4(equal(ivec4(0, 1, 2, 3), ivec4(c))));
