@@ -491,9 +491,7 @@ double render_work_ms(const SettingMeasurement& m) {
     return sum;
 }
 
-}  // namespace
-
-namespace {
+// Plot series: " 1/D" for a fraction of the render size.
 std::string size_suffix(int divisor) { return divisor == 1 ? "" : " 1/" + std::to_string(divisor); }
 std::string series_over_n(int block, int divisor) {
     return "interleaved M " + std::to_string(block) + size_suffix(divisor) + " (N varies)";
