@@ -26,30 +26,60 @@ std::vector<size_t> pareto_front(const std::vector<TradePoint>& points) {
     return front;
 }
 
-std::optional<size_t> pareto_knee(const std::vector<TradePoint>& points) {
+namespace {
+
+struct BelowChord {
+    size_t index;
+    double below;  // the normalised distance below the chord, ∝ 1 − x − y
+};
+
+// Every front point's distance below the chord from the cheapest end to the most accurate
+// one, cheapest first; empty with fewer than three front points or no error to trade.
+std::vector<BelowChord> below_chord(const std::vector<TradePoint>& points) {
     const std::vector<size_t> front = pareto_front(points);
-    if (front.size() < 3) return std::nullopt;
+    if (front.size() < 3) return {};
     double least_positive = std::numeric_limits<double>::infinity();
     for (size_t i : front)
         if (points[i].error > 0.0) least_positive = std::min(least_positive, points[i].error);
-    if (!std::isfinite(least_positive)) return std::nullopt;  // every error 0: nothing to trade
+    if (!std::isfinite(least_positive)) return {};  // every error 0: nothing to trade
     auto log_error = [&](size_t i) { return std::log(std::max(points[i].error, least_positive / 10.0)); };
     const double x0 = std::log(points[front.front()].cost), x1 = std::log(points[front.back()].cost);
     const double y0 = log_error(front.front()), y1 = log_error(front.back());
     // Along the front cost rises and error falls: x from 0 (cheapest) to 1, y from 1 (its
     // error) to 0. The chord is x + y = 1; a point's distance below it is ∝ 1 − x − y.
-    std::optional<size_t> knee;
-    double farthest = 1e-9;  // a straight front (within rounding) has no knee
+    std::vector<BelowChord> out;
     for (size_t i : front) {
         const double x = (std::log(points[i].cost) - x0) / (x1 - x0);
         const double y = (log_error(i) - y1) / (y0 - y1);
-        const double below = 1.0 - x - y;
-        if (below > farthest) {
-            farthest = below;
-            knee = i;
-        }
+        out.push_back({i, 1.0 - x - y});
     }
+    return out;
+}
+
+}  // namespace
+
+std::optional<size_t> pareto_knee(const std::vector<TradePoint>& points) {
+    std::optional<size_t> knee;
+    double farthest = 1e-9;  // a straight front (within rounding) has no knee
+    for (const BelowChord& p : below_chord(points))
+        if (p.below > farthest) {
+            farthest = p.below;
+            knee = p.index;
+        }
     return knee;
+}
+
+std::vector<size_t> pareto_bend(const std::vector<TradePoint>& points, double share) {
+    const std::vector<BelowChord> distances = below_chord(points);
+    const std::optional<size_t> knee = pareto_knee(points);
+    if (!knee) return {};
+    double farthest = 0.0;
+    for (const BelowChord& p : distances)
+        if (p.index == *knee) farthest = p.below;
+    std::vector<size_t> bend;
+    for (const BelowChord& p : distances)
+        if (p.below >= share * farthest) bend.push_back(p.index);
+    return bend;
 }
 
 }  // namespace parallax

@@ -27,4 +27,10 @@ std::vector<size_t> pareto_front(const std::vector<TradePoint>& points);
 // place on the axis).
 std::optional<size_t> pareto_knee(const std::vector<TradePoint>& points);
 
+// The front's points whose distance below that chord is at least `share` of the knee's,
+// cheapest first (the knee among them); empty where there is no knee. A front with a flat
+// bend has several, and measurement noise moves the knee among them: a budget judged at
+// the knee should be read against all of them.
+std::vector<size_t> pareto_bend(const std::vector<TradePoint>& points, double share = 0.8);
+
 }  // namespace parallax

@@ -188,12 +188,20 @@ nlohmann::json knee_json(const TradeoffResult& r) {
     if (!knee) return nullptr;
     nlohmann::json front = nlohmann::json::array();
     for (size_t i : pareto_front(points)) front.push_back(r.settings[i].setting.label);
-    const SettingMeasurement& m = r.settings[*knee];
-    return {{"rule", "Kneedle on the Pareto front of (log cost_ms, log rmse), each normalised over the front"},
+    auto setting = [&](const SettingMeasurement& m) {
+        return nlohmann::json{
             {"label", m.setting.label}, {"cost_ms", m.cost_ms}, {"rmse", m.error.rmse},
             {"render_work_ms", m.render_work_ms},
-            {"cost_over_render_work", m.render_work_ms > 0.0 ? nlohmann::json(m.cost_ms / m.render_work_ms) : nlohmann::json(nullptr)},
-            {"front", front}};
+            {"cost_over_render_work", m.render_work_ms > 0.0 ? nlohmann::json(m.cost_ms / m.render_work_ms) : nlohmann::json(nullptr)}};
+    };
+    // The settings as far below the chord as 80 % of the knee's: where noise may move it.
+    nlohmann::json bend = nlohmann::json::array();
+    for (size_t i : pareto_bend(points)) bend.push_back(setting(r.settings[i]));
+    nlohmann::json j = setting(r.settings[*knee]);
+    j["rule"] = "Kneedle on the Pareto front of (log cost_ms, log rmse), each normalised over the front";
+    j["front"] = front;
+    j["near_bend"] = bend;
+    return j;
 }
 
 nlohmann::json report_json(const TradeoffResult& r, TradeoffKnob knob, const nlohmann::json& run) {

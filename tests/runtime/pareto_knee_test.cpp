@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -49,6 +50,20 @@ TEST(ParetoKnee, NeedsThreeFrontPointsAndAnErrorToTrade) {
     EXPECT_FALSE(pareto_knee({{1, 1.0}, {2, 0.5}, {4, 0.25}, {8, 0.125}}).has_value());
     // An exact setting on the front (error 0) is still a place on the axis.
     EXPECT_EQ(*pareto_knee({{1, 1.0}, {2, 0.01}, {4, 0.005}, {8, 0.0}}), 1u);
+}
+
+TEST(ParetoBend, ListsTheSettingsAsFarBelowTheChordAsTheKnee) {
+    // Cost 4 and 5 sit at the same distance below the chord (0.436 of the normalised axes):
+    // either could be the knee; the bend names both, cheapest first, and nothing else.
+    const std::vector<TradePoint> flat{{64, 0.05}, {5, 0.085}, {1, 1.0}, {4, 0.1}};
+    const std::vector<size_t> bend = pareto_bend(flat);
+    EXPECT_EQ(bend, (std::vector<size_t>{3, 1}));
+    ASSERT_TRUE(pareto_knee(flat).has_value());
+    EXPECT_NE(std::find(bend.begin(), bend.end(), *pareto_knee(flat)), bend.end());
+    // A sharp bend: the knee alone (cost 16 is 0.60 and cost 4 0.67 of its distance).
+    const std::vector<TradePoint> sharp{{64, 0.045}, {1, 0.8}, {8, 0.1}, {2, 0.4}, {4, 0.2}, {16, 0.08}, {32, 0.06}};
+    EXPECT_EQ(pareto_bend(sharp), (std::vector<size_t>{2}));
+    EXPECT_TRUE(pareto_bend({{1, 0.5}, {2, 0.1}}).empty());
 }
 
 }  // namespace
