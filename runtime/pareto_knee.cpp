@@ -56,29 +56,29 @@ std::vector<BelowChord> below_chord(const std::vector<TradePoint>& points) {
     return out;
 }
 
+// The knee among the distances: the farthest below the chord; none where no point is (a
+// straight front, within rounding).
+std::optional<BelowChord> farthest_below(const std::vector<BelowChord>& distances) {
+    std::optional<BelowChord> knee;
+    for (const BelowChord& p : distances)
+        if (p.below > (knee ? knee->below : 1e-9)) knee = p;
+    return knee;
+}
+
 }  // namespace
 
 std::optional<size_t> pareto_knee(const std::vector<TradePoint>& points) {
-    std::optional<size_t> knee;
-    double farthest = 1e-9;  // a straight front (within rounding) has no knee
-    for (const BelowChord& p : below_chord(points))
-        if (p.below > farthest) {
-            farthest = p.below;
-            knee = p.index;
-        }
-    return knee;
+    const std::optional<BelowChord> knee = farthest_below(below_chord(points));
+    return knee ? std::optional<size_t>(knee->index) : std::nullopt;
 }
 
 std::vector<size_t> pareto_bend(const std::vector<TradePoint>& points, double share) {
     const std::vector<BelowChord> distances = below_chord(points);
-    const std::optional<size_t> knee = pareto_knee(points);
-    if (!knee) return {};
-    double farthest = 0.0;
-    for (const BelowChord& p : distances)
-        if (p.index == *knee) farthest = p.below;
+    const std::optional<BelowChord> knee = farthest_below(distances);
     std::vector<size_t> bend;
+    if (!knee) return bend;
     for (const BelowChord& p : distances)
-        if (p.below >= share * farthest) bend.push_back(p.index);
+        if (p.below >= share * knee->below) bend.push_back(p.index);
     return bend;
 }
 
