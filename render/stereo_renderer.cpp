@@ -564,14 +564,14 @@ void StereoRenderer::add_shafts_passes(const Scene& scene) {
         config.block = shafts.block;
         config.divisor = shafts.divisor;
         config.far_m = medium.far_m;
-        config.format = kShaftsFormat;
-        config.depth_in_z = true;
-        config.ratio = true;
+        config.texels = BlockSumTexels::Shafts;
+        config.format = kShaftsSumFormat;
         config.input = kShaftsMarchImage;
         config.output = "shafts_sum_x";
         shafts_sum_x_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_x", config, BlockSumPass::Axis::X);
         config.input = config.output;
         config.output = kShaftsLightImage;
+        config.format = kShaftsLightFormat;
         shafts_sum_y_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_y", config, BlockSumPass::Axis::Y);
     }
     shafts_apply_ = std::make_unique<ShaftsApplyPass>(ctx_, *frame_, scene, tone_map_input_, medium, shafts);

@@ -42,9 +42,10 @@ layout(push_constant) uniform Params {
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray depth;
 layout(set = 0, binding = 2) uniform sampler2DArray shadow_map;  // one depth layer per cascade
-// (Σ V ∫ e^{−σ_t l} dl in metres, weight 1, the view depth of the texel's representative pixel,
-// which the block sum and the upsampling compare instead of fetching the depth again, 0)
-layout(location = 0) out vec4 out_lit;
+// Packed (shafts.glsl pack_estimate): Σ V ∫ e^{−σ_t l} dl in metres (weight 1), and the view
+// depth of the texel's representative pixel, which the block sum and the upsampling compare
+// instead of fetching the depth again.
+layout(location = 0) out uint out_lit;
 
 // The sun's visibility along one view ray, at distance t from its origin: one nearest tap
 // of the cascade that serves the point's view depth (along eye 0's axis, as the forward
@@ -147,5 +148,5 @@ void main() {
         lit += sun_visibility(cascades, (float(k) + at) * dl) * transmittance;
         transmittance *= decay;
     }
-    out_lit = vec4(min(lit, kMaxRadiance), 1.0, linear_depth(eye, z, params.far_m), 0.0);
+    out_lit = pack_estimate(min(lit, kMaxRadiance), linear_depth(eye, z, params.far_m));
 }

@@ -49,6 +49,22 @@ bool same_surface(float depth_a, float depth_b, float fraction) {
     return abs(depth_a - depth_b) <= fraction * max(depth_a, depth_b);
 }
 
+// The light shafts' estimates travel packed (render/passes/shafts_pass.hpp
+// kShaftsLightFormat): the estimate (x) and its representative pixel's view depth (y) as
+// the two halves of one 32-bit texel, so the merge reads four corners' both by one gather
+// of 4 bytes a texel (two gathers of an RGBA16F image cost lavapipe more). Half floats are
+// what an RGBA16F image would hold, so packing changes no value.
+uint pack_estimate(float value, float depth) { return packHalf2x16(vec2(value, depth)); }
+vec2 unpack_estimate(uint texel) { return unpackHalf2x16(texel); }
+
+// The block sum's window along one axis (block_sum.frag, shafts_sum_x.frag, shafts_sum_y.frag):
+// the M texels around `at`, shifted to stay inside the rendered span, so it holds each
+// residue mod M exactly once (as a fixed block would, without the blocks' seams).
+ivec2 block_window(int at, int span, int block) {
+    int start = clamp(at - (block - 1) / 2, 0, max(span - block, 0));
+    return ivec2(start, min(start + block, span));
+}
+
 // x / y of a (value · weight, weight) texel of an interleaved estimate at 1/D size,
 // upsampled to a render pixel depth-aware: the bilinear weights of the four nearest texels,
 // each only if its representative pixel sees this pixel's surface, else the texel of the
@@ -105,17 +121,15 @@ float upsampled_estimate_at(sampler2DArray estimates, sampler2DArray depth, vec2
     }
     return depth_aware_blend(values, depths, c.weights, pixel_depth, same_fraction);
 }
-// Estimates that carry the estimate itself in x (weight 1 in y: the march's own texels, or
-// the block sum's ratio, render/passes/block_sum_pass.hpp BlockSumConfig::ratio) and their
-// representative pixel's view depth in z: the light shafts' images. Two gathers read the
-// four corners' values and depths, one fetch each (`texel_scale`: 1 / the image's size).
+// The light shafts' packed estimates (pack_estimate) upsampled: one gather reads the four
+// corners' values and depths (`texel_scale`: 1 / the image's size).
 // The gather's 2×2 footprint stays inside the rendered part: where the per-texel reads
 // would clamp a corner onto its neighbour (before the first texel centre, past the last,
 // or an image one texel wide), that neighbour takes the axis's whole weight and the
 // footprint's other texel is left out (it may lie beyond the rendered part, undefined at a
 // render scale below 1), so the result is the per-texel blend's.
-float upsampled_gathered_estimate_at(sampler2DArray estimates, vec2 texel_scale, vec2 at, float pixel_depth, uint eye,
-                                     int divisor, ivec2 extent, float same_fraction) {
+float upsampled_packed_estimate_at(usampler2DArray estimates, vec2 texel_scale, vec2 at, float pixel_depth, uint eye,
+                                   int divisor, ivec2 extent, float same_fraction) {
     vec2 f = (at - 0.5 - float(divisor / 2)) / float(divisor);
     ivec2 base = ivec2(floor(f));
     vec2 w = f - vec2(base);
@@ -130,8 +144,11 @@ float upsampled_gathered_estimate_at(sampler2DArray estimates, vec2 texel_scale,
     vec3 uv = vec3((vec2(base) + 1.0) * texel_scale, float(eye));
     // textureGather's order is (i0, j1), (i1, j1), (i1, j0), (i0, j0); corner i is at
     // base + (i & 1, i >> 1).
-    vec4 values = textureGather(estimates, uv, 0).wzxy;
-    vec4 depths = textureGather(estimates, uv, 2).wzxy;
+    uvec4 texels = textureGather(estimates, uv, 0).wzxy;
+    vec2 c0 = unpack_estimate(texels.x), c1 = unpack_estimate(texels.y);
+    vec2 c2 = unpack_estimate(texels.z), c3 = unpack_estimate(texels.w);
+    vec4 values = vec4(c0.x, c1.x, c2.x, c3.x);
+    vec4 depths = vec4(c0.y, c1.y, c2.y, c3.y);
     bvec4 left_out = bvec4(second_only.x || second_only.y, first_only.x || second_only.y,
                            second_only.x || first_only.y, first_only.x || first_only.y);
     values = mix(values, vec4(0.0), left_out);

@@ -11,10 +11,10 @@
 // forward pass already clamped the surface (sanitize_radiance), so no Inf meets a zero
 // extinction. The extinction is exact per render pixel (s from its own depth), and so is the
 // phase: Henyey–Greenstein with g for this pixel's own direction against the sunlight.
-// T_lit = x of the march's lit-transmittance image (shafts.frag; after the block sum, the
-// full estimate, divided by its weight there), at 1/D size upsampled depth-aware by two
-// gathers (shafts.glsl upsampled_gathered_estimate_at), so no light leaks across a
-// silhouette from the surface behind or in front.
+// T_lit = the estimate in the march's packed lit-transmittance image (shafts.frag; after the
+// block sum, the full estimate, shafts_sum_y.frag), at 1/D size upsampled depth-aware by one
+// gather (shafts.glsl upsampled_packed_estimate_at), so no light leaks across a silhouette
+// from the surface behind or in front.
 #include "frame.glsl"
 #include "tonemap.glsl"
 #include "shafts.glsl"
@@ -41,7 +41,7 @@ layout(push_constant) uniform Params {
     vec4 field_from_inset[2];  // kInset: uv_field = uv_inset · xy + zw, per eye
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray depth;  // this pass's pixels' (the inset's with kInset)
-layout(set = 0, binding = 2) uniform sampler2DArray lit_transmittance;  // (Σ, weight, representative view depth)
+layout(set = 0, binding = 2) uniform usampler2DArray lit_transmittance;  // packed (estimate, representative view depth)
 layout(location = 0) in vec3 in_to_near;  // shafts_apply.vert: eye → near-plane point
 layout(location = 1) flat in float in_near_depth;
 layout(location = 2) flat in vec3 in_light_travel;
@@ -71,8 +71,8 @@ void main() {
     }
     float phase = henyey_greenstein(dot(in_light_travel, -direction), params.g);
     float lit = !kInset && kDivisor == 1
-        ? estimate_of(lit_transmittance, pixel, eye)
-        : upsampled_gathered_estimate_at(lit_transmittance, in_lit_texel_scale, at, pixel_depth, eye, kDivisor,
-                                         ivec2(params.extent), params.same_fraction);
+        ? unpack_estimate(texelFetch(lit_transmittance, ivec3(pixel, eye), 0).r).x
+        : upsampled_packed_estimate_at(lit_transmittance, in_lit_texel_scale, at, pixel_depth, eye, kDivisor,
+                                       ivec2(params.extent), params.same_fraction);
     out_color = vec4(sanitize_radiance(in_scattering * phase * lit), exp(-params.sigma_t * distance));
 }

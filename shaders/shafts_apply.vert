@@ -31,7 +31,7 @@ layout(push_constant) uniform Params {
     vec4 field_from_inset[2];
 } params;
 
-layout(set = 0, binding = 2) uniform sampler2DArray lit_transmittance;  // only its size is read here
+layout(set = 0, binding = 2) uniform usampler2DArray lit_transmittance;  // only its size is read here
 
 layout(location = 0) in vec2 in_corner;
 layout(location = 0) out vec3 out_to_near;          // eye → this pixel's near-plane point, world metres

@@ -3,6 +3,8 @@
 #include <cstring>
 
 #include "shaders/block_sum.frag.spv.h"
+#include "shaders/shafts_sum_x.frag.spv.h"
+#include "shaders/shafts_sum_y.frag.spv.h"
 
 namespace parallax {
 namespace {
@@ -17,16 +19,21 @@ struct BlockSumPush {
     uint32_t extent[2];
 };
 
+std::span<const uint32_t> block_sum_shader(BlockSumTexels texels, BlockSumPass::Axis axis) {
+    if (texels == BlockSumTexels::ValueWeight) return block_sum_frag_spv;
+    return axis == BlockSumPass::Axis::X ? std::span<const uint32_t>(shafts_sum_x_frag_spv)
+                                         : std::span<const uint32_t>(shafts_sum_y_frag_spv);
+}
+
 }  // namespace
 
 BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string name,
                            const BlockSumConfig& config, Axis axis)
-    : FullscreenPass(ctx, frame, block_sum_frag_spv,
+    : FullscreenPass(ctx, frame, block_sum_shader(config.texels, axis),
                      FullscreenConfig{{FullscreenInput{config.input, VK_NULL_HANDLE, true},
                                        FullscreenInput{config.depth, VK_NULL_HANDLE, true}},
                                       sizeof(BlockSumPush),
-                                      {uint32_t(config.block), axis == Axis::Y ? 1u : 0u, uint32_t(config.divisor),
-                                       config.depth_in_z ? 1u : 0u, config.ratio ? 1u : 0u},
+                                      {uint32_t(config.block), axis == Axis::Y ? 1u : 0u, uint32_t(config.divisor)},
                                       {}}),
       name_(std::move(name)),
       config_(config) {}

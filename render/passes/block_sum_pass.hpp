@@ -26,19 +26,26 @@ constexpr uint32_t pattern_constant(ShaftsPattern pattern) {
     return 2;
 }
 
+// What the texels hold, which picks the shaders.
+enum class BlockSumTexels {
+    // (value · weight, weight[, more channels summed alike]), the silhouettes found in
+    // `depth` (ambient obscurance; shaders/block_sum.frag on both axes).
+    ValueWeight,
+    // The light shafts' packed estimates (render/passes/shafts_pass.hpp kShaftsLightFormat),
+    // the silhouettes found by the depths they carry: X reads them and writes (Σ, weight,
+    // depth) as kShaftsSumFormat, Y writes the estimate packed again (shaders/shafts_sum_x.frag,
+    // shaders/shafts_sum_y.frag). `depth` is bound, not read.
+    Shafts,
+};
+
 struct BlockSumConfig {
     std::string input, output;
     int block = 4;    // M
     int divisor = 1;  // the images are 1/divisor of the render size per axis
     float far_m = 100.0f;  // depths beyond (and the sky) count as this far
-    VkFormat format = VK_FORMAT_R16G16_SFLOAT;  // (value, weight)
+    VkFormat format = VK_FORMAT_R16G16_SFLOAT;  // the output's: (value, weight)
     std::string depth = "depth";  // the render-size depth the silhouettes are found in
-    // The texels carry their representative pixel's view depth in z (the light shafts'):
-    // silhouettes are found there, not in `depth` (still bound, not read).
-    bool depth_in_z = false;
-    // The Y pass writes the estimate itself, Σ value / Σ weight, and weight 1 (the light
-    // shafts': their merge gathers x alone; shaders/shafts.glsl upsampled_gathered_estimate_at).
-    bool ratio = false;
+    BlockSumTexels texels = BlockSumTexels::ValueWeight;
 };
 
 class BlockSumPass final : public FullscreenPass {

@@ -76,7 +76,7 @@ PassIO ShaftsPass::declare() const {
     PassIO io;
     io.sampled = {"depth"};
     if (cascades_) io.sampled.push_back(kShadowMapImage);
-    GraphImageDesc desc{kShaftsFormat, SizeClass::Render, 2};
+    GraphImageDesc desc{kShaftsLightFormat, SizeClass::Render, 2};
     desc.divisor = uint32_t(shafts_.divisor);
     io.color.push_back({output_, desc, std::nullopt});  // every rendered texel is written
     return io;

@@ -2,11 +2,11 @@
 // Light shafts (section 4.5 of the algorithms digest; docs/rendering.md, "Light shafts"):
 // single scattering of the sun in the scene's homogeneous medium, on both eyes, added to
 // the HDR image before anything of the chain reads it. Only with a "medium" in the scene.
-//   shafts        depth + shadow_map -> shafts_march (1/D size, RG16F): the march's lit
+//   shafts        depth + shadow_map -> shafts_march (1/D size, packed): the march's lit
 //                 transmittance Σ V ∫ e^{−σ_t l} dl, each texel at its pattern's offsets
 //                 (shaders/shafts.frag)
-//   shafts_sum_x, shafts_sum_y (block_sum_pass.hpp; interleaved with M > 1 only):
-//                 the depth-aware M×M block sum -> shafts_light
+//   shafts_sum_x, shafts_sum_y (block_sum_pass.hpp, BlockSumTexels::Shafts; interleaved
+//                 with M > 1 only): the depth-aware M×M block sum -> shafts_light (packed)
 //   shafts_apply  depth + shafts_light -> hdr_color, drawn onto it (render size):
 //                 e^{−σ_t s}·L + σ_s·E·p(θ)·T_lit by the blend, T_lit upsampled depth-aware
 //                 (shaders/shafts_apply.frag)
@@ -27,9 +27,13 @@ namespace parallax {
 
 constexpr const char* kShaftsMarchImage = "shafts_march";
 constexpr const char* kShaftsLightImage = "shafts_light";  // after the block sum
-// The march's images: (lit transmittance in metres, weight, the representative pixel's view
-// depth, 0), block_sum.frag's (value, weight) with the depth kept (BlockSumConfig::depth_in_z).
-constexpr VkFormat kShaftsFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// The march's image and the block sum's result: the lit transmittance in metres (weight 1)
+// and the representative pixel's view depth, two half floats packed in one 32-bit texel
+// (shaders/shafts.glsl pack_estimate), so the render-size merge reads four texels' both by
+// one gather of 4 bytes a texel.
+constexpr VkFormat kShaftsLightFormat = VK_FORMAT_R32_UINT;
+// Between the block sum's two axes: (Σ estimate, Σ weight, the centre's view depth, 0).
+constexpr VkFormat kShaftsSumFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 // The light that scatters: the shadowed directional light (the cascades' light), else
 // the first directional light; nullopt: nothing scatters (the medium only extinguishes).
