@@ -528,15 +528,22 @@ void StereoRenderer::add_ao_passes(const Scene& scene) {
         config.block = ao.block;
         config.divisor = ao.divisor;
         config.far_m = kAoFarM;
-        config.format = kAoFormat;
+        // Below full size the texels are packed with their depth (the upsample's one gather);
+        // at full size forward reads the Y pass's (A, weight) itself. Bleeding runs at full size only.
+        const bool packed = ao.divisor > 1;
+        config.texels = packed ? BlockSumTexels::Packed : BlockSumTexels::ValueWeight;
+        config.format = packed ? kAoPackedFormat : kAoFormat;
         config.depth = kAoDepthImage;
         const auto add_sum = [&](const std::string& prefix, const std::string& input, const std::string& output,
                                  std::unique_ptr<BlockSumPass>& x, std::unique_ptr<BlockSumPass>& y) {
             config.input = input;
             config.output = prefix + "_sum_x";
+            const VkFormat output_format = config.format;
+            if (packed) config.format = kPackedSumFormat;
             x = std::make_unique<BlockSumPass>(ctx_, *frame_, config.output, config, BlockSumPass::Axis::X);
             config.input = config.output;
             config.output = output;
+            config.format = output_format;
             y = std::make_unique<BlockSumPass>(ctx_, *frame_, prefix + "_sum_y", config, BlockSumPass::Axis::Y);
         };
         add_sum("ao", kAoSamplesImage, ao_sum_output(ao), ao_sum_x_, ao_sum_y_);
@@ -564,8 +571,8 @@ void StereoRenderer::add_shafts_passes(const Scene& scene) {
         config.block = shafts.block;
         config.divisor = shafts.divisor;
         config.far_m = medium.far_m;
-        config.texels = BlockSumTexels::Shafts;
-        config.format = kShaftsSumFormat;
+        config.texels = BlockSumTexels::Packed;
+        config.format = kPackedSumFormat;
         config.input = kShaftsMarchImage;
         config.output = "shafts_sum_x";
         shafts_sum_x_ = std::make_unique<BlockSumPass>(ctx_, *frame_, "shafts_sum_x", config, BlockSumPass::Axis::X);

@@ -55,7 +55,16 @@ layout(push_constant) uniform Params {
     uvec2 render_extent;
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray depth;
+#ifdef AO_PACKED
+// Below full size: packed with the representative pixel's view depth for the block sum and
+// the upsample (shafts.glsl pack_estimate; the depth clamped to half-float range, beyond
+// which everything counts as one far surface).
+layout(location = 0) out uint out_packed;
+void write_accessibility(float a, float view_depth) { out_packed = pack_estimate(a, min(view_depth, kPackedFarM)); }
+#else
 layout(location = 0) out vec2 out_accessibility;
+void write_accessibility(float a, float view_depth) { out_accessibility = vec2(a, 1.0); }
+#endif
 #ifdef AO_BLEEDING
 layout(set = 0, binding = 2) uniform sampler2DArray history;  // previous frame: (rgb, view depth)
 layout(location = 1) out vec4 out_bleeding;
@@ -176,7 +185,7 @@ void main() {
     out_bleeding = vec4(0.0);
 #endif
     if (!(view_depth < params.far_m)) {  // the sky (and NaN): nothing to occlude
-        out_accessibility = vec2(1.0, 1.0);
+        write_accessibility(1.0, view_depth);
         return;
     }
     vec3 to_eye = normalize(frame.eyes[eye].position.xyz - x);
@@ -228,7 +237,7 @@ void main() {
             sum += mu(marched_distance(eye, x, w, bias));
         }
     }
-    out_accessibility = vec2(sum / float(per_texel), 1.0);
+    write_accessibility(sum / float(per_texel), view_depth);
 #ifdef AO_BLEEDING
     out_bleeding = min(bled / float(per_texel), vec4(65504.0));
 #endif

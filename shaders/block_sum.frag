@@ -4,7 +4,7 @@
 // The interleaved-sampling block sum (section 4.5 of the algorithms digest;
 // render/passes/block_sum_pass.hpp), one axis per pass (separable: 2M taps, not M²).
 // Input texels hold (x: an estimate times its weight, y: the weight: ambient obscurance's;
-// the light shafts' packed texels have their own, shafts_sum_x.frag and shafts_sum_y.frag);
+// the light shafts' packed texels have their own, packed_sum_x.frag and packed_sum_y.frag);
 // the output holds the same sums over a window of M texels along
 // the axis. All four channels are summed alike (an RGBA image — ambient obscurance's colour
 // bleeding — gets the same texels as the (value, weight) image of the same effect, so that

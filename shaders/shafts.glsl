@@ -49,15 +49,18 @@ bool same_surface(float depth_a, float depth_b, float fraction) {
     return abs(depth_a - depth_b) <= fraction * max(depth_a, depth_b);
 }
 
-// The light shafts' estimates travel packed (render/passes/shafts_pass.hpp
-// kShaftsLightFormat): the estimate (x) and its representative pixel's view depth (y) as
-// the two halves of one 32-bit texel, so the merge reads four corners' both by one gather
-// of 4 bytes a texel (two gathers of an RGBA16F image cost lavapipe more). Half floats are
-// what an RGBA16F image would hold, so packing changes no value.
+// The interleaved estimates below full size travel packed (render/passes/shafts_pass.hpp
+// kShaftsLightFormat, ao_pass.hpp kAoPackedFormat): the estimate (x) and its representative
+// pixel's view depth (y) as the two halves of one 32-bit texel, so an upsample reads four
+// corners' both by one gather of 4 bytes a texel (two gathers of an RGBA16F image, or four
+// estimates and four render-size depths, cost lavapipe more). Half floats hold a view depth
+// to 1 part in 2048, far inside the 10 % same-surface test, up to 65504 m (ambient
+// obscurance clamps its far distance there).
+const float kPackedFarM = 65504.0;  // the largest half float
 uint pack_estimate(float value, float depth) { return packHalf2x16(vec2(value, depth)); }
 vec2 unpack_estimate(uint texel) { return unpackHalf2x16(texel); }
 
-// The block sum's window along one axis (block_sum.frag, shafts_sum_x.frag, shafts_sum_y.frag):
+// The block sum's window along one axis (block_sum.frag, packed_sum_x.frag, packed_sum_y.frag):
 // the M texels around `at`, shifted to stay inside the rendered span, so it holds each
 // residue mod M exactly once (as a fixed block would, without the blocks' seams).
 ivec2 block_window(int at, int span, int block) {
@@ -65,31 +68,8 @@ ivec2 block_window(int at, int span, int block) {
     return ivec2(start, min(start + block, span));
 }
 
-// x / y of a (value · weight, weight) texel of an interleaved estimate at 1/D size,
-// upsampled to a render pixel depth-aware: the bilinear weights of the four nearest texels,
-// each only if its representative pixel sees this pixel's surface, else the texel of the
-// nearest depth alone, so nothing leaks across a silhouette from the surface behind or in
-// front. `extent`: the rendered part of the estimate's image.
+// x / y of a (value · weight, weight) pair (0 without weight).
 float ratio_of(vec2 v) { return v.y > 0.0 ? v.x / v.y : 0.0; }
-float estimate_of(sampler2DArray estimates, ivec2 texel, uint eye) {
-    return ratio_of(texelFetch(estimates, ivec3(texel, eye), 0).xy);
-}
-// The four texels around `at` (a position in render pixels: pixel + ½ at a pixel's centre,
-// between pixels for a foveated inset's), for which every divisor, 1 included,
-// interpolates: the first's texel and the bilinear weights (corner i at base + (i & 1, i >> 1)).
-struct Corners {
-    ivec2 base;
-    vec4 weights;
-};
-Corners corners_at(vec2 at, int divisor) {
-    vec2 f = (at - 0.5 - float(divisor / 2)) / float(divisor);
-    Corners c;
-    c.base = ivec2(floor(f));
-    vec2 w = f - vec2(c.base);
-    c.weights = vec4((1.0 - w.x) * (1.0 - w.y), w.x * (1.0 - w.y), (1.0 - w.x) * w.y, w.x * w.y);
-    return c;
-}
-ivec2 corner_texel(Corners c, int i, ivec2 last_texel) { return clamp(c.base + ivec2(i & 1, i >> 1), ivec2(0), last_texel); }
 // The depth-aware blend of four estimates whose representative view depths are `depths`.
 float depth_aware_blend(vec4 values, vec4 depths, vec4 weights, float pixel_depth, float same_fraction) {
     float sum = 0.0;
@@ -109,20 +89,13 @@ float depth_aware_blend(vec4 values, vec4 depths, vec4 weights, float pixel_dept
     }
     return total > 1e-6 ? sum / total : nearest;
 }
-// The representative depths from the render-size depth image (ambient obscurance's estimates).
-float upsampled_estimate_at(sampler2DArray estimates, sampler2DArray depth, vec2 at, float pixel_depth, uint eye,
-                            int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
-    Corners c = corners_at(at, divisor);
-    vec4 values, depths;
-    for (int i = 0; i < 4; ++i) {
-        ivec2 texel = corner_texel(c, i, extent - 1);
-        depths[i] = linear_depth(eye, texelFetch(depth, ivec3(fraction_pixel(texel, divisor, render_extent - 1), eye), 0).r, far_m);
-        values[i] = estimate_of(estimates, texel, eye);
-    }
-    return depth_aware_blend(values, depths, c.weights, pixel_depth, same_fraction);
-}
-// The light shafts' packed estimates (pack_estimate) upsampled: one gather reads the four
-// corners' values and depths (`texel_scale`: 1 / the image's size).
+// Packed estimates (pack_estimate; the light shafts', ambient obscurance's below full size)
+// upsampled depth-aware to a render pixel: the bilinear weights of the four nearest texels,
+// each only if its representative pixel sees this pixel's surface, else the texel of the
+// nearest depth alone, so nothing leaks across a silhouette from the surface behind or in
+// front. `at`: a position in render pixels (pixel + ½ at a pixel's centre, between pixels
+// for a foveated inset's); `extent`: the rendered part of the estimates' image. One gather
+// reads the four corners' values and depths (`texel_scale`: 1 / the image's size).
 // The gather's 2×2 footprint stays inside the rendered part: where the per-texel reads
 // would clamp a corner onto its neighbour (before the first texel centre, past the last,
 // or an image one texel wide), that neighbour takes the axis's whole weight and the
@@ -154,10 +127,4 @@ float upsampled_packed_estimate_at(usampler2DArray estimates, vec2 texel_scale, 
     values = mix(values, vec4(0.0), left_out);
     depths = mix(depths, vec4(1e35), left_out);  // never this surface, never the nearest
     return depth_aware_blend(values, depths, weights, pixel_depth, same_fraction);
-}
-float upsampled_estimate(sampler2DArray estimates, sampler2DArray depth, ivec2 pixel, float pixel_depth, uint eye,
-                         int divisor, ivec2 extent, ivec2 render_extent, float far_m, float same_fraction) {
-    if (divisor == 1) return estimate_of(estimates, pixel, eye);
-    return upsampled_estimate_at(estimates, depth, vec2(pixel) + 0.5, pixel_depth, eye, divisor, extent,
-                                 render_extent, far_m, same_fraction);
 }

@@ -12,7 +12,7 @@
 // extinction. The extinction is exact per render pixel (s from its own depth), and so is the
 // phase: Henyey–Greenstein with g for this pixel's own direction against the sunlight.
 // T_lit = the estimate in the march's packed lit-transmittance image (shafts.frag; after the
-// block sum, the full estimate, shafts_sum_y.frag), at 1/D size upsampled depth-aware by one
+// block sum, the full estimate, packed_sum_y.frag), at 1/D size upsampled depth-aware by one
 // gather (shafts.glsl upsampled_packed_estimate_at), so no light leaks across a silhouette
 // from the surface behind or in front.
 #include "frame.glsl"

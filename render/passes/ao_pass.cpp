@@ -6,6 +6,7 @@
 #include "render/passes/block_sum_pass.hpp"
 #include "render/passes/composite_pass.hpp"  // make_sampled_standin
 #include "shaders/ao.frag.spv.h"
+#include "shaders/ao_packed.frag.spv.h"
 #include "shaders/ao_bleeding.frag.spv.h"
 #include "shaders/ao_history.frag.spv.h"
 #include "shaders/ao_inset.frag.spv.h"
@@ -48,7 +49,7 @@ struct AoInsetPush {
 };
 
 GraphImageDesc fraction_desc(int divisor) {
-    GraphImageDesc desc{kAoFormat, SizeClass::Render, 2};
+    GraphImageDesc desc{divisor > 1 ? kAoPackedFormat : kAoFormat, SizeClass::Render, 2};
     desc.divisor = uint32_t(divisor);
     return desc;
 }
@@ -61,6 +62,12 @@ std::vector<FullscreenInput> ao_inputs(const AoEffect& ao) {
     return inputs;
 }
 
+// Bleeding runs at full size only (StereoRenderer::add_ao_passes).
+std::span<const uint32_t> ao_shader(const AoEffect& ao) {
+    if (bleeding(ao)) return ao_bleeding_frag_spv;
+    return ao.divisor > 1 ? std::span<const uint32_t>(ao_packed_frag_spv) : std::span<const uint32_t>(ao_frag_spv);
+}
+
 }  // namespace
 
 bool ao_block_sum(const AoEffect& ao) { return ao.pattern == ShaftsPattern::Interleaved && ao.block > 1; }
@@ -71,7 +78,7 @@ std::string ao_pass_output(const AoEffect& ao) { return ao_block_sum(ao) ? kAoSa
 
 AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao)
     : FullscreenPass(ctx, frame,
-                     bleeding(ao) ? std::span<const uint32_t>(ao_bleeding_frag_spv) : std::span<const uint32_t>(ao_frag_spv),
+                     ao_shader(ao),
                      FullscreenConfig{ao_inputs(ao),
                                       sizeof(AoPush),
                                       {uint32_t(ao.samples), uint32_t(ao.block), pattern_constant(ao.pattern),

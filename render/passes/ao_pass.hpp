@@ -6,7 +6,7 @@
 //                 obscurance), containment test or ray march, each texel at its pattern's
 //                 samples, at 1/D size (shaders/ao.frag)
 //   ao_sum_x, ao_sum_y (block_sum_pass.hpp; interleaved with M > 1 only): the depth-aware
-//                 M×M block sum
+//                 M×M block sum (below full size on packed texels, kAoPackedFormat)
 //   ao_upsample   (D > 1 only) depth-aware to the render size (shaders/ao_upsample.frag)
 // The last of them writes kAoImage, (A, weight) at the render size, which forward.frag
 // multiplies into the ambient (image-based) term only, with the scene's indirect light.
@@ -27,6 +27,10 @@ constexpr const char* kAoSamplesImage = "ao_samples";   // the ao pass's, when t
 constexpr const char* kAoEstimateImage = "ao_estimate"; // at 1/D, when the upsample follows
 constexpr const char* kAoImage = "ao_accessibility";    // (A, weight) at the render size: forward reads it
 constexpr VkFormat kAoFormat = VK_FORMAT_R16G16_SFLOAT;
+// Below full size, ao_samples and ao_estimate: (A, representative view depth) packed as two
+// half floats in one texel (shaders/shafts.glsl pack_estimate, as the light shafts' texels),
+// block-summed as BlockSumTexels::Packed, so the upsample reads four texels by one gather.
+constexpr VkFormat kAoPackedFormat = VK_FORMAT_R32_UINT;
 constexpr const char* kAoBleedSamplesImage = "ao_bleed_samples";  // the ao pass's, when the block sum follows
 constexpr const char* kAoBleedingImage = "ao_bleeding";  // (Σ L, disoccluded) per sample: forward reads it
 constexpr const char* kAoHistoryImage = "ao_history";    // the previous frame's (rgb, view depth)

@@ -31,12 +31,16 @@ enum class BlockSumTexels {
     // (value · weight, weight[, more channels summed alike]), the silhouettes found in
     // `depth` (ambient obscurance; shaders/block_sum.frag on both axes).
     ValueWeight,
-    // The light shafts' packed estimates (render/passes/shafts_pass.hpp kShaftsLightFormat),
-    // the silhouettes found by the depths they carry: X reads them and writes (Σ, weight,
-    // depth) as kShaftsSumFormat, Y writes the estimate packed again (shaders/shafts_sum_x.frag,
-    // shaders/shafts_sum_y.frag). `depth` is bound, not read.
-    Shafts,
+    // Packed (estimate, representative view depth) texels of weight 1 (shaders/shafts.glsl
+    // pack_estimate: the light shafts', ambient obscurance's below full size), the
+    // silhouettes found by the depths they carry: X reads them and writes (Σ, weight, depth)
+    // as kPackedSumFormat, Y writes the estimate packed again (shaders/packed_sum_x.frag,
+    // shaders/packed_sum_y.frag). `depth` is bound, not read.
+    Packed,
 };
+
+// Between a packed block sum's two axes: (Σ estimate, Σ weight, the centre's view depth, 0).
+constexpr VkFormat kPackedSumFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 struct BlockSumConfig {
     std::string input, output;

@@ -5,7 +5,7 @@
 //   shafts        depth + shadow_map -> shafts_march (1/D size, packed): the march's lit
 //                 transmittance Σ V ∫ e^{−σ_t l} dl, each texel at its pattern's offsets
 //                 (shaders/shafts.frag)
-//   shafts_sum_x, shafts_sum_y (block_sum_pass.hpp, BlockSumTexels::Shafts; interleaved
+//   shafts_sum_x, shafts_sum_y (block_sum_pass.hpp, BlockSumTexels::Packed; interleaved
 //                 with M > 1 only): the depth-aware M×M block sum -> shafts_light (packed)
 //   shafts_apply  depth + shafts_light -> hdr_color, drawn onto it (render size):
 //                 e^{−σ_t s}·L + σ_s·E·p(θ)·T_lit by the blend, T_lit upsampled depth-aware
@@ -32,8 +32,6 @@ constexpr const char* kShaftsLightImage = "shafts_light";  // after the block su
 // (shaders/shafts.glsl pack_estimate), so the render-size merge reads four texels' both by
 // one gather of 4 bytes a texel.
 constexpr VkFormat kShaftsLightFormat = VK_FORMAT_R32_UINT;
-// Between the block sum's two axes: (Σ estimate, Σ weight, the centre's view depth, 0).
-constexpr VkFormat kShaftsSumFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 // The light that scatters: the shadowed directional light (the cascades' light), else
 // the first directional light; nullopt: nothing scatters (the medium only extinguishes).

@@ -1,12 +1,12 @@
 #version 460
 #extension GL_EXT_multiview : require
 #extension GL_GOOGLE_include_directive : require
-// The light shafts' block sum, second axis (section 4.5 of the algorithms digest;
-// render/passes/block_sum_pass.hpp, BlockSumTexels::Shafts): the depth-aware window sum
-// over M of shafts_sum_x.frag's (Σ estimate, Σ weight, depth) texels along y, silhouettes
+// The block sum of packed texels, second axis (sections 4.5 and 4.6 of the algorithms
+// digest; render/passes/block_sum_pass.hpp, BlockSumTexels::Packed): the depth-aware window sum
+// over M of packed_sum_x.frag's (Σ estimate, Σ weight, depth) texels along y, silhouettes
 // found by the depths they carry, and then the estimate itself, Σ estimate / Σ weight,
-// packed with the centre's depth (shafts.glsl pack_estimate) for the merge's one gather
-// (shafts_apply.frag).
+// packed with the centre's depth (shafts.glsl pack_estimate) for the upsample's one gather
+// (shafts_apply.frag, ao_upsample.frag).
 #include "frame.glsl"
 #include "shafts.glsl"
 
@@ -21,7 +21,7 @@ layout(push_constant) uniform Params {
     uvec2 render_extent;
     uvec2 extent;         // the rendered part of these images
 } params;
-layout(set = 0, binding = 1) uniform sampler2DArray source;  // shafts_sum_x.frag's sums
+layout(set = 0, binding = 1) uniform sampler2DArray source;  // packed_sum_x.frag's sums
 layout(location = 0) out uint out_estimate;
 
 void main() {

@@ -1,12 +1,13 @@
 #version 460
 #extension GL_EXT_multiview : require
 #extension GL_GOOGLE_include_directive : require
-// The light shafts' block sum, first axis (section 4.5 of the algorithms digest;
-// render/passes/block_sum_pass.hpp, BlockSumTexels::Shafts): block_sum.frag's depth-aware
-// window sum over M texels along x, on the march's packed texels (shafts.glsl
-// pack_estimate: the estimate, weight 1, and its representative pixel's view depth, which
-// the silhouette test compares instead of fetching the depth image). Writes (Σ estimate,
-// Σ weight, the centre's depth, 0) for shafts_sum_y.frag.
+// The block sum of packed texels, first axis (sections 4.5 and 4.6 of the algorithms digest;
+// render/passes/block_sum_pass.hpp, BlockSumTexels::Packed: the light shafts', ambient
+// obscurance's below full size): block_sum.frag's depth-aware window sum over M texels
+// along x, on packed texels (shafts.glsl pack_estimate: the estimate, weight 1, and its
+// representative pixel's view depth, which the silhouette test compares instead of
+// fetching the depth image). Writes (Σ estimate,
+// Σ weight, the centre's depth, 0) for packed_sum_y.frag.
 #include "frame.glsl"
 #include "shafts.glsl"
 
@@ -21,7 +22,7 @@ layout(push_constant) uniform Params {
     uvec2 render_extent;
     uvec2 extent;         // the rendered part of these images
 } params;
-layout(set = 0, binding = 1) uniform usampler2DArray source;  // the march's packed estimates
+layout(set = 0, binding = 1) uniform usampler2DArray source;  // the estimates, packed
 layout(location = 0) out vec4 out_sum;
 
 void main() {
