@@ -3,17 +3,18 @@
 #extension GL_GOOGLE_include_directive : require
 // The interleaved-sampling block sum (section 4.5 of the algorithms digest;
 // render/passes/block_sum_pass.hpp), one axis per pass (separable: 2M taps, not M²).
-// Input texels hold (x: an estimate times its weight, y: the weight: ambient obscurance's;
-// the light shafts' packed texels have their own, packed_sum_x.frag and packed_sum_y.frag);
-// the output holds the same sums over a window of M texels along
-// the axis. All four channels are summed alike (an RGBA image — ambient obscurance's colour
-// bleeding — gets the same texels as the (value, weight) image of the same effect, so that
-// one's weight divides both; an RG image drops z and w). The window is the M texels around
-// this one inside the rendered part (shafts.glsl block_window); after both axes every texel
-// has each of the M² interleaved sample sets once, and Σ x / Σ y is the estimate over all of them. A texel whose
-// representative depth differs from the centre's (another surface: a silhouette) is left
-// out, value and weight together, so the division averages over this surface's texels only;
-// the centre itself always counts.
+// Input texels hold (x: an estimate times its weight, y: the weight): ambient obscurance's
+// at full size (packed texels — the light shafts', ambient obscurance's below full size —
+// have their own, packed_sum_x.frag and packed_sum_y.frag); the output holds the same sums
+// over a window of M texels along the axis. All four channels are summed alike (an RGBA
+// image — ambient obscurance's colour bleeding — gets the same texels as the (value,
+// weight) image of the same effect, so that one's weight divides both; an RG image drops z
+// and w). The window is the M texels around this one inside the rendered part (shafts.glsl
+// block_window); after both axes every texel has each of the M² interleaved sample sets
+// once, and Σ x / Σ y is the estimate over all of them. A texel whose representative depth
+// differs from the centre's (another surface: a silhouette) is left out, value and weight
+// together, so the division averages over this surface's texels only; the centre itself
+// always counts.
 #include "frame.glsl"
 #include "shafts.glsl"
 

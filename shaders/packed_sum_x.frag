@@ -6,8 +6,8 @@
 // obscurance's below full size): block_sum.frag's depth-aware window sum over M texels
 // along x, on packed texels (shafts.glsl pack_estimate: the estimate, weight 1, and its
 // representative pixel's view depth, which the silhouette test compares instead of
-// fetching the depth image). Writes (Σ estimate,
-// Σ weight, the centre's depth, 0) for packed_sum_y.frag.
+// fetching the depth image). Writes (Σ estimate, Σ weight, the centre's depth, 0) for
+// packed_sum_y.frag.
 #include "frame.glsl"
 #include "shafts.glsl"
 
