@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "render/passes/ao_depth_pass.hpp"
+#include "render/passes/ao_kernel.hpp"
 #include "render/passes/block_sum_pass.hpp"
 #include "render/passes/composite_pass.hpp"  // make_sampled_standin
 #include "shaders/ao.frag.spv.h"
@@ -62,6 +63,18 @@ std::vector<FullscreenInput> ao_inputs(const AoEffect& ao) {
     return inputs;
 }
 
+// `AoKernel` in shaders/ao.glsl, past the inputs (depth, and the history with bleeding).
+constexpr uint32_t kAoKernelBinding = 3;
+
+vk::Buffer kernel_buffer(vk::VulkanContext& ctx, const AoEffect& ao) {
+    const std::vector<glm::vec4> points =
+        ao_kernel(ao_kernel_total(uint32_t(ao.samples), uint32_t(ao.block)), ao.alpha);
+    const VkDeviceSize bytes = points.size() * sizeof(glm::vec4);
+    vk::Buffer buffer(ctx, bytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostVisible);
+    buffer.write(points.data(), bytes);
+    return buffer;
+}
+
 // Bleeding runs at full size only (StereoRenderer::add_ao_passes).
 std::span<const uint32_t> ao_shader(const AoEffect& ao) {
     if (bleeding(ao)) return ao_bleeding_frag_spv;
@@ -77,14 +90,19 @@ std::string ao_sum_output(const AoEffect& ao) { return ao.divisor > 1 ? kAoEstim
 std::string ao_pass_output(const AoEffect& ao) { return ao_block_sum(ao) ? kAoSamplesImage : ao_sum_output(ao); }
 
 AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao)
+    : AoPass(ctx, frame, ao, kernel_buffer(ctx, ao)) {}
+
+AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao, vk::Buffer kernel)
     : FullscreenPass(ctx, frame,
                      ao_shader(ao),
                      FullscreenConfig{ao_inputs(ao),
                                       sizeof(AoPush),
                                       {uint32_t(ao.samples), uint32_t(ao.block), pattern_constant(ao.pattern),
                                        uint32_t(ao.divisor), ao.method == AoMethod::Raymarch ? 1u : 0u},
-                                      {}}),
-      ao_(ao) {}
+                                      {},
+                                      FullscreenUniform{kAoKernelBinding, kernel.get(), kernel.size()}}),
+      ao_(ao),
+      kernel_(std::move(kernel)) {}
 
 PassIO AoPass::declare() const {
     PassIO io;

@@ -19,6 +19,7 @@
 #include <glm/glm.hpp>
 
 #include "render/passes/fullscreen_pass.hpp"
+#include "render/vk/buffer.hpp"
 #include "render/scene/effects.hpp"
 
 namespace parallax {
@@ -58,8 +59,10 @@ public:
     PassIO declare() const override;
 
 private:
+    AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffect& ao, vk::Buffer kernel);
     std::vector<uint8_t> push_constants(const PassContext& ctx) const override;
     AoEffect ao_;
+    vk::Buffer kernel_;  // ao_kernel.hpp: the sample points, binding 3
 };
 
 // The forward colour and its view depth into the history image the next frame's

@@ -20,11 +20,15 @@ FullscreenPass::FullscreenPass(vk::VulkanContext& ctx, const FrameResources& fra
     std::vector<vk::DescriptorBinding> bindings{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}};
     for (uint32_t i = 0; i < config_.inputs.size(); ++i)
         bindings.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1});
+    if (config_.uniform) bindings.push_back({config_.uniform->binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1});
     set_layout_ = vk::make_set_layout(device, bindings);
     pool_ = vk::make_descriptor_pool(device, bindings, 1);
     set_ = vk::allocate_set(device, pool_, set_layout_);
     vk::write_buffer_descriptor(device, set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frame.uniforms(),
                                 sizeof(FrameUniforms));
+    if (config_.uniform)
+        vk::write_buffer_descriptor(device, set_, config_.uniform->binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                    config_.uniform->buffer, config_.uniform->bytes);
     const VkDescriptorSetLayout sets[] = {set_layout_};
     layout_ = vk::make_pipeline_layout(device, sets, config_.push_bytes);
 }

@@ -1,10 +1,12 @@
 #pragma once
-// The shared mechanism of image-to-image passes: one fullscreen quad per view (fullscreen_quad.hpp), the
-// frame uniforms at set 0 binding 0, the sampled input arrays at bindings 1, 2, …, the
-// eye (and whatever a subclass adds) in push constants. A subclass names itself, declares
-// its IO and brings its shader; one that draws geometry of its own (the lens mesh) adds its
-// vertex input and replaces the draw.
+// The shared mechanism of image-to-image passes: one fullscreen quad per view
+// (fullscreen_quad.hpp), the frame uniforms at set 0 binding 0, the sampled input arrays at
+// bindings 1, 2, …, a pass's own uniform table (if any) at a binding past them, the eye (and
+// whatever a subclass adds) in push constants. A subclass names itself, declares its IO and
+// brings its shader; one that draws geometry of its own (the lens mesh) adds its vertex
+// input and replaces the draw.
 #include <cstring>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,11 +24,19 @@ struct FullscreenInput {
     bool nearest = false;
 };
 
+// A uniform buffer of the pass's own (a table it fills once), at a binding past the inputs'.
+struct FullscreenUniform {
+    uint32_t binding = 0;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceSize bytes = 0;
+};
+
 struct FullscreenConfig {
     std::vector<FullscreenInput> inputs;     // binding 1 + index
     uint32_t push_bytes = sizeof(uint32_t);  // starts with the eye_base uint
     std::vector<uint32_t> specialization;    // constant_id i = specialization[i]
     std::span<const uint32_t> vertex_spirv;  // empty: shaders/fullscreen.vert
+    std::optional<FullscreenUniform> uniform = std::nullopt;
 };
 
 class FullscreenPass : public RenderPass {

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/input_error.hpp"
+#include "render/passes/ao_kernel.hpp"
 #include "render/passes/ao_pass.hpp"
 #include "tests/render/camera_effects_testing.hpp"
 #include "tests/render/shadow_testing.hpp"
@@ -485,6 +486,52 @@ TEST_P(AoTest, ExtremesStayFinite) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Stereo, AoTest, ::testing::Values(StereoMode::TwoPass, StereoMode::Multiview), mode_name);
+
+// The table the shader reads is the stratified set the digest's estimator needs: radial
+// distances distributed by μ, directions cosine-distributed around the normal, each
+// coordinate stratified (so N points fill their strata exactly once).
+TEST(AoKernel, IsTheStratifiedCosineAndMuDistributedSet) {
+    const auto sorted_strata = [](std::vector<double> v) {  // v sorted, as multiples of 1/size
+        std::sort(v.begin(), v.end());
+        for (double& x : v) x *= double(v.size());
+        return v;
+    };
+    const float alpha = 2.0f;
+    const uint32_t total = 27;  // 3³: the base-3 radical inverse of 0…26 is a permutation of i/27
+    const std::vector<glm::vec4> points = ao_kernel(total, alpha);
+    ASSERT_EQ(points.size(), kAoKernelCapacity);
+    std::vector<double> r_alpha;
+    for (uint32_t k = 0; k < total; ++k) {
+        const glm::vec4 p = points[k];
+        EXPECT_NEAR(glm::length(glm::vec3(p)), 1.0, 1e-6) << k;
+        EXPECT_GE(p.z, 0.0f) << k << ": below the surface";
+        EXPECT_GT(p.w, 0.0f) << k;
+        EXPECT_LE(p.w, 1.0f) << k;
+        r_alpha.push_back(std::pow(double(p.w), double(alpha)));
+        if (k > 0) {  // u₂ = 0 at k = 0: no azimuth
+            const double phi = std::atan2(double(p.y), double(p.x)), expected = 2.0 * M_PI * (k + 0.5) / total;
+            EXPECT_NEAR(std::remainder(phi - expected, 2.0 * M_PI), 0.0, 1e-5) << k;
+        }
+    }
+    const std::vector<double> r_strata = sorted_strata(r_alpha);
+    for (uint32_t i = 1; i < total; ++i) EXPECT_NEAR(r_strata[i], double(i), 1e-4) << "(r/R)^α stratum " << i;
+    // sin²θ is the base-2 radical inverse: 32 points fill the 32 strata once.
+    std::vector<double> sin2_32;
+    for (const glm::vec4& p : ao_kernel(32, 1.0f))
+        if (p != glm::vec4(0.0f)) sin2_32.push_back(1.0 - double(p.z) * double(p.z));
+    ASSERT_EQ(sin2_32.size(), 32u);
+    const std::vector<double> s_strata = sorted_strata(sin2_32);
+    for (uint32_t i = 0; i < 32; ++i) EXPECT_NEAR(s_strata[i], double(i), 1e-4) << "sin²θ stratum " << i;
+    for (uint32_t k = total; k < kAoKernelCapacity; ++k) ASSERT_EQ(points[k], glm::vec4(0.0f)) << "padding " << k;
+    EXPECT_THROW(ao_kernel(kAoKernelCapacity + 1, 1.0f), std::invalid_argument);
+    EXPECT_THROW(ao_kernel(0, 1.0f), std::invalid_argument);
+    // K = max(N/M², 1) per texel, M² texels a block.
+    EXPECT_EQ(ao_kernel_total(64, 1), 64u);
+    EXPECT_EQ(ao_kernel_total(64, 4), 64u);
+    EXPECT_EQ(ao_kernel_total(10, 2), 8u);
+    EXPECT_EQ(ao_kernel_total(2, 4), 16u);
+    EXPECT_EQ(ao_kernel_total(1024, 8), kAoKernelCapacity);
+}
 
 class AoGraphTest : public VulkanTest {};
 
