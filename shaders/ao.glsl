@@ -21,9 +21,9 @@
 // identical: every texel takes j = 0's (banding); independent: K hashed points per texel
 // (noise). The stratified set is a table the CPU fills once (`AoKernel`,
 // render/passes/ao_kernel.hpp: direction around the normal and r/R), and a point is
-// projected as c₀ + r·(d.x·c₁ + d.y·c₂ + d.z·c₃) from the surface point's and the basis
-// vectors' clip coordinates: a sample costs its depth test, not a radical inverse, a sine
-// and a power (measured 2.2× faster at N 64). Output (A, weight 1) for block_sum.frag.
+// projected from the surface point's and its tangent frame's clip coordinates (ClipFrame):
+// a sample costs its depth test, not a radical inverse, a sine, a power and a matrix
+// product (measured 2.2× faster at N 64). Output (A, weight 1) for block_sum.frag.
 //
 // With AO_BLEEDING (ao_bleeding.frag; the scene's indirect "bleeding") the same samples
 // also gather the digest's I(s) = (1/π) ∫ (1 − μ(d)) L_r(o) cos⁺θ dω, which the same
@@ -138,11 +138,21 @@ vec3 surface_normal(uint eye, ivec2 pixel, vec3 centre, vec3 to_eye, out float s
     return dot(n, to_eye) < 0.0 ? -n : n;
 }
 
-// Whether a point lies behind the visible depth at the pixel it projects to (the height
-// field: everything behind a visible surface counts as inside it). Points behind the eye,
-// outside the image or over the sky are open.
-bool behind_clip(uint eye, vec4 clip, float bias, out ivec2 pixel) {
+// The surface point x and its tangent frame (t₁, t₂, n scaled by R) in the eye's clip
+// coordinates: a point x + R·(v.x t₁ + v.y t₂ + v.z n) is
+// at origin + basis · v (clip coordinates are linear in the point), so a sample costs three
+// multiply-adds of a vec4, not a matrix product of uniforms.
+struct ClipFrame {
+    vec4 origin;
+    mat3x4 basis;
+};
+
+// Whether the point at v (in units of R, in the tangent frame) lies behind the visible
+// depth at the pixel it projects to (the height field: everything behind a visible surface
+// counts as inside it). Points behind the eye, outside the image or over the sky are open.
+bool behind_depth(uint eye, ClipFrame f, vec3 v, float bias, out ivec2 pixel) {
     pixel = ivec2(0);
+    vec4 clip = f.origin + f.basis * v;
     if (!(clip.w > 1e-6)) return false;
     vec2 uv = (clip.xy / clip.w) * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return false;
@@ -151,21 +161,22 @@ bool behind_clip(uint eye, vec4 clip, float bias, out ivec2 pixel) {
     return clip.w > stored + bias;  // clip.w is the point's view depth
 }
 
-bool behind_depth(uint eye, vec3 p, float bias) {
+bool behind_depth(uint eye, ClipFrame f, vec3 v, float bias) {
     ivec2 pixel;
-    return behind_clip(eye, frame.eyes[eye].view_projection * vec4(p, 1.0), bias, pixel);
+    return behind_depth(eye, f, v, bias, pixel);
 }
 
 float mu(float d) { return pow(clamp(d / params.radius, 0.0, 1.0), params.alpha); }
 
-// Distance to the first crossing of the height field along ω within R, or R (none).
-float marched_distance(uint eye, vec3 x, vec3 w, float bias) {
-    float step_length = params.radius / float(kCoarseSteps);
-    float free_t = 0.0, hit_t = params.radius;
+// Distance to the first crossing of the height field along the unit direction d (tangent
+// frame) within R, or R (none).
+float marched_distance(uint eye, ClipFrame f, vec3 d, float bias) {
+    float step_length = 1.0 / float(kCoarseSteps);  // in units of R
+    float free_t = 0.0, hit_t = 1.0;
     bool hit = false;
     for (uint s = 1u; s <= kCoarseSteps && !hit; ++s) {
         float t = step_length * float(s);
-        if (behind_depth(eye, x + w * t, bias)) {
+        if (behind_depth(eye, f, d * t, bias)) {
             hit = true;
             hit_t = t;
         } else {
@@ -175,10 +186,10 @@ float marched_distance(uint eye, vec3 x, vec3 w, float bias) {
     if (!hit) return params.radius;
     for (uint b = 0u; b < kBinarySteps; ++b) {
         float mid = 0.5 * (free_t + hit_t);
-        if (behind_depth(eye, x + w * mid, bias)) hit_t = mid;
+        if (behind_depth(eye, f, d * mid, bias)) hit_t = mid;
         else free_t = mid;
     }
-    return 0.5 * (free_t + hit_t);
+    return 0.5 * (free_t + hit_t) * params.radius;
 }
 
 void main() {
@@ -215,17 +226,17 @@ void main() {
     uint per_texel = max(kSamples / cells, 1u);
     uint j = kPattern == 0u ? uint(texel.y % int(kBlock)) * kBlock + uint(texel.x % int(kBlock)) : 0u;
     mat4 view_projection = frame.eyes[eye].view_projection;
-    vec4 clip_x = view_projection * vec4(x, 1.0);
-    mat3x4 clip_basis = mat3x4(view_projection * vec4(t1 * params.radius, 0.0),
-                               view_projection * vec4(t2 * params.radius, 0.0),
-                               view_projection * vec4(n * params.radius, 0.0));
+    ClipFrame clip_frame = ClipFrame(view_projection * vec4(x, 1.0),
+                                     mat3x4(view_projection * vec4(t1 * params.radius, 0.0),
+                                            view_projection * vec4(t2 * params.radius, 0.0),
+                                            view_projection * vec4(n * params.radius, 0.0)));
     float sum = 0.0;
     vec4 bled = vec4(0.0);  // (Σ L of occluders seen a frame ago, disoccluded count)
     for (uint i = 0u; i < per_texel; ++i) {
         vec4 point = kPattern == 1u ? independent_point(texel, eye, i) : kernel.points[i * cells + j];
         if (kMethod == 0u) {
             ivec2 at;
-            bool occluded = behind_clip(eye, clip_x + clip_basis * (point.xyz * point.w), bias, at);
+            bool occluded = behind_depth(eye, clip_frame, point.xyz * point.w, bias, at);
             sum += occluded ? 0.0 : 1.0;
 #ifdef AO_BLEEDING
             if (occluded) {
@@ -236,7 +247,7 @@ void main() {
             }
 #endif
         } else {
-            sum += mu(marched_distance(eye, x, mat3(t1, t2, n) * point.xyz, bias));
+            sum += mu(marched_distance(eye, clip_frame, point.xyz, bias));
         }
     }
     write_accessibility(sum / float(per_texel), view_depth);
