@@ -59,6 +59,10 @@ layout(push_constant) uniform Params {
     uvec2 render_extent;
 } params;
 layout(set = 0, binding = 1) uniform sampler2DArray depth;
+layout(location = 0) flat in vec3 in_to_near_origin;  // ao.vert: eye → near-plane point, affine in the pixel
+layout(location = 1) flat in vec3 in_to_near_per_x;
+layout(location = 2) flat in vec3 in_to_near_per_y;
+layout(location = 3) flat in vec3 in_eye_position;
 layout(set = 0, binding = 3, std140) uniform AoKernel {
     vec4 points[1024];  // kAoKernelCapacity: xyz the direction around +z (the normal), w r/R
 } kernel;
@@ -107,11 +111,16 @@ vec4 independent_point(ivec2 texel, uint eye, uint i) {
                 pow(max(u.z, 1e-7), params.inv_alpha));
 }
 
+// The visible surface's world point at a render pixel: along the eye's ray through the
+// pixel centre (ao.vert's affine near-plane vector; shafts.glsl view_ray_at's distance rule,
+// the sky and NaN at far_m).
 vec3 surface_point(uint eye, ivec2 pixel, out float z) {
     ivec2 p = clamp(pixel, ivec2(0), ivec2(params.render_extent) - 1);
     z = texelFetch(depth, ivec3(p, eye), 0).r;
-    ViewRay ray = view_ray(eye, p, vec2(params.render_extent), z, params.far_m);
-    return ray.origin + ray.direction * ray.distance;
+    vec3 to_near = in_to_near_origin + (float(p.x) + 0.5) * in_to_near_per_x + (float(p.y) + 0.5) * in_to_near_per_y;
+    float near_distance = length(to_near);
+    float distance = z > near_distance / params.far_m ? near_distance / z : params.far_m;
+    return in_eye_position + to_near * (distance / near_distance);
 }
 
 // The height field's normal: the difference to the neighbour on each axis whose depth is
@@ -206,7 +215,7 @@ void main() {
         write_accessibility(1.0, view_depth);
         return;
     }
-    vec3 to_eye = normalize(frame.eyes[eye].position.xyz - x);
+    vec3 to_eye = normalize(in_eye_position - x);
     float slope;
     vec3 n = surface_normal(eye, pixel, x, to_eye, slope);
     // A branch-free orthonormal basis around n (Duff et al. 2017).

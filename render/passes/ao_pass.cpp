@@ -7,6 +7,7 @@
 #include "render/passes/block_sum_pass.hpp"
 #include "render/passes/composite_pass.hpp"  // make_sampled_standin
 #include "shaders/ao.frag.spv.h"
+#include "shaders/ao.vert.spv.h"
 #include "shaders/ao_packed.frag.spv.h"
 #include "shaders/ao_bleeding.frag.spv.h"
 #include "shaders/ao_history.frag.spv.h"
@@ -99,7 +100,7 @@ AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffe
                                       sizeof(AoPush),
                                       {uint32_t(ao.samples), uint32_t(ao.block), pattern_constant(ao.pattern),
                                        uint32_t(ao.divisor), ao.method == AoMethod::Raymarch ? 1u : 0u},
-                                      {},
+                                      ao_vert_spv,
                                       FullscreenUniform{kAoKernelBinding, kernel.get(), kernel.size()}}),
       ao_(ao),
       kernel_(std::move(kernel)) {}
