@@ -528,11 +528,15 @@ void StereoRenderer::add_ao_passes(const Scene& scene) {
         config.block = ao.block;
         config.divisor = ao.divisor;
         config.far_m = kAoFarM;
-        // Below full size the texels are packed with their depth (the upsample's one gather);
-        // at full size forward reads the Y pass's (A, weight) itself. Bleeding runs at full size only.
-        const bool packed = ao.divisor > 1;
-        config.texels = packed ? BlockSumTexels::Packed : BlockSumTexels::ValueWeight;
-        config.format = packed ? kAoPackedFormat : kAoFormat;
+        // Packed texels (ao_packed_texels) are summed by the depths they carry; below full size
+        // the Y pass packs the estimate again for the upsample's one gather, at full size it
+        // writes the (A, weight) forward reads. With bleeding (full size only) both images
+        // are (value, weight) texels and the AO's weight divides the bleeding's sums.
+        const bool packed = ao_packed_texels(ao);
+        config.texels = !packed          ? BlockSumTexels::ValueWeight
+                        : ao.divisor > 1 ? BlockSumTexels::Packed
+                                         : BlockSumTexels::PackedToValueWeight;
+        config.format = ao.divisor > 1 ? kAoPackedFormat : kAoFormat;
         config.depth = kAoDepthImage;
         const auto add_sum = [&](const std::string& prefix, const std::string& input, const std::string& output,
                                  std::unique_ptr<BlockSumPass>& x, std::unique_ptr<BlockSumPass>& y) {

@@ -50,13 +50,13 @@ struct AoInsetPush {
     glm::vec4 field_from_inset[2];
 };
 
-GraphImageDesc fraction_desc(int divisor) {
-    GraphImageDesc desc{divisor > 1 ? kAoPackedFormat : kAoFormat, SizeClass::Render, 2};
+bool bleeding(const AoEffect& ao) { return ao.indirect == AoIndirect::Bleeding; }
+
+GraphImageDesc fraction_desc(VkFormat format, int divisor) {
+    GraphImageDesc desc{format, SizeClass::Render, 2};
     desc.divisor = uint32_t(divisor);
     return desc;
 }
-
-bool bleeding(const AoEffect& ao) { return ao.indirect == AoIndirect::Bleeding; }
 
 std::vector<FullscreenInput> ao_inputs(const AoEffect& ao) {
     std::vector<FullscreenInput> inputs{FullscreenInput{kAoDepthImage, VK_NULL_HANDLE, true}};
@@ -79,12 +79,14 @@ vk::Buffer kernel_buffer(vk::VulkanContext& ctx, const AoEffect& ao) {
 // Bleeding runs at full size only (StereoRenderer::add_ao_passes).
 std::span<const uint32_t> ao_shader(const AoEffect& ao) {
     if (bleeding(ao)) return ao_bleeding_frag_spv;
-    return ao.divisor > 1 ? std::span<const uint32_t>(ao_packed_frag_spv) : std::span<const uint32_t>(ao_frag_spv);
+    return ao_packed_texels(ao) ? std::span<const uint32_t>(ao_packed_frag_spv) : std::span<const uint32_t>(ao_frag_spv);
 }
 
 }  // namespace
 
 bool ao_block_sum(const AoEffect& ao) { return ao.pattern == ShaftsPattern::Interleaved && ao.block > 1; }
+
+bool ao_packed_texels(const AoEffect& ao) { return ao.divisor > 1 || (ao_block_sum(ao) && !bleeding(ao)); }
 
 std::string ao_sum_output(const AoEffect& ao) { return ao.divisor > 1 ? kAoEstimateImage : kAoImage; }
 
@@ -108,7 +110,8 @@ AoPass::AoPass(vk::VulkanContext& ctx, const FrameResources& frame, const AoEffe
 PassIO AoPass::declare() const {
     PassIO io;
     io.sampled = {kAoDepthImage};
-    io.color.push_back({ao_pass_output(ao_), fraction_desc(ao_.divisor), std::nullopt});  // every texel is written
+    io.color.push_back({ao_pass_output(ao_), fraction_desc(ao_packed_texels(ao_) ? kAoPackedFormat : kAoFormat, ao_.divisor),
+                        std::nullopt});  // every texel is written
     if (bleeding(ao_)) {
         io.sampled.push_back(kAoHistoryImage);  // read before this frame's ao_history: the previous frame
         io.color.push_back({ao_block_sum(ao_) ? kAoBleedSamplesImage : kAoBleedingImage,
@@ -159,7 +162,7 @@ AoUpsamplePass::AoUpsamplePass(vk::VulkanContext& ctx, const FrameResources& fra
 PassIO AoUpsamplePass::declare() const {
     PassIO io;
     io.sampled = {kAoEstimateImage, kAoDepthImage};
-    io.color.push_back({kAoImage, fraction_desc(1), std::nullopt});
+    io.color.push_back({kAoImage, fraction_desc(kAoFormat, 1), std::nullopt});
     return io;
 }
 

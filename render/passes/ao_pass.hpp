@@ -28,9 +28,11 @@ constexpr const char* kAoSamplesImage = "ao_samples";   // the ao pass's, when t
 constexpr const char* kAoEstimateImage = "ao_estimate"; // at 1/D, when the upsample follows
 constexpr const char* kAoImage = "ao_accessibility";    // (A, weight) at the render size: forward reads it
 constexpr VkFormat kAoFormat = VK_FORMAT_R16G16_SFLOAT;
-// Below full size, ao_samples and ao_estimate: (A, representative view depth) packed as two
-// half floats in one texel (shaders/shafts.glsl pack_estimate, as the light shafts' texels),
-// block-summed as BlockSumTexels::Packed, so the upsample reads four texels by one gather.
+// ao_samples when ao_packed_texels, and ao_estimate below full size: (A, representative view
+// depth) packed as two half floats in one texel (shaders/shafts.glsl pack_estimate, as the
+// light shafts' texels), block-summed as BlockSumTexels::Packed, so the upsample reads four
+// texels by one gather (at full size the block sum writes kAoImage as (A, 1):
+// BlockSumTexels::PackedToValueWeight).
 constexpr VkFormat kAoPackedFormat = VK_FORMAT_R32_UINT;
 constexpr const char* kAoBleedSamplesImage = "ao_bleed_samples";  // the ao pass's, when the block sum follows
 constexpr const char* kAoBleedingImage = "ao_bleeding";  // (Σ L, disoccluded) per sample: forward reads it
@@ -46,6 +48,11 @@ constexpr float kAoBiasDepth = 2e-4f;
 
 // Whether the ao pass's output needs the block sum: interleaved with M > 1.
 bool ao_block_sum(const AoEffect& ao);
+// Whether the ao pass writes packed (A, representative view depth) texels (kAoPackedFormat):
+// below full size, and at full size when the block sum follows without colour bleeding
+// (whose sums divide by the (A, weight) image's weight). The block sum then finds the
+// silhouettes in the depths the texels carry, 4 fetches a pixel and axis, not 4 + 5.
+bool ao_packed_texels(const AoEffect& ao);
 // The image the ao pass writes: samples for the block sum, the 1/D estimate, or kAoImage.
 std::string ao_pass_output(const AoEffect& ao);
 // The image the block sum's Y pass writes (when there is one).

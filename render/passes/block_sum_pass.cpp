@@ -5,6 +5,7 @@
 #include "shaders/block_sum.frag.spv.h"
 #include "shaders/packed_sum_x.frag.spv.h"
 #include "shaders/packed_sum_y.frag.spv.h"
+#include "shaders/packed_sum_y_value_weight.frag.spv.h"
 
 namespace parallax {
 namespace {
@@ -21,8 +22,9 @@ struct BlockSumPush {
 
 std::span<const uint32_t> block_sum_shader(BlockSumTexels texels, BlockSumPass::Axis axis) {
     if (texels == BlockSumTexels::ValueWeight) return block_sum_frag_spv;
-    return axis == BlockSumPass::Axis::X ? std::span<const uint32_t>(packed_sum_x_frag_spv)
-                                         : std::span<const uint32_t>(packed_sum_y_frag_spv);
+    if (axis == BlockSumPass::Axis::X) return packed_sum_x_frag_spv;
+    return texels == BlockSumTexels::Packed ? std::span<const uint32_t>(packed_sum_y_frag_spv)
+                                            : std::span<const uint32_t>(packed_sum_y_value_weight_frag_spv);
 }
 
 }  // namespace

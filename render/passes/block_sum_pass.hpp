@@ -37,6 +37,10 @@ enum class BlockSumTexels {
     // as kPackedSumFormat, Y writes the estimate packed again (shaders/packed_sum_x.frag,
     // shaders/packed_sum_y.frag). `depth` is bound, not read.
     Packed,
+    // The same texels in; Y writes (estimate, weight 1) as two floats, for a reader at full
+    // size that needs no depth (ambient obscurance's forward pass;
+    // shaders/packed_sum_y_value_weight.frag).
+    PackedToValueWeight,
 };
 
 // Between a packed block sum's two axes: (Σ estimate, Σ weight, the centre's view depth, 0).
