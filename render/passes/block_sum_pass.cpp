@@ -27,13 +27,19 @@ std::span<const uint32_t> block_sum_shader(BlockSumTexels texels, BlockSumPass::
                                             : std::span<const uint32_t>(packed_sum_y_value_weight_frag_spv);
 }
 
+// Packed texels carry their depths: only (value, weight) texels read `depth` (binding 2).
+std::vector<FullscreenInput> block_sum_inputs(const BlockSumConfig& config) {
+    std::vector<FullscreenInput> inputs{FullscreenInput{config.input, VK_NULL_HANDLE, true}};
+    if (config.texels == BlockSumTexels::ValueWeight) inputs.push_back(FullscreenInput{config.depth, VK_NULL_HANDLE, true});
+    return inputs;
+}
+
 }  // namespace
 
 BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, std::string name,
                            const BlockSumConfig& config, Axis axis)
     : FullscreenPass(ctx, frame, block_sum_shader(config.texels, axis),
-                     FullscreenConfig{{FullscreenInput{config.input, VK_NULL_HANDLE, true},
-                                       FullscreenInput{config.depth, VK_NULL_HANDLE, true}},
+                     FullscreenConfig{block_sum_inputs(config),
                                       sizeof(BlockSumPush),
                                       {uint32_t(config.block), axis == Axis::Y ? 1u : 0u, uint32_t(config.divisor)},
                                       {}}),
@@ -42,7 +48,8 @@ BlockSumPass::BlockSumPass(vk::VulkanContext& ctx, const FrameResources& frame, 
 
 PassIO BlockSumPass::declare() const {
     PassIO io;
-    io.sampled = {config_.input, config_.depth};
+    io.sampled = {config_.input};
+    if (config_.texels == BlockSumTexels::ValueWeight) io.sampled.push_back(config_.depth);
     GraphImageDesc desc{config_.format, SizeClass::Render, 2};
     desc.divisor = uint32_t(config_.divisor);
     io.color.push_back({config_.output, desc, std::nullopt});  // every rendered texel is written

@@ -35,7 +35,7 @@ enum class BlockSumTexels {
     // pack_estimate: the light shafts', ambient obscurance's below full size), the
     // silhouettes found by the depths they carry: X reads them and writes (Σ, weight, depth)
     // as kPackedSumFormat, Y writes the estimate packed again (shaders/packed_sum_x.frag,
-    // shaders/packed_sum_y.frag). `depth` is bound, not read.
+    // shaders/packed_sum_y.frag). `depth` is neither read nor bound.
     Packed,
     // The same texels in; Y writes (estimate, weight 1) as two floats, for a reader at full
     // size that needs no depth (ambient obscurance's forward pass;
@@ -52,7 +52,7 @@ struct BlockSumConfig {
     int divisor = 1;  // the images are 1/divisor of the render size per axis
     float far_m = 100.0f;  // depths beyond (and the sky) count as this far
     VkFormat format = VK_FORMAT_R16G16_SFLOAT;  // the output's: (value, weight)
-    std::string depth = "depth";  // the render-size depth the silhouettes are found in
+    std::string depth = "depth";  // the render-size depth the silhouettes are found in (ValueWeight only)
     BlockSumTexels texels = BlockSumTexels::ValueWeight;
 };
 
