@@ -90,7 +90,12 @@ const Material kConstantMaterial = Material(vec4(0.6, 0.6, 0.6, 1.0), vec4(0.0, 
 void main() {
     // An if, not ?: (glslang's select of the table's and the constant's struct types is invalid SPIR-V).
     Material m = kConstantMaterial;
-    if (!ablated(ABLATE_MATERIAL)) m = materials[draw.material];
+    if (!ablated(ABLATE_MATERIAL)) {
+        m = materials[draw.material];
+        m.textures0 = ivec4(material_has_texture(0u) ? m.textures0.x : -1, material_has_texture(1u) ? m.textures0.y : -1,
+                            material_has_texture(2u) ? m.textures0.z : -1, material_has_texture(3u) ? m.textures0.w : -1);
+        if (!material_has_texture(4u)) m.textures1.x = -1;
+    }
     vec4 base = m.base_color * fetch(m.textures0.x, base_color_texture, vec4(1.0));
     int alpha_mode = m.textures1.y;
     // Alpha to coverage keeps the glTF cutoff: coverage is ½ where alpha crosses it and

@@ -33,6 +33,13 @@ layout(constant_id = 6) const bool ALPHA_TO_COVERAGE = false;
 // The scene's antialiasing.specular: materials with specular AA on widen their roughness.
 layout(constant_id = 7) const bool SPECULAR_AA = true;
 
+// Bit k: this pipeline's material has texture slot k (0 base colour, 1 metallic-roughness,
+// 2 normal, 3 occlusion, 4 emissive; render/passes/forward_pass.cpp builds one pipeline per
+// material variant). A slot without a texture is a constant −1 index, so its fetch, and the
+// normal map's tangent frame, are compiled out: lavapipe pays for an untaken branch's work.
+layout(constant_id = 11) const uint MATERIAL_TEXTURES = 31u;
+bool material_has_texture(uint slot) { return (MATERIAL_TEXTURES & (1u << slot)) != 0u; }
+
 // Measurement only (`parallax bench --forward-ablation`, docs/performance.md): each bit
 // drops one part of the forward shaders' work to see what it costs. 0 in every real frame.
 layout(constant_id = 5) const uint FORWARD_ABLATION = 0u;

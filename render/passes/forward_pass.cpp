@@ -47,6 +47,16 @@ vk::Handle<VkSampler> make_shadow_sampler(VkDevice device) {
     return vk::Handle<VkSampler>(sampler, [device](VkSampler s) { vkDestroySampler(device, s, nullptr); });
 }
 
+// Bit k: the material has texture slot k (MATERIAL_TEXTURES in shaders/material.glsl).
+uint32_t material_textures(const Material& m) {
+    uint32_t bits = 0;
+    const int slots[] = {m.base_color_texture, m.metallic_roughness_texture, m.normal_texture, m.occlusion_texture,
+                         m.emissive_texture};
+    for (uint32_t k = 0; k < 5; ++k)
+        if (slots[k] >= 0) bits |= 1u << k;
+    return bits;
+}
+
 }  // namespace
 
 ForwardPass::ForwardPass(vk::VulkanContext& ctx, const Scene& scene, const SceneGpu& gpu, const FrameResources& frame,
@@ -153,25 +163,53 @@ void ForwardPass::prepare(const PassSetup& setup) {
     // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top), 8 SCENE_HAS_AO
     // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag), 10
     // IBL_LEVEL (the environment lighting's cost level, brdf.glsl).
+    // 11 MATERIAL_TEXTURES (the texture slots the material has), and per material variant
+    // 2, 3, 6 and 7 narrowed to its own model, mask and specular AA (material_specialization).
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
-    const bool alpha_to_coverage =
-        alpha_mask && scene_.antialiasing.alpha_to_coverage && setup.samples != VK_SAMPLE_COUNT_1_BIT;
-    desc.specialization = {uint32_t(shadowed_), uint32_t(spot_shadowed_), shading_model_mask(gpu_.materials()),
-                           uint32_t(alpha_mask), light_count, ablation_, uint32_t(alpha_to_coverage),
-                           uint32_t(scene_.antialiasing.specular), uint32_t(ao_.has_value()),
-                           ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
-                           ibl_level_};
+    const bool multisampled = setup.samples != VK_SAMPLE_COUNT_1_BIT;
+    const auto specialization = [&](uint32_t models, bool mask, bool specular_aa, uint32_t textures) {
+        const bool alpha_to_coverage = mask && scene_.antialiasing.alpha_to_coverage && multisampled;
+        return std::vector<uint32_t>{uint32_t(shadowed_), uint32_t(spot_shadowed_), models, uint32_t(mask), light_count,
+                                     ablation_, uint32_t(alpha_to_coverage), uint32_t(specular_aa),
+                                     uint32_t(ao_.has_value()),
+                                     ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
+                                     ibl_level_, textures};
+    };
     VkDevice device = ctx_.device();
-    desc.alpha_to_coverage = alpha_to_coverage;  // opaque materials write alpha 1: full coverage
-    opaque_ = vk::make_graphics_pipeline(device, desc);
+    variants_.clear();
+    opaque_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
+    blended_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
+    const auto pipeline_for = [&](std::vector<uint32_t> constants, bool blended) {
+        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 12
+        vk::Handle<VkPipeline>& pipeline = variants_[constants];
+        if (!pipeline) {
+            constants.pop_back();
+            desc.specialization = constants;
+            desc.alpha_to_coverage = !blended && constants[6] != 0;  // opaque materials write alpha 1: full coverage
+            desc.depth_write = !blended;
+            desc.alpha_blend = blended;
+            pipeline = vk::make_graphics_pipeline(device, desc);
+        }
+        return pipeline.get();
+    };
+    for (uint32_t i : used_materials()) {
+        const Material& m = gpu_.materials()[i];
+        const bool specular_aa = scene_.antialiasing.specular && m.specular_aa;
+        std::vector<uint32_t> constants =
+            ablation_ != 0 ? specialization(shading_model_mask(gpu_.materials()), alpha_mask,
+                                            scene_.antialiasing.specular, 31u)  // the ablations' shader as it was
+                           : specialization(1u << uint32_t(gpu_shading_model(m)), m.alpha_mode == AlphaMode::Mask,
+                                            specular_aa, material_textures(m));
+        if (m.alpha_mode == AlphaMode::Blend) blended_[i] = pipeline_for(constants, true);
+        else opaque_[i] = pipeline_for(constants, false);
+    }
 
+    desc.specialization = specialization(shading_model_mask(gpu_.materials()), alpha_mask,
+                                         scene_.antialiasing.specular, 31u);
     desc.alpha_to_coverage = false;
     desc.depth_write = false;
-    desc.alpha_blend = true;
-    blended_ = vk::make_graphics_pipeline(device, desc);
-
     desc.vertex_spirv = fullscreen_vert_spv;
     desc.fragment_spirv = forward_sky_frag_spv;
     FullscreenQuad::describe(desc);
@@ -217,8 +255,18 @@ FetchMix ForwardPass::fetches_per_pixel(const DrawList& draws) const {
     return most;
 }
 
-void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>& items) {
+std::vector<uint32_t> ForwardPass::used_materials() const {
+    std::vector<uint32_t> used;
+    for (const Primitive& prim : scene_.primitives) used.push_back(gpu_.material_index(prim.material));
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    return used;
+}
+
+void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>& items,
+                             const std::vector<VkPipeline>& pipelines) {
     uint32_t bound_material = ~0u;
+    VkPipeline bound_pipeline = VK_NULL_HANDLE;
     for (const DrawItem& item : items) {
         const Instance& inst = scene_.instances[item.instance];
         const Primitive& prim = scene_.primitives[inst.primitive];
@@ -229,6 +277,11 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         pc.material = gpu_.material_index(prim.material);
         pc.eye_base = ctx.eye_base;
         pc.flags = (item.per_vertex ? kDrawPerVertex : 0) | (item.double_sided ? kDrawDoubleSided : 0);
+        if (pipelines.at(pc.material) != bound_pipeline) {  // draws come sorted by material, so rarely
+            bound_pipeline = pipelines.at(pc.material);
+            vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound_pipeline);
+            ++recorded_.pipeline_binds;
+        }
         if (pc.material != bound_material) {
             VkDescriptorSet set = gpu_.material_set(pc.material);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &set, 0, nullptr);
@@ -256,9 +309,7 @@ void ForwardPass::record(const PassContext& ctx) {
     ++recorded_.descriptor_binds;
     if (!draws.opaque.empty()) {
         bind_scene_geometry(ctx.cmd);
-        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque_);
-        ++recorded_.pipeline_binds;
-        draw_items(ctx, draws.opaque);
+        draw_items(ctx, draws.opaque, opaque_);
     }
     // Background before blended geometry, so transparent surfaces blend over the sky.
     ForwardPushConstants pc{};
@@ -271,9 +322,7 @@ void ForwardPass::record(const PassContext& ctx) {
     ++recorded_.draw_calls;
     if (!draws.blended.empty()) {
         bind_scene_geometry(ctx.cmd);  // the sky's quad took vertex binding 0
-        vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended_);
-        ++recorded_.pipeline_binds;
-        draw_items(ctx, draws.blended);
+        draw_items(ctx, draws.blended, blended_);
     }
 }
 

@@ -5,9 +5,11 @@
 // shadow map when it has a shadow-casting spot light (only then: otherwise nobody reads
 // that shadow pass and the graph drops it).
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
@@ -102,7 +104,10 @@ public:
 
 private:
     void bind_scene_geometry(VkCommandBuffer cmd) const;
-    void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items);
+    // Each item with its material's pipeline of `pipelines` (opaque_ or blended_).
+    void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items, const std::vector<VkPipeline>& pipelines);
+    // The material indices the scene's primitives use (sorted, once each).
+    std::vector<uint32_t> used_materials() const;
     vk::Image make_shadow_standin(uint32_t binding, uint32_t layers);
 
     vk::VulkanContext& ctx_;
@@ -121,8 +126,12 @@ private:
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     uint32_t ibl_level_ = 0;           // set_ibl_level
     uint32_t pipeline_ibl_level_ = 0;  // the level the pipelines were built with
-    vk::Handle<VkPipeline> opaque_;
-    vk::Handle<VkPipeline> blended_;
+    // One opaque and one blended pipeline per material variant (forward_pass.cpp
+    // material_specialization: its shading model, textures, mask and specular AA as
+    // constants), shared by the materials with the same variant; per material index, its own.
+    std::map<std::vector<uint32_t>, vk::Handle<VkPipeline>> variants_;
+    std::vector<VkPipeline> opaque_;   // per material index
+    std::vector<VkPipeline> blended_;  // per material index
     vk::Handle<VkPipeline> sky_;
     bool shadowed_ = false;            // the scene has a shadow-casting directional light
     vk::Image shadow_standin_;         // 2-layer 1×1 stand-in for the shadow map otherwise
