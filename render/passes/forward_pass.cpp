@@ -163,8 +163,9 @@ void ForwardPass::prepare(const PassSetup& setup) {
     // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top), 8 SCENE_HAS_AO
     // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag), 10
     // IBL_LEVEL (the environment lighting's cost level, brdf.glsl).
-    // 11 MATERIAL_TEXTURES (the texture slots the material has), and per material variant
-    // 2, 3, 6 and 7 narrowed to its own model, mask and specular AA (material_specialization).
+    // 11 MATERIAL_TEXTURES (the texture slots the material has). Per material variant,
+    // constants 2, 3, 6, 7 and 11 are the material's own (its model, mask, coverage, specular
+    // AA, textures); the sky and the ablations keep the scene-wide ones.
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
@@ -277,7 +278,7 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         pc.material = gpu_.material_index(prim.material);
         pc.eye_base = ctx.eye_base;
         pc.flags = (item.per_vertex ? kDrawPerVertex : 0) | (item.double_sided ? kDrawDoubleSided : 0);
-        if (pipelines.at(pc.material) != bound_pipeline) {  // draws come sorted by material, so rarely
+        if (pipelines.at(pc.material) != bound_pipeline) {  // consecutive draws of one variant share it
             bound_pipeline = pipelines.at(pc.material);
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound_pipeline);
             ++recorded_.pipeline_binds;

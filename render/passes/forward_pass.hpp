@@ -126,9 +126,9 @@ private:
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     uint32_t ibl_level_ = 0;           // set_ibl_level
     uint32_t pipeline_ibl_level_ = 0;  // the level the pipelines were built with
-    // One opaque and one blended pipeline per material variant (forward_pass.cpp
-    // material_specialization: its shading model, textures, mask and specular AA as
-    // constants), shared by the materials with the same variant; per material index, its own.
+    // One pipeline per material variant (its shading model, texture slots, mask and specular
+    // AA as specialisation constants: ForwardPass::prepare), keyed by those constants and
+    // shared by the materials of one variant; opaque_ and blended_ hold each material's.
     std::map<std::vector<uint32_t>, vk::Handle<VkPipeline>> variants_;
     std::vector<VkPipeline> opaque_;   // per material index
     std::vector<VkPipeline> blended_;  // per material index
