@@ -95,6 +95,11 @@ void main() {
         m.textures0 = ivec4(material_has_texture(0u) ? m.textures0.x : -1, material_has_texture(1u) ? m.textures0.y : -1,
                             material_has_texture(2u) ? m.textures0.z : -1, material_has_texture(3u) ? m.textures0.w : -1);
         if (!material_has_texture(4u)) m.textures1.x = -1;
+        if (MATERIAL_MODEL != kFromTable) {
+            m.model.x = float(MATERIAL_MODEL);
+            m.textures1.z = SPECULAR_AA ? 1 : 0;  // the variant's specular AA: the scene's and the material's
+        }
+        if (MATERIAL_ALPHA_MODE != kFromTable) m.textures1.y = int(MATERIAL_ALPHA_MODE);
     }
     vec4 base = m.base_color * fetch(m.textures0.x, base_color_texture, vec4(1.0));
     int alpha_mode = m.textures1.y;

@@ -39,6 +39,12 @@ layout(constant_id = 7) const bool SPECULAR_AA = true;
 // normal map's tangent frame, are compiled out: lavapipe pays for an untaken branch's work.
 layout(constant_id = 11) const uint MATERIAL_TEXTURES = 31u;
 bool material_has_texture(uint slot) { return (MATERIAL_TEXTURES & (1u << slot)) != 0u; }
+// The pipeline's material variant's shading model (MODEL_*) and alpha mode (0 opaque, 1
+// mask, 2 blend), or kFromTable: the material table's (the sky, the ablations). Known, the
+// model's and the mode's comparisons fold, so only that model's code is left.
+const uint kFromTable = 0xFFFFFFFFu;
+layout(constant_id = 12) const uint MATERIAL_MODEL = kFromTable;
+layout(constant_id = 13) const uint MATERIAL_ALPHA_MODE = kFromTable;
 
 // Measurement only (`parallax bench --forward-ablation`, docs/performance.md): each bit
 // drops one part of the forward shaders' work to see what it costs. 0 in every real frame.

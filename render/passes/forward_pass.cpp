@@ -47,6 +47,9 @@ vk::Handle<VkSampler> make_shadow_sampler(VkDevice device) {
     return vk::Handle<VkSampler>(sampler, [device](VkSampler s) { vkDestroySampler(device, s, nullptr); });
 }
 
+// MATERIAL_MODEL and MATERIAL_ALPHA_MODE unset: the shader takes the material table's.
+constexpr uint32_t kFromTable = 0xFFFFFFFFu;
+
 // Bit k: the material has texture slot k (MATERIAL_TEXTURES in shaders/material.glsl).
 uint32_t material_textures(const Material& m) {
     uint32_t bits = 0;
@@ -163,27 +166,29 @@ void ForwardPass::prepare(const PassSetup& setup) {
     // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top), 8 SCENE_HAS_AO
     // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag), 10
     // IBL_LEVEL (the environment lighting's cost level, brdf.glsl).
-    // 11 MATERIAL_TEXTURES (the texture slots the material has). Per material variant,
-    // constants 2, 3, 6, 7 and 11 are the material's own (its model, mask, coverage, specular
-    // AA, textures); the sky and the ablations keep the scene-wide ones.
+    // 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
+    // MATERIAL_ALPHA_MODE (shaders/material.glsl). Per material variant, constants 2, 3, 6,
+    // 7 and 11–13 are the material's own (its model, mask, coverage, specular AA, textures,
+    // alpha mode); the sky and the ablations keep the scene-wide ones, the table's model.
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
     const bool multisampled = setup.samples != VK_SAMPLE_COUNT_1_BIT;
-    const auto specialization = [&](uint32_t models, bool mask, bool specular_aa, uint32_t textures) {
+    const auto specialization = [&](uint32_t models, bool mask, bool specular_aa, uint32_t textures,
+                                    uint32_t model = kFromTable, uint32_t alpha_mode = kFromTable) {
         const bool alpha_to_coverage = mask && scene_.antialiasing.alpha_to_coverage && multisampled;
         return std::vector<uint32_t>{uint32_t(shadowed_), uint32_t(spot_shadowed_), models, uint32_t(mask), light_count,
                                      ablation_, uint32_t(alpha_to_coverage), uint32_t(specular_aa),
                                      uint32_t(ao_.has_value()),
                                      ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
-                                     ibl_level_, textures};
+                                     ibl_level_, textures, model, alpha_mode};
     };
     VkDevice device = ctx_.device();
     variants_.clear();
     opaque_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     blended_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     const auto pipeline_for = [&](std::vector<uint32_t> constants, bool blended) {
-        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 12
+        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 14
         vk::Handle<VkPipeline>& pipeline = variants_[constants];
         if (!pipeline) {
             constants.pop_back();
@@ -202,7 +207,8 @@ void ForwardPass::prepare(const PassSetup& setup) {
             ablation_ != 0 ? specialization(shading_model_mask(gpu_.materials()), alpha_mask,
                                             scene_.antialiasing.specular, 31u)  // the ablations' shader as it was
                            : specialization(1u << uint32_t(gpu_shading_model(m)), m.alpha_mode == AlphaMode::Mask,
-                                            specular_aa, material_textures(m));
+                                            specular_aa, material_textures(m), uint32_t(gpu_shading_model(m)),
+                                            uint32_t(m.alpha_mode));
         if (m.alpha_mode == AlphaMode::Blend) blended_[i] = pipeline_for(constants, true);
         else opaque_[i] = pipeline_for(constants, false);
     }
