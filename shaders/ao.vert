@@ -29,18 +29,13 @@ layout(location = 1) flat out vec3 out_to_near_per_x;   // … its change per re
 layout(location = 2) flat out vec3 out_to_near_per_y;   // … and in y
 layout(location = 3) flat out vec3 out_eye_position;
 
-vec3 to_near(uint eye, vec2 ndc) {
-    vec4 near_h = frame.eyes[eye].inverse_view_projection * vec4(ndc, 1.0, 1.0);
-    return near_h.xyz / near_h.w - frame.eyes[eye].position.xyz;
-}
-
 void main() {
     uint eye = gl_ViewIndex + params.eye_base;
     gl_Position = vec4(in_corner * 2.0 - 1.0, 0.0, 1.0);
     vec2 extent = vec2(params.render_extent);
-    vec3 origin = to_near(eye, vec2(-1.0));
+    vec3 origin = eye_to_near_plane(eye, vec2(-1.0));
     out_to_near_origin = origin;
-    out_to_near_per_x = (to_near(eye, vec2(1.0, -1.0)) - origin) / extent.x;
-    out_to_near_per_y = (to_near(eye, vec2(-1.0, 1.0)) - origin) / extent.y;
+    out_to_near_per_x = (eye_to_near_plane(eye, vec2(1.0, -1.0)) - origin) / extent.x;
+    out_to_near_per_y = (eye_to_near_plane(eye, vec2(-1.0, 1.0)) - origin) / extent.y;
     out_eye_position = frame.eyes[eye].position.xyz;
 }

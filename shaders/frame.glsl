@@ -52,3 +52,11 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     SpotShadow spot_shadow;
     mat4 previous_view_projection[2];  // one frame earlier (this frame's own on a first frame)
 } frame;
+
+// The vector from eye `eye` to the point of its near plane at `ndc`. Affine in ndc (the
+// inverse view-projection's w is the same over the near plane), so a vertex shader may
+// hand it to fragments interpolated or as affine coefficients (shafts_apply.vert, ao.vert).
+vec3 eye_to_near_plane(uint eye, vec2 ndc) {
+    vec4 near_h = frame.eyes[eye].inverse_view_projection * vec4(ndc, 1.0, 1.0);
+    return near_h.xyz / near_h.w - frame.eyes[eye].position.xyz;
+}

@@ -24,9 +24,8 @@ struct ViewRay {
 // pixels fall between the field's).
 ViewRay view_ray_at(uint eye, vec2 at, vec2 render_extent, float z, float far_m) {
     vec2 ndc = at / render_extent * 2.0 - 1.0;
-    vec4 near_h = frame.eyes[eye].inverse_view_projection * vec4(ndc, 1.0, 1.0);
     vec3 origin = frame.eyes[eye].position.xyz;
-    vec3 to_near = near_h.xyz / near_h.w - origin;
+    vec3 to_near = eye_to_near_plane(eye, ndc);
     float near_distance = length(to_near);
     ViewRay ray;
     ray.origin = origin;

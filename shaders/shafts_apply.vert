@@ -46,8 +46,7 @@ void main() {
     // The corner's place in the field's render pixels over their extent (the inset's pixels
     // lie in the field by its uv map; shafts.glsl view_ray_at does the same per pixel).
     vec2 field_uv = kInset ? in_corner * params.field_from_inset[eye].xy + params.field_from_inset[eye].zw : in_corner;
-    vec4 near_h = frame.eyes[eye].inverse_view_projection * vec4(field_uv * 2.0 - 1.0, 1.0, 1.0);
-    out_to_near = near_h.xyz / near_h.w - frame.eyes[eye].position.xyz;
+    out_to_near = eye_to_near_plane(eye, field_uv * 2.0 - 1.0);
     out_near_depth = frame.eyes[eye].projection[3][2];
     Light sun = frame.lights[params.light];
     out_light_travel = normalize(sun.direction_range.xyz);
