@@ -125,19 +125,28 @@ PassIO ForwardPass::declare() const {
 }
 
 void ForwardPass::prepare(const PassSetup& setup) {
-    // The graph's images are new after every compile (the renderer waits idle first).
-    if (shadowed_)
-        vk::write_image_descriptor(ctx_.device(), frame_set_, 5, 0, setup.sampled.at(kShadowMapImage), shadow_sampler_);
-    if (spot_shadowed_)
-        vk::write_image_descriptor(ctx_.device(), frame_set_, 6, 0, setup.sampled.at(kSpotShadowMapImage),
-                                   shadow_sampler_);
-    if (ao_) vk::write_image_descriptor(ctx_.device(), frame_set_, 8, 0, setup.sampled.at(ao_image_), shadow_sampler_);
-    if (ao_ && ao_->indirect == AoIndirect::Bleeding)
-        vk::write_image_descriptor(ctx_.device(), frame_set_, 9, 0, setup.sampled.at(bleeding_image_), shadow_sampler_);
+    write_graph_images(setup);
     if (setup.view_mask == view_mask_ && setup.samples == samples_ && ibl_level_ == pipeline_ibl_level_) return;
     view_mask_ = setup.view_mask;
     samples_ = setup.samples;
     pipeline_ibl_level_ = ibl_level_;
+    vk::GraphicsPipelineDesc desc = geometry_pipeline_desc(setup);
+    build_material_pipelines(desc, setup.samples != VK_SAMPLE_COUNT_1_BIT);
+    build_sky_pipeline(desc, setup.samples != VK_SAMPLE_COUNT_1_BIT);
+}
+
+void ForwardPass::write_graph_images(const PassSetup& setup) {
+    // The graph's images are new after every compile (the renderer waits idle first).
+    VkDevice device = ctx_.device();
+    if (shadowed_) vk::write_image_descriptor(device, frame_set_, 5, 0, setup.sampled.at(kShadowMapImage), shadow_sampler_);
+    if (spot_shadowed_)
+        vk::write_image_descriptor(device, frame_set_, 6, 0, setup.sampled.at(kSpotShadowMapImage), shadow_sampler_);
+    if (ao_) vk::write_image_descriptor(device, frame_set_, 8, 0, setup.sampled.at(ao_image_), shadow_sampler_);
+    if (ao_ && ao_->indirect == AoIndirect::Bleeding)
+        vk::write_image_descriptor(device, frame_set_, 9, 0, setup.sampled.at(bleeding_image_), shadow_sampler_);
+}
+
+vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& setup) const {
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = forward_vert_spv;
     desc.fragment_spirv = forward_frag_spv;
@@ -156,33 +165,46 @@ void ForwardPass::prepare(const PassSetup& setup) {
     desc.depth_compare = VK_COMPARE_OP_GREATER;
     desc.view_mask = setup.view_mask;
     desc.samples = setup.samples;  // the frame's MSAA count: the graph multisamples geometry passes
-    // By constant_id: 0 SCENE_HAS_CASCADES and 1 SCENE_HAS_SPOT_SHADOW (no shadow code
-    // without the maps, shaders/shadow_sampling.glsl), 2 SCENE_SHADING_MODELS (only the
-    // models the materials use), 3 SCENE_HAS_ALPHA_MASK (no discard without a masked
-    // material: depth can be tested before shading), 5 FORWARD_ABLATION (measurement
-    // only; all in shaders/material.glsl), 4 SCENE_LIGHT_COUNT (shaders/shading.glsl: a
-    // constant light loop, the count FrameResources::set_lights writes), 6
-    // ALPHA_TO_COVERAGE (masked materials' alpha becomes sample coverage: only with MSAA),
-    // 7 SPECULAR_AA (the scene's antialiasing.specular; per material on top), 8 SCENE_HAS_AO
-    // and 9 AO_INDIRECT (ambient obscurance and its indirect light, forward.frag), 10
-    // IBL_LEVEL (the environment lighting's cost level, brdf.glsl).
-    // 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
-    // MATERIAL_ALPHA_MODE (shaders/material.glsl). Per material variant, constants 2, 3, 6,
-    // 7 and 11–13 are the material's own (its model, mask, coverage, specular AA, textures,
-    // alpha mode); the sky and the ablations keep the scene-wide ones, the table's model.
+    return desc;
+}
+
+// By constant_id: 0 SCENE_HAS_CASCADES and 1 SCENE_HAS_SPOT_SHADOW (no shadow code without
+// the maps, shaders/shadow_sampling.glsl), 2 SCENE_SHADING_MODELS (only the models the
+// materials use), 3 SCENE_HAS_ALPHA_MASK (no discard without a masked material: depth can be
+// tested before shading), 5 FORWARD_ABLATION (measurement only; all in shaders/material.glsl),
+// 4 SCENE_LIGHT_COUNT (shaders/shading.glsl: a constant light loop, the count
+// FrameResources::set_lights writes), 6 ALPHA_TO_COVERAGE (masked materials' alpha becomes
+// sample coverage: only with MSAA), 7 SPECULAR_AA (the scene's antialiasing.specular; per
+// material on top), 8 SCENE_HAS_AO and 9 AO_INDIRECT (ambient obscurance and its indirect
+// light, forward.frag), 10 IBL_LEVEL (the environment lighting's cost level, brdf.glsl),
+// 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
+// MATERIAL_ALPHA_MODE (shaders/material.glsl). ShaderVariant holds the ones a material
+// variant fixes (2, 3, 7, 11–13, and 6 through the mask); the rest are the scene's.
+std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled) const {
+    const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
+    const bool alpha_to_coverage = v.mask && scene_.antialiasing.alpha_to_coverage && multisampled;
+    return {uint32_t(shadowed_), uint32_t(spot_shadowed_), v.models, uint32_t(v.mask), light_count, ablation_,
+            uint32_t(alpha_to_coverage), uint32_t(v.specular_aa), uint32_t(ao_.has_value()),
+            ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
+            ibl_level_, v.textures, v.model, v.alpha_mode};
+}
+
+// The sky's and the ablations' shader: every model and texture slot the scene uses, read
+// from the material table.
+ForwardPass::ShaderVariant ForwardPass::scene_wide_variant() const {
     const bool alpha_mask = std::any_of(gpu_.materials().begin(), gpu_.materials().end(),
                                         [](const Material& m) { return m.alpha_mode == AlphaMode::Mask; });
-    const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
-    const bool multisampled = setup.samples != VK_SAMPLE_COUNT_1_BIT;
-    const auto specialization = [&](uint32_t models, bool mask, bool specular_aa, uint32_t textures,
-                                    uint32_t model = kFromTable, uint32_t alpha_mode = kFromTable) {
-        const bool alpha_to_coverage = mask && scene_.antialiasing.alpha_to_coverage && multisampled;
-        return std::vector<uint32_t>{uint32_t(shadowed_), uint32_t(spot_shadowed_), models, uint32_t(mask), light_count,
-                                     ablation_, uint32_t(alpha_to_coverage), uint32_t(specular_aa),
-                                     uint32_t(ao_.has_value()),
-                                     ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
-                                     ibl_level_, textures, model, alpha_mode};
-    };
+    return {shading_model_mask(gpu_.materials()), alpha_mask, scene_.antialiasing.specular, 31u, kFromTable,
+            kFromTable};
+}
+
+ForwardPass::ShaderVariant ForwardPass::material_variant(const Material& m) const {
+    const auto model = uint32_t(gpu_shading_model(m));
+    return {1u << model, m.alpha_mode == AlphaMode::Mask, scene_.antialiasing.specular && m.specular_aa,
+            material_textures(m), model, uint32_t(m.alpha_mode)};
+}
+
+void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool multisampled) {
     VkDevice device = ctx_.device();
     variants_.clear();
     opaque_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
@@ -202,19 +224,16 @@ void ForwardPass::prepare(const PassSetup& setup) {
     };
     for (uint32_t i : used_materials()) {
         const Material& m = gpu_.materials()[i];
-        const bool specular_aa = scene_.antialiasing.specular && m.specular_aa;
-        std::vector<uint32_t> constants =
-            ablation_ != 0 ? specialization(shading_model_mask(gpu_.materials()), alpha_mask,
-                                            scene_.antialiasing.specular, 31u)  // the ablations' shader as it was
-                           : specialization(1u << uint32_t(gpu_shading_model(m)), m.alpha_mode == AlphaMode::Mask,
-                                            specular_aa, material_textures(m), uint32_t(gpu_shading_model(m)),
-                                            uint32_t(m.alpha_mode));
+        // The ablations measure the scene-wide shader as it was before the variants.
+        const std::vector<uint32_t> constants =
+            specialization(ablation_ != 0 ? scene_wide_variant() : material_variant(m), multisampled);
         if (m.alpha_mode == AlphaMode::Blend) blended_[i] = pipeline_for(constants, true);
         else opaque_[i] = pipeline_for(constants, false);
     }
+}
 
-    desc.specialization = specialization(shading_model_mask(gpu_.materials()), alpha_mask,
-                                         scene_.antialiasing.specular, 31u);
+void ForwardPass::build_sky_pipeline(vk::GraphicsPipelineDesc desc, bool multisampled) {
+    desc.specialization = specialization(scene_wide_variant(), multisampled);
     desc.alpha_to_coverage = false;
     desc.depth_write = false;
     desc.vertex_spirv = fullscreen_vert_spv;
@@ -222,7 +241,7 @@ void ForwardPass::prepare(const PassSetup& setup) {
     FullscreenQuad::describe(desc);
     desc.alpha_blend = false;
     desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // only where depth is still the cleared far value
-    sky_ = vk::make_graphics_pipeline(device, desc);
+    sky_ = vk::make_graphics_pipeline(ctx_.device(), desc);
 }
 
 FetchMix ForwardPass::fetches_per_pixel(const DrawList& draws) const {

@@ -103,6 +103,22 @@ public:
     FetchMix fetches_per_pixel(const DrawList& draws) const;
 
 private:
+    // What a material variant's pipeline fixes by specialisation (ForwardPass::specialization).
+    struct ShaderVariant {
+        uint32_t models;       // SCENE_SHADING_MODELS: a bit per model the shader handles
+        bool mask;             // SCENE_HAS_ALPHA_MASK
+        bool specular_aa;      // SPECULAR_AA
+        uint32_t textures;     // MATERIAL_TEXTURES: a bit per texture slot
+        uint32_t model;        // MATERIAL_MODEL (kFromTable: the material table's)
+        uint32_t alpha_mode;   // MATERIAL_ALPHA_MODE (kFromTable: the material table's)
+    };
+    void write_graph_images(const PassSetup& setup);
+    vk::GraphicsPipelineDesc geometry_pipeline_desc(const PassSetup& setup) const;
+    std::vector<uint32_t> specialization(const ShaderVariant& variant, bool multisampled) const;
+    ShaderVariant scene_wide_variant() const;
+    ShaderVariant material_variant(const Material& material) const;
+    void build_material_pipelines(vk::GraphicsPipelineDesc desc, bool multisampled);
+    void build_sky_pipeline(vk::GraphicsPipelineDesc desc, bool multisampled);
     void bind_scene_geometry(VkCommandBuffer cmd) const;
     // Each item with its material's pipeline of `pipelines` (opaque_ or blended_).
     void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items, const std::vector<VkPipeline>& pipelines);
