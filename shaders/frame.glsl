@@ -25,6 +25,13 @@ struct Shadows {
     vec4 filtering;       // x depth bias (texels), y normal offset (texels), z PCF radius (texels), w resolution
 };
 
+// One step of the cascades' 16-bit depth (render/passes/shadow_casters.hpp
+// kCascadeShadowFormat), added to every cascade comparison's bias: the stored depth is
+// rounded to the nearest step, so a surface can read its own depth up to ½ step nearer than
+// it is, which the texel-scaled bias alone does not cover where a cascade's texels are small
+// against its depth range (2r + the caster distance) or the scene's depth_bias is 0.
+const float kCascadeDepthQuantum = 1.0 / 65535.0;
+
 struct SpotShadow {
     mat4 view_projection;  // world -> light clip; standard depth, uv = xy * 0.5 + 0.5
     vec4 position_near;    // xyz light position, w near plane (m along the axis)

@@ -36,7 +36,8 @@ float cascade_visibility(int c, int set, vec3 p, vec3 n, vec3 l) {
     vec3 ndc = clip.xyz / clip.w;
     vec2 uv = ndc.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
-    float bias = frame.shadows.filtering.x * texel * (1.0 + slope.y) * frame.shadows.depth_per_metre[set][c];
+    float bias = frame.shadows.filtering.x * texel * (1.0 + slope.y) * frame.shadows.depth_per_metre[set][c] +
+                 kCascadeDepthQuantum;
     int radius = int(frame.shadows.filtering.z + 0.5);
     vec2 step = vec2(1.0 / frame.shadows.filtering.w);
     float lit = 0.0;

@@ -85,7 +85,8 @@ RayCascades ray_cascades(ViewRay ray, int set, int count) {
     r.step3 = (frame.shadows.cascades[min(first + 3, 7)] * d).xyz;
     r.depth_at0 = -(frame.eyes[0].view * o).z;
     r.depth_per_t = -(frame.eyes[0].view * d).z;
-    r.bias = frame.shadows.filtering.x * frame.shadows.texel[set] * frame.shadows.depth_per_metre[set];
+    r.bias = frame.shadows.filtering.x * frame.shadows.texel[set] * frame.shadows.depth_per_metre[set] +
+             kCascadeDepthQuantum;
     r.used = vec4(lessThan(ivec4(0, 1, 2, 3), ivec4(count)));
     r.set = set;
     r.count = count;

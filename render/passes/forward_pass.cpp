@@ -31,8 +31,8 @@ constexpr uint32_t kDrawPerVertex = 1;
 constexpr uint32_t kDrawDoubleSided = 2;
 static_assert(sizeof(ForwardPushConstants) == 128);
 
-// Nearest in every dimension, mip mode included: D32 has no linear-filter feature, and the
-// shader compares each tap itself (manual PCF), so it needs the raw stored depths.
+// Nearest in every dimension, mip mode included: the shader compares each tap itself (manual
+// PCF), so it needs the raw stored depths (and the spot map's D32 has no linear-filter feature).
 vk::Handle<VkSampler> make_shadow_sampler(VkDevice device) {
     VkSamplerCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;

@@ -55,7 +55,7 @@ PassIO ShadowPass::declare() const {
     PassIO io;
     // At least two layers: a one-layer image would get a 2D view, and forward samples a 2D
     // array. The extra layer is only cleared (record() draws nothing into it).
-    GraphImageDesc desc{kShadowFormat, SizeClass::Render, uint32_t(std::max(settings_.cascades * sets_, 2)),
+    GraphImageDesc desc{kCascadeShadowFormat, SizeClass::Render, uint32_t(std::max(settings_.cascades * sets_, 2)),
                         VkExtent2D{settings_.resolution, settings_.resolution}};
     io.depth = DepthWrite{kShadowMapImage, desc, 1.0f};  // standard depth: far = 1
     io.per_view = false;

@@ -38,7 +38,7 @@ SpotShadowPass::SpotShadowPass(vk::VulkanContext& ctx, const Scene& scene, const
 PassIO SpotShadowPass::declare() const {
     PassIO io;
     // One layer: the graph gives it a 2D view, which forward samples as a sampler2D.
-    GraphImageDesc desc{kShadowFormat, SizeClass::Render, 1, VkExtent2D{settings_.resolution, settings_.resolution}};
+    GraphImageDesc desc{kSpotShadowFormat, SizeClass::Render, 1, VkExtent2D{settings_.resolution, settings_.resolution}};
     io.depth = DepthWrite{kSpotShadowMapImage, desc, 1.0f};  // standard depth: far = 1
     io.per_view = false;
     return io;

@@ -303,6 +303,49 @@ TEST_F(ShadowTest, BlendBandFadesTheLastCascadeAndZeroDoesNot) {
     }
 }
 
+// A plane facing the light (the sun straight down): nothing separates the plane from its
+// own depth in the map but the constant bias and the map's precision (no slope, so neither
+// the normal offset nor the slope-scaled bias moves it), so even with both biases 0 every
+// pixel of it is lit, in every cascade and at the finest resolution. The cascades' 16-bit
+// depth rounds the stored depth by up to ½ step, which the shaders' kCascadeDepthQuantum
+// covers (shaders/frame.glsl): without it whole cascades of the plane go dark.
+TEST_F(ShadowTest, APlaneFacingTheLightIsLitInEveryCascadeWithoutBias) {
+    const auto eyes = eye_views(hmd(), looking_down());
+    for (const int resolution : {1024, 8192}) {
+        SCOPED_TRACE("resolution " + std::to_string(resolution));
+        Scene scene = shadow_scene(true, {});
+        Light& sun = scene.lights[0];
+        sun.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+        sun.shadow.resolution = resolution;
+        sun.shadow.depth_bias = 0.0f;
+        sun.shadow.normal_offset = 0.0f;
+        sun.shadow.blend_band = 0.0f;
+        Scene unshadowed = scene;
+        unshadowed.lights[0].shadow.enabled = false;
+        const auto cascades = fit_cascades(eyes, sun.direction, cascade_settings(sun));
+        ASSERT_EQ(cascades.size(), 3u);
+        const StereoImages images = render(scene, StereoMode::TwoPass);
+        const StereoImages reference = render(unshadowed, StereoMode::TwoPass);
+        for (int e = 0; e < 2; ++e) {
+            int judged[3] = {0, 0, 0}, dark[3] = {0, 0, 0};
+            for (uint32_t row = 0; row < kSize; ++row)
+                for (uint32_t col = 0; col < kSize; ++col) {
+                    const PlanePixel px = classify(eyes[e], col, row, {});
+                    if (px.predicted != Predicted::Lit || px.view_depth > cascades[2].split_far) continue;
+                    int c = 0;
+                    while (c < 2 && px.view_depth > cascades[c].split_far) ++c;
+                    ++judged[c];
+                    const float unshadowed_value = pixel(reference.hdr[e], col, row)[1];
+                    dark[c] += std::abs(pixel(images.hdr[e], col, row)[1] - unshadowed_value) > 0.02f * unshadowed_value;
+                }
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_GE(judged[c], 50) << "eye " << e << " cascade " << c;
+                EXPECT_EQ(dark[c], 0) << "eye " << e << " cascade " << c << ": plane pixels darker than unshadowed (acne)";
+            }
+        }
+    }
+}
+
 TEST_F(ShadowTest, NoShadowCastingLightMeansNoShadowPass) {
     RendererOptions options;
     options.distortion = false;
