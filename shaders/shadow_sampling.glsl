@@ -9,11 +9,19 @@ layout(set = 0, binding = 6) uniform sampler2D spot_shadow_map;    // the shadow
 layout(constant_id = 0) const bool SCENE_HAS_CASCADES = true;
 layout(constant_id = 1) const bool SCENE_HAS_SPOT_SHADOW = true;
 
-// The square PCF kernel every map uses: (2r + 1)² nearest taps, one texel apart.
+// The square PCF kernel every map uses: (2r + 1)² nearest texels around the one holding uv,
+// compared by hand, read 2×2 at a time by textureGather ((r + 1)² fetches, not (2r + 1)²; the
+// same texels and the same result). Gather (gx, gy) is centred on the corner between texels
+// k − r + 2g and k − r + 2g + 1 of each axis (k the texel holding uv), so it reads those two;
+// in an axis's last gather the second one lies past the kernel and counts 0.
 int pcf_taps(int radius) { return (2 * radius + 1) * (2 * radius + 1); }
-vec2 pcf_offset(int tap, int radius) {
-    int width = 2 * radius + 1;
-    return vec2(tap % width - radius, tap / width - radius);
+vec2 pcf_gather_uv(vec2 uv, float size, int radius, int gx, int gy) {
+    return (floor(uv * size) - float(radius) + 1.0 + 2.0 * vec2(gx, gy)) / size;
+}
+// textureGather's order is (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+vec4 pcf_gather_weights(int radius, int gx, int gy) {
+    float second_column = gx < radius ? 1.0 : 0.0, second_row = gy < radius ? 1.0 : 0.0;
+    return vec4(second_row, second_column * second_row, second_column, 1.0);
 }
 
 // sin θ and tan θ (capped at 4) of the angle between normal and light: the normal offset
@@ -39,12 +47,13 @@ float cascade_visibility(int c, int set, vec3 p, vec3 n, vec3 l) {
     float bias = frame.shadows.filtering.x * texel * (1.0 + slope.y) * frame.shadows.depth_per_metre[set][c] +
                  kCascadeDepthQuantum;
     int radius = int(frame.shadows.filtering.z + 0.5);
-    vec2 step = vec2(1.0 / frame.shadows.filtering.w);
+    float size = frame.shadows.filtering.w, reference = ndc.z - bias;
     float lit = 0.0;
-    for (int t = 0; t < pcf_taps(radius); ++t) {
-        float stored = textureLod(shadow_map, vec3(uv + pcf_offset(t, radius) * step, float(layer)), 0.0).r;
-        lit += ndc.z - bias <= stored ? 1.0 : 0.0;
-    }
+    for (int gy = 0; gy <= radius; ++gy)
+        for (int gx = 0; gx <= radius; ++gx) {
+            vec4 stored = textureGather(shadow_map, vec3(pcf_gather_uv(uv, size, radius, gx, gy), float(layer)), 0);
+            lit += dot(vec4(lessThanEqual(vec4(reference), stored)), pcf_gather_weights(radius, gx, gy));
+        }
     return lit / float(pcf_taps(radius));
 }
 
@@ -87,12 +96,13 @@ float spot_visibility(vec3 p, vec3 n, vec3 l) {
     float biased = max(clip.w - frame.spot_shadow.filtering.x * texel * (1.0 + slope.y), near);
     float reference = far * (1.0 - near / biased) / (far - near);
     int radius = int(frame.spot_shadow.filtering.z + 0.5);
-    vec2 step = vec2(1.0 / frame.spot_shadow.filtering.w);
+    float size = frame.spot_shadow.filtering.w;
     float lit = 0.0;
-    for (int t = 0; t < pcf_taps(radius); ++t) {
-        float stored = textureLod(spot_shadow_map, uv + pcf_offset(t, radius) * step, 0.0).r;
-        lit += reference <= stored ? 1.0 : 0.0;
-    }
+    for (int gy = 0; gy <= radius; ++gy)
+        for (int gx = 0; gx <= radius; ++gx) {
+            vec4 stored = textureGather(spot_shadow_map, pcf_gather_uv(uv, size, radius, gx, gy), 0);
+            lit += dot(vec4(lessThanEqual(vec4(reference), stored)), pcf_gather_weights(radius, gx, gy));
+        }
     return lit / float(pcf_taps(radius));
 }
 

@@ -248,7 +248,8 @@ FetchMix ForwardPass::fetches_per_pixel(const DrawList& draws) const {
     // Mirrors forward.frag, brdf.glsl environment_reflected and shadow_sampling.glsl.
     constexpr VkFormat kMaterialTexture = VK_FORMAT_R8G8B8A8_UNORM;  // RGBA8 / sRGB, trilinear
     const bool environment = scene_.environment.kind != Environment::Kind::None;
-    auto pcf_taps = [](int radius) { return uint32_t((2 * radius + 1) * (2 * radius + 1)); };
+    // shadow_sampling.glsl reads the (2r + 1)² PCF texels 2×2 per textureGather.
+    auto pcf_gathers = [](int radius) { return uint32_t((radius + 1) * (radius + 1)); };
     FetchMix most;
     for (const auto* items : {&draws.opaque, &draws.blended})
         for (const DrawItem& item : *items) {
@@ -272,9 +273,9 @@ FetchMix ForwardPass::fetches_per_pixel(const DrawList& draws) const {
                     }
                 }
                 if (const auto light = shadowed_light(scene_))
-                    add_fetches(mix, kDepthFormat, pcf_taps(cascade_settings(scene_.lights[*light]).pcf_radius));
+                    add_fetches(mix, kCascadeShadowFormat, pcf_gathers(cascade_settings(scene_.lights[*light]).pcf_radius));
                 if (const auto light = shadowed_spot_light(scene_))
-                    add_fetches(mix, kDepthFormat, pcf_taps(spot_shadow_settings(scene_.lights[*light]).pcf_radius));
+                    add_fetches(mix, kSpotShadowFormat, pcf_gathers(spot_shadow_settings(scene_.lights[*light]).pcf_radius));
             }
             if (mix.total() > most.total()) most = mix;
         }
