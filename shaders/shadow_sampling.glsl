@@ -15,13 +15,14 @@ layout(constant_id = 1) const bool SCENE_HAS_SPOT_SHADOW = true;
 // k − r + 2g and k − r + 2g + 1 of each axis (k the texel holding uv), so it reads those two;
 // in an axis's last gather the second one lies past the kernel and counts 0.
 int pcf_taps(int radius) { return (2 * radius + 1) * (2 * radius + 1); }
-vec2 pcf_gather_uv(vec2 uv, float size, int radius, int gx, int gy) {
-    return (floor(uv * size) - float(radius) + 1.0 + 2.0 * vec2(gx, gy)) / size;
-}
-// textureGather's order is (i0, j1), (i1, j1), (i1, j0), (i0, j0).
-vec4 pcf_gather_weights(int radius, int gx, int gy) {
+// The first gather's corner, in texels: computed once per lookup, gather g at (corner + 2g) / size.
+vec2 pcf_first_corner(vec2 uv, float size, int radius) { return floor(uv * size) - float(radius) + 1.0; }
+// How many of gather (gx, gy)'s four depths hold `reference` lit; textureGather's order is
+// (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+float pcf_gather_lit(vec4 stored, float reference, int radius, int gx, int gy) {
     float second_column = gx < radius ? 1.0 : 0.0, second_row = gy < radius ? 1.0 : 0.0;
-    return vec4(second_row, second_column * second_row, second_column, 1.0);
+    vec4 weights = vec4(second_row, second_column * second_row, second_column, 1.0);
+    return dot(vec4(lessThanEqual(vec4(reference), stored)), weights);
 }
 
 // sin θ and tan θ (capped at 4) of the angle between normal and light: the normal offset
@@ -48,11 +49,12 @@ float cascade_visibility(int c, int set, vec3 p, vec3 n, vec3 l) {
                  kCascadeDepthQuantum;
     int radius = int(frame.shadows.filtering.z + 0.5);
     float size = frame.shadows.filtering.w, reference = ndc.z - bias;
+    vec2 corner = pcf_first_corner(uv, size, radius);
     float lit = 0.0;
     for (int gy = 0; gy <= radius; ++gy)
         for (int gx = 0; gx <= radius; ++gx) {
-            vec4 stored = textureGather(shadow_map, vec3(pcf_gather_uv(uv, size, radius, gx, gy), float(layer)), 0);
-            lit += dot(vec4(lessThanEqual(vec4(reference), stored)), pcf_gather_weights(radius, gx, gy));
+            vec2 at = (corner + 2.0 * vec2(gx, gy)) / size;
+            lit += pcf_gather_lit(textureGather(shadow_map, vec3(at, float(layer)), 0), reference, radius, gx, gy);
         }
     return lit / float(pcf_taps(radius));
 }
@@ -97,11 +99,12 @@ float spot_visibility(vec3 p, vec3 n, vec3 l) {
     float reference = far * (1.0 - near / biased) / (far - near);
     int radius = int(frame.spot_shadow.filtering.z + 0.5);
     float size = frame.spot_shadow.filtering.w;
+    vec2 corner = pcf_first_corner(uv, size, radius);
     float lit = 0.0;
     for (int gy = 0; gy <= radius; ++gy)
         for (int gx = 0; gx <= radius; ++gx) {
-            vec4 stored = textureGather(spot_shadow_map, pcf_gather_uv(uv, size, radius, gx, gy), 0);
-            lit += dot(vec4(lessThanEqual(vec4(reference), stored)), pcf_gather_weights(radius, gx, gy));
+            vec2 at = (corner + 2.0 * vec2(gx, gy)) / size;
+            lit += pcf_gather_lit(textureGather(spot_shadow_map, at, 0), reference, radius, gx, gy);
         }
     return lit / float(pcf_taps(radius));
 }
