@@ -78,6 +78,25 @@ TEST_F(RooflineWorkTest, CountsTheForwardShadersFetchesAndTheFramesTriangles) {
     ASSERT_NE(textured_forward, nullptr);
     EXPECT_EQ(textured_forward->fetches.rgba8, 2u);
     EXPECT_EQ(textured_forward->fetches.rgba16f, 4u);
+
+    // A shadowed sun adds its PCF kernel, read 2×2 per textureGather: (r + 1)² gathers for
+    // (2r + 1)² taps (shadow_sampling.glsl), of D16 texels, counted at the RGBA8 cost.
+    for (int radius : {1, 2}) {
+        Scene shadowed = scene;
+        Light sun;
+        sun.direction = glm::normalize(glm::vec3(-0.5f, -0.75f, -0.44f));
+        sun.shadow.enabled = true;
+        sun.shadow.cascades = 2;
+        sun.shadow.resolution = 256;
+        sun.shadow.pcf_radius = radius;
+        shadowed.lights.push_back(sun);
+        StereoRenderer shadowed_renderer(ctx(), hmd, shadowed, options);
+        const RooflineWork shadowed_work = shadowed_renderer.roofline_work(head);  // outlives the pointer
+        const PassWork* shadowed_forward = find_pass(shadowed_work, "forward");
+        ASSERT_NE(shadowed_forward, nullptr);
+        EXPECT_EQ(shadowed_forward->fetches.rgba8, uint32_t((radius + 1) * (radius + 1))) << "radius " << radius;
+        EXPECT_EQ(shadowed_forward->fetches.rgba16f, 4u);
+    }
 }
 
 class RooflineCliTest : public ::testing::Test {
