@@ -22,13 +22,19 @@ int64_t FramePacer::frame_time_estimate_ns() const {
     return std::max(config_.min_frame_time_ns, static_cast<int64_t>(std::llround(estimate)));
 }
 
+// A share of the refreshes one frame is shown for: one refresh unlocked, `divisor` under a
+// lock. Locked, a frame owns N refreshes; a margin beyond half of one would trade no
+// refresh, only pose age, and a frame that misses its slot is an irregular repeat.
+double FramePacer::margin_cap_ns() const {
+    const double shown_for = static_cast<double>(divisor_) * static_cast<double>(display_.refresh_period_ns());
+    return std::max(config_.max_margin_fraction * shown_for, 0.0);
+}
+
 int64_t FramePacer::margin_ns() const {
     const double jitter_margin = config_.jitter_margin_k * jitter_.value;
     const double margin =
         std::max(static_cast<double>(config_.min_margin_ns), jitter_margin) + miss_extra_ns_;
-    const double cap = config_.max_margin_fraction *
-                       static_cast<double>(display_.refresh_period_ns());
-    return static_cast<int64_t>(std::llround(std::min(margin, std::max(cap, 0.0))));
+    return static_cast<int64_t>(std::llround(std::min(margin, margin_cap_ns())));
 }
 
 FrameTiming FramePacer::predict(int64_t now_ns) const {
@@ -135,9 +141,7 @@ void FramePacer::learn(const FrameOutcome& outcome, const FrameCosts& costs) {
         miss_extra_ns_ += lateness + static_cast<double>(config_.miss_step_ns);
         // Bounded like the margin itself, so a burst of misses does not take minutes to
         // decay once the cause is gone.
-        const double cap = config_.max_margin_fraction *
-                           static_cast<double>(display_.refresh_period_ns());
-        miss_extra_ns_ = std::min(miss_extra_ns_, std::max(cap, 0.0));
+        miss_extra_ns_ = std::min(miss_extra_ns_, margin_cap_ns());
     }
 
     has_latched_ = true;

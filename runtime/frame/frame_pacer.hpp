@@ -37,8 +37,9 @@ struct FramePacerConfig {
     // misses it decays as exp(-dt / miss_decay_tau): fast up, slow down.
     int64_t miss_step_ns = 1'000'000;
     double miss_decay_tau_ns = 1e9;
-    // The margin never exceeds this share of the refresh period: beyond it the pacer would
-    // trade whole refreshes for safety, which is the governor's job (lower the cost).
+    // The margin never exceeds this share of the time a frame is shown (one refresh period,
+    // or N under a divisor lock): beyond it the pacer would trade whole refreshes for
+    // safety, which is the governor's job (lower the cost).
     double max_margin_fraction = 0.5;
 };
 
@@ -109,6 +110,7 @@ public:
 private:
     enum class State { idle, waited, begun };
 
+    double margin_cap_ns() const;
     void learn(const FrameOutcome& outcome, const FrameCosts& costs);
 
     DisplayClock& display_;

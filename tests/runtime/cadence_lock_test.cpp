@@ -19,19 +19,22 @@ using test::kMs;
 using test::LoopRig;
 using test::ScriptedCost;
 
-// 9 to 17 ms, spread evenly and in a fixed pseudo-random order (the same every run): a mean
-// of 13 ms against a 9.1 ms budget and an 11.1 ms refresh at 90 Hz; at fixed quality (its
-// own floor) nothing can make every refresh, and the pacer alone lands frames on one
-// refresh or two as each happens to fit.
-CostScript noisy_9_to_17_ms() {
-    return [](int64_t index, double) {
+// Frame times spread evenly over [lowest, highest) ms in a fixed pseudo-random order (the
+// same every run).
+CostScript noisy_ms(int64_t lowest, int64_t highest) {
+    return [lowest, highest](int64_t index, double) {
         uint64_t x = static_cast<uint64_t>(index) * 6364136223846793005ull + 1442695040888963407ull;
         x ^= x >> 33;
         x *= 0xff51afd7ed558ccdull;
         x ^= x >> 33;
-        return ScriptedCost{0, 9 * kMs + static_cast<int64_t>(x % static_cast<uint64_t>(8 * kMs))};
+        return ScriptedCost{0, lowest * kMs + static_cast<int64_t>(x % static_cast<uint64_t>((highest - lowest) * kMs))};
     };
 }
+
+// 9 to 17 ms: a mean of 13 ms against a 9.1 ms budget and an 11.1 ms refresh at 90 Hz; at
+// fixed quality (its own floor) nothing can make every refresh, and the pacer alone lands
+// frames on one refresh or two as each happens to fit.
+CostScript noisy_9_to_17_ms() { return noisy_ms(9, 17); }
 
 FrameLoopConfig frames(int64_t n, bool lock = true) {
     FrameLoopConfig config;
@@ -84,6 +87,26 @@ TEST(CadenceLock, LocksToHalfTheRefreshWhenTheFloorCannotMakeEveryRefresh) {
     EXPECT_NEAR(s.refreshes_without_new_frame_pct, 100.0 * double(s.refreshes - int64_t(s.frames_per_divisor.at(2))) /
                                                        double(s.refreshes), 1e-9);
     EXPECT_NEAR(s.refreshes_without_new_frame_pct, 50.0, 100.0 / double(s.refreshes));
+}
+
+// 18 to 34 ms (the 640×720 replay's floor on this machine: docs/performance.md) locks to
+// 1/4. The frames' own spread (3 MAD, about 12 ms) is more than half a refresh (5.6 ms):
+// capped there, the pacer woke too late for the slow ones and each missed its slot, an
+// irregular repeat (5–8 frames in that replay's 10 s). Locked, the cap is half the N
+// refreshes a frame is shown for.
+TEST(CadenceLock, ALockedFramesMarginCoversItsOwnSpreadNotHalfARefresh) {
+    LoopRig rig(90.0, noisy_ms(18, 34));
+    const FrameLoopResult r = rig.run(frames(900));
+    const size_t locked = first_locked(r);
+    ASSERT_LT(locked, 40u);
+    ASSERT_EQ(r.frames.back().divisor, 4);
+    // A few frames after the lock for the margin to learn the spread at its new cap.
+    EXPECT_EQ(test::count_missed(r, static_cast<int64_t>(locked) + 10), 0);
+    const double half_refresh_ms = 0.5 * double(rig.period()) / 1e6;
+    EXPECT_GT(r.frames.back().margin_ms, half_refresh_ms);
+    EXPECT_LE(r.frames.back().margin_ms, 4 * half_refresh_ms);
+    const ReplaySummary s = summarize(from(r, locked + 10), rig.period());
+    EXPECT_EQ(s.irregular_repeats, 0);
 }
 
 TEST(CadenceLock, WithoutItTheSameLoadLandsOnIrregularRefreshes) {
