@@ -21,7 +21,7 @@ const glm::vec3 kLightPosition{2.5f, 3.0f, -4.0f};
 const glm::vec3 kLightDirection = glm::normalize(glm::vec3(-2.5f, -3.0f, 1.5f));  // the shadow falls beside the box
 constexpr float kInner = 0.5f, kOuter = 0.7f;
 
-Scene spot_scene(bool shadows, float strength = 1.0f) {
+Scene spot_scene(bool shadows, float strength = 1.0f, int pcf_radius = 1) {
     Scene scene;
     scene.name = "spot shadow box";
     const Material white = matte_white();
@@ -37,6 +37,7 @@ Scene spot_scene(bool shadows, float strength = 1.0f) {
     spot.shadow.enabled = shadows;
     spot.shadow.resolution = 1024;
     spot.shadow.strength = strength;
+    spot.shadow.pcf_radius = pcf_radius;
     scene.lights.push_back(spot);
     return scene;  // no environment: a shadowed plane pixel is black
 }
@@ -193,6 +194,31 @@ TEST_F(SpotShadowTest, NoSpotShadowMeansNoPass) {
     names = timed_passes(ctx(), both);
     EXPECT_EQ(std::count(names.begin(), names.end(), "spot_shadow"), 1);
     EXPECT_EQ(std::count(names.begin(), names.end(), "shadow"), 1);
+}
+
+// The spot map's PCF radius, as the cascades' (ShadowTest.PcfRadiusZeroIsHardAndLarger...):
+// r = 0 is one nearest tap, so a lit plane pixel is either the unshadowed value or dark;
+// r = 1 and r = 3 leave intermediates along the edge, r = 3 over a wider band. A renderer
+// that ignored the setting (`frame.spot_shadow.filtering.z`, shadow_sampling.glsl) fails one
+// side.
+TEST_F(SpotShadowTest, PcfRadiusZeroIsHardAndLargerRadiiSoftenTheEdges) {
+    const StereoImages reference = render(spot_scene(false), StereoMode::TwoPass);
+    int counts[3] = {0, 0, 0};
+    const int radii[3] = {0, 1, 3};
+    for (int i = 0; i < 3; ++i) {
+        const StereoImages images = render(spot_scene(true, 1.0f, radii[i]), StereoMode::TwoPass);
+        for (uint32_t row = 0; row < kSize; ++row)
+            for (uint32_t col = 0; col < kSize; ++col) {
+                const float unshadowed = pixel(reference.hdr[0], col, row)[1];
+                if (unshadowed < 0.05f) continue;  // outside the cone, or facing away from the light
+                const float ratio = pixel(images.hdr[0], col, row)[1] / unshadowed;
+                counts[i] += ratio > 0.05f && ratio < 0.95f;
+            }
+    }
+    EXPECT_EQ(counts[0], 0) << "r = 0: one tap per pixel, nothing between shadow and light";
+    EXPECT_GT(counts[1], 30) << "r = 1: a 3x3 kernel softens the edges";
+    EXPECT_GT(counts[2], 2 * counts[1]) << "r = 3: a 7x7 kernel softens them over a wider band";
+    std::printf("intermediate plane pixels, spot PCF r = 0 / 1 / 3: %d / %d / %d\n", counts[0], counts[1], counts[2]);
 }
 
 }  // namespace
