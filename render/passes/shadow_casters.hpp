@@ -14,6 +14,9 @@ namespace parallax {
 // The cascades' depth is linear (orthographic projections over 2r + the caster distance), so
 // 16 bits give 1/65536 of that range everywhere; the spot light's is perspective and keeps 32.
 constexpr VkFormat kCascadeShadowFormat = VK_FORMAT_D16_UNORM;
+// shaders/frame.glsl's kCascadeDepthQuantum (1/65535, added to every cascade comparison's
+// bias) is one step of this format: another format needs another step there.
+static_assert(kCascadeShadowFormat == VK_FORMAT_D16_UNORM, "update kCascadeDepthQuantum in shaders/frame.glsl");
 constexpr VkFormat kSpotShadowFormat = VK_FORMAT_D32_SFLOAT;
 // Light-matrix index of the spot light's map; 0 … 2·kMaxShadowCascades − 1 are cascade layers.
 constexpr uint32_t kSpotShadowMatrix = 2 * kMaxShadowCascades;
