@@ -168,6 +168,29 @@ StereoImages ReplaySession::render_full_quality(const Pose& render_pose, const P
     return renderer_->read_back();
 }
 
+// Before a realtime loop: the level the loop starts at, rendered once untimed (its targets,
+// pipelines and lavapipe's shader JIT are first-use costs) and once timed. Calibrating, the
+// governor judges the timed frame (BudgetGovernor::observe_calibration) and, while it
+// lowers, the new level is measured the same way: a slow start descends before the clock
+// runs instead of in the run's first second, and every level it passes is compiled. The
+// last frame's time seeds the pacer, so frame 0 targets a refresh it can make.
+std::vector<CalibrationFrame> ReplaySession::measure_start(BudgetGovernor& governor, Clock& clock, int64_t budget_ns) {
+    const bool calibrate = governor_acts() && !in_.spec.no_start_calibration;
+    std::vector<CalibrationFrame> frames;
+    for (;;) {
+        renderer_->set_resolution_scale(static_cast<float>(governor.resolution_scale()));
+        // As the loop's frames run: the scene, then the composite on its own submit.
+        renderer_->render_scene(start_);
+        renderer_->composite(start_);
+        const int64_t begin_ns = clock.now_ns();
+        renderer_->render_scene(start_);
+        renderer_->composite(start_);
+        const int64_t end_ns = clock.now_ns();
+        frames.push_back({governor.level(), governor.resolution_scale(), 1e-6 * double(end_ns - begin_ns)});
+        if (!calibrate || !governor.observe_calibration(end_ns, end_ns - begin_ns, budget_ns)) return frames;
+    }
+}
+
 ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     restore_start_settings();
     SteadyClock clock;
@@ -214,6 +237,11 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
 
     FrameLoopConfig loop_config;
     loop_config.mode = in_.spec.offline ? FrameLoopMode::offline : FrameLoopMode::realtime;
+    std::vector<CalibrationFrame> calibration;
+    if (!in_.spec.offline) {
+        calibration = measure_start(governor, clock, frame_budget_ns(display, loop_config.pacer));
+        loop_config.pacer.initial_frame_time_ns = std::llround(calibration.back().frame_ms * 1e6);
+    }
     loop_config.max_frames = in_.spec.max_frames;
     // A still pose has no trace to run out of: a frame count alone ends it, however slowly a
     // loaded machine makes the realtime frames (its trace's end holds the same pose).
@@ -234,6 +262,7 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     ReplayLoopRun run;
     const int64_t wall_start = clock.now_ns();
     run.result = loop.run();
+    run.calibration = std::move(calibration);
     run.wall_s = 1e-9 * double(clock.now_ns() - wall_start);
     run.result.frames = spool.read_all();
     if (run.result.frames.empty())

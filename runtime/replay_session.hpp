@@ -45,6 +45,9 @@ struct ReplaySpec {
     bool no_governor = false;
     bool no_timewarp = false;
     bool no_divisor_lock = false;
+    // Realtime and governed: start at full quality instead of the level the calibration
+    // frames choose before the clock runs (docs/frame-loop.md, "Calibrated start").
+    bool no_start_calibration = false;
     // native: every panel pixel every frame, as a headset compositor writes them;
     // follow-scale: the panel passes shrink with the governor's scale (cheaper, not a headset).
     std::string panel = "native";
@@ -80,8 +83,18 @@ struct CurveProbeOptions {
     int frames = 3;
 };
 
+// One frame timed before a realtime loop, its first-use costs paid by an untimed one.
+struct CalibrationFrame {
+    int level = 0;
+    double resolution_scale = 1.0;
+    double frame_ms = 0.0;
+};
+
 struct ReplayLoopRun {
     FrameLoopResult result;  // with its frames (spooled to disk while the loop ran)
+    // Realtime: the start's measured frames, in order; the last one's level is the one the
+    // loop starts at and its time the pacer's first estimate. Empty offline.
+    std::vector<CalibrationFrame> calibration;
     std::vector<double> refresh_display_error_deg;  // per refresh
     std::map<std::string, double> mean_pass_gpu_ms;
     std::vector<FrameWorkCounters> counters;  // per frame; empty without work counters
@@ -157,6 +170,7 @@ public:
 
 private:
     void restore_start_settings();
+    std::vector<CalibrationFrame> measure_start(BudgetGovernor& governor, Clock& clock, int64_t budget_ns);
 
     vk::VulkanContext& ctx_;
     ReplayInputs in_;  // the renderer keeps in_.scene by reference: declared before it

@@ -135,6 +135,16 @@ void measure_curves(const ReplayFlags& flags) {
 
 // What the report says about the governor: offline never consults it (its decisions would
 // depend on measured time and break identical images), so there it is off, and says why.
+// The frames timed before a realtime loop (ReplaySession::measure_start): the governor's
+// start, and the pacer's first estimate.
+nlohmann::json calibration_json(const ReplaySpec& spec, const std::vector<CalibrationFrame>& frames) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const CalibrationFrame& f : frames)
+        steps.push_back({{"level", f.level}, {"resolution_scale", f.resolution_scale}, {"frame_ms", f.frame_ms}});
+    const bool calibrated = !spec.offline && !spec.no_governor && !spec.no_start_calibration;
+    return {{"calibrated", calibrated}, {"frames", std::move(steps)}};
+}
+
 std::string governor_note(const ReplaySpec& s) {
     if (s.no_governor) return "off (--no-governor): fixed scale";
     if (s.offline) return "off: --offline keeps full quality (--scale) so every run renders identical images";
@@ -355,7 +365,8 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"pass_gpu_ms", loop_run.mean_pass_gpu_ms},
                     {"wall_s", wall_s},
                     {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)},
-                    {"governor_ladder", ladder_json(spec, loop_run)}};
+                    {"governor_ladder", ladder_json(spec, loop_run)},
+                    {"start_calibration", calibration_json(spec, loop_run.calibration)}};
     if (flags.quality_error) report.extra["quality_error"] = quality_json(quality_samples);
 
     OutputFiles files;
@@ -416,6 +427,17 @@ void print_summary(const ReplayRun& run) {
     std::printf("  refreshes without a new frame %lld of %lld (%.1f%%; irregular %.1f%%), frames per divisor %s\n",
                 static_cast<long long>(s.refreshes_without_new_frame), static_cast<long long>(s.refreshes),
                 s.refreshes_without_new_frame_pct, s.irregular_repeat_pct, divisors.c_str());
+    const nlohmann::json& start = x["start_calibration"];
+    if (!start["frames"].empty()) {
+        std::string steps;
+        for (const nlohmann::json& f : start["frames"]) {
+            char step[64];
+            std::snprintf(step, sizeof step, "%slevel %d %.1f ms", steps.empty() ? "" : ", ", f["level"].get<int>(),
+                          f["frame_ms"].get<double>());
+            steps += step;
+        }
+        std::printf("  start %s: %s\n", start["calibrated"].get<bool>() ? "calibrated" : "measured", steps.c_str());
+    }
     std::printf("  motion-to-photon p50 %.1f  p99 %.1f ms\n", s.motion_to_photon_ms.p50, s.motion_to_photon_ms.p99);
     std::printf("  prediction error p50 %.2f  p99 %.2f deg\n", s.prediction_error_deg.p50, s.prediction_error_deg.p99);
     std::printf("  display error    p50 %.2f  p99 %.2f deg (after timewarp)\n", s.display_error_deg.p50,
@@ -454,6 +476,8 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--no-timewarp", flags->spec.no_timewarp, "Composite with the render pose: no late re-projection");
     cmd->add_flag("--no-divisor-lock", flags->spec.no_divisor_lock,
                   "Never lock to 1/2, 1/3 ... of the refresh when the quality floor misses refreshes");
+    cmd->add_flag("--no-start-calibration", flags->spec.no_start_calibration,
+                  "Start the governor at full quality instead of the level calibration frames choose before the clock runs");
     cmd->add_option("--panel", flags->spec.panel,
                     "native: panel passes at native panel pixels (a headset); follow-scale: they shrink with the governor")
         ->check(CLI::IsMember({"native", "follow-scale"}))

@@ -127,6 +127,28 @@ double BudgetGovernor::predicted_cost_ns(int level, int64_t now_ns) const {
     return cost;
 }
 
+// The best level predicted to land under the target; a large overshoot (native resolution
+// at 3 fps) goes down several levels in one change.
+int BudgetGovernor::level_to_lower_to(double budget_ns, int64_t now_ns) const {
+    for (int candidate = level_ + 1; candidate < level_count(); ++candidate)
+        if (predicted_cost_ns(candidate, now_ns) <= config_.lower_target * budget_ns) return candidate;
+    return level_count() - 1;
+}
+
+bool BudgetGovernor::observe_calibration(int64_t now_ns, int64_t frame_ns, int64_t budget_ns) {
+    const double cost = static_cast<double>(frame_ns);
+    const double budget = static_cast<double>(budget_ns);
+    // The current level's cost, as observe() would have smoothed it from steady frames.
+    cost_ = SmoothedValue{};
+    cost_.update(cost, 0, config_.cost_tau_ns);
+    memory_[static_cast<size_t>(level_)] = {cost, now_ns, true};
+    if (cost <= config_.lower_above * budget || level_ + 1 >= level_count()) return false;
+    apply(0, level_to_lower_to(budget, now_ns),
+          format_ms("calibration frame %.2f ms > %.0f%% of budget %.2f ms", cost, budget, config_.lower_above),
+          now_ns);
+    return true;
+}
+
 bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns,
                              int64_t budget_ns) {
     if (!has_changed_) {  // the first frame counts as the start of the current level
@@ -158,16 +180,7 @@ bool BudgetGovernor::observe(int64_t frame_index, int64_t now_ns, int64_t frame_
         }
         if (now_ns - over_since_ns_ < config_.lower_hold_ns) return false;
         if (level_ + 1 >= level_count()) return false;  // nothing left to give
-        // The best level predicted to land under the target; a large overshoot (native
-        // resolution at 3 fps) goes down several levels in one change.
-        int next = level_count() - 1;
-        for (int candidate = level_ + 1; candidate < level_count(); ++candidate) {
-            if (predicted_cost_ns(candidate, now_ns) <= config_.lower_target * budget) {
-                next = candidate;
-                break;
-            }
-        }
-        apply(frame_index, next,
+        apply(frame_index, level_to_lower_to(budget, now_ns),
               format_ms("frame time %.2f ms > %.0f%% of budget %.2f ms", cost, budget,
                         config_.lower_above),
               now_ns);

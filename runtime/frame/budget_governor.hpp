@@ -90,6 +90,14 @@ public:
     // time and the budget it had. Returns true when the level changed (for the next frame).
     bool observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns, int64_t budget_ns);
 
+    // Before the loop: one frame of the current level, measured outside the clock with its
+    // first-use costs already paid (a calibration frame). Its time becomes the level's
+    // cost; over the lowering line, the governor moves at once to the level predicted under
+    // the target, as observe() does after its samples and hold. A start at native
+    // resolution at 13 fps would otherwise show half a second of slow, irregular frames
+    // before the first change. Logged at frame 0. Returns true when the level changed.
+    bool observe_calibration(int64_t now_ns, int64_t frame_ns, int64_t budget_ns);
+
     // Forces a level (fixed-quality runs). Logged like any change.
     void set_level(int64_t frame_index, int level, const std::string& reason);
 
@@ -117,6 +125,7 @@ private:
     // Rebuilds the ladder from the resolution scales and the knobs (on every add_knob).
     void plan();
     double predicted_cost_ns(int level, int64_t now_ns) const;
+    int level_to_lower_to(double budget_ns, int64_t now_ns) const;
     void apply(int64_t frame_index, int level, std::string reason, int64_t now_ns);
 
     BudgetGovernorConfig config_;

@@ -59,9 +59,11 @@ FrameLoop::FrameLoop(Clock& clock, DisplayClock& display, FrameWork& work,
     }
 }
 
-int64_t FrameLoop::frame_budget_ns() const {
-    return display_.refresh_period_ns() - display_.latch_lead_ns() - config_.pacer.min_margin_ns;
+int64_t frame_budget_ns(const DisplayClock& display, const FramePacerConfig& pacer) {
+    return display.refresh_period_ns() - display.latch_lead_ns() - pacer.min_margin_ns;
 }
+
+int64_t FrameLoop::frame_budget_ns() const { return parallax::frame_budget_ns(display_, config_.pacer); }
 
 QualitySetting FrameLoop::quality() const {
     return governor_ ? governor_->setting() : QualitySetting{};

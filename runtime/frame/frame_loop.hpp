@@ -56,6 +56,10 @@ struct FrameLoopResult {
     int64_t refresh_period_ns = 0;
 };
 
+// The governor's budget: the refresh period less the latch lead and the pacer's minimum
+// margin, the most a frame may take and still make every refresh.
+int64_t frame_budget_ns(const DisplayClock& display, const FramePacerConfig& pacer);
+
 class FrameLoop {
 public:
     // `governor` may be null: fixed full quality. In offline mode the governor's current
@@ -66,8 +70,7 @@ public:
 
     FrameLoopResult run();
 
-    // What the governor's budget is: the refresh period less the latch lead and the
-    // pacer's minimum margin, the most a frame may take and still make every refresh.
+    // The governor's budget for this loop's display and pacer (the free function).
     int64_t frame_budget_ns() const;
 
 private:

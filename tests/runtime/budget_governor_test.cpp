@@ -63,6 +63,49 @@ TEST(BudgetGovernor, CostFarAboveBudgetConvergesToALevelThatFitsAndStays) {
     EXPECT_GT(2.0 + 40.0 * above_scale * above_scale, 9.1 * 0.78);
 }
 
+// Calibration frames (ReplaySession::measure_start: each level rendered once untimed, once
+// timed, before the clock runs) take the descent out of the run. The governor judges each
+// and lowers at once, so the loop starts at a level that fits and, with the pacer's first
+// estimate the last calibration frame, misses nothing from frame 0. Started at full
+// quality, the same load shows frames at 3 fps and misses before the first lowering.
+TEST(BudgetGovernor, CalibrationFramesStartTheRunAtALevelThatFits) {
+    const test::CostScript cost = pixel_cost(1 * kMs, 1 * kMs, 40 * kMs);
+    auto frame_ns = [&cost](double scale) {
+        const ScriptedCost c = cost(0, scale);
+        return c.cpu_ns + c.gpu_ns;
+    };
+    LoopRig rig(90.0, cost);
+    FrameLoopConfig config;
+    config.max_frames = 180;
+    const int64_t budget = frame_budget_ns(rig.display, config.pacer);
+    BudgetGovernor governor;
+    int64_t last = 0;
+    for (int step = 0; step < 20; ++step) {
+        last = frame_ns(governor.resolution_scale());
+        if (!governor.observe_calibration(rig.clock.now_ns(), last, budget)) break;
+    }
+    EXPECT_GT(governor.level(), 0);
+    EXPECT_LE(double(last), 0.92 * double(budget));
+    ASSERT_GE(governor.changes().size(), 2u);
+    for (const GovernorChange& change : governor.changes()) EXPECT_EQ(change.frame, 0);
+    EXPECT_NE(governor.changes()[1].reason.find("calibration frame"), std::string::npos);
+    const int start_level = governor.level();
+    const size_t calibration_changes = governor.changes().size();
+
+    config.pacer.initial_frame_time_ns = last;
+    const FrameLoopResult calibrated = rig.run(config, &governor);
+    EXPECT_EQ(count_missed(calibrated), 0);
+    EXPECT_EQ(test::refreshes_without_new_frame(calibrated), 0);
+    EXPECT_EQ(calibrated.governor.size(), calibration_changes);
+    for (const FrameRecord& f : calibrated.frames) EXPECT_EQ(f.quality_level, start_level);
+
+    LoopRig uncalibrated_rig(90.0, cost);
+    BudgetGovernor uncalibrated_governor;
+    const FrameLoopResult uncalibrated = uncalibrated_rig.run(180, &uncalibrated_governor);
+    EXPECT_GT(count_missed(uncalibrated), 0);
+    EXPECT_EQ(uncalibrated.frames.front().quality_level, 0);
+}
+
 // 60 s at 90 Hz where level 2 (scale 0.707) costs `factor` times the lowering line
 // (92% of the budget), with +-2% frame-to-frame noise.
 FrameLoopResult run_at_boundary(double factor) {

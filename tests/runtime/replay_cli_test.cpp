@@ -192,6 +192,52 @@ TEST(ReplayCli, TheGovernorTakesFoveationAsKnobsOnlyWhenFoveated) {
     EXPECT_EQ(knobs_of("--foveation off"), (std::vector<std::string>{"ibl_level", "shading_rate"}));
 }
 
+// Before the clock runs, a realtime replay times its start level and, calibrating, lowers
+// while a calibration frame is over the governor's lowering line (92 % of the budget;
+// ReplaySession::measure_start). The report lists the frames; the governor's log has one
+// change at frame 0 per lowering; the loop's first frame runs at the last frame's level.
+// --no-start-calibration times level 0 only (the pacer's first estimate) and starts there.
+TEST(ReplayCli, CalibrationFramesChooseTheStartLevelAndTheReportListsThem) {
+    const fs::path dir = fresh_dir("replay_cli_calibration");
+    const fs::path report = dir / "report.json";
+    // 240 Hz: a 2.2 ms budget, which even the tiny headset's full quality misses here.
+    const std::string args = "replay --realtime --quiet --seconds 0.2 --rate 240 --hmd '" + tiny_hmd_file(dir).string() +
+                             "' --report '" + report.string() + "'";
+    const CliRun run = run_parallax(args, dir);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    nlohmann::json json = nlohmann::json::parse(slurp(report));
+    const nlohmann::json& start = json["start_calibration"];
+    EXPECT_TRUE(start["calibrated"].get<bool>());
+    const nlohmann::json& frames = start["frames"];
+    ASSERT_FALSE(frames.empty());
+    const double line_ms = 0.92 * json["frame_budget_ms"].get<double>();
+    const int floor = int(json["governor_ladder"]["rungs"].size()) - 1;
+    for (size_t i = 0; i + 1 < frames.size(); ++i) {
+        EXPECT_GT(frames[i]["frame_ms"].get<double>(), line_ms) << "frame " << i << " lowered without being over";
+        EXPECT_GT(frames[i + 1]["level"].get<int>(), frames[i]["level"].get<int>());
+        const nlohmann::json& change = json["governor"][i + 1];
+        EXPECT_EQ(change["frame"], 0);
+        EXPECT_EQ(change["level"], frames[i + 1]["level"]);
+        EXPECT_NE(change["reason"].get<std::string>().find("calibration frame"), std::string::npos) << change;
+    }
+    const nlohmann::json& last = frames.back();
+    EXPECT_TRUE(last["frame_ms"].get<double>() <= line_ms || last["level"].get<int>() == floor) << last;
+    EXPECT_EQ(json["per_frame"][0]["quality_level"], last["level"]);
+    std::printf("calibration: %zu frames, from %.1f ms at level 0 to %.1f ms at level %d (line %.1f ms)\n",
+                frames.size(), frames.front()["frame_ms"].get<double>(), last["frame_ms"].get<double>(),
+                last["level"].get<int>(), line_ms);
+    EXPECT_NE(run.out.find("start calibrated: level 0 "), std::string::npos) << run.out;
+
+    const CliRun uncalibrated = run_parallax(args + " --no-start-calibration", dir);
+    ASSERT_EQ(uncalibrated.exit_code, 0) << uncalibrated.err;
+    json = nlohmann::json::parse(slurp(report));
+    EXPECT_FALSE(json["start_calibration"]["calibrated"].get<bool>());
+    ASSERT_EQ(json["start_calibration"]["frames"].size(), 1u);
+    EXPECT_EQ(json["start_calibration"]["frames"][0]["level"], 0);
+    EXPECT_EQ(json["per_frame"][0]["quality_level"], 0);
+    EXPECT_NE(uncalibrated.out.find("start measured: level 0 "), std::string::npos) << uncalibrated.out;
+}
+
 TEST(ReplayCli, UnknownPanelModeExitsTwoForReplayAndPlainParallax) {
     const fs::path dir = fresh_dir("replay_cli_bad_panel");
     const CliRun replay = run_parallax("replay --panel half --report '" + (dir / "r.json").string() + "'", dir);
