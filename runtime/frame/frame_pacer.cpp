@@ -31,6 +31,12 @@ double FramePacer::margin_cap_ns() const {
 }
 
 int64_t FramePacer::margin_ns() const {
+    // Locked to 1/N, a frame owns N refreshes and the one thing that costs is its slot: a
+    // late frame is an irregular repeat (judder), an early one only an older pose, which
+    // the timewarp corrects. So it starts with the whole cap in hand, not the 3 MAD its
+    // measured spread asks for: this machine's frame times have tails that 3 MAD does not
+    // cover (docs/frame-loop.md, "Pacing model").
+    if (divisor_ > 1) return static_cast<int64_t>(std::llround(margin_cap_ns()));
     const double jitter_margin = config_.jitter_margin_k * jitter_.value;
     const double margin =
         std::max(static_cast<double>(config_.min_margin_ns), jitter_margin) + miss_extra_ns_;

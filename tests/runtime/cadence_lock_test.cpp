@@ -109,6 +109,23 @@ TEST(CadenceLock, ALockedFramesMarginCoversItsOwnSpreadNotHalfARefresh) {
     EXPECT_EQ(s.irregular_repeats, 0);
 }
 
+// 22 ms frames with a 31 ms one every 20th: a tail that a margin of 3 MAD (about 3 ms
+// here) does not cover, as this machine's frame times have (docs/performance.md, "The
+// lock's margin"). Locked to 1/3 (budget 31.3 ms at 90 Hz) every frame fits its slot, so
+// none may miss: under a lock the pacer starts a frame with the whole cap as its margin
+// (N refreshes / 2), and a frame's only cost of starting early is an older pose.
+TEST(CadenceLock, ALockedFrameStartsWithTheWholeMarginSoATailFrameKeepsItsSlot) {
+    LoopRig rig(90.0, [](int64_t index, double) { return ScriptedCost{0, (index % 20 == 19 ? 31 : 22) * kMs}; });
+    const FrameLoopResult r = rig.run(frames(600));
+    const size_t locked = first_locked(r);
+    ASSERT_LT(locked, 30u);
+    ASSERT_EQ(r.frames.back().divisor, 3);
+    EXPECT_EQ(test::count_missed(r, static_cast<int64_t>(locked) + 1), 0);
+    const ReplaySummary s = summarize(from(r, locked + 1), rig.period());
+    EXPECT_EQ(s.irregular_repeats, 0);
+    EXPECT_NEAR(r.frames.back().margin_ms, 1.5 * double(rig.period()) / 1e6, 1e-3);
+}
+
 TEST(CadenceLock, WithoutItTheSameLoadLandsOnIrregularRefreshes) {
     LoopRig rig(90.0, noisy_9_to_17_ms());
     const FrameLoopResult r = rig.run(frames(300, /*lock=*/false));
