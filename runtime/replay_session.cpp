@@ -66,6 +66,8 @@ void check_replay_spec(const ReplaySpec& s) {
     if (s.seconds < 0.0 || !std::isfinite(s.seconds)) throw InputError("--seconds: expected a positive duration");
     if (s.max_frames < 0) throw InputError("frames: expected a positive frame count");
     if (!(s.scale > 0.0f && s.scale <= 1.0f)) throw InputError("--scale: expected a value in (0, 1]");
+    if (s.locked_margin != "cap" && s.locked_margin != "learned")
+        throw InputError("--locked-margin: expected cap or learned, not '" + s.locked_margin + "'");
     if (s.pose) parse_pose(*s.pose);  // refused before the device starts
     if (s.panel != "native" && s.panel != "follow-scale")
         throw InputError("--panel: expected native or follow-scale, got '" + s.panel + "'");
@@ -173,22 +175,45 @@ StereoImages ReplaySession::render_full_quality(const Pose& render_pose, const P
 // governor judges the timed frame (BudgetGovernor::observe_calibration) and, while it
 // lowers, the new level is measured the same way: a slow start descends before the clock
 // runs instead of in the run's first second, and every level it passes is compiled. The
-// last frame's time seeds the pacer, so frame 0 targets a refresh it can make.
+// last frame's time seeds the pacer, so frame 0 targets a refresh it can make. When the
+// floor itself misses the budget, a few more floor frames give the divisor lock a mean and
+// a spread to judge (CadenceLock::observe_calibration), so the run starts locked.
 std::vector<CalibrationFrame> ReplaySession::measure_start(BudgetGovernor& governor, Clock& clock, int64_t budget_ns) {
     const bool calibrate = governor_acts() && !in_.spec.no_start_calibration;
     std::vector<CalibrationFrame> frames;
-    for (;;) {
-        renderer_->set_resolution_scale(static_cast<float>(governor.resolution_scale()));
+    auto timed_frame = [&] {
         // As the loop's frames run: the scene, then the composite on its own submit.
-        renderer_->render_scene(start_);
-        renderer_->composite(start_);
         const int64_t begin_ns = clock.now_ns();
         renderer_->render_scene(start_);
         renderer_->composite(start_);
         const int64_t end_ns = clock.now_ns();
         frames.push_back({governor.level(), governor.resolution_scale(), 1e-6 * double(end_ns - begin_ns)});
-        if (!calibrate || !governor.observe_calibration(end_ns, end_ns - begin_ns, budget_ns)) return frames;
+        return std::pair{end_ns, end_ns - begin_ns};
+    };
+    for (;;) {
+        renderer_->set_resolution_scale(static_cast<float>(governor.resolution_scale()));
+        renderer_->render_scene(start_);
+        renderer_->composite(start_);
+        const auto [end_ns, frame_ns] = timed_frame();
+        if (!calibrate || !governor.observe_calibration(end_ns, frame_ns, budget_ns)) break;
     }
+    const bool floor_over = calibrate && governor.level() == governor.level_count() - 1 &&
+                            frames.back().frame_ms * 1e6 > double(budget_ns);
+    if (floor_over && divisor_lock_acts())
+        for (int i = 1; i < kFloorCalibrationFrames; ++i) timed_frame();
+    return frames;
+}
+
+// The floor frames measure_start timed for the lock: the last kFloorCalibrationFrames, when
+// they are all at one level (the descent's last frame and the ones after it); none else.
+std::vector<int64_t> floor_calibration_ns(const std::vector<CalibrationFrame>& frames) {
+    std::vector<int64_t> floor;
+    if (frames.size() < size_t(kFloorCalibrationFrames)) return floor;
+    for (size_t i = frames.size() - kFloorCalibrationFrames; i < frames.size(); ++i) {
+        if (frames[i].level != frames.back().level) return {};
+        floor.push_back(std::llround(frames[i].frame_ms * 1e6));
+    }
+    return floor;
 }
 
 ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
@@ -241,6 +266,7 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     if (!in_.spec.offline) {
         calibration = measure_start(governor, clock, frame_budget_ns(display, loop_config.pacer));
         loop_config.pacer.initial_frame_time_ns = std::llround(calibration.back().frame_ms * 1e6);
+        loop_config.floor_calibration_ns = floor_calibration_ns(calibration);
     }
     loop_config.max_frames = in_.spec.max_frames;
     // A still pose has no trace to run out of: a frame count alone ends it, however slowly a
@@ -248,6 +274,7 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     const bool count_only = in_.spec.still && in_.spec.max_frames > 0 && in_.spec.seconds <= 0.0;
     loop_config.duration_ns = count_only ? 0 : std::llround(in_.seconds * 1e9);
     loop_config.cadence.enabled = !in_.spec.no_divisor_lock;
+    loop_config.pacer.locked_margin_is_cap = in_.spec.locked_margin == "cap";
     // The records wait on disk while the loop runs, so a long replay's memory stays flat
     // (the soak, docs/testing.md); the report is built from them afterwards.
     FrameSpool spool;

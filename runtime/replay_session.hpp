@@ -48,6 +48,9 @@ struct ReplaySpec {
     // Realtime and governed: start at full quality instead of the level the calibration
     // frames choose before the clock runs (docs/frame-loop.md, "Calibrated start").
     bool no_start_calibration = false;
+    // Under a divisor lock: "cap", the pacer's whole margin cap (no tail frame misses its
+    // slot); "learned", the margin learned from the frames' spread (a younger pose).
+    std::string locked_margin = "cap";
     // native: every panel pixel every frame, as a headset compositor writes them;
     // follow-scale: the panel passes shrink with the governor's scale (cheaper, not a headset).
     std::string panel = "native";
@@ -89,6 +92,12 @@ struct CalibrationFrame {
     double resolution_scale = 1.0;
     double frame_ms = 0.0;
 };
+
+// Frames timed at the quality floor when it misses the budget (the last of them the
+// descent's own): the divisor lock's mean and spread before the loop.
+inline constexpr int kFloorCalibrationFrames = 5;
+
+std::vector<int64_t> floor_calibration_ns(const std::vector<CalibrationFrame>& frames);
 
 struct ReplayLoopRun {
     FrameLoopResult result;  // with its frames (spooled to disk while the loop ran)

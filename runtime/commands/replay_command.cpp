@@ -347,6 +347,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"panel", spec.panel},
                     {"panel_extent_last_frame", {renderer.panel_extent().width, renderer.panel_extent().height}},
                     {"divisor_lock", session.divisor_lock_acts()},
+                    {"locked_margin", spec.locked_margin},
                     {"refresh_display_error_deg", percentile_json(refresh_error)},
                     {"gpu_timestamp_calibration", renderer.gpu_timestamp_calibration()},
                     {"timewarp", !spec.no_timewarp},
@@ -476,6 +477,11 @@ void register_replay_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--no-timewarp", flags->spec.no_timewarp, "Composite with the render pose: no late re-projection");
     cmd->add_flag("--no-divisor-lock", flags->spec.no_divisor_lock,
                   "Never lock to 1/2, 1/3 ... of the refresh when the quality floor misses refreshes");
+    cmd->add_option("--locked-margin", flags->spec.locked_margin,
+                    "Under a divisor lock: cap (a frame starts with the whole margin cap: no tail frame misses its "
+                    "slot) or learned (the margin its spread asks for: a younger pose, a miss now and then)")
+        ->check(CLI::IsMember({"cap", "learned"}))
+        ->capture_default_str();
     cmd->add_flag("--no-start-calibration", flags->spec.no_start_calibration,
                   "Start the governor at full quality instead of the level calibration frames choose before the clock runs");
     cmd->add_option("--panel", flags->spec.panel,

@@ -32,6 +32,34 @@ void CadenceLock::apply(int64_t frame_index, int divisor, std::string reason) {
     headroom_ = false;
 }
 
+int CadenceLock::slower_divisor_for(double cost, int64_t one_refresh_budget_ns, int64_t period_ns) const {
+    auto budget = [&](int n) { return static_cast<double>(budget_ns(n, one_refresh_budget_ns, period_ns)); };
+    int n = divisor_ + 1;
+    while (n < config_.max_divisor && cost > budget(n)) ++n;
+    // No divisor up to the limit holds the frame: a lock would only add a late frame to
+    // every cycle; the pacer's own integer fraction is then the better cadence.
+    return n <= config_.max_divisor && cost <= budget(n) ? n : 0;
+}
+
+bool CadenceLock::observe_calibration(const std::vector<int64_t>& floor_frame_ns, int64_t one_refresh_budget_ns,
+                                      int64_t period_ns) {
+    if (!config_.enabled || floor_frame_ns.empty() || divisor_ >= config_.max_divisor) return false;
+    double mean = 0.0;
+    for (const int64_t t : floor_frame_ns) mean += static_cast<double>(t);
+    mean /= static_cast<double>(floor_frame_ns.size());
+    double mad = 0.0;
+    for (const int64_t t : floor_frame_ns) mad += std::abs(static_cast<double>(t) - mean);
+    mad /= static_cast<double>(floor_frame_ns.size());
+    if (mean <= static_cast<double>(budget_ns(divisor_, one_refresh_budget_ns, period_ns))) return false;
+    const double cost = mean + config_.jitter_k * mad;
+    const int n = slower_divisor_for(cost, one_refresh_budget_ns, period_ns);
+    if (n == 0) return false;
+    apply(0, n,
+          describe("lock from calibration frames", cost * 1e-6, n,
+                   static_cast<double>(budget_ns(n, one_refresh_budget_ns, period_ns)) * 1e-6));
+    return true;
+}
+
 bool CadenceLock::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns, bool at_quality_floor,
                           int64_t one_refresh_budget_ns, int64_t period_ns) {
     // Frames from above the floor (the governor's descent) say nothing of what the floor
@@ -68,11 +96,7 @@ bool CadenceLock::observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns,
         over_since_ns_ = now_ns;
     }
     if (over_ && now_ns - over_since_ns_ >= config_.lock_hold_ns) {
-        int n = divisor_ + 1;
-        while (n < config_.max_divisor && cost > budget(n)) ++n;
-        // No divisor up to the limit holds the frame: a lock would only add a late frame
-        // to every cycle; the pacer's own integer fraction is then the better cadence.
-        if (cost <= budget(n)) {
+        if (const int n = slower_divisor_for(cost, one_refresh_budget_ns, period_ns)) {
             apply(frame_index, n, describe("lock", cost * 1e-6, n, budget(n) * 1e-6));
             return true;
         }

@@ -59,6 +59,13 @@ public:
     bool observe(int64_t frame_index, int64_t now_ns, int64_t frame_ns, bool at_quality_floor,
                  int64_t one_refresh_budget_ns, int64_t period_ns);
 
+    // Before the loop: frames at the quality floor timed outside the clock (the replay's
+    // calibrated start). When their mean is over one refresh's budget the lock is taken at
+    // once, to the smallest divisor that holds mean + jitter_k MAD, as observe() would after
+    // its hold; logged at frame 0. Returns true when the divisor changed.
+    bool observe_calibration(const std::vector<int64_t>& floor_frame_ns, int64_t one_refresh_budget_ns,
+                             int64_t period_ns);
+
     // Every change, starting with divisor 1 at frame 0.
     const std::vector<CadenceChange>& changes() const { return changes_; }
     double smoothed_frame_ns() const { return cost_.value; }
@@ -66,6 +73,9 @@ public:
 
 private:
     void apply(int64_t frame_index, int divisor, std::string reason);
+    // The smallest divisor above the current one whose budget holds `cost`; 0 when none
+    // up to max_divisor does.
+    int slower_divisor_for(double cost, int64_t one_refresh_budget_ns, int64_t period_ns) const;
 
     CadenceLockConfig config_;
     int divisor_ = 1;

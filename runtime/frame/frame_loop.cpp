@@ -88,6 +88,8 @@ FrameLoopResult FrameLoop::run() {
 FrameLoopResult FrameLoop::run_realtime() {
     FramePacer pacer(display_, clock_, config_.pacer);
     CadenceLock cadence(config_.cadence);
+    if (cadence.observe_calibration(config_.floor_calibration_ns, frame_budget_ns(), display_.refresh_period_ns()))
+        pacer.set_divisor(cadence.divisor());
     FrameLoopResult result;
     result.start_ns = clock_.now_ns();
     result.refresh_period_ns = display_.refresh_period_ns();

@@ -35,6 +35,9 @@ struct FrameLoopConfig {
     // Realtime: lock to a divisor of the refresh when the quality floor cannot make every
     // refresh (cadence_lock.hpp); `cadence.enabled = false` keeps the irregular rate.
     CadenceLockConfig cadence;
+    // Realtime: frames at the quality floor timed before the loop (the replay's calibrated
+    // start); the lock judges them before frame 0 (CadenceLock::observe_calibration).
+    std::vector<int64_t> floor_calibration_ns;
     // Offline: pose sample to display time. Negative: one refresh period plus the latch
     // lead plus the vsync-to-display offset, the latency of a frame whose work took one
     // full period.

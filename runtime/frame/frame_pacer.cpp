@@ -36,7 +36,7 @@ int64_t FramePacer::margin_ns() const {
     // the timewarp corrects. So it starts with the whole cap in hand, not the 3 MAD its
     // measured spread asks for: this machine's frame times have tails that 3 MAD does not
     // cover (docs/frame-loop.md, "Pacing model").
-    if (divisor_ > 1) return static_cast<int64_t>(std::llround(margin_cap_ns()));
+    if (divisor_ > 1 && config_.locked_margin_is_cap) return static_cast<int64_t>(std::llround(margin_cap_ns()));
     const double jitter_margin = config_.jitter_margin_k * jitter_.value;
     const double margin =
         std::max(static_cast<double>(config_.min_margin_ns), jitter_margin) + miss_extra_ns_;
@@ -54,6 +54,9 @@ FrameTiming FramePacer::predict(int64_t now_ns) const {
     // frame while starting now with a thinner margin usually makes it, so the margin only
     // positions the wake-up and is given up, not the refresh, when time is short.
     int64_t vsync = display_.next_vsync(now_ns + frame);
+    // Locked before any frame was shown (a lock from calibration frames): the first slot is
+    // free to choose, and the later ones are counted from it, so it holds the margin too.
+    if (!has_latched_ && divisor_ > 1) vsync = display_.next_vsync(now_ns + frame + margin);
     // Never two frames for one refresh, never a refresh at or before the one that showed
     // the previous frame (a late frame moved that one on): nothing stale is queued.
     if (has_latched_) {

@@ -41,6 +41,10 @@ struct FramePacerConfig {
     // or N under a divisor lock): beyond it the pacer would trade whole refreshes for
     // safety, which is the governor's job (lower the cost).
     double max_margin_fraction = 0.5;
+    // Under a 1/N lock: true, the margin is the whole cap (a tail frame keeps its slot; the
+    // pose is older: docs/frame-loop.md, "Pacing model"); false, the learned margin, as
+    // unlocked (fewer milliseconds of pose age, a miss now and then).
+    bool locked_margin_is_cap = true;
 };
 
 // What wait_frame() returns: XrFrameState plus the schedule behind it.

@@ -124,6 +124,44 @@ TEST(CadenceLock, ALockedFrameStartsWithTheWholeMarginSoATailFrameKeepsItsSlot) 
     const ReplaySummary s = summarize(from(r, locked + 1), rig.period());
     EXPECT_EQ(s.irregular_repeats, 0);
     EXPECT_NEAR(r.frames.back().margin_ms, 1.5 * double(rig.period()) / 1e6, 1e-3);
+
+    // The learned margin (`--locked-margin learned`) misses the tail frames' slots.
+    FrameLoopConfig learned = frames(600);
+    learned.pacer.locked_margin_is_cap = false;
+    LoopRig learned_rig(90.0, [](int64_t index, double) { return ScriptedCost{0, (index % 20 == 19 ? 31 : 22) * kMs}; });
+    const FrameLoopResult l = learned_rig.run(learned);
+    EXPECT_GT(test::count_missed(l, static_cast<int64_t>(first_locked(l)) + 1), 10);
+    EXPECT_LT(l.frames.back().margin_ms, r.frames.back().margin_ms);
+}
+
+// The replay's calibrated start times frames at the floor before the loop when the floor
+// misses the budget (ReplaySession::measure_start); the lock judges their mean and spread
+// before frame 0, so the run has no unlocked frames at all. 20–30 ms frames at 90 Hz:
+// calibration frames with mean 23.6 ms and 2.9 ms MAD hold 29.4 ms, under 1/3's 31.3.
+TEST(CadenceLock, CalibrationFramesAtTheFloorLockBeforeFrameZero) {
+    FrameLoopConfig config = frames(300);
+    config.floor_calibration_ns = {20 * kMs, 22 * kMs, 25 * kMs, 30 * kMs, 21 * kMs};
+    config.pacer.initial_frame_time_ns = 21 * kMs;  // the last calibration frame, as the replay seeds it
+    LoopRig rig(90.0, noisy_ms(20, 30));
+    const FrameLoopResult r = rig.run(config);
+    ASSERT_GE(r.cadence.size(), 2u);
+    EXPECT_EQ(r.cadence[1].frame, 0);
+    EXPECT_EQ(r.cadence[1].divisor, 3);
+    EXPECT_NE(r.cadence[1].reason.find("calibration"), std::string::npos) << r.cadence[1].reason;
+    EXPECT_EQ(r.frames.front().divisor, 3);
+    EXPECT_EQ(test::count_missed(r), 0);
+    EXPECT_EQ(summarize(r.frames, rig.period()).irregular_repeats, 0);
+
+    // Frames that fit one refresh lock nothing; without calibration frames the same load
+    // runs unlocked until the lock's hold has passed, and lands on irregular refreshes.
+    config.floor_calibration_ns = {8 * kMs, 8 * kMs, 8 * kMs, 8 * kMs, 8 * kMs};
+    LoopRig fits(90.0, noisy_ms(20, 30));
+    EXPECT_EQ(fits.run(config).frames.front().divisor, 1);
+    config.floor_calibration_ns.clear();
+    LoopRig uncalibrated(90.0, noisy_ms(20, 30));
+    const FrameLoopResult u = uncalibrated.run(config);
+    EXPECT_EQ(u.frames.front().divisor, 1);
+    EXPECT_GT(summarize(u.frames, rig.period()).irregular_repeats, 0);
 }
 
 TEST(CadenceLock, WithoutItTheSameLoadLandsOnIrregularRefreshes) {

@@ -212,7 +212,9 @@ TEST(ReplayCli, CalibrationFramesChooseTheStartLevelAndTheReportListsThem) {
     ASSERT_FALSE(frames.empty());
     const double line_ms = 0.92 * json["frame_budget_ms"].get<double>();
     const int floor = int(json["governor_ladder"]["rungs"].size()) - 1;
-    for (size_t i = 0; i + 1 < frames.size(); ++i) {
+    size_t descent = 0;  // the frames before the first one at the start level
+    while (frames[descent]["level"] != frames.back()["level"]) ++descent;
+    for (size_t i = 0; i < descent; ++i) {
         EXPECT_GT(frames[i]["frame_ms"].get<double>(), line_ms) << "frame " << i << " lowered without being over";
         EXPECT_GT(frames[i + 1]["level"].get<int>(), frames[i]["level"].get<int>());
         const nlohmann::json& change = json["governor"][i + 1];
@@ -223,6 +225,18 @@ TEST(ReplayCli, CalibrationFramesChooseTheStartLevelAndTheReportListsThem) {
     const nlohmann::json& last = frames.back();
     EXPECT_TRUE(last["frame_ms"].get<double>() <= line_ms || last["level"].get<int>() == floor) << last;
     EXPECT_EQ(json["per_frame"][0]["quality_level"], last["level"]);
+    // A floor over the budget is timed kFloorCalibrationFrames times in all, for the divisor
+    // lock; a lock it takes is logged at frame 0 and holds from frame 0.
+    const bool floor_over = last["level"].get<int>() == floor && last["frame_ms"].get<double>() > line_ms / 0.92;
+    size_t at_last_level = 0;
+    for (const nlohmann::json& f : frames) at_last_level += f["level"] == last["level"];
+    EXPECT_EQ(at_last_level, floor_over ? 5u : 1u);
+    const nlohmann::json& cadence = json["cadence_lock"];
+    if (cadence.size() > 1 && cadence[1]["frame"] == 0) {
+        EXPECT_NE(cadence[1]["reason"].get<std::string>().find("calibration"), std::string::npos) << cadence[1];
+        EXPECT_EQ(json["per_frame"][0]["divisor"], cadence[1]["divisor"]);
+    }
+    std::printf("cadence at frame 0: 1/%d\n", json["per_frame"][0]["divisor"].get<int>());
     std::printf("calibration: %zu frames, from %.1f ms at level 0 to %.1f ms at level %d (line %.1f ms)\n",
                 frames.size(), frames.front()["frame_ms"].get<double>(), last["frame_ms"].get<double>(),
                 last["level"].get<int>(), line_ms);
