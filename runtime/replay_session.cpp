@@ -14,6 +14,7 @@
 #include "runtime/frame/measured_knob.hpp"
 #include "runtime/frame/simulated_display.hpp"
 #include "runtime/scene_setup.hpp"
+#include "runtime/start_calibration.hpp"
 #include "runtime/governor_knobs.hpp"
 
 namespace parallax {
@@ -170,52 +171,6 @@ StereoImages ReplaySession::render_full_quality(const Pose& render_pose, const P
     return renderer_->read_back();
 }
 
-// Before a realtime loop: the level the loop starts at, rendered once untimed (its targets,
-// pipelines and lavapipe's shader JIT are first-use costs) and once timed. Calibrating, the
-// governor judges the timed frame (BudgetGovernor::observe_calibration) and, while it
-// lowers, the new level is measured the same way: a slow start descends before the clock
-// runs instead of in the run's first second, and every level it passes is compiled. The
-// last frame's time seeds the pacer, so frame 0 targets a refresh it can make. When the
-// floor itself misses the budget, a few more floor frames give the divisor lock a mean and
-// a spread to judge (CadenceLock::observe_calibration), so the run starts locked.
-std::vector<CalibrationFrame> ReplaySession::measure_start(BudgetGovernor& governor, Clock& clock, int64_t budget_ns) {
-    const bool calibrate = governor_acts() && !in_.spec.no_start_calibration;
-    std::vector<CalibrationFrame> frames;
-    auto timed_frame = [&] {
-        // As the loop's frames run: the scene, then the composite on its own submit.
-        const int64_t begin_ns = clock.now_ns();
-        renderer_->render_scene(start_);
-        renderer_->composite(start_);
-        const int64_t end_ns = clock.now_ns();
-        frames.push_back({governor.level(), governor.resolution_scale(), 1e-6 * double(end_ns - begin_ns)});
-        return std::pair{end_ns, end_ns - begin_ns};
-    };
-    for (;;) {
-        renderer_->set_resolution_scale(static_cast<float>(governor.resolution_scale()));
-        renderer_->render_scene(start_);
-        renderer_->composite(start_);
-        const auto [end_ns, frame_ns] = timed_frame();
-        if (!calibrate || !governor.observe_calibration(end_ns, frame_ns, budget_ns)) break;
-    }
-    const bool floor_over = calibrate && governor.level() == governor.level_count() - 1 &&
-                            frames.back().frame_ms * 1e6 > double(budget_ns);
-    if (floor_over && divisor_lock_acts())
-        for (int i = 1; i < kFloorCalibrationFrames; ++i) timed_frame();
-    return frames;
-}
-
-// The floor frames measure_start timed for the lock: the last kFloorCalibrationFrames, when
-// they are all at one level (the descent's last frame and the ones after it); none else.
-std::vector<int64_t> floor_calibration_ns(const std::vector<CalibrationFrame>& frames) {
-    std::vector<int64_t> floor;
-    if (frames.size() < size_t(kFloorCalibrationFrames)) return floor;
-    for (size_t i = frames.size() - kFloorCalibrationFrames; i < frames.size(); ++i) {
-        if (frames[i].level != frames.back().level) return {};
-        floor.push_back(std::llround(frames[i].frame_ms * 1e6));
-    }
-    return floor;
-}
-
 ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     restore_start_settings();
     SteadyClock clock;
@@ -264,9 +219,11 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     loop_config.mode = in_.spec.offline ? FrameLoopMode::offline : FrameLoopMode::realtime;
     std::vector<CalibrationFrame> calibration;
     if (!in_.spec.offline) {
-        calibration = measure_start(governor, clock, frame_budget_ns(display, loop_config.pacer));
-        loop_config.pacer.initial_frame_time_ns = std::llround(calibration.back().frame_ms * 1e6);
-        loop_config.floor_calibration_ns = floor_calibration_ns(calibration);
+        StartCalibrationOptions start;
+        start.calibrate = governor_acts() && !in_.spec.no_start_calibration;
+        start.divisor_lock = divisor_lock_acts();
+        calibration = calibrate_start(*renderer_, start_, governor, clock, frame_budget_ns(display, loop_config.pacer), start);
+        seed_loop(calibration, loop_config);
     }
     loop_config.max_frames = in_.spec.max_frames;
     // A still pose has no trace to run out of: a frame count alone ends it, however slowly a

@@ -20,6 +20,7 @@
 #include "runtime/frame/frame_loop.hpp"
 #include "runtime/governor_curves.hpp"
 #include "runtime/replay_work.hpp"
+#include "runtime/start_calibration.hpp"
 
 namespace parallax {
 
@@ -86,23 +87,11 @@ struct CurveProbeOptions {
     int frames = 3;
 };
 
-// One frame timed before a realtime loop, its first-use costs paid by an untimed one.
-struct CalibrationFrame {
-    int level = 0;
-    double resolution_scale = 1.0;
-    double frame_ms = 0.0;
-};
-
-// Frames timed at the quality floor when it misses the budget (the last of them the
-// descent's own): the divisor lock's mean and spread before the loop.
-inline constexpr int kFloorCalibrationFrames = 5;
-
-std::vector<int64_t> floor_calibration_ns(const std::vector<CalibrationFrame>& frames);
-
 struct ReplayLoopRun {
     FrameLoopResult result;  // with its frames (spooled to disk while the loop ran)
-    // Realtime: the start's measured frames, in order; the last one's level is the one the
-    // loop starts at and its time the pacer's first estimate. Empty offline.
+    // Realtime: the start's measured frames (runtime/start_calibration.hpp), in order; the
+    // last one's level is the one the loop starts at and its time the pacer's first
+    // estimate. Empty offline.
     std::vector<CalibrationFrame> calibration;
     std::vector<double> refresh_display_error_deg;  // per refresh
     std::map<std::string, double> mean_pass_gpu_ms;
@@ -179,7 +168,6 @@ public:
 
 private:
     void restore_start_settings();
-    std::vector<CalibrationFrame> measure_start(BudgetGovernor& governor, Clock& clock, int64_t budget_ns);
 
     vk::VulkanContext& ctx_;
     ReplayInputs in_;  // the renderer keeps in_.scene by reference: declared before it

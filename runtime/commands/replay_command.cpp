@@ -133,9 +133,7 @@ void measure_curves(const ReplayFlags& flags) {
                 curves.hmd.c_str(), curves.scale, curves.knobs.size(), file.c_str());
 }
 
-// What the report says about the governor: offline never consults it (its decisions would
-// depend on measured time and break identical images), so there it is off, and says why.
-// The frames timed before a realtime loop (ReplaySession::measure_start): the governor's
+// The frames timed before a realtime loop (runtime/start_calibration.hpp): the governor's
 // start, and the pacer's first estimate.
 nlohmann::json calibration_json(const ReplaySpec& spec, const std::vector<CalibrationFrame>& frames) {
     nlohmann::json steps = nlohmann::json::array();
@@ -145,6 +143,8 @@ nlohmann::json calibration_json(const ReplaySpec& spec, const std::vector<Calibr
     return {{"calibrated", calibrated}, {"frames", std::move(steps)}};
 }
 
+// What the report says about the governor: offline never consults it (its decisions would
+// depend on measured time and break identical images), so there it is off, and says why.
 std::string governor_note(const ReplaySpec& s) {
     if (s.no_governor) return "off (--no-governor): fixed scale";
     if (s.offline) return "off: --offline keeps full quality (--scale) so every run renders identical images";

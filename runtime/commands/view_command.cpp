@@ -26,6 +26,7 @@
 #include "runtime/output_files.hpp"
 #include "runtime/replay_work.hpp"
 #include "runtime/scene_setup.hpp"
+#include "runtime/start_calibration.hpp"
 #include "runtime/view_work.hpp"
 #include "runtime/window/glfw_window.hpp"
 #include "runtime/window/present_display_clock.hpp"
@@ -216,6 +217,11 @@ int run_view(const ViewFlags& flags) {
         spool.append(record);
         present_call_ms.push_back(1e-6 * double(display.last_present_call_ns()));
     };
+    // As a replay starts (runtime/start_calibration.hpp): the level and the cadence chosen
+    // from frames timed before the window's first presented frame.
+    const std::vector<CalibrationFrame> calibration =
+        calibrate_start(renderer, start, governor, clock, frame_budget_ns(display, loop_config.pacer), {});
+    seed_loop(calibration, loop_config);
     FrameLoop loop(clock, display, work, &governor, loop_config);
     FrameLoopResult result = loop.run();
     const double wall_s = 1e-9 * double(result.end_ns - result.start_ns);
@@ -237,6 +243,9 @@ int run_view(const ViewFlags& flags) {
                 summary.frame_time_ms.p50, summary.frame_time_ms.p99, static_cast<long long>(summary.missed_frames),
                 summary.missed_frame_pct, summary.refreshes_without_new_frame_pct, present_call.p50, present_call.p99,
                 static_cast<long long>(display.phase_relocks()));
+    std::printf("  start calibrated:");
+    for (const CalibrationFrame& f : calibration) std::printf(" level %d %.1f ms", f.level, f.frame_ms);
+    std::printf("\n");
     if (flags.report.empty()) return 0;
 
     ReplayReport report;

@@ -63,7 +63,7 @@ TEST(BudgetGovernor, CostFarAboveBudgetConvergesToALevelThatFitsAndStays) {
     EXPECT_GT(2.0 + 40.0 * above_scale * above_scale, 9.1 * 0.78);
 }
 
-// Calibration frames (ReplaySession::measure_start: each level rendered once untimed, once
+// Calibration frames (runtime/start_calibration.hpp: each level rendered once untimed, once
 // timed, before the clock runs) take the descent out of the run. The governor judges each
 // and lowers at once, so the loop starts at a level that fits and, with the pacer's first
 // estimate the last calibration frame, misses nothing from frame 0. Started at full

@@ -135,7 +135,7 @@ TEST(CadenceLock, ALockedFrameStartsWithTheWholeMarginSoATailFrameKeepsItsSlot) 
 }
 
 // The replay's calibrated start times frames at the floor before the loop when the floor
-// misses the budget (ReplaySession::measure_start); the lock judges their mean and spread
+// misses the budget (runtime/start_calibration.hpp); the lock judges their mean and spread
 // before frame 0, so the run has no unlocked frames at all. 20–30 ms frames at 90 Hz:
 // calibration frames with mean 23.6 ms and 2.9 ms MAD hold 29.4 ms, under 1/3's 31.3.
 TEST(CadenceLock, CalibrationFramesAtTheFloorLockBeforeFrameZero) {

@@ -194,7 +194,7 @@ TEST(ReplayCli, TheGovernorTakesFoveationAsKnobsOnlyWhenFoveated) {
 
 // Before the clock runs, a realtime replay times its start level and, calibrating, lowers
 // while a calibration frame is over the governor's lowering line (92 % of the budget;
-// ReplaySession::measure_start). The report lists the frames; the governor's log has one
+// runtime/start_calibration.hpp). The report lists the frames; the governor's log has one
 // change at frame 0 per lowering; the loop's first frame runs at the last frame's level.
 // --no-start-calibration times level 0 only (the pacer's first estimate) and starts there.
 TEST(ReplayCli, CalibrationFramesChooseTheStartLevelAndTheReportListsThem) {

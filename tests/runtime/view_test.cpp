@@ -198,6 +198,7 @@ TEST(ViewCli, OneSecondOfTheTraceInAWindowUnderXvfbWithValidation) {
         testing::run_parallax("view --source trace --seconds 1 --scale 0.25 --report '" + report.string() + "'", dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_EQ(run.err.find("vulkan validation"), std::string::npos) << run.err;
+    EXPECT_NE(run.out.find("start calibrated: level 0 "), std::string::npos) << run.out;  // as replays start
 
     std::ifstream in(report);
     const nlohmann::json json = nlohmann::json::parse(in);
@@ -220,13 +221,15 @@ TEST(ViewCli, OneSecondOfTheTraceInAWindowUnderXvfbWithValidation) {
         EXPECT_GT(f["display_ns"].get<int64_t>(), f["pose_sample_ns"].get<int64_t>()) << "frame " << i;
         EXPECT_GE(f["display_ns"].get<int64_t>(), f["predicted_display_ns"].get<int64_t>()) << "frame " << i;
         if (i == 0) continue;
-        // One refresh shows at most one frame, and every frame is shown on a vsync.
-        const int64_t gap = f["display_ns"].get<int64_t>() - frames[i - 1]["display_ns"].get<int64_t>();
+        // One refresh shows at most one frame, and every frame is shown from a vsync on (its
+        // display time is the mid-point of the refreshes it is shown for: half a period off
+        // the grid under a 1/2 lock, which the calibrated start may take from frame 0).
+        const int64_t gap = f["vsync_ns"].get<int64_t>() - frames[i - 1]["vsync_ns"].get<int64_t>();
         EXPECT_GT(gap, 0) << "frame " << i;
         if (gap % period != 0) ++off_grid;
         else EXPECT_GE(gap, period) << "frame " << i;
     }
-    EXPECT_LE(off_grid, relocks) << off_grid << " display gaps are not multiples of " << period << " ns";
+    EXPECT_LE(off_grid, relocks) << off_grid << " vsync gaps are not multiples of " << period << " ns";
     EXPECT_LE(relocks, 1 + int64_t(frames.size()) / 10) << relocks << " re-locks in " << frames.size() << " frames";
 }
 
