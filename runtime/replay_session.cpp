@@ -220,7 +220,7 @@ ReplayLoopRun ReplaySession::run(const Hooks& hooks) {
     std::vector<CalibrationFrame> calibration;
     if (!in_.spec.offline) {
         StartCalibrationOptions start;
-        start.calibrate = governor_acts() && !in_.spec.no_start_calibration;
+        start.calibrate = start_calibration_acts();
         start.divisor_lock = divisor_lock_acts();
         calibration = calibrate_start(*renderer_, start_, governor, clock, frame_budget_ns(display, loop_config.pacer), start);
         seed_loop(calibration, loop_config);

@@ -151,6 +151,8 @@ public:
     // break identical images); nor does a fixed scale (--no-governor).
     bool governor_acts() const { return !in_.spec.no_governor && !in_.spec.offline; }
     bool divisor_lock_acts() const { return !in_.spec.no_divisor_lock && !in_.spec.offline; }
+    // The governor chooses its start from calibration frames (runtime/start_calibration.hpp).
+    bool start_calibration_acts() const { return governor_acts() && !in_.spec.no_start_calibration; }
     // True when the governor's ladder is planned from the measured curves.
     bool ladder_by_trade() const { return in_.curves && in_.spec.ladder != "fixed" && governor_acts(); }
 

@@ -135,11 +135,10 @@ void measure_curves(const ReplayFlags& flags) {
 
 // The frames timed before a realtime loop (runtime/start_calibration.hpp): the governor's
 // start, and the pacer's first estimate.
-nlohmann::json calibration_json(const ReplaySpec& spec, const std::vector<CalibrationFrame>& frames) {
+nlohmann::json calibration_json(bool calibrated, const std::vector<CalibrationFrame>& frames) {
     nlohmann::json steps = nlohmann::json::array();
     for (const CalibrationFrame& f : frames)
         steps.push_back({{"level", f.level}, {"resolution_scale", f.resolution_scale}, {"frame_ms", f.frame_ms}});
-    const bool calibrated = !spec.offline && !spec.no_governor && !spec.no_start_calibration;
     return {{"calibrated", calibrated}, {"frames", std::move(steps)}};
 }
 
@@ -367,7 +366,7 @@ ReplayRun run_replay(const ReplayFlags& flags, const ReplayOutputs& out) {
                     {"wall_s", wall_s},
                     {"frames_per_s", double(result.frames.size()) / std::max(wall_s, 1e-9)},
                     {"governor_ladder", ladder_json(spec, loop_run)},
-                    {"start_calibration", calibration_json(spec, loop_run.calibration)}};
+                    {"start_calibration", calibration_json(session.start_calibration_acts(), loop_run.calibration)}};
     if (flags.quality_error) report.extra["quality_error"] = quality_json(quality_samples);
 
     OutputFiles files;

@@ -189,7 +189,6 @@ int run_view(const ViewFlags& flags) {
     // may shrink the panel passes too; at full size the panel keeps its native pixels.
     renderer_options.panel_follows_scale = fit < 1.0;
     StereoRenderer renderer(ctx, hmd, scene, renderer_options);
-    renderer.render(start);  // warm-up: first-use costs are not frame costs
 
     SteadyClock clock;
     const int monitor_hz = glfw.monitor_refresh_hz();
