@@ -1,6 +1,8 @@
 #include "render/scene_gpu.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 namespace parallax {
@@ -51,15 +53,22 @@ uint32_t shading_model_mask(const std::vector<Material>& materials) {
 SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scene.materials) {
     materials_.push_back(Material{});  // glTF default: white, metallic 1, roughness 1
     materials_.back().name = "default";
-    std::vector<GpuMaterial> gpu_materials;
-    for (const Material& m : materials_) gpu_materials.push_back(to_gpu(m));
+    // One uniform block per material, each at an offset the device can bind: a fragment
+    // then reads its material as uniform data, not as a storage buffer indexed per lane.
+    const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 16);
+    const VkDeviceSize stride = (sizeof(GpuMaterial) + align - 1) / align * align;
+    std::vector<std::byte> gpu_materials(materials_.size() * stride);
+    for (size_t i = 0; i < materials_.size(); ++i) {
+        const GpuMaterial g = to_gpu(materials_[i]);
+        std::memcpy(gpu_materials.data() + i * stride, &g, sizeof g);
+    }
 
     vertices_ = vk::upload_buffer(ctx, scene.vertices.data(), scene.vertices.size() * sizeof(Vertex),
                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = vk::upload_buffer(ctx, scene.indices.data(), scene.indices.size() * sizeof(uint32_t),
                                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    material_buffer_ = vk::upload_buffer(ctx, gpu_materials.data(), gpu_materials.size() * sizeof(GpuMaterial),
-                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    material_buffer_ = vk::upload_buffer(ctx, gpu_materials.data(), gpu_materials.size(),
+                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
 
     VkDevice device = ctx.device();
     const uint8_t white[4] = {255, 255, 255, 255};
@@ -80,7 +89,7 @@ SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scen
     }
 
     const vk::DescriptorBinding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},           {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},           {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}, {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
     };
@@ -89,8 +98,8 @@ SceneGpu::SceneGpu(vk::VulkanContext& ctx, const Scene& scene) : materials_(scen
     pool_ = vk::make_descriptor_pool(device, bindings, set_count);
     for (const Material& m : materials_) {
         VkDescriptorSet set = vk::allocate_set(device, pool_, set_layout_);
-        vk::write_buffer_descriptor(device, set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, material_buffer_.get(),
-                                    VK_WHOLE_SIZE);
+        vk::write_buffer_descriptor(device, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, material_buffer_.get(),
+                                    sizeof(GpuMaterial), sets_.size() * stride);
         const int textures[5] = {m.base_color_texture, m.metallic_roughness_texture, m.normal_texture,
                                  m.occlusion_texture, m.emissive_texture};
         for (uint32_t slot = 0; slot < 5; ++slot) {

@@ -2,7 +2,6 @@
 layout(push_constant) uniform Draw {
     mat4 model;
     vec4 normal_matrix[3];  // rows of inverse-transpose(mat3(model))
-    uint material;
     uint eye_base;          // 0 in multiview; the eye in the two-pass fallback
     uint flags;             // DRAW_* bits
 } draw;

@@ -91,7 +91,7 @@ void main() {
     // An if, not ?: (glslang's select of the table's and the constant's struct types is invalid SPIR-V).
     Material m = kConstantMaterial;
     if (!ablated(ABLATE_MATERIAL)) {
-        m = materials[draw.material];
+        m = draw_material;
         m.textures0 = ivec4(material_has_texture(0u) ? m.textures0.x : -1, material_has_texture(1u) ? m.textures0.y : -1,
                             material_has_texture(2u) ? m.textures0.z : -1, material_has_texture(3u) ? m.textures0.w : -1);
         if (!material_has_texture(4u)) m.textures1.x = -1;

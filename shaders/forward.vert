@@ -23,7 +23,7 @@ layout(location = 5) out vec3 out_vertex_diffuse;
 layout(location = 6) out vec3 out_vertex_specular;
 
 void light_vertex(vec3 p, vec3 n, vec3 to_eye) {
-    Material m = materials[draw.material];
+    Material m = draw_material;
     vec3 v = normalize(to_eye);
     n = normalize(n);
     // A double-sided surface is lit on the side the eye sees (per vertex: a guess near the

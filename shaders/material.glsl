@@ -60,8 +60,12 @@ const uint UNDO_NO_DISCARD = 32u;
 bool ablated(uint part) { return (FORWARD_ABLATION & part) != 0u; }
 
 // One descriptor set per material: its factors and its five textures (a 1×1 white
-// stand-in where the material has none; the index < 0 says to ignore it).
-layout(set = 1, binding = 0, std430) readonly buffer Materials { Material materials[]; };
+// stand-in where the material has none; the index < 0 says to ignore it). The factors are
+// a uniform block of their own (render/scene_gpu.cpp binds each set at its material's
+// offset), not an entry of a storage buffer indexed by the draw: lavapipe reads a uniform
+// block once for all lanes, but an indexed storage-buffer read per lane, with its bounds
+// check, and that read was about a fifth of the forward pass (docs/performance.md).
+layout(set = 1, binding = 0, std140) uniform MaterialBlock { Material draw_material; };
 layout(set = 1, binding = 1) uniform sampler2D base_color_texture;
 layout(set = 1, binding = 2) uniform sampler2D metallic_roughness_texture;
 layout(set = 1, binding = 3) uniform sampler2D normal_texture;

@@ -22,10 +22,9 @@ namespace {
 struct ForwardPushConstants {
     glm::mat4 model;
     glm::vec4 normal_matrix[3];
-    uint32_t material;
     uint32_t eye_base;
     uint32_t flags;  // DRAW_* in shaders/draw.glsl
-    uint32_t pad;
+    uint32_t pad[2];  // the material is not here: its descriptor set holds its block
 };
 constexpr uint32_t kDrawPerVertex = 1;
 constexpr uint32_t kDrawDoubleSided = 2;
@@ -301,19 +300,19 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         pc.model = inst.world;
         glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(inst.world)));
         for (int r = 0; r < 3; ++r) pc.normal_matrix[r] = glm::vec4(normal[0][r], normal[1][r], normal[2][r], 0.0f);
-        pc.material = gpu_.material_index(prim.material);
+        const uint32_t material = gpu_.material_index(prim.material);
         pc.eye_base = ctx.eye_base;
         pc.flags = (item.per_vertex ? kDrawPerVertex : 0) | (item.double_sided ? kDrawDoubleSided : 0);
-        if (pipelines.at(pc.material) != bound_pipeline) {  // consecutive draws of one variant share it
-            bound_pipeline = pipelines.at(pc.material);
+        if (pipelines.at(material) != bound_pipeline) {  // consecutive draws of one variant share it
+            bound_pipeline = pipelines.at(material);
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound_pipeline);
             ++recorded_.pipeline_binds;
         }
-        if (pc.material != bound_material) {
-            VkDescriptorSet set = gpu_.material_set(pc.material);
+        if (material != bound_material) {
+            VkDescriptorSet set = gpu_.material_set(material);
             vkCmdBindDescriptorSets(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &set, 0, nullptr);
             ++recorded_.descriptor_binds;
-            bound_material = pc.material;
+            bound_material = material;
         }
         vkCmdSetCullMode(ctx.cmd, item.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         vkCmdPushConstants(ctx.cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,

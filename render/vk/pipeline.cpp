@@ -198,8 +198,8 @@ Handle<VkSampler> make_sampler(VkDevice device, VkFilter mag, VkFilter min, VkSa
 }
 
 void write_buffer_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                             VkBuffer buffer, VkDeviceSize size) {
-    VkDescriptorBufferInfo info{buffer, 0, size};
+                             VkBuffer buffer, VkDeviceSize size, VkDeviceSize offset) {
+    VkDescriptorBufferInfo info{buffer, offset, size};
     VkWriteDescriptorSet write{};
     write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     write.dstSet = set;

@@ -62,7 +62,7 @@ Handle<VkSampler> make_sampler(VkDevice device, VkFilter mag, VkFilter min, VkSa
                                VkSamplerMipmapMode mip = VK_SAMPLER_MIPMAP_MODE_LINEAR);
 
 void write_buffer_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                             VkBuffer buffer, VkDeviceSize size);
+                             VkBuffer buffer, VkDeviceSize size, VkDeviceSize offset = 0);
 void write_image_descriptor(VkDevice device, VkDescriptorSet set, uint32_t binding, uint32_t element,
                             VkImageView view, VkSampler sampler);
 // Any image descriptor: storage images (no sampler, GENERAL layout) as well as sampled ones.
