@@ -1,6 +1,9 @@
 // Punctual lights (KHR_lights_punctual): the radiance arriving at a point and its direction.
-vec3 light_incidence(Light light, vec3 p, out vec3 l) {
-    uint type = uint(light.position_type.w + 0.5);
+// `type` 0 directional, 1 point, 2 spot, or kLightTypeFromTable: the uniform block's. A
+// known type drops the other types' code (lavapipe runs both sides of a uniform branch).
+const uint kLightTypeFromTable = 3u;
+vec3 light_incidence(Light light, uint type, vec3 p, out vec3 l) {
+    if (type == kLightTypeFromTable) type = uint(light.position_type.w + 0.5);
     vec3 radiance = light.color_intensity.rgb * light.color_intensity.w;
     if (type == 0u) {
         l = -normalize(light.direction_range.xyz);

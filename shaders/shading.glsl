@@ -22,6 +22,10 @@ Surface material_surface(Material m, vec3 base, vec2 roughness_metallic) {
 // The scene's punctual lights (render/passes/forward_pass.cpp, ≤ MAX_LIGHTS): a constant
 // loop bound, so the loop unrolls and each light's uniform reads have a constant index.
 layout(constant_id = 4) const uint SCENE_LIGHT_COUNT = MAX_LIGHTS;
+// Light i's type in bits 2i…2i+1 (lights.glsl; render/passes/forward_pass.cpp): types are
+// the scene's and fixed, so with the unrolled loop each light's code is its type's only.
+layout(constant_id = 14) const uint SCENE_LIGHT_TYPES = 0xFFFFu;
+uint scene_light_type(uint i) { return (SCENE_LIGHT_TYPES >> (2u * i)) & 3u; }
 
 Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
     Reflected total = ablated(ABLATE_IBL) ? Reflected(vec3(0.0), vec3(0.0)) : environment_reflected(s, n, v);
@@ -31,7 +35,7 @@ Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
     uint count = ablated(UNDO_CONSTANT_LIGHT_LOOP) ? frame.counts.x : SCENE_LIGHT_COUNT;
     for (uint i = 0u; i < count; ++i) {
         vec3 l;
-        vec3 incident = light_incidence(frame.lights[i], p, l);
+        vec3 incident = light_incidence(frame.lights[i], scene_light_type(i), p, l);
         if (dot(n, l) <= 0.0) continue;
         incident *= light_shadow(i, p, n, l);  // the shadowed lights' visibility, strength applied
         Reflected r = direct_reflected(s, n, v, l, incident);

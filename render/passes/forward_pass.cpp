@@ -177,7 +177,8 @@ vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& se
 // material on top), 8 SCENE_HAS_AO and 9 AO_INDIRECT (ambient obscurance and its indirect
 // light, forward.frag), 10 IBL_LEVEL (the environment lighting's cost level, brdf.glsl),
 // 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
-// MATERIAL_ALPHA_MODE (shaders/material.glsl). ShaderVariant holds the ones a material
+// MATERIAL_ALPHA_MODE (shaders/material.glsl), 14 SCENE_LIGHT_TYPES (each light's type,
+// shaders/shading.glsl). ShaderVariant holds the ones a material
 // variant fixes (2, 3, 7, 11–13, and 6 through the mask); the rest are the scene's.
 std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled) const {
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
@@ -185,7 +186,19 @@ std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool m
     return {uint32_t(shadowed_), uint32_t(spot_shadowed_), v.models, uint32_t(v.mask), light_count, ablation_,
             uint32_t(alpha_to_coverage), uint32_t(v.specular_aa), uint32_t(ao_.has_value()),
             ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
-            ibl_level_, v.textures, v.model, v.alpha_mode};
+            ibl_level_, v.textures, v.model, v.alpha_mode, light_types()};
+}
+
+// SCENE_LIGHT_TYPES (constant 14, shaders/shading.glsl): 2 bits per light, in the order
+// FrameResources::set_lights writes them; the lights beyond the count keep "from table".
+static_assert(kMaxLights * 2 <= 16, "SCENE_LIGHT_TYPES holds 2 bits per light in 16");
+uint32_t ForwardPass::light_types() const {
+    uint32_t bits = 0xFFFFu;
+    for (size_t i = 0; i < std::min<size_t>(scene_.lights.size(), kMaxLights); ++i) {
+        bits &= ~(3u << (2 * i));
+        bits |= uint32_t(scene_.lights[i].type) << (2 * i);
+    }
+    return bits;
 }
 
 // The sky's and the ablations' shader: every model and texture slot the scene uses, read
@@ -209,7 +222,7 @@ void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool m
     opaque_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     blended_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     const auto pipeline_for = [&](std::vector<uint32_t> constants, bool blended) {
-        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 14
+        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 15
         vk::Handle<VkPipeline>& pipeline = variants_[constants];
         if (!pipeline) {
             constants.pop_back();

@@ -115,6 +115,7 @@ private:
     void write_graph_images(const PassSetup& setup);
     vk::GraphicsPipelineDesc geometry_pipeline_desc(const PassSetup& setup) const;
     std::vector<uint32_t> specialization(const ShaderVariant& variant, bool multisampled) const;
+    uint32_t light_types() const;
     ShaderVariant scene_wide_variant() const;
     ShaderVariant material_variant(const Material& material) const;
     void build_material_pipelines(vk::GraphicsPipelineDesc desc, bool multisampled);

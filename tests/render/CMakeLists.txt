@@ -47,6 +47,9 @@ target_link_libraries(render_spot_shadow_fit_test PRIVATE parallax_render_testin
 parallax_add_test(render_spot_shadow_test spot_shadow_test.cpp)
 target_link_libraries(render_spot_shadow_test PRIVATE parallax_render_testing)
 
+parallax_add_test(render_punctual_light_test punctual_light_test.cpp)
+target_link_libraries(render_punctual_light_test PRIVATE parallax_render_testing)
+
 parallax_add_test(render_ibl_cube_layout_test ibl_cube_layout_test.cpp)
 # OpenEXR's own CubeMap functions are the reference the cube lookup is checked against.
 target_link_libraries(render_ibl_cube_layout_test PRIVATE parallax_render_testing OpenEXR::OpenEXR)
