@@ -6,5 +6,9 @@ layout(push_constant) uniform Draw {
     uint flags;             // DRAW_* bits
 } draw;
 
-const uint DRAW_PER_VERTEX = 1u;    // Gouraud: the lighting is evaluated per vertex
 const uint DRAW_DOUBLE_SIDED = 2u;  // the material is double-sided
+// Gouraud, the lighting evaluated per vertex (render/draw_list.hpp DrawItem::per_vertex): a
+// pipeline variant, not a per-draw flag. lavapipe runs both sides of a uniform branch, so a
+// flag made every vertex of every draw run the whole shading, and every fragment
+// interpolate the vertex lighting it then ignored.
+layout(constant_id = 15) const bool SHADED_PER_VERTEX = false;

@@ -2,8 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_multiview : require
 // The forward pass's surfaces: textures, then the material's shading model (shading.glsl,
-// docs/rendering.md "Shading models") evaluated here per pixel, or — for a draw flagged
-// DRAW_PER_VERTEX — taken from the vertex shader's interpolated result (Gouraud), with the
+// docs/rendering.md "Shading models") evaluated here per pixel, or — in the variant
+// SHADED_PER_VERTEX (draw.glsl) — taken from the vertex shader's interpolated result (Gouraud), with the
 // per-pixel base colour still modulating its diffuse part.
 #include "frame.glsl"
 #include "draw.glsl"
@@ -130,7 +130,7 @@ void main() {
     Surface s = material_surface(m, base.rgb, roughness_metallic);
     float occlusion = mix(1.0, fetch(m.textures0.w, occlusion_texture, vec4(1.0)).r, m.params.w);
     Reflected lit;
-    if ((draw.flags & DRAW_PER_VERTEX) != 0u) {
+    if (SHADED_PER_VERTEX) {
         lit = Reflected(in_vertex_diffuse * occlusion, in_vertex_specular * occlusion);
     } else {
         vec3 v = normalize(in_to_eye);

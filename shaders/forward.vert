@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_multiview : require
-// Transforms a vertex for its eye; for a DRAW_PER_VERTEX draw it also lights it (Gouraud):
+// Transforms a vertex for its eye; shaded per vertex (SHADED_PER_VERTEX) it also lights it (Gouraud):
 // the material's factors (no textures: they are applied per pixel) and the vertex normal,
 // turned toward the eye, feed the same shading as the per-pixel path (shading.glsl).
 #include "frame.glsl"
@@ -19,7 +19,7 @@ layout(location = 1) out vec3 out_normal;
 layout(location = 2) out vec4 out_tangent;
 layout(location = 3) out vec2 out_uv;
 layout(location = 4) out vec3 out_to_eye;  // affine in position: interpolates exactly
-layout(location = 5) out vec3 out_vertex_diffuse;
+layout(location = 5) out vec3 out_vertex_diffuse;   // per-vertex variant only
 layout(location = 6) out vec3 out_vertex_specular;
 
 void light_vertex(vec3 p, vec3 n, vec3 to_eye) {
@@ -44,8 +44,6 @@ void main() {
     out_tangent = vec4(mat3(draw.model) * in_tangent.xyz, in_tangent.w);
     out_uv = in_uv;
     out_to_eye = frame.eyes[eye].position.xyz - world.xyz;
-    out_vertex_diffuse = vec3(0.0);
-    out_vertex_specular = vec3(0.0);
-    if ((draw.flags & DRAW_PER_VERTEX) != 0u) light_vertex(out_world, out_normal, out_to_eye);
+    if (SHADED_PER_VERTEX) light_vertex(out_world, out_normal, out_to_eye);
     gl_Position = frame.eyes[eye].view_projection * world;
 }

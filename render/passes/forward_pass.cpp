@@ -26,7 +26,6 @@ struct ForwardPushConstants {
     uint32_t flags;  // DRAW_* in shaders/draw.glsl
     uint32_t pad[2];  // the material is not here: its descriptor set holds its block
 };
-constexpr uint32_t kDrawPerVertex = 1;
 constexpr uint32_t kDrawDoubleSided = 2;
 static_assert(sizeof(ForwardPushConstants) == 128);
 
@@ -178,15 +177,16 @@ vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& se
 // light, forward.frag), 10 IBL_LEVEL (the environment lighting's cost level, brdf.glsl),
 // 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
 // MATERIAL_ALPHA_MODE (shaders/material.glsl), 14 SCENE_LIGHT_TYPES (each light's type,
-// shaders/shading.glsl). ShaderVariant holds the ones a material
+// shaders/shading.glsl), 15 SHADED_PER_VERTEX (Gouraud: forward.vert lights the vertices,
+// forward.frag interpolates; without it neither stage holds the other's code). ShaderVariant holds the ones a material
 // variant fixes (2, 3, 7, 11–13, and 6 through the mask); the rest are the scene's.
-std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled) const {
+std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled, bool per_vertex) const {
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
     const bool alpha_to_coverage = v.mask && scene_.antialiasing.alpha_to_coverage && multisampled;
     return {uint32_t(shadowed_), uint32_t(spot_shadowed_), v.models, uint32_t(v.mask), light_count, ablation_,
             uint32_t(alpha_to_coverage), uint32_t(v.specular_aa), uint32_t(ao_.has_value()),
             ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
-            ibl_level_, v.textures, v.model, v.alpha_mode, light_types()};
+            ibl_level_, v.textures, v.model, v.alpha_mode, light_types(), uint32_t(per_vertex)};
 }
 
 // SCENE_LIGHT_TYPES (constant 14, shaders/shading.glsl): 2 bits per light, in the order
@@ -219,10 +219,10 @@ ForwardPass::ShaderVariant ForwardPass::material_variant(const Material& m) cons
 void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool multisampled) {
     VkDevice device = ctx_.device();
     variants_.clear();
-    opaque_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
-    blended_.assign(gpu_.materials().size(), VK_NULL_HANDLE);
+    for (auto* pipelines : {&opaque_, &blended_})
+        for (std::vector<VkPipeline>& rate : *pipelines) rate.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     const auto pipeline_for = [&](std::vector<uint32_t> constants, bool blended) {
-        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 15
+        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 16
         vk::Handle<VkPipeline>& pipeline = variants_[constants];
         if (!pipeline) {
             constants.pop_back();
@@ -237,10 +237,14 @@ void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool m
     for (uint32_t i : used_materials()) {
         const Material& m = gpu_.materials()[i];
         // The ablations measure the scene-wide shader as it was before the variants.
-        const std::vector<uint32_t> constants =
-            specialization(ablation_ != 0 ? scene_wide_variant() : material_variant(m), multisampled);
-        if (m.alpha_mode == AlphaMode::Blend) blended_[i] = pipeline_for(constants, true);
-        else opaque_[i] = pipeline_for(constants, false);
+        // Both shading rates: the governor's shading-rate knob moves instances between
+        // them from frame to frame (DrawItem::per_vertex), so neither may be built late.
+        for (const bool per_vertex : {false, true}) {
+            const std::vector<uint32_t> constants =
+                specialization(ablation_ != 0 ? scene_wide_variant() : material_variant(m), multisampled, per_vertex);
+            if (m.alpha_mode == AlphaMode::Blend) blended_[per_vertex][i] = pipeline_for(constants, true);
+            else opaque_[per_vertex][i] = pipeline_for(constants, false);
+        }
     }
 }
 
@@ -303,7 +307,7 @@ std::vector<uint32_t> ForwardPass::used_materials() const {
 }
 
 void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>& items,
-                             const std::vector<VkPipeline>& pipelines) {
+                             const MaterialPipelines& pipelines) {
     uint32_t bound_material = ~0u;
     VkPipeline bound_pipeline = VK_NULL_HANDLE;
     for (const DrawItem& item : items) {
@@ -315,9 +319,10 @@ void ForwardPass::draw_items(const PassContext& ctx, const std::vector<DrawItem>
         for (int r = 0; r < 3; ++r) pc.normal_matrix[r] = glm::vec4(normal[0][r], normal[1][r], normal[2][r], 0.0f);
         const uint32_t material = gpu_.material_index(prim.material);
         pc.eye_base = ctx.eye_base;
-        pc.flags = (item.per_vertex ? kDrawPerVertex : 0) | (item.double_sided ? kDrawDoubleSided : 0);
-        if (pipelines.at(material) != bound_pipeline) {  // consecutive draws of one variant share it
-            bound_pipeline = pipelines.at(material);
+        pc.flags = item.double_sided ? kDrawDoubleSided : 0;
+        const VkPipeline pipeline = pipelines[item.per_vertex].at(material);
+        if (pipeline != bound_pipeline) {  // consecutive draws of one variant share it
+            bound_pipeline = pipeline;
             vkCmdBindPipeline(ctx.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound_pipeline);
             ++recorded_.pipeline_binds;
         }

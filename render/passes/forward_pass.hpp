@@ -114,15 +114,17 @@ private:
     };
     void write_graph_images(const PassSetup& setup);
     vk::GraphicsPipelineDesc geometry_pipeline_desc(const PassSetup& setup) const;
-    std::vector<uint32_t> specialization(const ShaderVariant& variant, bool multisampled) const;
+    std::vector<uint32_t> specialization(const ShaderVariant& variant, bool multisampled, bool per_vertex = false) const;
     uint32_t light_types() const;
     ShaderVariant scene_wide_variant() const;
     ShaderVariant material_variant(const Material& material) const;
     void build_material_pipelines(vk::GraphicsPipelineDesc desc, bool multisampled);
     void build_sky_pipeline(vk::GraphicsPipelineDesc desc, bool multisampled);
     void bind_scene_geometry(VkCommandBuffer cmd) const;
+    // Per material index, [0] shaded per pixel, [1] per vertex (DrawItem::per_vertex).
+    using MaterialPipelines = std::array<std::vector<VkPipeline>, 2>;
     // Each item with its material's pipeline of `pipelines` (opaque_ or blended_).
-    void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items, const std::vector<VkPipeline>& pipelines);
+    void draw_items(const PassContext& ctx, const std::vector<DrawItem>& items, const MaterialPipelines& pipelines);
     // The material indices the scene's primitives use (sorted, once each).
     std::vector<uint32_t> used_materials() const;
     vk::Image make_shadow_standin(uint32_t binding, uint32_t layers);
@@ -147,8 +149,8 @@ private:
     // AA as specialisation constants: ForwardPass::prepare), keyed by those constants and
     // shared by the materials of one variant; opaque_ and blended_ hold each material's.
     std::map<std::vector<uint32_t>, vk::Handle<VkPipeline>> variants_;
-    std::vector<VkPipeline> opaque_;   // per material index
-    std::vector<VkPipeline> blended_;  // per material index
+    MaterialPipelines opaque_;
+    MaterialPipelines blended_;
     vk::Handle<VkPipeline> sky_;
     bool shadowed_ = false;            // the scene has a shadow-casting directional light
     vk::Image shadow_standin_;         // 2-layer 1×1 stand-in for the shadow map otherwise
