@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 #include <utility>
 
 #include "render/ibl/environment_lighting.hpp"
@@ -250,6 +251,11 @@ void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool m
 
 void ForwardPass::build_sky_pipeline(vk::GraphicsPipelineDesc desc, bool multisampled) {
     desc.specialization = specialization(scene_wide_variant(), multisampled);
+    // 16 ENVIRONMENT_KIND, 17 ENVIRONMENT_LAYOUT (shaders/environment.glsl): the sky's only.
+    if (desc.specialization.size() != 16) throw std::logic_error("forward constants: 16 and 17 must follow 0-15");
+    const Environment& env = scene_.environment;
+    desc.specialization.push_back(uint32_t(env.kind));
+    desc.specialization.push_back(env.kind == Environment::Kind::Map && env.map.layout == MapLayout::Cube ? 1u : 0u);
     desc.alpha_to_coverage = false;
     desc.depth_write = false;
     desc.vertex_spirv = fullscreen_vert_spv;

@@ -223,5 +223,42 @@ TEST_F(IblCubeLayoutTest, SceneFileWithACubeMapRendersWithoutNan) {
     EXPECT_GT(corner[0] + corner[1] + corner[2], 0.1f);
 }
 
+// The background (forward_sky.frag, the map sampled along each pixel's ray; its layout a
+// specialisation constant of the sky pipeline) shows the same labelled environment from
+// the cube file as from the lat-long one: a cube read as lat-long, or the reverse, puts
+// other texels there. The view spans three faces (yawed 30°, pitched 35° up).
+TEST_F(IblCubeLayoutTest, BackgroundOfTheCubeFileMatchesTheLatLongFileOfTheSameEnvironment) {
+    REQUIRE_ORIENTATION_IMAGES();
+    RendererOptions options;
+    options.stereo = StereoMode::TwoPass;
+    options.hdr_output = true;
+    options.distortion = false;
+    Pose head;
+    head.orientation = glm::angleAxis(0.5236, glm::dvec3(0, 1, 0)) * glm::angleAxis(0.6109, glm::dvec3(1, 0, 0));
+    const EyeFov fov{-1.0f, 1.0f, 1.0f, -1.0f};
+    const HmdProfile hmd = small_hmd(96, 96, fov, fov, 0.0f);
+    const StereoImages cube = render_once(ctx(), hmd, map_scene(kOrientation / "OrientationCube.exr"), head, options);
+    const StereoImages latlong =
+        render_once(ctx(), hmd, map_scene(kOrientation / "OrientationLatLong.exr"), head, options);
+    for (int e = 0; e < 2; ++e) {
+        ASSERT_EQ(cube.hdr[e].size(), latlong.hdr[e].size());
+        double sum = 0.0;
+        size_t far_off = 0;
+        for (size_t i = 0; i < cube.hdr[e].size(); i += 4)
+            for (int c = 0; c < 3; ++c) {
+                const double d = std::abs(double(cube.hdr[e][i + c]) - double(latlong.hdr[e][i + c]));
+                sum += d;
+                far_off += d > 0.5;
+            }
+        const double mean = sum / double(3 * cube.hdr[e].size() / 4);
+        std::printf("eye %d: background cube vs lat-long mean |Δ| %.4f, %zu channels off by > 0.5\n", e, mean, far_off);
+        // Measured on lavapipe: mean 0.0216, 9 of 27,648 channels (the labels' edges at
+        // the two files' own resolutions); with the cube read as lat-long (the layout
+        // constant forced to 0) mean 0.0856, 1,585 channels.
+        EXPECT_LT(mean, 0.05) << "eye " << e;
+        EXPECT_LT(far_off, cube.hdr[e].size() / 4 / 20) << "eye " << e;
+    }
+}
+
 }  // namespace
 }  // namespace parallax::testing
