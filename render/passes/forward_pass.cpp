@@ -179,8 +179,9 @@ vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& se
 // 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
 // MATERIAL_ALPHA_MODE (shaders/material.glsl), 14 SCENE_LIGHT_TYPES (each light's type,
 // shaders/shading.glsl), 15 SHADED_PER_VERTEX (Gouraud: forward.vert lights the vertices,
-// forward.frag interpolates; without it neither stage holds the other's code). ShaderVariant holds the ones a material
-// variant fixes (2, 3, 7, 11–13, and 6 through the mask); the rest are the scene's.
+// forward.frag interpolates; without it neither stage holds the other's code).
+// ShaderVariant holds the ones a material variant fixes (2, 3, 7, 11–13, and 6 through the
+// mask); 15 is the draw's shading rate; the rest are the scene's.
 std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled, bool per_vertex) const {
     const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
     const bool alpha_to_coverage = v.mask && scene_.antialiasing.alpha_to_coverage && multisampled;
