@@ -56,9 +56,13 @@ vec3 analytic_sky(vec3 d) {
     vec3 zenith = vec3(0.22, 0.40, 0.85);
     vec3 horizon = vec3(0.75, 0.82, 0.92);
     vec3 ground = vec3(0.28, 0.26, 0.24);
-    vec3 sky = h >= 0.0 ? mix(horizon, zenith, pow(h, 0.45)) : mix(horizon, ground, pow(-h, 0.35));
+    // One power and one mix for both halves (lavapipe evaluates both sides of a ?:), and
+    // the glow's eighth power by three squarings (pow is exp2(8·log2 c) there).
+    bool up = h >= 0.0;
+    vec3 sky = mix(horizon, up ? zenith : ground, pow(abs(h), up ? 0.45 : 0.35));
     float c = max(dot(d, sun), 0.0);
-    sky += vec3(1.0, 0.9, 0.7) * (0.6 * pow(c, 8.0));        // glow around the sun
+    float c2 = c * c, c4 = c2 * c2;
+    sky += vec3(1.0, 0.9, 0.7) * (0.6 * (c4 * c4));        // glow around the sun
     sky += vec3(1.0, 0.95, 0.85) * (c > 0.99989 ? 40.0 : 0.0); // ~0.85 degree disc
     return sky;
 }
