@@ -110,7 +110,7 @@ void FrameResources::set_environment(const Scene& scene) {
     }
     data_.ambient = glm::vec4(ambient, 0.0f);
     data_.background = glm::vec4(scene.background, static_cast<float>(env.kind));
-    const float layout = env.kind == Environment::Kind::Map && env.map.layout == MapLayout::Cube ? 1.0f : 0.0f;
+    const float layout = env.is_cube_map() ? 1.0f : 0.0f;
     data_.environment = glm::vec4(env.intensity, layout, 0.0f, 0.0f);
     data_.sun_direction = glm::vec4(glm::normalize(env.sun_direction), 0.0f);
 }

@@ -183,12 +183,16 @@ vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& se
 // ShaderVariant holds the ones a material variant fixes (2, 3, 7, 11–13, and 6 through the
 // mask); 15 is the draw's shading rate; the rest are the scene's.
 std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled, bool per_vertex) const {
-    const auto light_count = static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
     const bool alpha_to_coverage = v.mask && scene_.antialiasing.alpha_to_coverage && multisampled;
-    return {uint32_t(shadowed_), uint32_t(spot_shadowed_), v.models, uint32_t(v.mask), light_count, ablation_,
+    return {uint32_t(shadowed_), uint32_t(spot_shadowed_), v.models, uint32_t(v.mask), light_count(), ablation_,
             uint32_t(alpha_to_coverage), uint32_t(v.specular_aa), uint32_t(ao_.has_value()),
             ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
             ibl_level_, v.textures, v.model, v.alpha_mode, light_types(), uint32_t(per_vertex)};
+}
+
+// SCENE_LIGHT_COUNT (constant 4): the lights FrameResources::set_lights writes.
+uint32_t ForwardPass::light_count() const {
+    return static_cast<uint32_t>(std::min<size_t>(scene_.lights.size(), kMaxLights));
 }
 
 // SCENE_LIGHT_TYPES (constant 14, shaders/shading.glsl): 2 bits per light, in the order
@@ -196,7 +200,7 @@ std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool m
 static_assert(kMaxLights * 2 <= 16, "SCENE_LIGHT_TYPES holds 2 bits per light in 16");
 uint32_t ForwardPass::light_types() const {
     uint32_t bits = 0xFFFFu;
-    for (size_t i = 0; i < std::min<size_t>(scene_.lights.size(), kMaxLights); ++i) {
+    for (uint32_t i = 0; i < light_count(); ++i) {
         bits &= ~(3u << (2 * i));
         bits |= uint32_t(scene_.lights[i].type) << (2 * i);
     }
@@ -254,9 +258,8 @@ void ForwardPass::build_sky_pipeline(vk::GraphicsPipelineDesc desc, bool multisa
     desc.specialization = specialization(scene_wide_variant(), multisampled);
     // 16 ENVIRONMENT_KIND, 17 ENVIRONMENT_LAYOUT (shaders/environment.glsl): the sky's only.
     if (desc.specialization.size() != 16) throw std::logic_error("forward constants: 16 and 17 must follow 0-15");
-    const Environment& env = scene_.environment;
-    desc.specialization.push_back(uint32_t(env.kind));
-    desc.specialization.push_back(env.kind == Environment::Kind::Map && env.map.layout == MapLayout::Cube ? 1u : 0u);
+    desc.specialization.push_back(uint32_t(scene_.environment.kind));
+    desc.specialization.push_back(scene_.environment.is_cube_map() ? 1u : 0u);
     desc.alpha_to_coverage = false;
     desc.depth_write = false;
     desc.vertex_spirv = fullscreen_vert_spv;

@@ -115,6 +115,7 @@ private:
     void write_graph_images(const PassSetup& setup);
     vk::GraphicsPipelineDesc geometry_pipeline_desc(const PassSetup& setup) const;
     std::vector<uint32_t> specialization(const ShaderVariant& variant, bool multisampled, bool per_vertex = false) const;
+    uint32_t light_count() const;
     uint32_t light_types() const;
     ShaderVariant scene_wide_variant() const;
     ShaderVariant material_variant(const Material& material) const;

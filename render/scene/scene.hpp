@@ -158,6 +158,9 @@ struct Environment {
     HdrImage map;                                       // Kind::Map
     std::string map_path;                               // for reports / cache keys
     glm::vec3 sun_direction{0.3f, 0.8f, 0.2f};          // Kind::AnalyticSky, toward the sun
+    // A map in OpenEXR's cube layout (the shaders' frame.environment.y and the sky's
+    // ENVIRONMENT_LAYOUT say the same).
+    bool is_cube_map() const { return kind == Kind::Map && map.layout == MapLayout::Cube; }
 };
 
 struct Scene {

@@ -6,10 +6,11 @@
 // (shaders/shading.glsl, SCENE_LIGHT_TYPES): a light shaded as the wrong type fails here.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "render/scene/procedural_mesh.hpp"
 #include "tests/render/render_testing.hpp"
 #include "tests/render/shadow_testing.hpp"
 
@@ -63,25 +64,11 @@ Light spot(const glm::vec3& position, const glm::vec3& direction, float candela,
 // near-plane clipping cuts from a 16 m triangle with errors of several per cent (found by
 // this test), and the test is about the lights, not about clipping.
 void add_grid_plane(Scene& scene) {
-    scene.materials.push_back(lambert());
-    const MeshData mesh = make_grid(64);
-    Primitive p;
-    p.first_index = static_cast<uint32_t>(scene.indices.size());
-    p.index_count = static_cast<uint32_t>(mesh.indices.size());
-    p.vertex_offset = static_cast<int32_t>(scene.vertices.size());
-    p.material = static_cast<int>(scene.materials.size() - 1);
-    p.bounds_min = glm::vec3(-0.5f, 0.0f, -0.5f);
-    p.bounds_max = glm::vec3(0.5f, 0.0f, 0.5f);
-    scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-    scene.indices.insert(scene.indices.end(), mesh.indices.begin(), mesh.indices.end());
-    scene.primitives.push_back(p);
-    Instance inst;
-    inst.primitive = static_cast<int>(scene.primitives.size() - 1);
-    inst.world = glm::mat4(1.0f);
-    inst.world[0][0] = kPlaneSize.x;
-    inst.world[2][2] = kPlaneSize.z;
-    inst.world[3] = glm::vec4(kPlaneCentre.x, 0.0f, kPlaneCentre.z, 1.0f);
-    scene.instances.push_back(inst);
+    glm::mat4 world(1.0f);
+    world[0][0] = kPlaneSize.x;
+    world[2][2] = kPlaneSize.z;
+    world[3] = glm::vec4(kPlaneCentre.x, 0.0f, kPlaneCentre.z, 1.0f);
+    add_mesh(scene, make_grid(64), lambert(), world, glm::vec3(-0.5f, 0.0f, -0.5f), glm::vec3(0.5f, 0.0f, 0.5f));
 }
 
 Scene plane_under(const std::vector<Light>& lights) {
@@ -154,7 +141,9 @@ protected:
             ASSERT_EQ(images.hdr_width, kSize);
             // Multiview's right eye only where the driver renders view 1 correctly
             // (multiview_view1_skip_reason); its left eye always.
-            const int eyes = mode == StereoMode::Multiview && multiview_view1_skip_reason(ctx()) ? 1 : 2;
+            const auto view1_skip = mode == StereoMode::Multiview ? multiview_view1_skip_reason(ctx()) : std::nullopt;
+            if (view1_skip) std::printf("multiview right eye not judged: %s\n", view1_skip->c_str());
+            const int eyes = view1_skip ? 1 : 2;
             for (int e = 0; e < eyes; ++e) {
                 SCOPED_TRACE(std::string(mode == StereoMode::TwoPass ? "two-pass" : "multiview") +
                              (e == 0 ? " left" : " right"));

@@ -123,24 +123,29 @@ void add_box(Scene& scene, const glm::vec3& centre, const glm::vec3& size, const
     scene.instances.push_back(inst);
 }
 
-void add_sphere(Scene& scene, const glm::vec3& centre, float radius, const Material& material) {
+void add_mesh(Scene& scene, const MeshData& mesh, const Material& material, const glm::mat4& world,
+              const glm::vec3& bounds_min, const glm::vec3& bounds_max) {
     scene.materials.push_back(material);
-    const MeshData mesh = make_sphere(64, 32);
     Primitive p;
     p.first_index = static_cast<uint32_t>(scene.indices.size());
     p.index_count = static_cast<uint32_t>(mesh.indices.size());
     p.vertex_offset = static_cast<int32_t>(scene.vertices.size());
     p.material = static_cast<int>(scene.materials.size() - 1);
-    p.bounds_min = glm::vec3(-0.5f);
-    p.bounds_max = glm::vec3(0.5f);
+    p.bounds_min = bounds_min;
+    p.bounds_max = bounds_max;
     scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
     scene.indices.insert(scene.indices.end(), mesh.indices.begin(), mesh.indices.end());
     scene.primitives.push_back(p);
     Instance inst;
     inst.primitive = static_cast<int>(scene.primitives.size() - 1);
-    inst.world = glm::mat4(2.0f * radius);  // the unit sphere has radius 0.5
-    inst.world[3] = glm::vec4(centre, 1.0f);
+    inst.world = world;
     scene.instances.push_back(inst);
+}
+
+void add_sphere(Scene& scene, const glm::vec3& centre, float radius, const Material& material) {
+    glm::mat4 world(2.0f * radius);  // the unit sphere has radius 0.5
+    world[3] = glm::vec4(centre, 1.0f);
+    add_mesh(scene, make_sphere(64, 32), material, world, glm::vec3(-0.5f), glm::vec3(0.5f));
 }
 
 Scene lit_boxes_scene() {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "render/hmd/hmd_profile.hpp"
+#include "render/scene/procedural_mesh.hpp"
 #include "render/scene/scene.hpp"
 #include "render/stereo_renderer.hpp"
 #include "render/vk/vulkan_context.hpp"
@@ -50,6 +51,11 @@ void add_emissive_square(Scene& scene, const glm::vec3& centre, float size, cons
 
 // An axis-aligned box with its own material (24 vertices, outward normals).
 void add_box(Scene& scene, const glm::vec3& centre, const glm::vec3& size, const Material& material);
+
+// A procedural_mesh mesh as one primitive with its own material and one instance placed by
+// `world`; `bounds_min`/`bounds_max` are the mesh's own.
+void add_mesh(Scene& scene, const MeshData& mesh, const Material& material, const glm::mat4& world,
+              const glm::vec3& bounds_min, const glm::vec3& bounds_max);
 
 // A UV sphere (procedural_mesh's make_sphere, 64 × 32) of `radius` with its own material.
 void add_sphere(Scene& scene, const glm::vec3& centre, float radius, const Material& material);
