@@ -634,9 +634,9 @@ void StereoRenderer::add_glare_passes(const Scene& scene) {
 }
 
 // Bloom's passes at ¼ × ¼ against a fullscreen pass of that size with their fetches:
-// bloom_bright reads its 4×4 block (16), a blur one texel per tap on a texel or two per
-// tap at a fractional position (its 1-D interpolation). They are texelFetches, which the bound
-// prices as bilinear fetches (dearer on lavapipe), so a ratio below 1 is possible.
+// bloom_bright reads its 4×4 block (16 texelFetches, which the bound prices as bilinear
+// fetches, dearer on lavapipe, so a ratio below 1 is possible), a blur one bilinear fetch
+// per tap.
 // The flare draws 7 sprites, no fullscreen pass: it has no bound construction.
 void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
     const auto& bloom = scene_.effects.bloom;
@@ -644,8 +644,7 @@ void StereoRenderer::add_bloom_roofline_work(RooflineWork& work) const {
     const VkExtent2D quarter = fraction_of(work.render, kBloomDivisor);
     FetchMix bright, blur;
     add_fetches(bright, kHdrColorFormat, kBloomDivisor * kBloomDivisor);
-    const bool fractional = bloom->importance_sampled || bloom->taps % 2 == 0;  // shaders/bloom_blur.frag
-    add_fetches(blur, kGlareFormat, uint32_t(bloom->taps) * (fractional ? 2u : 1u));
+    add_fetches(blur, kGlareFormat, uint32_t(bloom->taps));
     work.passes.push_back({"bloom_bright", quarter, kGlareFormat, bright, false});
     work.passes.push_back({"bloom_blur_x", quarter, kGlareFormat, blur, false});
     work.passes.push_back({"bloom_blur_y", quarter, kGlareFormat, blur, false});

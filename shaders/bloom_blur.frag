@@ -3,16 +3,17 @@
 #extension GL_GOOGLE_include_directive : require
 // Bloom, steps 2 and 3 (section 4.2): the separable Gaussian, one 1-D pass per axis, on
 // the ¼-size bright image of each eye (its own layer; taps are clamped to the rendered
-// part, so no eye and no stale texel is ever read). A fractional position is the linear
-// interpolation of its two neighbouring texels along the axis, read with texelFetch: a
-// sampler's bilinear read at the rendered part's last texel would also touch the texel
-// beyond it with weight 0, and beyond the rendered part the image is undefined at a lower
-// render scale (NaN there makes 0 · NaN = NaN: the NaN of a scale-0.5 frame). Two tap schemes:
+// part, so no eye and no stale texel is ever read). Every tap is one bilinear fetch (the
+// digest: "bilinear fetches serve fractional positions"), clamped to 1/256 texel short of
+// the last rendered texel's centre along both axes: at the centre the sampler would also
+// read the texel beyond with weight 0, and beyond the rendered part the image is undefined
+// at a lower render scale (0 · NaN = NaN: the NaN of a scale-0.5 frame). The last texel
+// thereby mixes 1/256 of its neighbour in. Two tap schemes:
 // - uniform: N taps one texel apart, x_i = i − (N−1)/2, weights w(x_i) normalised to sum 1
 //   (the digest's Σ L(X−i) w(i); beyond ±(N−1)/2 texels the Gaussian is cut off);
 // - importance-sampled: x_k = σ'·Φ⁻¹((k + ½)/N), every weight 1/N — the taps follow the
 //   Gaussian's CDF, so they span the whole kernel, dense where it is large; fractional
-//   positions are served by the linear interpolation above. That interpolation is itself a
+//   positions are served by the bilinear fetch. That interpolation is itself a
 //   blur: at fraction f it spreads a tap over two texels with variance f(1 − f), 1/6 texel²
 //   averaged over f, which adds to the Gaussian's. So the taps follow σ'² = σ² − 1/6 and the
 //   result has variance σ²; where σ² ≤ 1/6 (under 0.41 texel) no σ' is left and the pixel
@@ -46,7 +47,10 @@ void main() {
                              : sigma_texels(params.sigma_deg, t.w, t.z, extent.y);
     sigma = max(sigma, 1e-6);  // σ → 0: every tap at the centre (identity)
     ivec2 here = ivec2(gl_FragCoord.xy);
-    float last = float(kAxis == 0 ? extent.x : extent.y) - 1.0;  // the last rendered texel
+    const float kEdge = 1.0 / 256.0;
+    vec2 last = vec2(extent) - 1.0 - kEdge;  // the last rendered texel (centre coordinates), 1/256 short
+    vec2 texel_scale = 1.0 / vec2(textureSize(source, 0).xy);
+    vec2 at = min(vec2(here), last);  // this texel (the other axis keeps it)
     vec3 sum = vec3(0.0);
     float weight_sum = 0.0;
     // Uniform weights relative to the centre tap's (x = 0, or ±½ for an even N), so a σ far
@@ -64,17 +68,10 @@ void main() {
             x = float(k) - 0.5 * float(kTaps - 1);
             w = exp(-(x * x - centre_sq) / (2.0 * sigma * sigma));
         }
-        float p = clamp(float(here[kAxis]) + x, 0.0, last);  // clamp to the edge of this eye's image
-        ivec3 t0 = ivec3(here, int(eye)), t1 = t0;
-        t0[kAxis] = int(floor(p));
-        vec3 texel = texelFetch(source, t0, 0).rgb;
-        // Fractional positions: importance-sampled, or an even number of uniform taps (at
-        // ±½, ±1½, …); an odd number of uniform taps sits on texels (one fetch each).
-        if (importance || kTaps % 2 == 0) {
-            t1[kAxis] = min(t0[kAxis] + 1, int(last));
-            texel = mix(texel, texelFetch(source, t1, 0).rgb, p - floor(p));
-        }
-        sum += w * texel;
+        // Clamped to the edge of this eye's image (max before min: with one rendered texel
+        // `last` is −1/256, which the clamp-to-edge sampler reads as texel 0).
+        at[kAxis] = min(max(float(here[kAxis]) + x, 0.0), last[kAxis]);
+        sum += w * textureLod(source, vec3((at + 0.5) * texel_scale, float(eye)), 0.0).rgb;
         weight_sum += w;
     }
     // weight_sum ≥ 1 (the centre tap's weight, or N equal ones); the clamp keeps a huge
