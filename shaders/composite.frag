@@ -44,8 +44,15 @@ layout(location = 3) flat in vec2 in_glare_scale;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_hdr;
 
+// The sRGB encoding of [0, 1]. Above the linear segment 1.055·x^(1/2.4) − 0.055 is fitted by
+// x^(1/2), x^(1/4), x^(1/8) (three square roots) and a constant, within 0.052/255 of the
+// curve over (0.0031308, 1] (minimax by reweighted least squares; docs/rendering.md, "Display
+// encoding"): lavapipe evaluates pow as exp2 · log2 per channel, which was a quarter of the
+// composite's time, and a square root is one instruction.
 vec3 srgb_encode(vec3 linear) {
-    return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, greaterThan(linear, vec3(0.0031308)));
+    vec3 s1 = sqrt(linear), s2 = sqrt(s1), s3 = sqrt(s2);
+    vec3 curve = 0.5544878 * s1 + 0.9000987 * s2 - 0.4888578 * s3 + 0.0344734;
+    return mix(linear * 12.92, curve, greaterThan(linear, vec3(0.0031308)));
 }
 
 // The glare is added in HDR, before tone mapping (section 4.2), read bilinearly at this
