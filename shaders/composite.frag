@@ -7,7 +7,8 @@
 // distortion pass then resamples (an 8-bit bilinear fetch is ~3× cheaper than a
 // half-float one on lavapipe, and distortion needs three per pixel). Without tone mapping
 // the transform is a clamp to [0, 1]. What is the same for every pixel (the adapted
-// luminance, the glare's texel scale) comes from composite.vert as flat varyings.
+// luminance's tone-mapping factor, the glare's texel scale) comes from composite.vert as flat
+// varyings.
 #include "frame.glsl"
 #include "tonemap.glsl"
 #include "camera_blur.glsl"
@@ -38,7 +39,7 @@ layout(set = 0, binding = 4) uniform sampler2DArray camera_blur;  // ½ size: rg
 layout(set = 0, binding = 5) uniform sampler2DArray depth;
 layout(set = 0, binding = 6) uniform sampler2DArray inset_depth;  // kInsetField: the inset's own
 layout(location = 0) in vec2 in_uv;
-layout(location = 1) flat in float in_adapted;
+layout(location = 1) flat in vec2 in_tone;  // q, 1 / Y_w² (tonemap.glsl, composite.vert)
 layout(location = 2) flat in vec2 in_glare_last;
 layout(location = 3) flat in vec2 in_glare_scale;
 layout(location = 0) out vec4 out_color;
@@ -129,6 +130,6 @@ void main() {
     if (kCameraBlur) color = camera_blurred(color, ivec2(gl_FragCoord.xy), eye);
     if (kGlare) color += glare_at(field_position(gl_FragCoord.xy, eye), eye);
     if (kHdrOut) out_hdr = vec4(color, 1.0);
-    if (kToneMap) color = tone_map(color, in_adapted, draw.key, draw.white);
+    if (kToneMap) color = tone_map(color, in_tone.x, in_tone.y);
     out_color = vec4(srgb_encode(clamp(color, 0.0, 1.0)), 1.0);
 }

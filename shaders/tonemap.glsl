@@ -17,10 +17,13 @@ vec3 sanitize_radiance(vec3 rgb) {
 float xyz_luminance(vec3 rgb) { return kXyzNormalisation * dot(rgb, kLuminanceRow); }
 
 // [r g b] = [R G B] · D / Y with Y the un-normalised 0.176 R + 0.812 G + 0.010 B and
-// D = Y_r (1 + Y_r / Y_w²) / (1 + Y_r), Y_r = α Y_xyz / Y'. Since Y_r / Y = α / (0.176 Y'),
-// D / Y = α / (0.176 Y') · (1 + Y_r / Y_w²) / (1 + Y_r): no division by a black pixel's Y.
-vec3 tone_map(vec3 rgb, float adapted, float key, float white) {
-    float relative = key * xyz_luminance(rgb) / adapted;
-    float scale = key * kXyzNormalisation / adapted * (1.0 + relative / (white * white)) / (1.0 + relative);
-    return rgb * scale;
+// D = Y_r (1 + Y_r / Y_w²) / (1 + Y_r), Y_r = α Y_xyz / Y'. With q = α / (0.176 Y')
+// (tone_map_factor), Y_r = q · Y and D / Y = q · (1 + Y_r / Y_w²) / (1 + Y_r): no division by
+// a black pixel's Y, and q and 1 / Y_w² are the same for every pixel (composite.vert hands
+// them on, so a pixel pays one division).
+float tone_map_factor(float adapted, float key) { return key * kXyzNormalisation / adapted; }
+
+vec3 tone_map(vec3 rgb, float q, float inv_white_sq) {
+    float relative = q * dot(rgb, kLuminanceRow);
+    return rgb * (q * (1.0 + relative * inv_white_sq) / (1.0 + relative));
 }
