@@ -824,6 +824,12 @@ RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
         }
         work.passes.push_back({"composite", work.render, kDisplayColorFormat, one, false});
     }
+    // The meter reads its 4×4 block of the HDR image (texelFetches) into a ¼-size texel.
+    if (runs("luminance")) {
+        FetchMix block;
+        add_fetches(block, kHdrColorFormat, kLuminanceDivisor * kLuminanceDivisor);
+        work.passes.push_back({"luminance", fraction_of(work.render, kLuminanceDivisor), kLogLuminanceFormat, block, false});
+    }
     add_bloom_roofline_work(work);
     // The camera effects at half size: every sample reads colour and depth (DoF) or colour
     // (motion blur, after its centre's depth and velocity), all texelFetches; the bound

@@ -27,7 +27,7 @@ LuminancePass::LuminancePass(vk::VulkanContext& ctx, const FrameResources& frame
 PassIO LuminancePass::declare() const {
     PassIO io;
     io.sampled = {input()};
-    GraphImageDesc desc{VK_FORMAT_R32G32_SFLOAT, SizeClass::Render, 2};
+    GraphImageDesc desc{kLogLuminanceFormat, SizeClass::Render, 2};
     desc.divisor = kLuminanceDivisor;
     io.color.push_back({"log_luminance", desc, std::array<float, 4>{0, 0, 0, 0}});
     return io;

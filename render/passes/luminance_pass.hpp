@@ -7,6 +7,8 @@
 namespace parallax {
 
 constexpr uint32_t kLuminanceDivisor = 4;
+// Per ¼-size texel: Σ w·log(δ + Y) and Σ w of its block.
+constexpr VkFormat kLogLuminanceFormat = VK_FORMAT_R32G32_SFLOAT;
 
 class LuminancePass final : public FullscreenPass {
 public:

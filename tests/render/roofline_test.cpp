@@ -99,6 +99,36 @@ TEST_F(RooflineWorkTest, CountsTheForwardShadersFetchesAndTheFramesTriangles) {
     }
 }
 
+// The HDR chain's ¼-size passes: the meter and the bright pass read their 4×4 block (16
+// RGBA16F texels), each blur one bilinear fetch per tap; the composite its HDR pixel and the glare.
+TEST_F(RooflineWorkTest, CountsTheHdrChainsFetches) {
+    Scene scene = make_default_scene();
+    scene.effects.tonemap = TonemapEffect{};
+    scene.effects.bloom = BloomEffect{};
+    scene.effects.bloom->taps = 7;
+    const HmdProfile hmd = testing::small_hmd(64, 64, {-0.8f, 0.8f, 0.8f, -0.8f}, {-0.8f, 0.8f, 0.8f, -0.8f});
+    RendererOptions options;
+    StereoRenderer renderer(ctx(), hmd, scene, options);
+    Pose head;
+    head.position = {0.0, 1.6, 0.0};
+    const RooflineWork work = renderer.roofline_work(head);
+    for (const char* name : {"luminance", "bloom_bright"}) {
+        const PassWork* pass = find_pass(work, name);
+        ASSERT_NE(pass, nullptr) << name;
+        EXPECT_EQ(pass->fetches.rgba16f, 16u) << name;
+        EXPECT_EQ(pass->extent.width, 16u) << name;
+    }
+    for (const char* name : {"bloom_blur_x", "bloom_blur_y"}) {
+        const PassWork* pass = find_pass(work, name);
+        ASSERT_NE(pass, nullptr) << name;
+        EXPECT_EQ(pass->fetches.rgba16f, 7u) << name;
+    }
+    const PassWork* composite = find_pass(work, "composite");
+    ASSERT_NE(composite, nullptr);
+    EXPECT_EQ(composite->fetches.rgba16f, 2u);
+    EXPECT_EQ(composite->extent.width, 64u);
+}
+
 class RooflineCliTest : public ::testing::Test {
 protected:
     void SetUp() override {
