@@ -2,6 +2,8 @@
 // analytic lights and for the pre-convolved environment. Each returns the light reflected
 // toward the eye split in two, so that a per-vertex (Gouraud) evaluation can still apply
 // per-pixel textures: colour = surface_diffuse_color(s) × diffuse + specular.
+#include "environment_kind.glsl"
+
 layout(set = 0, binding = 2) uniform samplerCube irradiance_map;   // E/π
 layout(set = 0, binding = 3) uniform samplerCube prefiltered_map;  // GGX, mip = roughness × (levels − 1)
 layout(set = 0, binding = 4) uniform sampler2D brdf_lut;           // (n·v, roughness) → (A, B)
@@ -122,7 +124,7 @@ vec3 phong_environment(vec3 r, float shininess) {
 // (which is still energy-conserving): the white furnace of docs/rendering.md.
 Reflected environment_reflected(Surface s, vec3 n, vec3 v) {
     Reflected o = Reflected(vec3(0.0), vec3(0.0));
-    if (uint(frame.background.w + 0.5) == 0u) return o;  // no environment: no IBL
+    if (environment_kind() == 0u) return o;  // no environment: no IBL
     vec3 irradiance = textureLod(irradiance_map, n, 0.0).rgb;
     vec3 r = reflect(-v, n);
     if (shaded_as(s, MODEL_METALLIC_ROUGHNESS)) {

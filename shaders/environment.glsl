@@ -33,15 +33,7 @@ vec2 openexr_cube_uv(vec3 d, vec2 size) {
     return (vec2(pixel.x, face * size.x + pixel.y) + 0.5) / size;
 }
 
-// The scene's environment kind (0 background colour, 1 constant, 2 map, 3 analytic sky:
-// render/scene/scene.hpp Environment::Kind) and the map's layout (0 lat-long, 1 cube), or
-// kEnvironmentFromTable: frame.background.w and frame.environment.y. The sky pipeline
-// knows both (render/passes/forward_pass.cpp): lavapipe runs every side of a uniform
-// branch, so read from the table every sky pixel paid the lat-long's atan and asin, the
-// cube's divides, the map's fetch and the analytic sky's powers.
-const uint kEnvironmentFromTable = 0xFFFFFFFFu;
-layout(constant_id = 16) const uint ENVIRONMENT_KIND = kEnvironmentFromTable;
-layout(constant_id = 17) const uint ENVIRONMENT_LAYOUT = kEnvironmentFromTable;
+#include "environment_kind.glsl"
 
 // Where direction d is in the map, by its layout (frame.environment.y: 0 lat-long, 1 cube).
 vec2 environment_map_uv(vec3 d, sampler2D environment_map) {
@@ -68,7 +60,7 @@ vec3 analytic_sky(vec3 d) {
 }
 
 vec3 environment_radiance(vec3 d, sampler2D environment_map) {
-    uint kind = ENVIRONMENT_KIND == kEnvironmentFromTable ? uint(frame.background.w + 0.5) : ENVIRONMENT_KIND;
+    uint kind = environment_kind();
     if (kind == 1u) return frame.ambient.rgb;
     if (kind == 2u) return textureLod(environment_map, environment_map_uv(d, environment_map), 0.0).rgb * frame.environment.x;
     if (kind == 3u) return analytic_sky(d) * frame.environment.x;

@@ -179,7 +179,10 @@ vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& se
 // 11 MATERIAL_TEXTURES (the texture slots the material has), 12 MATERIAL_MODEL and 13
 // MATERIAL_ALPHA_MODE (shaders/material.glsl), 14 SCENE_LIGHT_TYPES (each light's type,
 // shaders/shading.glsl), 15 SHADED_PER_VERTEX (Gouraud: forward.vert lights the vertices,
-// forward.frag interpolates; without it neither stage holds the other's code).
+// forward.frag interpolates; without it neither stage holds the other's code), 16
+// ENVIRONMENT_KIND and 17 ENVIRONMENT_LAYOUT (shaders/environment_kind.glsl: the sky's
+// kind and map layout, and no image-based lighting in a material's shader without an
+// environment).
 // ShaderVariant holds the ones a material variant fixes (2, 3, 7, 11–13, and 6 through the
 // mask); 15 is the draw's shading rate; the rest are the scene's.
 std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled, bool per_vertex) const {
@@ -187,7 +190,9 @@ std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool m
     return {uint32_t(shadowed_), uint32_t(spot_shadowed_), v.models, uint32_t(v.mask), light_count(), ablation_,
             uint32_t(alpha_to_coverage), uint32_t(v.specular_aa), uint32_t(ao_.has_value()),
             ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
-            ibl_level_, v.textures, v.model, v.alpha_mode, light_types(), uint32_t(per_vertex)};
+            ibl_level_, v.textures, v.model, v.alpha_mode, light_types(), uint32_t(per_vertex),
+            // 16 ENVIRONMENT_KIND, 17 ENVIRONMENT_LAYOUT (shaders/environment_kind.glsl)
+            uint32_t(scene_.environment.kind), scene_.environment.is_cube_map() ? 1u : 0u};
 }
 
 // SCENE_LIGHT_COUNT (constant 4): the lights FrameResources::set_lights writes.
@@ -228,7 +233,7 @@ void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool m
     for (auto* pipelines : {&opaque_, &blended_})
         for (std::vector<VkPipeline>& rate : *pipelines) rate.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     const auto pipeline_for = [&](std::vector<uint32_t> constants, bool blended) {
-        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 16
+        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 18
         vk::Handle<VkPipeline>& pipeline = variants_[constants];
         if (!pipeline) {
             constants.pop_back();
@@ -256,10 +261,6 @@ void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool m
 
 void ForwardPass::build_sky_pipeline(vk::GraphicsPipelineDesc desc, bool multisampled) {
     desc.specialization = specialization(scene_wide_variant(), multisampled);
-    // 16 ENVIRONMENT_KIND, 17 ENVIRONMENT_LAYOUT (shaders/environment.glsl): the sky's only.
-    if (desc.specialization.size() != 16) throw std::logic_error("forward constants: 16 and 17 must follow 0-15");
-    desc.specialization.push_back(uint32_t(scene_.environment.kind));
-    desc.specialization.push_back(scene_.environment.is_cube_map() ? 1u : 0u);
     desc.alpha_to_coverage = false;
     desc.depth_write = false;
     desc.vertex_spirv = fullscreen_vert_spv;
