@@ -31,8 +31,8 @@ vec3 above_threshold(vec3 rgb, float luminance_scale) {
 
 void main() {
     uint eye = gl_ViewIndex + params.eye_base;
-    // Y_r = α · Y_xyz / Y' = α / (0.176 · Y') · (0.176 R + 0.812 G + 0.010 B).
-    float scale = kToneMap ? params.key * kXyzNormalisation / max(texelFetch(exposure, ivec2(0), 0).y, 1e-30) : 1.0;
+    // Y_r = α · Y_xyz / Y' = q · (0.176 R + 0.812 G + 0.010 B), q = α / (0.176 · Y') (tonemap.glsl).
+    float scale = kToneMap ? tone_map_factor(max(texelFetch(exposure, ivec2(0), 0).y, 1e-30), params.key) : 1.0;
     ivec2 base = ivec2(gl_FragCoord.xy) * int(kBloomDivisor);
     ivec2 extent = ivec2(params.render_extent);
     vec3 sum = vec3(0.0);
