@@ -46,13 +46,14 @@ layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_hdr;
 
 // The sRGB encoding of [0, 1]. Above the linear segment 1.055·x^(1/2.4) − 0.055 is fitted by
-// x^(1/2), x^(1/4), x^(1/8) (three square roots) and a constant, within 0.052/255 of the
-// curve over (0.0031308, 1] (minimax by reweighted least squares; docs/rendering.md, "Display
-// encoding"): lavapipe evaluates pow as exp2 · log2 per channel, which was a quarter of the
-// composite's time, and a square root is one instruction.
+// x^(1/2), x^(1/4), x^(1/8) (three square roots), within 0.060/255 of the curve over
+// (0.0031308, 1] (minimax by reweighted least squares; docs/rendering.md, "Display
+// encoding"), written about x = 1 so that white encodes to exactly 1 (each term is 0 there):
+// lavapipe evaluates pow as exp2 · log2 per channel, which was a quarter of the composite's
+// time, and a square root is one instruction.
 vec3 srgb_encode(vec3 linear) {
     vec3 s1 = sqrt(linear), s2 = sqrt(s1), s3 = sqrt(s2);
-    vec3 curve = 0.5544878 * s1 + 0.9000987 * s2 - 0.4888578 * s3 + 0.0344734;
+    vec3 curve = 1.0 + 0.549449 * (s1 - 1.0) + 0.9154071 * (s2 - 1.0) - 0.5028039 * (s3 - 1.0);
     return mix(linear * 12.92, curve, greaterThan(linear, vec3(0.0031308)));
 }
 
