@@ -39,7 +39,17 @@ TEST(RooflineFit, TexelClassesFollowTexelSize) {
     EXPECT_EQ(texel_class(VK_FORMAT_R16G16B16A16_SFLOAT), TexelClass::Rgba16f);
 }
 
-class RooflineWorkTest : public testing::VulkanTest {};
+class RooflineWorkTest : public testing::VulkanTest {
+protected:
+    // The frame's work for `scene` on a small 64 × 64 headset, the head at 1.6 m.
+    RooflineWork work_of(const Scene& scene) {
+        const HmdProfile hmd = testing::small_hmd(64, 64, {-0.8f, 0.8f, 0.8f, -0.8f}, {-0.8f, 0.8f, 0.8f, -0.8f});
+        StereoRenderer renderer(ctx(), hmd, scene, RendererOptions{});
+        Pose head;
+        head.position = {0.0, 1.6, 0.0};
+        return renderer.roofline_work(head);
+    }
+};
 
 const PassWork* find_pass(const RooflineWork& work, const std::string& name) {
     for (const PassWork& p : work.passes)
@@ -51,12 +61,7 @@ const PassWork* find_pass(const RooflineWork& work, const std::string& name) {
 // irradiance, BRDF table and the trilinear pre-filtered cube, all RGBA16F, per pixel.
 TEST_F(RooflineWorkTest, CountsTheForwardShadersFetchesAndTheFramesTriangles) {
     const Scene scene = make_default_scene();
-    const HmdProfile hmd = testing::small_hmd(64, 64, {-0.8f, 0.8f, 0.8f, -0.8f}, {-0.8f, 0.8f, 0.8f, -0.8f});
-    RendererOptions options;
-    StereoRenderer renderer(ctx(), hmd, scene, options);
-    Pose head;
-    head.position = {0.0, 1.6, 0.0};
-    const RooflineWork work = renderer.roofline_work(head);
+    const RooflineWork work = work_of(scene);
     const PassWork* forward = find_pass(work, "forward");
     ASSERT_NE(forward, nullptr);
     EXPECT_EQ(forward->fetches.rgba16f, 4u);
@@ -72,8 +77,7 @@ TEST_F(RooflineWorkTest, CountsTheForwardShadersFetchesAndTheFramesTriangles) {
     textured.textures.push_back(Texture{});
     textured.textures.back().image = 0;
     for (Material& m : textured.materials) m.base_color_texture = 0;
-    StereoRenderer textured_renderer(ctx(), hmd, textured, options);
-    const RooflineWork textured_work = textured_renderer.roofline_work(head);  // outlives the pointer
+    const RooflineWork textured_work = work_of(textured);  // outlives the pointer
     const PassWork* textured_forward = find_pass(textured_work, "forward");
     ASSERT_NE(textured_forward, nullptr);
     EXPECT_EQ(textured_forward->fetches.rgba8, 2u);
@@ -90,8 +94,7 @@ TEST_F(RooflineWorkTest, CountsTheForwardShadersFetchesAndTheFramesTriangles) {
         sun.shadow.resolution = 256;
         sun.shadow.pcf_radius = radius;
         shadowed.lights.push_back(sun);
-        StereoRenderer shadowed_renderer(ctx(), hmd, shadowed, options);
-        const RooflineWork shadowed_work = shadowed_renderer.roofline_work(head);  // outlives the pointer
+        const RooflineWork shadowed_work = work_of(shadowed);  // outlives the pointer
         const PassWork* shadowed_forward = find_pass(shadowed_work, "forward");
         ASSERT_NE(shadowed_forward, nullptr);
         EXPECT_EQ(shadowed_forward->fetches.rgba8, uint32_t((radius + 1) * (radius + 1))) << "radius " << radius;
@@ -106,12 +109,7 @@ TEST_F(RooflineWorkTest, CountsTheHdrChainsFetches) {
     scene.effects.tonemap = TonemapEffect{};
     scene.effects.bloom = BloomEffect{};
     scene.effects.bloom->taps = 7;
-    const HmdProfile hmd = testing::small_hmd(64, 64, {-0.8f, 0.8f, 0.8f, -0.8f}, {-0.8f, 0.8f, 0.8f, -0.8f});
-    RendererOptions options;
-    StereoRenderer renderer(ctx(), hmd, scene, options);
-    Pose head;
-    head.position = {0.0, 1.6, 0.0};
-    const RooflineWork work = renderer.roofline_work(head);
+    const RooflineWork work = work_of(scene);
     for (const char* name : {"luminance", "bloom_bright"}) {
         const PassWork* pass = find_pass(work, name);
         ASSERT_NE(pass, nullptr) << name;
