@@ -245,11 +245,34 @@ void StereoRenderer::compile() {
     extents.panel = extents.render_full;
     extents.resolution_scale = options_.resolution_scale * periphery_scale();
     extents.panel_follows_scale = options_.panel_follows_scale;
+    const bool direct = writes_display_directly();
+    forward_->set_display_output(direct);
+    composite_->set_bypassed(direct);
     vkDeviceWaitIdle(ctx_.device());
     graph_.compile(extents, options_.stereo, samples_);  // history images restart
     last_display_time_ns_.reset();
     reset_motion_history();
 }
+
+// The composite of a frame whose forward output nothing else reads only clamps and encodes
+// it, a full-resolution read and write of the HDR image for what the forward pass can do
+// as it shades (docs/rendering.md, "The display image from the forward pass"). So the forward
+// pass writes the display image itself when no pass of the HDR chain or of the screen
+// effects reads the HDR image (the light shafts and colour bleeding draw onto or read it),
+// nobody reads it back (`--hdr`), no material blends (blending is linear in radiance), a
+// pixel has one sample (the resolve averages linear values) and there is no foveated inset
+// (its own forward and composite pair). Decided at every compile, since an MSAA change at run
+// time switches the path.
+bool StereoRenderer::writes_display_directly() const {
+    if (!options_.display_from_forward || samples_ != 1 || foveation_ || options_.hdr_output) return false;
+    if (scene_.effects.tonemap || bloom_bright_ || flare_ || !camera_blur_image_.empty() || shafts_ || ao_history_)
+        return false;
+    if (tone_map_input_ != kForwardColor) return false;
+    return std::none_of(scene_.materials.begin(), scene_.materials.end(),
+                        [](const Material& m) { return m.alpha_mode == AlphaMode::Blend; });
+}
+
+bool StereoRenderer::display_from_forward() const { return forward_->display_output(); }
 
 void StereoRenderer::set_resolution_scale(float scale) {
     options_.resolution_scale = std::clamp(scale, 0.05f, 1.0f);
@@ -813,7 +836,9 @@ RooflineWork StereoRenderer::roofline_work(const Pose& head) const {
     work.render = ext.render();
     const std::vector<std::string> names = graph_.pass_names();
     auto runs = [&](const char* pass) { return std::find(names.begin(), names.end(), pass) != names.end(); };
-    if (runs("forward")) work.passes.push_back({"forward", work.render, kHdrColorFormat, forward_->fetches_per_pixel(draws), true});
+    if (runs("forward"))
+        work.passes.push_back({"forward", work.render, forward_->display_output() ? kDisplayColorFormat : kHdrColorFormat,
+                               forward_->fetches_per_pixel(draws), true});
     if (runs("composite")) {
         FetchMix one;
         add_fetches(one, kHdrColorFormat, 1);

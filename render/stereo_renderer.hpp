@@ -117,6 +117,10 @@ struct RendererOptions {
     // Measurement and tests only: false draws every lens-mesh triangle of a foveated frame
     // with the blend shader (both images fetched everywhere) instead of its region's variant.
     bool lens_mesh_split = true;
+    // The forward pass may write the display image itself where nothing reads its HDR output
+    // (StereoRenderer::writes_display_directly); false: always through the composite
+    // (tests compare the two paths).
+    bool display_from_forward = true;
     // The environment lighting's cost level the renderer starts at (set_ibl_level; tests and
     // measurement: a renderer built at the level a governor's knob turns to).
     int ibl_level = 0;
@@ -268,10 +272,14 @@ public:
     const RendererOptions& options() const { return options_; }
     // What anti-aliasing the frames run (the reports' "antialiasing").
     uint32_t msaa_samples() const { return samples_; }
+    // Whether the frame's forward pass writes the display image itself, with no composite
+    // (as of the last compile; docs/rendering.md, "The display image from the forward pass").
+    bool display_from_forward() const;
     std::vector<std::string> multisampled_passes() const { return graph_.multisampled_passes(); }
     VkResolveModeFlagBits depth_resolve_mode() const { return graph_.depth_resolve_mode(); }
     bool transient_lazily_allocated() const { return graph_.transient_lazily_allocated(); }
     bool alpha_to_coverage() const;
+    bool writes_display_directly() const;
     bool specular_antialiasing() const { return scene_.antialiasing.specular; }
     // The foveation the frames run (nullopt: none) and, when they do, each eye's inset.
     const std::optional<Foveation>& foveation() const { return foveation_; }

@@ -12,6 +12,7 @@
 #include "frame.glsl"
 #include "tonemap.glsl"
 #include "camera_blur.glsl"
+#include "display_encode.glsl"
 
 layout(constant_id = 0) const bool kToneMap = false;
 layout(constant_id = 1) const bool kGlare = false;   // bloom and/or lens flare (docs/rendering.md, "Bloom")
@@ -44,18 +45,6 @@ layout(location = 2) flat in vec2 in_glare_last;
 layout(location = 3) flat in vec2 in_glare_scale;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_hdr;
-
-// The sRGB encoding of [0, 1]. Above the linear segment 1.055·x^(1/2.4) − 0.055 is fitted by
-// x^(1/2), x^(1/4), x^(1/8) (three square roots), within 0.060/255 of the curve over
-// (0.0031308, 1] (minimax by reweighted least squares; docs/rendering.md, "Display
-// encoding"), written about x = 1 so that white encodes to exactly 1 (each term is 0 there):
-// lavapipe evaluates pow as exp2 · log2 per channel, which was a quarter of the composite's
-// time, and a square root is one instruction.
-vec3 srgb_encode(vec3 linear) {
-    vec3 s1 = sqrt(linear), s2 = sqrt(s1), s3 = sqrt(s2);
-    vec3 curve = 1.0 + 0.549449 * (s1 - 1.0) + 0.9154071 * (s2 - 1.0) - 0.5028039 * (s3 - 1.0);
-    return mix(linear * 12.92, curve, greaterThan(linear, vec3(0.0031308)));
-}
 
 // The glare is added in HDR, before tone mapping (section 4.2), read bilinearly at this
 // pixel's place in the ¼-size image (so the sum over pixels is 16× the sum over texels),

@@ -9,6 +9,7 @@
 #include "draw.glsl"
 #include "material.glsl"
 #include "shading.glsl"
+#include "forward_output.glsl"
 
 layout(location = 0) in vec3 in_world;
 layout(location = 1) in vec3 in_normal;
@@ -122,7 +123,7 @@ void main() {
         discard;
     }
     if (ablated(ABLATE_SHADING)) {
-        out_color = vec4(base.rgb, coverage);
+        out_color = forward_output(base.rgb, coverage);
         return;
     }
 
@@ -152,8 +153,5 @@ void main() {
     }
     vec3 emissive = m.emissive_alpha_cutoff.rgb * fetch(m.textures1.x, emissive_texture, vec4(1.0)).rgb;
     vec3 color = surface_diffuse_color(s) * lit.diffuse + lit.specular + emissive;
-    // The HDR target is half float: a 10^6-lux light on a tight lobe exceeds 65504, which a
-    // driver may store as Inf. Clamp there (and drop NaN) so no frame ever holds either.
-    color = mix(min(color, vec3(65504.0)), vec3(0.0), isnan(color));
-    out_color = vec4(color, alpha_mode == 2 ? base.a : coverage);
+    out_color = forward_output(color, alpha_mode == 2 ? base.a : coverage);
 }

@@ -6,6 +6,7 @@
 #include "frame.glsl"
 #include "draw.glsl"
 #include "environment.glsl"
+#include "forward_output.glsl"
 
 layout(set = 0, binding = 1) uniform sampler2D environment_map;
 layout(location = 0) in vec2 in_uv;
@@ -17,8 +18,6 @@ void main() {
     // uv spans the rendered sub-rectangle: straight to the tangent-space direction.
     vec3 d_eye = normalize(vec3(mix(tf.x, tf.y, in_uv.x), mix(tf.z, tf.w, in_uv.y), -1.0));
     vec3 d = normalize(transpose(mat3(frame.eyes[eye].view)) * d_eye);
-    // Clamped as forward.frag clamps the geometry: the HDR image then holds neither Inf nor
-    // NaN, which the passes that draw onto it (the light shafts' extinction) rely on.
-    vec3 color = environment_radiance(d, environment_map);
-    out_color = vec4(mix(min(color, vec3(65504.0)), vec3(0.0), isnan(color)), 1.0);
+    // Clamped as forward.frag clamps the geometry (forward_output.glsl).
+    out_color = forward_output(environment_radiance(d, environment_map), 1.0);
 }

@@ -60,6 +60,7 @@ CompositePass::CompositePass(vk::VulkanContext& ctx, const FrameResources& frame
 
 PassIO CompositePass::declare() const {
     PassIO io;
+    if (bypassed_) return io;
     io.sampled = {input()};
     if (tonemap_) io.sampled.push_back("exposure");
     if (glare_.add) io.sampled.push_back("glare");

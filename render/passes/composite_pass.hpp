@@ -8,12 +8,12 @@
 
 #include <glm/glm.hpp>
 
+#include "render/passes/display_image.hpp"
 #include "render/passes/fullscreen_pass.hpp"
 #include "render/scene/effects.hpp"
 
 namespace parallax {
 
-constexpr VkFormat kDisplayColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 // The linear image tone mapping reads, after the HDR effects (`--hdr` with bloom or flare).
 constexpr const char* kHdrEffectsImage = "hdr_effects";
 
@@ -42,7 +42,7 @@ struct CompositeInsetField {
 // (its own display image at the inset's fixed size).
 struct CompositeTarget {
     std::string pass = "composite";
-    std::string output = "display_color";
+    std::string output = kDisplayColorImage;
     std::optional<VkExtent2D> fixed_extent;    // nullopt: the render size
     std::optional<CompositeInsetField> field;  // the inset's: set with fixed_extent
 };
@@ -55,6 +55,9 @@ public:
                   CompositeGlare glare = {}, CompositeTarget target = {});
 
     std::string name() const override { return target_.pass; }
+    // The forward pass writes the display image itself (StereoRenderer::writes_display_directly):
+    // from the next compile the composite declares nothing, so the graph drops it.
+    void set_bypassed(bool on) { bypassed_ = on; }
     // A fixed-size target's new size, from the next compile (a foveated frame's inset).
     void set_fixed_extent(VkExtent2D extent) { target_.fixed_extent = extent; }
     // The inset's new place in the field (with set_fixed_extent, when the inset resizes).
@@ -75,6 +78,7 @@ private:
     CompositeTarget target_;
     std::optional<TonemapEffect> tonemap_;
     VkFormat output_format_;
+    bool bypassed_ = false;  // set_bypassed
 };
 
 }  // namespace parallax

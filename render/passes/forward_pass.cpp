@@ -116,8 +116,12 @@ PassIO ForwardPass::declare() const {
     if (spot_shadowed_) io.sampled.push_back(kSpotShadowMapImage);
     if (ao_) io.sampled.push_back(ao_image_);
     if (ao_ && ao_->indirect == AoIndirect::Bleeding) io.sampled.push_back(bleeding_image_);
-    io.color.push_back({target_.color, {kHdrColorFormat, SizeClass::Render, 2, target_.fixed_extent},
-                        std::array<float, 4>{0, 0, 0, 1}});
+    if (display_output_)
+        io.color.push_back({kDisplayColorImage, {kDisplayColorFormat, SizeClass::Render, 2, target_.fixed_extent},
+                            std::array<float, 4>{0, 0, 0, 1}});
+    else
+        io.color.push_back({target_.color, {kHdrColorFormat, SizeClass::Render, 2, target_.fixed_extent},
+                            std::array<float, 4>{0, 0, 0, 1}});
     // reverse-Z: far = 0
     io.depth = DepthWrite{target_.depth, {kDepthFormat, SizeClass::Render, 2, target_.fixed_extent}, 0.0f};
     return io;
@@ -125,10 +129,15 @@ PassIO ForwardPass::declare() const {
 
 void ForwardPass::prepare(const PassSetup& setup) {
     write_graph_images(setup);
-    if (setup.view_mask == view_mask_ && setup.samples == samples_ && ibl_level_ == pipeline_ibl_level_) return;
+    if (setup.view_mask == view_mask_ && setup.samples == samples_ && ibl_level_ == pipeline_ibl_level_ &&
+        display_output_ == pipeline_display_output_)
+        return;
+    if (display_output_ && setup.samples != VK_SAMPLE_COUNT_1_BIT)
+        throw std::logic_error("forward pass: the display image is not written multisampled");
     view_mask_ = setup.view_mask;
     samples_ = setup.samples;
     pipeline_ibl_level_ = ibl_level_;
+    pipeline_display_output_ = display_output_;
     vk::GraphicsPipelineDesc desc = geometry_pipeline_desc(setup);
     build_material_pipelines(desc, setup.samples != VK_SAMPLE_COUNT_1_BIT);
     build_sky_pipeline(desc, setup.samples != VK_SAMPLE_COUNT_1_BIT);
@@ -182,7 +191,7 @@ vk::GraphicsPipelineDesc ForwardPass::geometry_pipeline_desc(const PassSetup& se
 // forward.frag interpolates; without it neither stage holds the other's code), 16
 // ENVIRONMENT_KIND and 17 ENVIRONMENT_LAYOUT (shaders/environment_kind.glsl: the sky's
 // kind and map layout, and no image-based lighting in a material's shader without an
-// environment).
+// environment), 18 DISPLAY_ENCODED (set_display_output: the display image written here).
 // ShaderVariant holds the ones a material variant fixes (2, 3, 7, 11–13, and 6 through the
 // mask); 15 is the draw's shading rate; the rest are the scene's.
 std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool multisampled, bool per_vertex) const {
@@ -192,7 +201,8 @@ std::vector<uint32_t> ForwardPass::specialization(const ShaderVariant& v, bool m
             ao_ ? uint32_t(ao_->indirect) : 0u,  // AoIndirect: 0 none, 1 cheap, 2 bleeding
             ibl_level_, v.textures, v.model, v.alpha_mode, light_types(), uint32_t(per_vertex),
             // 16 ENVIRONMENT_KIND, 17 ENVIRONMENT_LAYOUT (shaders/environment_kind.glsl)
-            uint32_t(scene_.environment.kind), scene_.environment.is_cube_map() ? 1u : 0u};
+            uint32_t(scene_.environment.kind), scene_.environment.is_cube_map() ? 1u : 0u,
+            uint32_t(display_output_)};  // 18 DISPLAY_ENCODED (shaders/forward_output.glsl)
 }
 
 // SCENE_LIGHT_COUNT (constant 4): the lights FrameResources::set_lights writes.
@@ -233,7 +243,7 @@ void ForwardPass::build_material_pipelines(vk::GraphicsPipelineDesc desc, bool m
     for (auto* pipelines : {&opaque_, &blended_})
         for (std::vector<VkPipeline>& rate : *pipelines) rate.assign(gpu_.materials().size(), VK_NULL_HANDLE);
     const auto pipeline_for = [&](std::vector<uint32_t> constants, bool blended) {
-        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 18
+        constants.push_back(uint32_t(blended));  // the key only: the shader has no constant 19
         vk::Handle<VkPipeline>& pipeline = variants_[constants];
         if (!pipeline) {
             constants.pop_back();

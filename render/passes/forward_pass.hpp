@@ -15,6 +15,7 @@
 #include "render/frame_resources.hpp"
 #include "render/graph/render_graph.hpp"
 #include "render/passes/ao_pass.hpp"
+#include "render/passes/display_image.hpp"
 #include "render/roofline.hpp"
 #include "render/scene/effects.hpp"
 #include "render/scene_gpu.hpp"
@@ -71,6 +72,14 @@ public:
     // compile: the pipelines are built again with it.
     void set_ibl_level(uint32_t level) { ibl_level_ = level; }
     uint32_t ibl_level() const { return ibl_level_; }
+
+    // Write the display image (kDisplayColorImage: clamped, sRGB-encoded, 8 bits) instead of
+    // the HDR image, from the next compile (shaders/forward_output.glsl): for a frame with
+    // nothing between this pass and the display encoding, which then needs no composite
+    // (StereoRenderer::writes_display_directly). Not with blended materials (blending is
+    // linear) nor multisampled (the resolve averages linear values).
+    void set_display_output(bool on) { display_output_ = on; }
+    bool display_output() const { return display_output_; }
 
     std::string name() const override { return target_.pass; }
     // A fixed-size target's new size, from the next compile (a foveated frame's inset).
@@ -146,6 +155,8 @@ private:
     VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     uint32_t ibl_level_ = 0;           // set_ibl_level
     uint32_t pipeline_ibl_level_ = 0;  // the level the pipelines were built with
+    bool display_output_ = false;           // set_display_output
+    bool pipeline_display_output_ = false;  // what the pipelines were built for
     // One pipeline per material variant (its shading model, texture slots, mask and specular
     // AA as specialisation constants: ForwardPass::prepare), keyed by those constants and
     // shared by the materials of one variant; opaque_ and blended_ hold each material's.

@@ -11,6 +11,9 @@ target_link_libraries(render_graph_test PRIVATE parallax_render_testing)
 parallax_add_test(render_stereo_modes_test stereo_modes_test.cpp)
 target_link_libraries(render_stereo_modes_test PRIVATE parallax_render_testing)
 
+parallax_add_test(render_display_from_forward_test display_from_forward_test.cpp glare_testing.cpp)
+target_link_libraries(render_display_from_forward_test PRIVATE parallax_render_testing)
+
 # The golden cases, shared by the test (compares only) and the tool that rewrites the
 # images (render_golden_update, run by scripts/update-goldens.sh; not a test).
 add_library(parallax_golden_cases STATIC golden_cases.cpp)

@@ -39,7 +39,8 @@ TEST_F(AdaptationTest, AnEffectNotAskedForAddsNoPass) {
     Scene scene = bright_wall_scene();
     scene.effects.tonemap.reset();
     StereoRenderer plain(ctx(), tiny_hmd(), scene, RendererOptions{});
-    EXPECT_EQ(plain.pass_names(), (std::vector<std::string>{"forward", "composite", "lens_mesh"}));
+    // Nothing reads the HDR image: the forward pass writes the display image, no composite.
+    EXPECT_EQ(plain.pass_names(), (std::vector<std::string>{"forward", "lens_mesh"}));
     EXPECT_FALSE(plain.render(Pose{}).exposure);
     scene.effects.tonemap = TonemapEffect{};
     StereoRenderer mapped(ctx(), tiny_hmd(), scene, RendererOptions{});

@@ -52,7 +52,7 @@ TEST_F(CliTest, SceneWithoutEnvironmentDoesNoImageBasedLighting) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["setup"], nlohmann::json::array());
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "lens_mesh"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "lens_mesh"}));
 }
 
 TEST_F(CliTest, DefaultRenderWritesBothEyesHdrAndReport) {
@@ -75,7 +75,7 @@ TEST_F(CliTest, NoDistortionIsReportedAsItsOwnPass) {
     const CliRun run = render("", "--no-distortion --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "panel_resample"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "panel_resample"}));
     EXPECT_EQ(report["distortion"], "off");
 }
 
@@ -83,7 +83,7 @@ TEST_F(CliTest, DistortionPerPixelRunsTheReferencePass) {
     const CliRun run = render("", "--distortion per-pixel --report " + (dir_ / "report.json").string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto report = nlohmann::json::parse(slurp(dir_ / "report.json"));
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "distortion"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "distortion"}));
     EXPECT_EQ(report["distortion"], "per-pixel");
     EXPECT_TRUE(report["lens_mesh_cells"].is_null());
 }
@@ -282,7 +282,7 @@ TEST_F(CliTest, FoveationIsReportedWithTheShadedPixelsPerEye) {
     report = nlohmann::json::parse(slurp(dir_ / "report.json"));
     EXPECT_EQ(report["foveation"]["mode"], "off");
     EXPECT_EQ(report["foveation"]["eyes"][0]["shaded_pixels"]["total"], 64 * 64);
-    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "composite", "lens_mesh"}));
+    EXPECT_EQ(report["passes"], (nlohmann::json{"forward", "lens_mesh"}));
     const CliRun fixed = render("", "--foveation fixed --report " + (dir_ / "report.json").string());
     ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
     EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "report.json"))["foveation"]["inset"], 0.5) << "the defaults";

@@ -287,14 +287,16 @@ TEST_F(RenderGraphTest, AHistoryReaderKeepsTheLaterWriterAlive) {
     EXPECT_EQ(reader.recorded, 2);
 }
 
-TEST_F(RenderGraphTest, RendererRunsForwardCompositeLensMesh) {
+// Without effects the forward pass writes the display image itself (no composite:
+// tests/render/display_from_forward_test.cpp).
+TEST_F(RenderGraphTest, RendererRunsForwardLensMesh) {
     const EyeFov fov{-0.8f, 0.8f, 0.8f, -0.8f};
     Scene scene;
     add_emissive_square(scene, glm::vec3(0, 0, -1), 0.1f, glm::vec3(1.0f));
     StereoRenderer renderer(ctx(), small_hmd(64, 64, fov, fov), scene, RendererOptions{});
-    EXPECT_EQ(renderer.pass_names(), (std::vector<std::string>{"forward", "composite", "lens_mesh"}));
+    EXPECT_EQ(renderer.pass_names(), (std::vector<std::string>{"forward", "lens_mesh"}));
     FrameStats stats = renderer.render(Pose{});
-    ASSERT_EQ(stats.passes.size(), 3u);
+    ASSERT_EQ(stats.passes.size(), 2u);
     EXPECT_EQ(stats.passes[0].pass, "forward");
     for (const PassTime& p : stats.passes) EXPECT_GT(p.gpu_ms, 0.0) << p.pass << ": end timestamp not after begin";
     EXPECT_EQ(stats.draws, 1u);

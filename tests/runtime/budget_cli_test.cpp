@@ -58,7 +58,8 @@ const json& find_check(const json& report, const std::string& metric) {
     return none;
 }
 
-// The counters of known draws: the composite is a fullscreen pass over the 64×64 render
+// The counters of known draws: the composite (there with tone mapping; without effects the
+// forward pass writes the display image itself) is a fullscreen pass over the 64×64 render
 // size drawn as two triangles inside the viewport (fullscreen_quad.cpp, 6 vertices), so per
 // eye it runs 6 vertices, passes 2 primitives and shades every pixel at least once.
 // lavapipe shades 4×4 stamps, and a stamp on the triangles' shared diagonal is shaded by
@@ -68,7 +69,9 @@ const json& find_check(const json& report, const std::string& metric) {
 // measured count fails the run with exit 3 and a JUnit failure.
 TEST(BudgetCli, CountersOfKnownDrawsAndALimitOneBelowFailsWithExit3) {
     const fs::path dir = fresh_dir("budget_cli_counters");
-    const fs::path budget = write_budget(dir, "budget.json", {{"cases", {tiny_case(dir, "tiny", 4)}}});
+    json tiny = tiny_case(dir, "tiny", 4);
+    tiny["effects"] = {{"tonemap", json::object()}};
+    const fs::path budget = write_budget(dir, "budget.json", {{"cases", {tiny}}});
     const CliRun first = run_budget(budget, dir);
     ASSERT_EQ(first.exit_code, 0) << first.err << first.out;
     const json measured = read_json(dir / "report.json");
@@ -89,7 +92,7 @@ TEST(BudgetCli, CountersOfKnownDrawsAndALimitOneBelowFailsWithExit3) {
     EXPECT_EQ(measured["cases"][0]["frames"].get<int>(), 4);
 
     const double fragments = values["counters.forward.fragment_shader_invocations"].get<double>();
-    json at_limit = tiny_case(dir, "tiny", 4);
+    json at_limit = tiny;
     at_limit["limits"] = {{"counters", {{"forward", {{"fragment_shader_invocations", fragments}}}}}};
     const CliRun exact = run_budget(write_budget(dir, "exact.json", {{"cases", {at_limit}}}), dir);
     ASSERT_EQ(exact.exit_code, 0) << exact.err << exact.out;
@@ -138,7 +141,7 @@ TEST(BudgetCli, StillPoseCountersAreTheSameRealtimeAndOffline) {
             ++counters;
         }
     }
-    EXPECT_GE(counters, 3 * 4 + 3);  // forward, composite, lens_mesh; and the frame's
+    EXPECT_GE(counters, 2 * 4 + 4);  // forward and lens_mesh (no composite without effects), and the frame's four
 }
 
 // A baseline whose per-frame frame times were all divided by 10: this run is ten times as
