@@ -127,20 +127,26 @@ LensMesh build_lens_mesh(const HmdProfile& hmd, uint32_t cells) {
 
 double LensMeshError::worst_px() const { return *std::max_element(max_px.begin(), max_px.end()); }
 
-LensMeshError measure_lens_mesh_error(const HmdProfile& hmd, const LensMesh& mesh) {
-    LensMeshError error;
-    error.cells = mesh.cells;
-    error.triangles = mesh.indices.size() / 3;
+namespace {
+
+// Every `stride`-th panel pixel centre (per axis) that a channel lights: `lit(eye)` for
+// the pixel, `uncovered()` when no emitted triangle covers it, and `error(channel, px)` for
+// each channel it lights, the distance on the panel between where the mesh and where the
+// formula put the same image point (the interpolated source's offset mapped back through
+// the formula's Jacobian), interpolated as the rasterizer does it, per triangle.
+template <typename Lit, typename Uncovered, typename Error>
+uint64_t visit_lens_mesh_error(const HmdProfile& hmd, const LensMesh& mesh, uint32_t stride, Lit&& lit_pixel,
+                               Uncovered&& uncovered, Error&& error) {
+    uint64_t panel_pixels = 0;
     const uint32_t n = mesh.cells;
     const uint32_t width = hmd.eye_resolution[0], height = hmd.eye_resolution[1];
-    std::array<std::vector<float>, 3> errors;
     for (uint32_t eye = 0; eye < 2; ++eye) {
         const TangentRect rect = TangentRect::of(hmd.fov[eye]);
         const glm::dvec2 px_per_tangent(width / double(rect.right - rect.left), height / double(rect.up - rect.down));
         const LensMeshVertex* grid = mesh.vertices.data() + size_t(eye) * (n + 1) * (n + 1);
-        for (uint32_t row = 0; row < height; ++row)
-            for (uint32_t col = 0; col < width; ++col) {
-                ++error.panel_pixels;
+        for (uint32_t row = 0; row < height; row += stride)
+            for (uint32_t col = 0; col < width; col += stride) {
+                ++panel_pixels;
                 const double u = (col + 0.5) / width, v = (row + 0.5) / height;
                 const glm::dvec2 t = panel_tangent(rect, u, v);
                 if (!inside_lens(hmd.distortion, t)) continue;
@@ -151,14 +157,14 @@ LensMeshError measure_lens_mesh_error(const HmdProfile& hmd, const LensMesh& mes
                     lit[c] = rect.contains(glm::vec2(exact[c]));
                 }
                 if (!(lit[0] || lit[1] || lit[2])) continue;
-                ++error.lit_pixels;
+                lit_pixel();
                 // The triangle holding the pixel centre and its barycentric weights.
                 const double gx = u * n, gy = v * n;
                 const uint32_t x = std::min(uint32_t(gx), n - 1), y = std::min(uint32_t(gy), n - 1);
                 const double fx = gx - x, fy = gy - y;
                 const int half = fx >= fy ? 0 : 1;
                 if (!mesh.emitted[eye][(size_t(y) * n + x) * 2 + half]) {
-                    ++error.uncovered_lit_pixels;
+                    uncovered();
                     continue;
                 }
                 const LensMeshVertex& v00 = grid[grid_index(n, x, y)];
@@ -174,14 +180,55 @@ LensMeshError measure_lens_mesh_error(const HmdProfile& hmd, const LensMesh& mes
                                          wc * vertex_direction(corner, c);
                     const glm::dvec2 mesh_source = glm::dvec2(d) / -d.z;
                     const glm::dvec2 offset = panel_offset(hmd.distortion, t, c, mesh_source - exact[c]);
-                    const double px = glm::length(offset * px_per_tangent);
-                    errors[c].push_back(float(px));
-                    error.max_px[c] = std::max(error.max_px[c], px);
+                    error(c, glm::length(offset * px_per_tangent));
                 }
             }
     }
+    return panel_pixels;
+}
+
+// The largest error over every `stride`-th pixel per axis (stride 1: measure_lens_mesh_error's
+// worst_px, without its percentiles).
+double worst_lens_mesh_error(const HmdProfile& hmd, uint32_t cells, uint32_t stride) {
+    double worst = 0.0;
+    visit_lens_mesh_error(hmd, build_lens_mesh(hmd, cells), stride, [] {}, [] {},
+                          [&worst](int, double px) { worst = std::max(worst, px); });
+    return worst;
+}
+
+}  // namespace
+
+LensMeshError measure_lens_mesh_error(const HmdProfile& hmd, const LensMesh& mesh) {
+    LensMeshError error;
+    error.cells = mesh.cells;
+    error.triangles = mesh.indices.size() / 3;
+    std::array<std::vector<float>, 3> errors;
+    error.panel_pixels = visit_lens_mesh_error(
+        hmd, mesh, 1, [&error] { ++error.lit_pixels; }, [&error] { ++error.uncovered_lit_pixels; },
+        [&](int c, double px) {
+            errors[size_t(c)].push_back(float(px));
+            error.max_px[size_t(c)] = std::max(error.max_px[size_t(c)], px);
+        });
     for (int c = 0; c < 3; ++c) error.p99_px[c] = percentile_99(errors[c]);
     return error;
+}
+
+uint32_t lens_mesh_cells_for(const HmdProfile& hmd) {
+    const std::vector<uint32_t> ladder = lens_mesh_density_ladder();
+    // The prediction's measure samples every 4th pixel per axis: it only picks the rung.
+    constexpr uint32_t kProbe = 16;
+    const double probe = worst_lens_mesh_error(hmd, kProbe, 4);
+    const auto predicted = [probe](uint32_t cells) { return probe * (double(kProbe) / cells) * (double(kProbe) / cells); };
+    size_t rung = 0;
+    while (rung + 1 < ladder.size() && predicted(ladder[rung]) > kLensMeshMaxErrorPx) ++rung;
+    const auto holds = [&hmd, &ladder](size_t r) { return worst_lens_mesh_error(hmd, ladder[r], 1) <= kLensMeshMaxErrorPx; };
+    if (!holds(rung)) {
+        while (rung + 1 < ladder.size() && !holds(++rung)) {
+        }
+        return ladder[rung];
+    }
+    while (rung > 0 && predicted(ladder[rung - 1]) <= 1.25 * kLensMeshMaxErrorPx && holds(rung - 1)) --rung;
+    return ladder[rung];
 }
 
 }  // namespace parallax

@@ -15,9 +15,11 @@
 
 namespace parallax {
 
-// Cells per axis of each eye's grid: the smallest on lens_mesh_density_ladder() whose
-// error (measure_lens_mesh_error) is at most kLensMeshMaxErrorPx on every built-in headset
-// (tests/render/lens_mesh_test.cpp checks it; `parallax hmd show NAME --lens-mesh` prints it).
+// Cells per axis of each eye's grid on the built-in headsets: the smallest on
+// lens_mesh_density_ladder() whose error (measure_lens_mesh_error) is at most
+// kLensMeshMaxErrorPx on every one of them (tests/render/lens_mesh_test.cpp checks it;
+// `parallax hmd show NAME --lens-mesh` prints it). RendererOptions::lens_mesh_cells 0 asks
+// for the headset's own (lens_mesh_cells_for).
 constexpr uint32_t kDefaultLensMeshCells = 64;
 constexpr double kLensMeshMaxErrorPx = 0.1;
 // The densities `hmd show --lens-mesh` measures and the default is chosen from.
@@ -95,5 +97,14 @@ struct LensMeshError {
 // same image point, in panel pixels (the interpolated source's offset mapped back through
 // the formula's Jacobian). The mesh is interpolated as the rasterizer does it, per triangle.
 LensMeshError measure_lens_mesh_error(const HmdProfile& hmd, const LensMesh& mesh);
+
+// The smallest density on lens_mesh_density_ladder() whose measured error is at most
+// kLensMeshMaxErrorPx on this headset (the ladder's top if none is): RendererOptions::
+// lens_mesh_cells 0, `--lens-mesh-cells 0`. A coarser panel or a milder lens needs fewer
+// cells, and on lavapipe the mesh's triangles are much of its cost on a small panel
+// (docs/rendering.md, "Lens mesh"). The error falls as 1/cells², so a 16-cell
+// measure predicts the rung; measuring confirms it, steps up while it does not hold, and
+// measures the rung below only where the prediction puts that one within 25 % of the limit.
+uint32_t lens_mesh_cells_for(const HmdProfile& hmd);
 
 }  // namespace parallax

@@ -90,7 +90,9 @@ std::unique_ptr<FullscreenPass> make_panel_pass(vk::VulkanContext& ctx, const Fr
                                                 const RendererOptions& options, const std::string& input,
                                                 std::optional<LensMeshInset> inset) {
     if (options.distortion && options.distortion_path == DistortionPath::Mesh)
-        return std::make_unique<LensMeshPass>(ctx, frame, hmd, options.lens_mesh_cells, input, std::move(inset));
+        return std::make_unique<LensMeshPass>(
+            ctx, frame, hmd, options.lens_mesh_cells != 0 ? options.lens_mesh_cells : lens_mesh_cells_for(hmd), input,
+            std::move(inset));
     return std::make_unique<DistortionPass>(ctx, frame, options.distortion, input);
 }
 
@@ -273,6 +275,11 @@ bool StereoRenderer::writes_display_directly() const {
 }
 
 bool StereoRenderer::display_from_forward() const { return forward_->display_output(); }
+
+uint32_t StereoRenderer::lens_mesh_cells() const {
+    const auto* mesh = dynamic_cast<const LensMeshPass*>(panel_.get());
+    return mesh ? mesh->cells() : 0;
+}
 
 void StereoRenderer::set_resolution_scale(float scale) {
     options_.resolution_scale = std::clamp(scale, 0.05f, 1.0f);

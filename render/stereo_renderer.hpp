@@ -79,7 +79,9 @@ struct RendererOptions {
     StereoMode stereo = StereoMode::Multiview;
     bool distortion = true;  // false: the undistorted `panel_resample` pass
     DistortionPath distortion_path = DistortionPath::Mesh;
-    uint32_t lens_mesh_cells = kDefaultLensMeshCells;  // per axis per eye (lens_mesh.hpp)
+    // Per axis per eye (lens_mesh.hpp); 0: the smallest density measured within 0.1 px on
+    // this headset (lens_mesh_cells_for; `--lens-mesh-cells 0`).
+    uint32_t lens_mesh_cells = kDefaultLensMeshCells;
     bool hdr_output = false;        // keep the HDR eye images for read_back()
     bool depth_output = false;      // keep the eye depth (resolved, reverse-Z) for read_back()
     // Keep ambient obscurance's accessibility (render/passes/ao_pass.hpp kAoImage) for
@@ -275,6 +277,9 @@ public:
     // Whether the frame's forward pass writes the display image itself, with no composite
     // (as of the last compile; docs/rendering.md, "The display image from the forward pass").
     bool display_from_forward() const;
+    // The lens mesh's cells per axis per eye (RendererOptions::lens_mesh_cells, or the
+    // headset's measured one for 0); 0 without a lens mesh.
+    uint32_t lens_mesh_cells() const;
     std::vector<std::string> multisampled_passes() const { return graph_.multisampled_passes(); }
     VkResolveModeFlagBits depth_resolve_mode() const { return graph_.depth_resolve_mode(); }
     bool transient_lazily_allocated() const { return graph_.transient_lazily_allocated(); }

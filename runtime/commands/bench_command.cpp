@@ -40,7 +40,7 @@ struct BenchFlags {
     uint32_t msaa = 0;  // --msaa; 0: the scene's
     std::string foveation;  // --foveation; empty: the scene's
     std::string distortion = "mesh";  // or per-pixel, or both (adds distortion_comparison)
-    uint32_t lens_mesh_cells = kDefaultLensMeshCells;
+    uint32_t lens_mesh_cells = kDefaultLensMeshCells;  // 0: the headset's (lens_mesh_cells_for)
     bool roofline = false;  // also measure each pass's bound (render/roofline.hpp)
     bool foveation_comparison = false;  // also time the foveated frame without its cull and split
     std::vector<std::string> forward_ablation;  // names of ForwardAblation bits (measurement only)
@@ -272,9 +272,10 @@ void run_bench(const BenchFlags& flags) {
     const bool compare = flags.distortion == "both";
     RendererOptions options;
     apply_distortion_option(compare ? "mesh" : flags.distortion, options);
-    if (flags.lens_mesh_cells < 1 || flags.lens_mesh_cells > 1024)
-        throw InputError("--lens-mesh-cells: expected 1 to 1024 cells per axis");
-    options.lens_mesh_cells = flags.lens_mesh_cells;
+    if (flags.lens_mesh_cells > 1024)
+        throw InputError("--lens-mesh-cells: expected 1 to 1024 cells per axis, or 0 for the headset's");
+    // 0 measured once here, not by each of the renderers below.
+    options.lens_mesh_cells = flags.lens_mesh_cells != 0 ? flags.lens_mesh_cells : lens_mesh_cells_for(hmd);
     apply_msaa_option(flags.msaa, options);
     apply_foveation_option(flags.foveation, options);
     vk::VulkanContext ctx(context_options(flags.device));
@@ -305,6 +306,7 @@ void run_bench(const BenchFlags& flags) {
     nlohmann::json report = {{"scene", scene.name}, {"hmd", hmd.name}, {"device", ctx.device_name()},
                              {"resolution_scale", flags.scale}, {"shadow_per_eye", flags.shadow_per_eye},
                              {"distortion", distortion_label(options)},
+                             {"lens_mesh_cells", options.lens_mesh_cells},
                              {"antialiasing", antialiasing_report(renderer)},
                              {"foveation", foveation_report(renderer)},
                              {"forward_ablation", flags.forward_ablation},
@@ -379,7 +381,8 @@ void register_bench_command(CLI::App& app, CommandResult& result) {
     add_distortion_option(*cmd, flags->distortion,
                           "both: also time lens_mesh against distortion, interleaved (distortion_comparison)");
     cmd->add_option("--lens-mesh-cells", flags->lens_mesh_cells,
-                    "Lens-mesh cells per axis per eye (to measure cost against density)")
+                    "Lens-mesh cells per axis per eye (to measure cost against density); 0: the headset's, "
+                    "the smallest density measured within 0.1 px")
         ->capture_default_str();
     cmd->add_option("--forward-ablation", flags->forward_ablation,
                     "Measurement only: drop or undo parts of the forward pass's work (comma-separated: no-ibl, "

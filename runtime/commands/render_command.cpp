@@ -61,7 +61,7 @@ nlohmann::json frame_report(const FrameStats& stats, const StereoRenderer& rende
             {"stereo_reason", stereo.reason},
             {"distortion", distortion_label(renderer.options())},
             {"lens_mesh_cells", renderer.options().distortion && renderer.options().distortion_path == DistortionPath::Mesh
-                                    ? nlohmann::json(renderer.options().lens_mesh_cells)
+                                    ? nlohmann::json(renderer.lens_mesh_cells())
                                     : nlohmann::json(nullptr)},
             {"resolution_scale", renderer.options().resolution_scale},
             {"eye_resolution", {hmd.eye_resolution[0], hmd.eye_resolution[1]}},

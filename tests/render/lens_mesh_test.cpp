@@ -172,6 +172,37 @@ TEST(LensMeshDensity, DefaultIsTheSmallestOnTheLadderWithinTheLimitOnEveryBuiltI
     EXPECT_GT(worst_below, kLensMeshMaxErrorPx) << "a coarser mesh would do: " << *(at - 1) << " cells";
 }
 
+// The smallest rung of the ladder whose measured error holds, by measuring every rung.
+uint32_t smallest_density_within_the_limit(const HmdProfile& hmd) {
+    for (uint32_t cells : lens_mesh_density_ladder())
+        if (measure_lens_mesh_error(hmd, build_lens_mesh(hmd, cells)).worst_px() <= kLensMeshMaxErrorPx) return cells;
+    return lens_mesh_density_ladder().back();
+}
+
+// A renderer's density is its headset's: lens_mesh_cells_for measures two or three rungs,
+// and picks what measuring all of them would. The built-ins need the default (the test
+// above measures every one at the default and the rung below); the peer comparison's
+// coarser 640×720 panel (replays/hmds/) fewer cells; that lens on a panel 2.5 times as
+// fine more.
+TEST(LensMeshDensity, EachHeadsetGetsTheSmallestDensityWithinTheLimit) {
+    for (const std::string& name : builtin_hmd_names())
+        EXPECT_EQ(lens_mesh_cells_for(resolve_hmd(name)), kDefaultLensMeshCells) << name;
+    const HmdProfile sample =
+        load_hmd_profile(std::string(PARALLAX_SOURCE_DIR) + "/replays/hmds/sample_640x720_90.json");
+    HmdProfile fine = sample;
+    fine.name = "sample-640x720-90 at 1600x1800";
+    fine.eye_resolution = {1600, 1800};
+    const auto chosen = [](const HmdProfile& hmd) {
+        const uint32_t cells = lens_mesh_cells_for(hmd);
+        EXPECT_EQ(cells, smallest_density_within_the_limit(hmd)) << hmd.name;
+        EXPECT_LE(measure_lens_mesh_error(hmd, build_lens_mesh(hmd, cells)).worst_px(), kLensMeshMaxErrorPx)
+            << hmd.name;
+        return cells;
+    };
+    EXPECT_LT(chosen(sample), kDefaultLensMeshCells);
+    EXPECT_GT(chosen(fine), kDefaultLensMeshCells);
+}
+
 TEST(LensMeshDensity, ErrorFallsWithDensityAndVanishesWithoutDistortion) {
     HmdProfile hmd = resolve_hmd("vive-90");
     double previous = std::numeric_limits<double>::infinity();
@@ -191,6 +222,24 @@ TEST(LensMeshDensity, ErrorFallsWithDensityAndVanishesWithoutDistortion) {
 // ---- Rendered ----
 
 class LensMeshRender : public VulkanTest {};
+
+// A renderer builds the default density, the one it is told, or for 0 its headset's
+// measured one; without a lens mesh it has none.
+TEST_F(LensMeshRender, BuildsTheDensityItIsToldOrItsHeadsetsFor0) {
+    const HmdProfile hmd = test_headset();
+    const Scene scene = testing::lit_boxes_scene();
+    EXPECT_EQ(StereoRenderer(ctx(), hmd, scene, options_for(DistortionPath::Mesh)).lens_mesh_cells(),
+              kDefaultLensMeshCells);
+    RendererOptions measured_options = options_for(DistortionPath::Mesh);
+    measured_options.lens_mesh_cells = 0;
+    const StereoRenderer measured(ctx(), hmd, scene, measured_options);
+    EXPECT_EQ(measured.lens_mesh_cells(), lens_mesh_cells_for(hmd));
+    EXPECT_LT(measured.lens_mesh_cells(), kDefaultLensMeshCells) << "2/5 of vive-90's panel needs fewer cells";
+    RendererOptions told = options_for(DistortionPath::Mesh);
+    told.lens_mesh_cells = 12;
+    EXPECT_EQ(StereoRenderer(ctx(), hmd, scene, told).lens_mesh_cells(), 12u);
+    EXPECT_EQ(StereoRenderer(ctx(), hmd, scene, options_for(DistortionPath::PerPixel)).lens_mesh_cells(), 0u);
+}
 
 // The mesh and the per-pixel pass give the same panel except where the lens edge crosses
 // a pixel; pixels outside the lens are exactly black in both.
