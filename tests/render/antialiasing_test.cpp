@@ -390,6 +390,7 @@ TEST_F(AntialiasingTest, TheMsaaKnobRendersAsARendererBuiltAtItsCount) {
         StereoRenderer renderer(ctx(), quad_hmd(), scene, four_options);
         renderer.render(Pose{});
         const StereoImages four = renderer.read_back();
+        EXPECT_FALSE(renderer.display_from_forward()) << "multisampled: through the composite";
         MsaaKnob knob(renderer, supported_sample_counts(ctx()), 4);
         ASSERT_EQ(knob.level_count(), 2);  // lavapipe: 4, 1
         EXPECT_EQ(knob.samples(0), 4u);
@@ -397,6 +398,7 @@ TEST_F(AntialiasingTest, TheMsaaKnobRendersAsARendererBuiltAtItsCount) {
         EXPECT_EQ(renderer.msaa_samples(), 4u) << "applied before the next frame";
         renderer.render(Pose{});
         EXPECT_EQ(renderer.msaa_samples(), 1u);
+        EXPECT_TRUE(renderer.display_from_forward()) << "one sample: the forward pass writes the display image";
         const StereoImages lowered = renderer.read_back();
         knob.set_level(0);
         renderer.render(Pose{});
