@@ -8,6 +8,7 @@
 #include "frame.glsl"
 #include "draw.glsl"
 #include "material.glsl"
+#define FLAT_LIGHTS_IN
 #include "shading.glsl"
 #include "forward_output.glsl"
 

@@ -7,6 +7,7 @@
 #include "frame.glsl"
 #include "draw.glsl"
 #include "material.glsl"
+#define FLAT_LIGHTS_OUT
 #include "shading.glsl"
 
 layout(location = 0) in vec3 in_position;
@@ -45,5 +46,6 @@ void main() {
     out_uv = in_uv;
     out_to_eye = frame.eyes[eye].position.xyz - world.xyz;
     if (SHADED_PER_VERTEX) light_vertex(out_world, out_normal, out_to_eye);
+    else write_flat_lights();
     gl_Position = frame.eyes[eye].view_projection * world;
 }

@@ -27,6 +27,42 @@ layout(constant_id = 4) const uint SCENE_LIGHT_COUNT = MAX_LIGHTS;
 layout(constant_id = 14) const uint SCENE_LIGHT_TYPES = 0xFFFFu;
 uint scene_light_type(uint i) { return (SCENE_LIGHT_TYPES >> (2u * i)) & 3u; }
 
+// The first kFlatLights lights, when directional, reach the fragment stage as flat varyings
+// (forward.vert, write_flat_lights: the direction toward the light and its radiance, the
+// same at every vertex) instead of two uniform reads, a normalisation and a product per
+// pixel: lavapipe pays a uniform read per 8-pixel step, a flat varying is a register
+// (docs/performance.md, "Directional lights by flat varyings"). FLAT_LIGHTS_IN /
+// FLAT_LIGHTS_OUT: defined by the stage that reads / writes them.
+const uint kFlatLights = 2u;
+bool flat_light(uint i) { return i < kFlatLights && i < SCENE_LIGHT_COUNT && scene_light_type(i) == 0u; }
+#ifdef FLAT_LIGHTS_IN
+layout(location = 7) flat in vec3 in_flat_light_l[kFlatLights];
+layout(location = 9) flat in vec3 in_flat_light_radiance[kFlatLights];
+#endif
+#ifdef FLAT_LIGHTS_OUT
+layout(location = 7) flat out vec3 out_flat_light_l[kFlatLights];
+layout(location = 9) flat out vec3 out_flat_light_radiance[kFlatLights];
+void write_flat_lights() {
+    for (uint i = 0u; i < kFlatLights; ++i) {
+        vec3 l = vec3(0.0);
+        vec3 radiance = flat_light(i) ? light_incidence(frame.lights[i], 0u, vec3(0.0), l) : vec3(0.0);
+        out_flat_light_l[i] = l;
+        out_flat_light_radiance[i] = radiance;
+    }
+}
+#endif
+
+// Light i's radiance arriving at p, and the direction l toward it.
+vec3 incidence(uint i, vec3 p, out vec3 l) {
+#ifdef FLAT_LIGHTS_IN
+    if (flat_light(i)) {
+        l = in_flat_light_l[i];
+        return in_flat_light_radiance[i];
+    }
+#endif
+    return light_incidence(frame.lights[i], scene_light_type(i), p, l);
+}
+
 Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
     Reflected total = ablated(ABLATE_IBL) ? Reflected(vec3(0.0), vec3(0.0)) : environment_reflected(s, n, v);
     total.diffuse *= occlusion;
@@ -35,7 +71,7 @@ Reflected shade(Surface s, vec3 p, vec3 n, vec3 v, float occlusion) {
     uint count = ablated(UNDO_CONSTANT_LIGHT_LOOP) ? frame.counts.x : SCENE_LIGHT_COUNT;
     for (uint i = 0u; i < count; ++i) {
         vec3 l;
-        vec3 incident = light_incidence(frame.lights[i], scene_light_type(i), p, l);
+        vec3 incident = incidence(i, p, l);
         if (dot(n, l) <= 0.0) continue;
         incident *= light_shadow(i, p, n, l);  // the shadowed lights' visibility, strength applied
         Reflected r = direct_reflected(s, n, v, l, incident);
