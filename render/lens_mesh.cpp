@@ -129,7 +129,7 @@ double LensMeshError::worst_px() const { return *std::max_element(max_px.begin()
 
 namespace {
 
-// Every `stride`-th panel pixel centre (per axis) that a channel lights: `lit(eye)` for
+// Every `stride`-th panel pixel centre (per axis) that a channel lights: `lit_pixel()` for
 // the pixel, `uncovered()` when no emitted triangle covers it, and `error(channel, px)` for
 // each channel it lights, the distance on the panel between where the mesh and where the
 // formula put the same image point (the interpolated source's offset mapped back through
